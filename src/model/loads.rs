@@ -1,0 +1,235 @@
+//! Aerodynamic loads shared by every tether model: the gust (eq 26), rotor lift (eq 16), UAV drag
+//! (eqs 14–15) and the Morison normal drag of a cable element (eq 7, `exact` law).
+//!
+//! Frames (spec §1): x horizontal downwind, y up. Lift acts along n_L = (sin φ, cos φ), UAV drag along
+//! the body axis n_D = (cos φ, −sin φ), weight along −y.
+
+use super::params::{GustMode, Parameters, UavDragProjection};
+
+/// Total horizontal wind V(t) = V̄(t) + gust(t) (spec §6): `mean_wind` is the FMU input `wind_speed`.
+pub fn total_wind(p: &Parameters, mean_wind: f64, t: f64) -> f64 {
+    mean_wind + gust(p, t)
+}
+
+/// The 1 − cos gust of eq (26) on top of the mean wind: V_A/2 (1 − cos 2π(t − t0)/T) during the pulse,
+/// 0 outside it (single mode), or repeated with period T from t0 on (periodic mode).
+pub fn gust(p: &Parameters, t: f64) -> f64 {
+    let tau = t - p.gust_start;
+    if tau < 0.0 || p.gust_period <= 0.0 {
+        return 0.0;
+    }
+    let phase = match p.gust_mode {
+        GustMode::Single if tau > p.gust_period => return 0.0,
+        GustMode::Single => tau / p.gust_period,
+        GustMode::Periodic => (tau / p.gust_period).fract(),
+    };
+    0.5 * p.gust_amplitude * (1.0 - (2.0 * std::f64::consts::PI * phase).cos())
+}
+
+/// Time derivative of [`gust`] (m/s²).
+pub fn gust_rate(p: &Parameters, t: f64) -> f64 {
+    let tau = t - p.gust_start;
+    if tau < 0.0 || p.gust_period <= 0.0 {
+        return 0.0;
+    }
+    let phase = match p.gust_mode {
+        GustMode::Single if tau > p.gust_period => return 0.0,
+        GustMode::Single => tau / p.gust_period,
+        GustMode::Periodic => (tau / p.gust_period).fract(),
+    };
+    let w = 2.0 * std::f64::consts::PI / p.gust_period;
+    0.5 * p.gust_amplitude * w * (2.0 * std::f64::consts::PI * phase).sin()
+}
+
+/// Hover induced velocity of one rotor, v_h = sqrt(k1 Ω² / (2 ρ_f A)) (m/s), eq (16).
+pub fn induced_velocity(p: &Parameters, rotor_speed: f64) -> f64 {
+    (p.lift_coefficient * rotor_speed * rotor_speed / (2.0 * p.air_density * p.propeller_area))
+        .sqrt()
+}
+
+/// Lift of one rotor in wind V, eq (16): 2 ρ_f A v_h sqrt(V² + v_h² − 2 V v_h sin φ), with the
+/// induced velocity frozen at its hover value v_h (spec §2).
+pub fn rotor_lift(p: &Parameters, wind: f64, rotor_speed: f64) -> f64 {
+    let vh = induced_velocity(p, rotor_speed);
+    let radicand = wind * wind + vh * vh - 2.0 * wind * vh * p.pitch_angle.sin();
+    2.0 * p.air_density * p.propeller_area * vh * radicand.max(0.0).sqrt()
+}
+
+/// Total lift F_L of the four rotors, eq (16).
+pub fn total_lift(p: &Parameters, wind: f64, rotor_speeds: &[f64; 4]) -> f64 {
+    rotor_speeds.iter().map(|&w| rotor_lift(p, wind, w)).sum()
+}
+
+/// The loads on the UAV in the global frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct UavLoads {
+    /// Lift magnitude F_L (N).
+    pub lift: f64,
+    /// Signed drag F_D = ½ ρ_f C_D V_D |V_D| along the body axis (N).
+    pub drag: f64,
+    /// Sum of lift, drag and weight in the global frame (N).
+    pub force: [f64; 2],
+}
+
+/// Lift, drag (eqs 14–16) and weight on the UAV moving with global velocity `velocity` in the
+/// horizontal wind `wind`. One implementation for every tether model.
+pub fn uav_loads(
+    p: &Parameters,
+    wind: f64,
+    rotor_speeds: &[f64; 4],
+    velocity: [f64; 2],
+) -> UavLoads {
+    let (s, c) = p.pitch_angle.sin_cos();
+    let lift = total_lift(p, wind, rotor_speeds);
+    let [vx, vy] = velocity;
+    let drag_speed = match p.uav_drag_projection {
+        UavDragProjection::Consistent => (wind - vx) * c + vy * s,
+        UavDragProjection::Paper => (wind - vx) * c - vy * s,
+    };
+    let drag = 0.5 * p.air_density * p.uav_drag_area * drag_speed * drag_speed.abs();
+    let force = [lift * s + drag * c, lift * c - drag * s - p.uav_weight()];
+    UavLoads { lift, drag, force }
+}
+
+/// Morison drag per unit length on a cable element with unit tangent `tangent`, in the relative
+/// flow `relative_velocity` = wind − element velocity (the `exact` law of spec §2): the normal part
+/// w_n of the relative velocity gives ½ ρ_f C_dn d |w_n| w_n, and (if C_dt > 0) the tangential part
+/// gives ½ ρ_f C_dt d |w_t| w_t along the tangent (eq 6). Returns the force per unit length (N/m).
+pub fn cable_drag_per_length(
+    p: &Parameters,
+    tangent: [f64; 2],
+    relative_velocity: [f64; 2],
+) -> [f64; 2] {
+    let [tx, ty] = tangent;
+    let [wx, wy] = relative_velocity;
+    let wt = wx * tx + wy * ty;
+    let normal = [wx - wt * tx, wy - wt * ty];
+    let wn = normal[0].hypot(normal[1]);
+    let kn = 0.5 * p.air_density * p.cable_normal_drag_coefficient * p.cable_diameter * wn;
+    let kt =
+        0.5 * p.air_density * p.cable_tangential_drag_coefficient * p.cable_diameter * wt.abs();
+    [kn * normal[0] + kt * wt * tx, kn * normal[1] + kt * wt * ty]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn close(a: f64, b: f64, tol: f64) -> bool {
+        (a - b).abs() <= tol
+    }
+
+    #[test]
+    fn lift_matches_spec_values() {
+        let p = Parameters::default();
+        let om = [482.0; 4];
+        // spec §2: v_h = 6.5436 m/s, hover thrust 14.2508 N per rotor.
+        assert!(close(induced_velocity(&p, 482.0), 6.5436, 5e-5));
+        assert!(close(p.lift_coefficient * 482.0 * 482.0, 14.2508, 5e-5));
+        for (v, expect) in [
+            (0.0, 57.003),
+            (5.0, 68.657),
+            (6.0, 73.905),
+            (11.0, 107.14),
+            (17.0, 153.98),
+            (25.0, 220.26),
+        ] {
+            let fl = total_lift(&p, v, &om);
+            assert!(close(fl, expect, 6e-3), "V = {v}: {fl} vs {expect}");
+        }
+    }
+
+    #[test]
+    fn lift_at_zero_wind_is_hover_thrust() {
+        let p = Parameters::default();
+        for om in [100.0, 482.0, 700.0] {
+            let fl = rotor_lift(&p, 0.0, om);
+            assert!(close(fl, p.lift_coefficient * om * om, 1e-10 * fl));
+        }
+    }
+
+    #[test]
+    fn rotors_add_separately() {
+        let p = Parameters::default();
+        let om = [400.0, 450.0, 500.0, 550.0];
+        let sum: f64 = om.iter().map(|&w| rotor_lift(&p, 5.0, w)).sum();
+        assert_eq!(total_lift(&p, 5.0, &om), sum);
+        assert!(rotor_lift(&p, 5.0, 550.0) > rotor_lift(&p, 5.0, 400.0));
+    }
+
+    #[test]
+    fn uav_drag_at_rest_matches_spec() {
+        let p = Parameters::default();
+        let l = uav_loads(&p, 5.0, &[482.0; 4], [0.0, 0.0]);
+        assert!(close(l.drag, 1.0242, 1e-4), "{}", l.drag);
+        // vertical surplus F_L cos φ − F_D sin φ − mg = 11.41 N (spec §3)
+        assert!(close(l.force[1], 11.41, 0.01), "{}", l.force[1]);
+    }
+
+    #[test]
+    fn uav_drag_projection_differs_only_in_vertical_velocity_sign() {
+        let mut p = Parameters::default();
+        let a = uav_loads(&p, 5.0, &[482.0; 4], [1.0, 2.0]);
+        p.uav_drag_projection = UavDragProjection::Paper;
+        let b = uav_loads(&p, 5.0, &[482.0; 4], [1.0, 2.0]);
+        let c = uav_loads(&p, 5.0, &[482.0; 4], [1.0, -2.0]);
+        assert_ne!(a.drag, b.drag);
+        assert!(close(a.drag, c.drag, 1e-12));
+    }
+
+    #[test]
+    fn gust_profile_checks_item_20() {
+        let p = Parameters {
+            gust_start: 3.0,
+            ..Parameters::default()
+        };
+        let (va, t_len) = (p.gust_amplitude, p.gust_period);
+        assert_eq!(gust(&p, 2.999), 0.0);
+        assert_eq!(gust(&p, 9.001), 0.0);
+        assert!(close(gust(&p, 6.0), va, 1e-12));
+        // ∫ gust dt = V_A T / 2 by the trapezoid rule on a fine grid (exact for the periodic integrand).
+        let n = 6000;
+        let h = t_len / n as f64;
+        let integral: f64 = (0..n)
+            .map(|i| gust(&p, 3.0 + (i as f64 + 0.5) * h) * h)
+            .sum();
+        assert!(close(integral, va * t_len / 2.0, 1e-9));
+        // continuous with zero slope at both ends
+        assert!(gust(&p, 3.0 + 1e-6).abs() < 1e-9 && gust(&p, 9.0 - 1e-6).abs() < 1e-9);
+        assert!(gust_rate(&p, 3.0).abs() < 1e-12 && gust_rate(&p, 9.0).abs() < 1e-12);
+        let d = (gust(&p, 4.0 + 1e-6) - gust(&p, 4.0 - 1e-6)) / 2e-6;
+        assert!(close(gust_rate(&p, 4.0), d, 1e-6));
+    }
+
+    #[test]
+    fn periodic_gust_repeats() {
+        let p = Parameters {
+            gust_mode: GustMode::Periodic,
+            ..Parameters::default()
+        };
+        for t in [0.7, 2.0, 4.4] {
+            assert!(close(gust(&p, t), gust(&p, t + 6.0), 1e-9));
+            assert!(close(gust(&p, t), gust(&p, t + 60.0), 1e-9));
+        }
+    }
+
+    #[test]
+    fn cable_drag_is_normal_and_quadratic() {
+        let p = Parameters::default();
+        let t = [0.6, 0.8];
+        let f = cable_drag_per_length(&p, t, [5.0, 0.0]);
+        assert!(
+            close(f[0] * t[0] + f[1] * t[1], 0.0, 1e-14),
+            "no tangential part with C_dt = 0"
+        );
+        let f2 = cable_drag_per_length(&p, t, [10.0, 0.0]);
+        assert!(close(f2[0], 4.0 * f[0], 1e-12) && close(f2[1], 4.0 * f[1], 1e-12));
+        // magnitude ½ρ C_dn d (V sin)^2 with sin = 0.8
+        let mag = f[0].hypot(f[1]);
+        assert!(close(
+            mag,
+            0.5 * 1.29 * 1.2 * 0.0034 * (5.0f64 * 0.8).powi(2),
+            1e-12
+        ));
+    }
+}

@@ -1,0 +1,667 @@
+//! Physical constants and model choices, with their allowed ranges.
+//!
+//! Every field is in SI units. The defaults are the paper's Table 1 (base case) with the choices of
+//! `shared/model/spec.md`. [`PARAMETERS`] is the one table that describes each parameter (name, paper
+//! symbol, unit, range, default, description); the FMU's variable table, the command line and the
+//! validation all read it, so nothing about a parameter is written twice.
+
+use std::fmt;
+
+/// Which tether model integrates the cable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TetherKind {
+    /// Lumped-mass segments with ground contact (default; right in every regime).
+    Lumped = 1,
+    /// The paper's Galerkin model (sin(βs/l) modes, eqs 17–25); no ground, no slack.
+    Galerkin = 2,
+}
+
+/// The cable normal-drag law (spec §2, ambiguity 5).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CableDragLaw {
+    /// Eq (7) as printed: w = −V sin θ − u̇2 with the deformed angle θ, force along the reference e2.
+    Paper = 1,
+    /// Eq (7) with the reference angle θ0 instead of θ.
+    Reference = 2,
+    /// Morison drag normal to the deformed cable, relative velocity projected on the deformed normal.
+    Exact = 3,
+}
+
+/// How the UAV drag velocity is projected (spec §2, ambiguity 3).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum UavDragProjection {
+    /// V_D = (V − v_x) cos φ + v_y sin φ: the body axis n_D = (cos φ, −sin φ) of eqs (12)–(13).
+    Consistent = 1,
+    /// Eq (15) as printed: V_D = (V − v_x) cos φ − v_y sin φ.
+    Paper = 2,
+}
+
+/// Shape of the gust in time (spec §6).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum GustMode {
+    /// One 1 − cos pulse of duration T starting at `gust_start` (default).
+    Single = 1,
+    /// The 1 − cos pulse repeated with period T from `gust_start` on.
+    Periodic = 2,
+}
+
+/// All parameters of the tethered-UAV system. Construct with [`Parameters::default`] (Table 1) or a
+/// [`Preset`], change fields, then call [`Parameters::validate`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Parameters {
+    /// Cable length l in the static reference configuration (m). Table 1: 200 m.
+    pub cable_length: f64,
+    /// Cable diameter d (m). Table 1: 0.0034 m.
+    pub cable_diameter: f64,
+    /// Cable mass per unit length ρ (kg/m). Table 1: 0.0125 kg/m.
+    pub cable_linear_density: f64,
+    /// Cable elastic modulus E (Pa); the axial stiffness is EA = E·πd²/4. Table 1: 1.867e9 Pa.
+    pub cable_elastic_modulus: f64,
+    /// Cable normal drag coefficient C_dn (eq 7). Table 1: 1.2.
+    pub cable_normal_drag_coefficient: f64,
+    /// Cable tangential drag coefficient C_dt (eq 6). The paper neglects it: 0 by default.
+    pub cable_tangential_drag_coefficient: f64,
+    /// Air density ρ_f (kg/m³). Table 1: 1.29.
+    pub air_density: f64,
+    /// UAV mass m (kg). Table 1: 5.8 kg.
+    pub uav_mass: f64,
+    /// Rotor lift coefficient k1 (N·s²/rad²): hover thrust of one rotor is k1·Ω² (eq 16). Table 1: 6.134e-5.
+    pub lift_coefficient: f64,
+    /// Projected area A of one propeller (m²) (eq 16). Table 1: 0.129 m².
+    pub propeller_area: f64,
+    /// UAV drag area C_D (m²), eq (14) read as C_D·S (spec ambiguity 4). Table 1: 0.064.
+    pub uav_drag_area: f64,
+    /// UAV pitch angle φ (rad); lift acts along (sin φ, cos φ). Table 1: 5°.
+    pub pitch_angle: f64,
+    /// Gravitational acceleration g (m/s²). Not given by the paper: 9.81.
+    pub gravity: f64,
+    /// Gust amplitude V_A (m/s), eq (26). Base case: 6 m/s.
+    pub gust_amplitude: f64,
+    /// Gust period (duration) T (s), eq (26). Base case: 6 s.
+    pub gust_period: f64,
+    /// Time at which the gust pulse starts (s). V = mean wind before it.
+    pub gust_start: f64,
+    /// Single pulse or periodic gust.
+    pub gust_mode: GustMode,
+    /// Which tether model to integrate.
+    pub tether_model: TetherKind,
+    /// Cable normal-drag law of the Galerkin model (the lumped model always uses the exact law).
+    pub cable_drag_law: CableDragLaw,
+    /// Projection of the UAV drag velocity.
+    pub uav_drag_projection: UavDragProjection,
+    /// Galerkin modes per direction n (the paper: 2; converged: ≥ 8, spec §5.4).
+    pub galerkin_modes: usize,
+    /// Gauss–Legendre points for the Galerkin integrals along the cable (spec §5: 96).
+    pub galerkin_quadrature_points: usize,
+    /// Number of lumped-mass segments.
+    pub lumped_segments: usize,
+    /// Internal axial damping of the lumped cable, c = ζ-like coefficient in N·s (MoorDyn's BA convention:
+    /// damping force = c · (strain rate)).
+    pub lumped_axial_damping: f64,
+    /// Whether the ground (y = 0) supports the lumped cable.
+    pub ground_contact: bool,
+    /// Ground penalty stiffness per unit cable length (N/m²).
+    pub ground_stiffness: f64,
+    /// Ground penalty damping per unit cable length (N·s/m²).
+    pub ground_damping: f64,
+    /// Fixed internal integration step Δt (s). The paper: 0.0025 s.
+    pub solver_step: f64,
+    /// Accept a static state with the cable or UAV below the anchor (paper-fidelity studies).
+    pub allow_unphysical_statics: bool,
+}
+
+impl Default for Parameters {
+    /// The paper's Table 1 with the spec's defaults.
+    fn default() -> Self {
+        Parameters {
+            cable_length: 200.0,
+            cable_diameter: 0.0034,
+            cable_linear_density: 0.0125,
+            cable_elastic_modulus: 1.867e9,
+            cable_normal_drag_coefficient: 1.2,
+            cable_tangential_drag_coefficient: 0.0,
+            air_density: 1.29,
+            uav_mass: 5.8,
+            lift_coefficient: 6.134e-5,
+            propeller_area: 0.129,
+            uav_drag_area: 0.064,
+            pitch_angle: 5.0_f64.to_radians(),
+            gravity: 9.81,
+            gust_amplitude: 6.0,
+            gust_period: 6.0,
+            gust_start: 0.0,
+            gust_mode: GustMode::Single,
+            tether_model: TetherKind::Lumped,
+            cable_drag_law: CableDragLaw::Paper,
+            uav_drag_projection: UavDragProjection::Consistent,
+            galerkin_modes: 2,
+            galerkin_quadrature_points: 96,
+            lumped_segments: 20,
+            lumped_axial_damping: 1.0,
+            ground_contact: true,
+            ground_stiffness: 3000.0,
+            ground_damping: 30.0,
+            solver_step: 0.0025,
+            allow_unphysical_statics: false,
+        }
+    }
+}
+
+/// The operating point the FMU receives as inputs: mean horizontal wind and the four rotor speeds.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OperatingPoint {
+    /// Horizontal wind before the gust is added, V̄ (m/s).
+    pub wind_speed: f64,
+    /// Rotor speeds Ω_1..Ω_4 (rad/s).
+    pub rotor_speeds: [f64; 4],
+}
+
+impl Default for OperatingPoint {
+    /// The paper's base case: V̄ = 5 m/s, Ω_i = 482 rad/s.
+    fn default() -> Self {
+        OperatingPoint {
+            wind_speed: 5.0,
+            rotor_speeds: [482.0; 4],
+        }
+    }
+}
+
+/// Ready-made cases.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Preset {
+    /// Table 1 as printed (cable partly on the ground; Galerkin statics unphysical).
+    PaperBase,
+    /// Table 2 wind tunnel (l = 14 m, d = 5.5 mm, ρ = 79.12 g/m, E = 4.217e8 Pa, m = 4.9 kg, T = 1 s),
+    /// Table 1 for the rest.
+    PaperTunnel,
+    /// Table 1 with Ω = 555 rad/s: the cable is fully suspended.
+    Suspended,
+}
+
+impl Preset {
+    /// All presets with their command-line names.
+    pub const ALL: [(Preset, &'static str); 3] = [
+        (Preset::PaperBase, "paper-base"),
+        (Preset::PaperTunnel, "paper-tunnel"),
+        (Preset::Suspended, "suspended"),
+    ];
+
+    /// The preset's parameters and operating point.
+    pub fn build(self) -> (Parameters, OperatingPoint) {
+        let mut p = Parameters::default();
+        let mut op = OperatingPoint::default();
+        match self {
+            Preset::PaperBase => {}
+            Preset::PaperTunnel => {
+                p.cable_length = 14.0;
+                p.cable_diameter = 0.0055;
+                p.cable_linear_density = 0.07912;
+                p.cable_elastic_modulus = 4.217e8;
+                p.uav_mass = 4.9;
+                p.gust_period = 1.0;
+            }
+            Preset::Suspended => op.rotor_speeds = [555.0; 4],
+        }
+        (p, op)
+    }
+
+    /// The command-line name of the preset.
+    pub fn name(self) -> &'static str {
+        Preset::ALL
+            .iter()
+            .find(|(p, _)| *p == self)
+            .map(|(_, n)| *n)
+            .unwrap_or("?")
+    }
+
+    /// Look a preset up by its command-line name.
+    pub fn from_name(name: &str) -> Option<Preset> {
+        Preset::ALL
+            .iter()
+            .find(|(_, n)| *n == name)
+            .map(|(p, _)| *p)
+    }
+}
+
+/// A parameter outside its allowed range.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ParamError {
+    /// The parameter's name (the FMU variable name).
+    pub name: &'static str,
+    /// The offending value.
+    pub value: f64,
+    /// The allowed range, human readable, e.g. "> 0" or "1 ..= 64".
+    pub allowed: String,
+}
+
+impl fmt::Display for ParamError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "parameter {} = {} is out of range: allowed {}",
+            self.name, self.value, self.allowed
+        )
+    }
+}
+
+impl std::error::Error for ParamError {}
+
+/// The type of a parameter's value.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ParamKind {
+    /// A real number with an SI unit.
+    Real {
+        /// Unit as written in modelDescription.xml (e.g. "m", "kg/m", "Pa").
+        unit: &'static str,
+    },
+    /// An integer.
+    Integer,
+    /// A Boolean (carried as 0.0 / 1.0).
+    Boolean,
+    /// An enumeration: its type name and its items (name, description), numbered from 1.
+    Enumeration {
+        /// The enumeration type's name.
+        type_name: &'static str,
+        /// The items in order of their value, starting at 1.
+        items: &'static [(&'static str, &'static str)],
+    },
+}
+
+/// The description of one parameter. Values travel as `f64` (integers, Booleans and enumeration
+/// values are exact in it).
+#[derive(Clone, Copy)]
+pub struct ParamSpec {
+    /// Name, as the FMU and the command line spell it.
+    pub name: &'static str,
+    /// The paper's symbol and equation, or "" when the paper has none.
+    pub symbol: &'static str,
+    /// Type and unit.
+    pub kind: ParamKind,
+    /// Smallest allowed value.
+    pub min: f64,
+    /// Largest allowed value.
+    pub max: f64,
+    /// Whether `min` itself is excluded.
+    pub min_exclusive: bool,
+    /// Whether it may change during the simulation (FMI variability "tunable").
+    pub tunable: bool,
+    /// One-line description.
+    pub description: &'static str,
+    /// Reads the value.
+    pub get: fn(&Parameters) -> f64,
+    /// Writes the value (unchecked; call [`ParamSpec::check`] first).
+    pub set: fn(&mut Parameters, f64),
+}
+
+impl fmt::Debug for ParamSpec {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("ParamSpec")
+            .field("name", &self.name)
+            .finish()
+    }
+}
+
+impl ParamSpec {
+    /// The allowed range as text, e.g. "> 0", "0 ..= 1e6" or one of the enumeration names.
+    pub fn allowed(&self) -> String {
+        match self.kind {
+            ParamKind::Boolean => "0 (false) or 1 (true)".to_string(),
+            ParamKind::Enumeration { items, .. } => items
+                .iter()
+                .enumerate()
+                .map(|(i, (n, _))| format!("{} ({n})", i + 1))
+                .collect::<Vec<_>>()
+                .join(", "),
+            _ => {
+                let lo = if self.min_exclusive { ">" } else { ">=" };
+                if self.max.is_infinite() {
+                    format!("{lo} {}", self.min)
+                } else {
+                    format!("{lo} {} and <= {}", self.min, self.max)
+                }
+            }
+        }
+    }
+
+    /// Checks a value against the range and the type (finite; integral for integers and enumerations).
+    pub fn check(&self, value: f64) -> Result<(), ParamError> {
+        let above_min = if self.min_exclusive {
+            value > self.min
+        } else {
+            value >= self.min
+        };
+        let integral = match self.kind {
+            ParamKind::Real { .. } => true,
+            _ => value.fract() == 0.0,
+        };
+        if value.is_finite() && above_min && value <= self.max && integral {
+            Ok(())
+        } else {
+            Err(ParamError {
+                name: self.name,
+                value,
+                allowed: self.allowed(),
+            })
+        }
+    }
+
+    /// Checks and writes the value.
+    pub fn apply(&self, params: &mut Parameters, value: f64) -> Result<(), ParamError> {
+        self.check(value)?;
+        (self.set)(params, value);
+        Ok(())
+    }
+}
+
+const TETHER_ITEMS: &[(&str, &str)] = &[
+    ("lumped", "lumped-mass segments with ground contact"),
+    (
+        "galerkin",
+        "the paper's Galerkin model (no ground, no slack)",
+    ),
+];
+const DRAG_LAW_ITEMS: &[(&str, &str)] = &[
+    ("paper", "eq (7) as printed: deformed angle, force along e2"),
+    ("reference", "eq (7) with the reference angle theta0"),
+    ("exact", "Morison drag normal to the deformed cable"),
+];
+const PROJECTION_ITEMS: &[(&str, &str)] = &[
+    ("consistent", "body axis of eqs (12)-(13)"),
+    ("paper", "eq (15) as printed"),
+];
+const GUST_ITEMS: &[(&str, &str)] = &[
+    ("single", "one 1-cos pulse"),
+    ("periodic", "the pulse repeated with period T"),
+];
+
+fn tether_from(v: f64) -> TetherKind {
+    if v == 2.0 {
+        TetherKind::Galerkin
+    } else {
+        TetherKind::Lumped
+    }
+}
+fn drag_law_from(v: f64) -> CableDragLaw {
+    match v as i64 {
+        2 => CableDragLaw::Reference,
+        3 => CableDragLaw::Exact,
+        _ => CableDragLaw::Paper,
+    }
+}
+fn projection_from(v: f64) -> UavDragProjection {
+    if v == 2.0 {
+        UavDragProjection::Paper
+    } else {
+        UavDragProjection::Consistent
+    }
+}
+fn gust_from(v: f64) -> GustMode {
+    if v == 2.0 {
+        GustMode::Periodic
+    } else {
+        GustMode::Single
+    }
+}
+
+macro_rules! real {
+    ($name:ident, $sym:expr, $unit:expr, $min:expr, $excl:expr, $max:expr, $tun:expr, $desc:expr) => {
+        ParamSpec {
+            name: stringify!($name),
+            symbol: $sym,
+            kind: ParamKind::Real { unit: $unit },
+            min: $min,
+            max: $max,
+            min_exclusive: $excl,
+            tunable: $tun,
+            description: $desc,
+            get: |p| p.$name,
+            set: |p, v| p.$name = v,
+        }
+    };
+}
+
+macro_rules! integer {
+    ($name:ident, $min:expr, $max:expr, $desc:expr) => {
+        ParamSpec {
+            name: stringify!($name),
+            symbol: "",
+            kind: ParamKind::Integer,
+            min: $min,
+            max: $max,
+            min_exclusive: false,
+            tunable: false,
+            description: $desc,
+            get: |p| p.$name as f64,
+            set: |p, v| p.$name = v as usize,
+        }
+    };
+}
+
+macro_rules! boolean {
+    ($name:ident, $desc:expr) => {
+        ParamSpec {
+            name: stringify!($name),
+            symbol: "",
+            kind: ParamKind::Boolean,
+            min: 0.0,
+            max: 1.0,
+            min_exclusive: false,
+            tunable: false,
+            description: $desc,
+            get: |p| if p.$name { 1.0 } else { 0.0 },
+            set: |p, v| p.$name = v != 0.0,
+        }
+    };
+}
+
+macro_rules! enumeration {
+    ($name:ident, $type:expr, $items:expr, $tun:expr, $from:ident, $desc:expr) => {
+        ParamSpec {
+            name: stringify!($name),
+            symbol: "",
+            kind: ParamKind::Enumeration {
+                type_name: $type,
+                items: $items,
+            },
+            min: 1.0,
+            max: $items.len() as f64,
+            min_exclusive: false,
+            tunable: $tun,
+            description: $desc,
+            get: |p| p.$name as i64 as f64,
+            set: |p, v| p.$name = $from(v),
+        }
+    };
+}
+
+/// The table of all parameters, in the order the FMU lists them.
+#[rustfmt::skip]
+pub static PARAMETERS: &[ParamSpec] = &[
+    real!(cable_length, "l (Table 1)", "m", 0.0, true, 1e5, false, "Cable length in the static reference configuration"),
+    real!(cable_diameter, "d (Table 1)", "m", 0.0, true, 1.0, false, "Cable diameter"),
+    real!(cable_linear_density, "rho (Table 1)", "kg/m", 0.0, true, 1e3, false, "Cable mass per unit length"),
+    real!(cable_elastic_modulus, "E (Table 1)", "Pa", 0.0, true, 1e13, false, "Cable elastic modulus; EA = E*pi*d^2/4"),
+    real!(cable_normal_drag_coefficient, "C_dn (eq 7)", "1", 0.0, false, 10.0, false, "Cable normal drag coefficient"),
+    real!(cable_tangential_drag_coefficient, "C_dt (eq 6)", "1", 0.0, false, 10.0, false, "Cable tangential drag coefficient (the paper neglects it)"),
+    real!(air_density, "rho_f (Table 1)", "kg/m3", 0.0, true, 100.0, false, "Air density"),
+    real!(uav_mass, "m (Table 1)", "kg", 0.0, true, 1e5, false, "UAV mass"),
+    real!(lift_coefficient, "k_1 (eq 16)", "N.s2", 0.0, true, 1.0, false, "Rotor lift coefficient: hover thrust of one rotor is k_1*Omega^2"),
+    real!(propeller_area, "A (eq 16)", "m2", 0.0, true, 100.0, false, "Projected area of one propeller"),
+    real!(uav_drag_area, "C_D (eq 14)", "m2", 0.0, false, 100.0, false, "UAV drag area C_D*S"),
+    real!(pitch_angle, "phi (Table 1)", "rad", -1.4, false, 1.4, false, "UAV pitch angle; lift along (sin phi, cos phi)"),
+    real!(gravity, "g", "m/s2", 0.0, false, 100.0, false, "Gravitational acceleration"),
+    real!(gust_amplitude, "V_A (eq 26)", "m/s", -100.0, false, 100.0, true, "Gust amplitude of the 1-cos pulse"),
+    real!(gust_period, "T (eq 26)", "s", 0.0, true, 1e6, true, "Gust period (pulse duration)"),
+    real!(gust_start, "", "s", -1e9, false, 1e9, true, "Time at which the gust pulse starts"),
+    enumeration!(gust_mode, "GustMode", GUST_ITEMS, true, gust_from, "Single pulse or periodic gust"),
+    enumeration!(tether_model, "TetherModel", TETHER_ITEMS, false, tether_from, "Tether model"),
+    enumeration!(cable_drag_law, "CableDragLaw", DRAG_LAW_ITEMS, false, drag_law_from, "Cable normal-drag law of the Galerkin model"),
+    enumeration!(uav_drag_projection, "UavDragProjection", PROJECTION_ITEMS, false, projection_from, "Projection of the UAV drag velocity"),
+    integer!(galerkin_modes, 1.0, 64.0, "Galerkin modes per direction (paper: 2; converged: >= 8)"),
+    integer!(galerkin_quadrature_points, 8.0, 1024.0, "Gauss-Legendre points along the cable for the Galerkin integrals"),
+    integer!(lumped_segments, 2.0, 2000.0, "Number of lumped-mass cable segments"),
+    real!(lumped_axial_damping, "", "N.s", 0.0, false, 1e9, false, "Internal axial damping of the lumped cable (force per unit strain rate)"),
+    boolean!(ground_contact, "Whether the ground supports the lumped cable"),
+    real!(ground_stiffness, "", "N/m2", 0.0, false, 1e9, false, "Ground penalty stiffness per unit cable length"),
+    real!(ground_damping, "", "N.s/m2", 0.0, false, 1e9, false, "Ground penalty damping per unit cable length"),
+    real!(solver_step, "dt", "s", 0.0, true, 10.0, false, "Fixed internal integration step"),
+    boolean!(allow_unphysical_statics, "Accept a static state with the cable or UAV below the anchor"),
+];
+
+/// Looks a parameter's description up by name.
+pub fn param_spec(name: &str) -> Option<&'static ParamSpec> {
+    PARAMETERS.iter().find(|s| s.name == name)
+}
+
+impl Parameters {
+    /// Checks every parameter against its range. Returns the first parameter out of range.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        for spec in PARAMETERS {
+            spec.check((spec.get)(self))?;
+        }
+        Ok(())
+    }
+
+    /// Sets a parameter by its name, checking the value.
+    pub fn set_by_name(&mut self, name: &str, value: f64) -> Result<(), String> {
+        let spec = param_spec(name).ok_or_else(|| format!("unknown parameter '{name}'"))?;
+        spec.apply(self, value).map_err(|e| e.to_string())
+    }
+
+    /// Cable cross-section area πd²/4 (m²).
+    pub fn cable_area(&self) -> f64 {
+        std::f64::consts::PI * self.cable_diameter * self.cable_diameter / 4.0
+    }
+
+    /// Cable axial stiffness EA (N).
+    pub fn axial_stiffness(&self) -> f64 {
+        self.cable_elastic_modulus * self.cable_area()
+    }
+
+    /// Cable weight ρ g l (N).
+    pub fn cable_weight(&self) -> f64 {
+        self.cable_linear_density * self.gravity * self.cable_length
+    }
+
+    /// UAV weight m g (N).
+    pub fn uav_weight(&self) -> f64 {
+        self.uav_mass * self.gravity
+    }
+}
+
+/// Checks an operating point: finite wind, rotor speeds finite and ≥ 0.
+pub fn validate_operating_point(op: &OperatingPoint) -> Result<(), ParamError> {
+    if !op.wind_speed.is_finite() || op.wind_speed.abs() > 200.0 {
+        return Err(ParamError {
+            name: "wind_speed",
+            value: op.wind_speed,
+            allowed: ">= -200 and <= 200".into(),
+        });
+    }
+    const NAMES: [&str; 4] = [
+        "rotor_speed_1",
+        "rotor_speed_2",
+        "rotor_speed_3",
+        "rotor_speed_4",
+    ];
+    for (name, &omega) in NAMES.iter().zip(&op.rotor_speeds) {
+        if !omega.is_finite() || !(0.0..=1e5).contains(&omega) {
+            return Err(ParamError {
+                name,
+                value: omega,
+                allowed: ">= 0 and <= 100000".into(),
+            });
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_valid_and_match_table_1() {
+        let p = Parameters::default();
+        p.validate().unwrap();
+        assert_eq!(p.cable_length, 200.0);
+        assert!(
+            (p.axial_stiffness() - 1.867e9 * std::f64::consts::PI * 0.0034f64.powi(2) / 4.0).abs()
+                < 1e-9
+        );
+        assert!((p.cable_weight() - 24.525).abs() < 1e-9);
+        assert!((p.uav_weight() - 56.898).abs() < 1e-9);
+    }
+
+    #[test]
+    fn every_preset_is_valid() {
+        for (preset, name) in Preset::ALL {
+            let (p, op) = preset.build();
+            p.validate().unwrap();
+            validate_operating_point(&op).unwrap();
+            assert_eq!(Preset::from_name(name), Some(preset));
+            assert_eq!(preset.name(), name);
+        }
+    }
+
+    #[test]
+    fn out_of_range_names_parameter_value_and_range() {
+        let p = Parameters {
+            cable_length: -3.0,
+            ..Parameters::default()
+        };
+        let e = p.validate().unwrap_err();
+        assert_eq!(e.name, "cable_length");
+        assert_eq!(e.value, -3.0);
+        let msg = e.to_string();
+        assert!(
+            msg.contains("cable_length") && msg.contains("-3") && msg.contains("> 0"),
+            "{msg}"
+        );
+    }
+
+    #[test]
+    fn nan_and_fractional_integers_are_rejected() {
+        let mut p = Parameters::default();
+        assert!(p.set_by_name("cable_diameter", f64::NAN).is_err());
+        assert!(p.set_by_name("galerkin_modes", 2.5).is_err());
+        assert!(p.set_by_name("galerkin_modes", 0.0).is_err());
+        assert!(p.set_by_name("tether_model", 3.0).is_err());
+        assert!(p
+            .set_by_name("no_such_parameter", 1.0)
+            .unwrap_err()
+            .contains("unknown"));
+        assert_eq!(
+            p,
+            Parameters::default(),
+            "rejected values must leave the parameters unchanged"
+        );
+        p.set_by_name("galerkin_modes", 8.0).unwrap();
+        assert_eq!(p.galerkin_modes, 8);
+        p.set_by_name("tether_model", 2.0).unwrap();
+        assert_eq!(p.tether_model, TetherKind::Galerkin);
+    }
+
+    #[test]
+    fn table_round_trips_every_value() {
+        let p = Parameters::default();
+        for spec in PARAMETERS {
+            let mut q = Parameters::default();
+            let v = (spec.get)(&p);
+            spec.apply(&mut q, v).unwrap();
+            assert_eq!(q, p, "{}", spec.name);
+        }
+    }
+
+    #[test]
+    fn bad_operating_point_is_named() {
+        let op = OperatingPoint {
+            wind_speed: 5.0,
+            rotor_speeds: [482.0, 482.0, -1.0, 482.0],
+        };
+        assert_eq!(
+            validate_operating_point(&op).unwrap_err().name,
+            "rotor_speed_3"
+        );
+    }
+}

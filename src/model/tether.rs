@@ -1,0 +1,83 @@
+//! The tether model selected by the `tether_model` parameter, behind the one [`TetherSystem`] interface.
+
+use super::galerkin::GalerkinSystem;
+use super::lumped::LumpedSystem;
+use super::params::{validate_operating_point, OperatingPoint, Parameters, TetherKind};
+use super::simulation::Simulation;
+use super::system::{Inputs, ModelError, Outputs, StaticSummary, TetherSystem};
+
+/// Either tether model.
+#[derive(Debug, Clone)]
+pub enum AnyTether {
+    /// The paper's Galerkin model.
+    Galerkin(GalerkinSystem),
+    /// The lumped-mass model with ground contact.
+    Lumped(LumpedSystem),
+}
+
+impl AnyTether {
+    /// Validates the parameters and the operating point, computes the static equilibrium and builds
+    /// the model that `params.tether_model` selects.
+    pub fn new(params: &Parameters, op: &OperatingPoint) -> Result<Self, ModelError> {
+        params.validate()?;
+        validate_operating_point(op)?;
+        Ok(match params.tether_model {
+            TetherKind::Galerkin => AnyTether::Galerkin(GalerkinSystem::new(params, op)?),
+            TetherKind::Lumped => AnyTether::Lumped(LumpedSystem::new(params, op)?),
+        })
+    }
+}
+
+macro_rules! delegate {
+    ($self:ident, $m:ident => $e:expr) => {
+        match $self {
+            AnyTether::Galerkin($m) => $e,
+            AnyTether::Lumped($m) => $e,
+        }
+    };
+}
+
+impl TetherSystem for AnyTether {
+    fn state_len(&self) -> usize {
+        delegate!(self, m => m.state_len())
+    }
+    fn initial_state(&self, x: &mut [f64]) {
+        delegate!(self, m => m.initial_state(x))
+    }
+    fn derivative(&mut self, t: f64, x: &[f64], u: &Inputs, dx: &mut [f64]) {
+        delegate!(self, m => m.derivative(t, x, u, dx))
+    }
+    fn outputs(&mut self, t: f64, x: &[f64], u: &Inputs) -> Outputs {
+        delegate!(self, m => m.outputs(t, x, u))
+    }
+    fn statics(&self) -> &StaticSummary {
+        delegate!(self, m => m.statics())
+    }
+    fn parameters(&self) -> &Parameters {
+        delegate!(self, m => m.parameters())
+    }
+    fn set_tunable(&mut self, p: &Parameters) {
+        delegate!(self, m => m.set_tunable(p))
+    }
+    fn check_state(&self, t: f64, x: &[f64]) -> Result<(), ModelError> {
+        delegate!(self, m => m.check_state(t, x))
+    }
+    fn cable_position(&self, x: &[f64], s: f64) -> [f64; 2] {
+        delegate!(self, m => m.cable_position(x, s))
+    }
+    fn cable_displacement(&self, x: &[f64], s: f64) -> [f64; 2] {
+        delegate!(self, m => m.cable_displacement(x, s))
+    }
+}
+
+/// The simulation the FMU and the command line run: the selected tether model under RK4.
+pub type TetherSimulation = Simulation<AnyTether>;
+
+/// Builds the selected model in its static equilibrium at `start_time`.
+pub fn build_simulation(
+    params: &Parameters,
+    op: &OperatingPoint,
+    start_time: f64,
+) -> Result<TetherSimulation, ModelError> {
+    Ok(Simulation::new(AnyTether::new(params, op)?, start_time))
+}
