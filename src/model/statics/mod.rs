@@ -1,0 +1,712 @@
+//! The static equilibrium of the continuous cable (spec §3) and the rotor-speed trim.
+//!
+//! With u ≡ 0, eqs (9)–(10) at the mean wind V̄ are four first-order ODEs in the arc length s:
+//!
+//! ```text
+//! dP/ds  = ρ g sin θ0 − F_t0,            F_t0 = ½ ρ_f C_dt d (V̄ cos θ0)|V̄ cos θ0|
+//! dθ0/ds = K = [ρ g cos θ0 + ½ ρ_f C_dn d V̄|V̄| sin θ0 |sin θ0|] / P
+//! dx0/ds = cos θ0,   dy0/ds = sin θ0
+//! ```
+//!
+//! (F_t0 = 0 with the default C_dt = 0; when C_dt > 0 it is in the statics as in the dynamics, so
+//! q = 0 stays an equilibrium.) The UAV balance, eqs (12)–(13) with u = 0, gives the top state
+//! explicitly: P(l) (cos θ0(l), sin θ0(l)) = F_L n_L + F_D n_D − m g e_y. So the equilibrium is an
+//! initial-value problem integrated from s = l down to the anchor (adaptive Dormand–Prince 5(4),
+//! rtol 1e-12), followed by the translation that puts the anchor at the origin. No shooting is
+//! needed; [`shoot_forward`] solves the same problem the other way round as a check.
+
+pub mod ode;
+
+use super::loads::uav_loads;
+use super::params::{OperatingPoint, Parameters};
+use super::system::{ModelError, StaticSummary};
+use ode::{integrate, OdeError, Tolerance, Y};
+
+/// Relative tolerance of the static integration.
+pub const STATIC_RTOL: f64 = 1e-12;
+
+/// The constants of the static right-hand side.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Rhs {
+    /// ρ g (N/m).
+    rho_g: f64,
+    /// ½ ρ_f C_dn d V̄|V̄| (N/m).
+    normal_drag: f64,
+    /// ½ ρ_f C_dt d (N·s²/m³).
+    tangential_drag_coefficient: f64,
+    /// V̄ (m/s).
+    wind: f64,
+    /// Tension below which the cable is declared slack (N).
+    tension_floor: f64,
+}
+
+impl Rhs {
+    fn new(p: &Parameters, wind: f64, tension_scale: f64) -> Self {
+        Rhs {
+            rho_g: p.cable_linear_density * p.gravity,
+            normal_drag: 0.5
+                * p.air_density
+                * p.cable_normal_drag_coefficient
+                * p.cable_diameter
+                * wind
+                * wind.abs(),
+            tangential_drag_coefficient: 0.5
+                * p.air_density
+                * p.cable_tangential_drag_coefficient
+                * p.cable_diameter,
+            wind,
+            tension_floor: 1e-9 * tension_scale,
+        }
+    }
+
+    /// (dP/ds, K) at tension `p` and angle `theta`.
+    fn slopes(&self, p: f64, theta: f64) -> (f64, f64) {
+        let (s, c) = theta.sin_cos();
+        let vt = self.wind * c;
+        let ft = self.tangential_drag_coefficient * vt * vt.abs();
+        let dp = self.rho_g * s - ft;
+        let k = (self.rho_g * c + self.normal_drag * s * s.abs()) / p;
+        (dp, k)
+    }
+
+    fn eval(&self, y: &Y) -> Result<Y, String> {
+        let (p, theta) = (y[0], y[1]);
+        if p.is_nan() || p <= self.tension_floor || !theta.is_finite() {
+            return Err(format!(
+                "the cable tension vanishes (P = {p:.3e} N): the UAV cannot hold the cable up"
+            ));
+        }
+        let (dp, k) = self.slopes(p, theta);
+        let (s, c) = theta.sin_cos();
+        Ok([dp, k, c, s])
+    }
+}
+
+/// The static state at one arc length.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StaticPoint {
+    /// Arc length s in the static configuration (m), anchor at 0.
+    pub s: f64,
+    /// Tension P(s) (N).
+    pub tension: f64,
+    /// Tangent angle θ0(s) above +x (rad).
+    pub angle: f64,
+    /// Curvature K(s) = dθ0/ds (1/m).
+    pub curvature: f64,
+    /// dP/ds (N/m).
+    pub tension_slope: f64,
+    /// Horizontal position x0(s) relative to the anchor (m).
+    pub x: f64,
+    /// Height y0(s) relative to the anchor (m).
+    pub y: f64,
+}
+
+/// The closure of the forward integration from the anchor (checks item 2).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ForwardResidual {
+    /// P(l)(cos θ0(l), sin θ0(l)) reached from the anchor minus the UAV force balance (N).
+    pub force: [f64; 2],
+    /// The UAV position reached from the anchor minus the backward solution's (m).
+    pub position: [f64; 2],
+}
+
+impl ForwardResidual {
+    /// The largest absolute component.
+    pub fn max_abs(&self) -> f64 {
+        self.force
+            .iter()
+            .chain(&self.position)
+            .fold(0.0_f64, |a, v| a.max(v.abs()))
+    }
+}
+
+/// The continuous static equilibrium at the mean wind and the operating point's rotor speeds.
+///
+/// It keeps the accepted integration nodes; [`StaticSolution::at`] re-integrates from the nearest
+/// node, so every quantity is available at any s with the integrator's accuracy.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StaticSolution {
+    rhs: Rhs,
+    tol: Tolerance,
+    length: f64,
+    mean_wind: f64,
+    rotor_speeds: [f64; 4],
+    /// Node arc lengths, ascending, from 0 to l.
+    node_s: Vec<f64>,
+    /// Node states [P, θ0, X, Y] in raw coordinates (UAV at the origin).
+    node_y: Vec<Y>,
+    /// Raw coordinates of the anchor (subtracted to put the anchor at the origin).
+    anchor_raw: [f64; 2],
+    lift: f64,
+    uav_drag: f64,
+    top_force: [f64; 2],
+    summary: StaticSummary,
+}
+
+fn ode_error(e: OdeError, length: f64) -> ModelError {
+    match e {
+        OdeError::Rhs { s, reason } => {
+            ModelError::NoEquilibrium(format!("{reason} (at s = {s:.3} m of l = {length} m)"))
+        }
+        OdeError::StepTooSmall { s } => ModelError::NoEquilibrium(format!(
+            "the static integration stalled at s = {s:.3} m of l = {length} m"
+        )),
+    }
+}
+
+/// The top state: the UAV force balance (eqs 12–13 with u = 0) gives P(l) and θ0(l).
+struct Top {
+    lift: f64,
+    drag: f64,
+    force: [f64; 2],
+    tension: f64,
+    angle: f64,
+}
+
+fn top_state(p: &Parameters, op: &OperatingPoint) -> Result<Top, ModelError> {
+    let loads = uav_loads(p, op.wind_speed, &op.rotor_speeds, [0.0, 0.0]);
+    let [fx, fy] = loads.force;
+    let tension = fx.hypot(fy);
+    if tension.is_nan() || tension <= 0.0 || !tension.is_finite() {
+        return Err(ModelError::NoEquilibrium(format!(
+            "the UAV loads balance exactly (lift {:.4} N, drag {:.4} N, weight {:.4} N): the cable \
+             carries no tension at the UAV",
+            loads.lift,
+            loads.drag,
+            p.uav_weight()
+        )));
+    }
+    Ok(Top {
+        lift: loads.lift,
+        drag: loads.drag,
+        force: loads.force,
+        tension,
+        angle: fy.atan2(fx),
+    })
+}
+
+fn tolerance(p: &Parameters, tension: f64) -> Tolerance {
+    Tolerance {
+        rtol: STATIC_RTOL,
+        scale: [tension, 1.0, p.cable_length, p.cable_length],
+    }
+}
+
+impl StaticSolution {
+    /// Solves the static equilibrium of spec §3 at `op.wind_speed` and `op.rotor_speeds`.
+    ///
+    /// Errors with [`ModelError::NoEquilibrium`] when the cable tension vanishes somewhere (the UAV
+    /// cannot hold the cable) or the loads balance exactly at the UAV. An unphysical state (cable or
+    /// UAV below the anchor) is *not* an error here: it is flagged in the summary.
+    pub fn solve(p: &Parameters, op: &OperatingPoint) -> Result<Self, ModelError> {
+        let top = top_state(p, op)?;
+        let l = p.cable_length;
+        let rhs = Rhs::new(p, op.wind_speed, top.tension + p.cable_weight());
+        let tol = tolerance(p, top.tension);
+        let mut node_s = vec![l];
+        let y_top: Y = [top.tension, top.angle, 0.0, 0.0];
+        let mut node_y = vec![y_top];
+        let f = |_s: f64, y: &Y| rhs.eval(y);
+        let y_anchor = integrate(f, l, y_top, 0.0, &tol, 0.0, |s, y| {
+            node_s.push(s);
+            node_y.push(*y);
+        })
+        .map_err(|e| ode_error(e, l))?;
+        node_s.reverse();
+        node_y.reverse();
+        let anchor_raw = [y_anchor[2], y_anchor[3]];
+        let mut sol = StaticSolution {
+            rhs,
+            tol,
+            length: l,
+            mean_wind: op.wind_speed,
+            rotor_speeds: op.rotor_speeds,
+            node_s,
+            node_y,
+            anchor_raw,
+            lift: top.lift,
+            uav_drag: top.drag,
+            top_force: top.force,
+            summary: StaticSummary::default(),
+        };
+        let (lowest_s, lowest_height) = sol.find_lowest_point();
+        let uav_y = -anchor_raw[1];
+        let tol_h = 1e-9 * l;
+        sol.summary = StaticSummary {
+            top_tension: top.tension,
+            top_angle: top.angle,
+            bottom_tension: y_anchor[0],
+            bottom_angle: y_anchor[1],
+            uav_x: -anchor_raw[0],
+            uav_y,
+            lowest_height,
+            lowest_s,
+            on_ground_length: 0.0,
+            physical: lowest_height >= -tol_h && uav_y >= -tol_h,
+        };
+        Ok(sol)
+    }
+
+    /// The summary (tensions, angles, UAV position, lowest point, `physical` flag).
+    pub fn summary(&self) -> &StaticSummary {
+        &self.summary
+    }
+
+    /// Whether the state is physical for a ground anchor (cable and UAV nowhere below the anchor).
+    pub fn is_physical(&self) -> bool {
+        self.summary.physical
+    }
+
+    /// Cable length l (m).
+    pub fn length(&self) -> f64 {
+        self.length
+    }
+
+    /// The mean wind V̄ the equilibrium was computed at (m/s).
+    pub fn mean_wind(&self) -> f64 {
+        self.mean_wind
+    }
+
+    /// The rotor speeds the equilibrium was computed at (rad/s).
+    pub fn rotor_speeds(&self) -> [f64; 4] {
+        self.rotor_speeds
+    }
+
+    /// Total rotor lift F_L at V̄ (N).
+    pub fn lift(&self) -> f64 {
+        self.lift
+    }
+
+    /// UAV drag F_D at rest in V̄ (N).
+    pub fn uav_drag(&self) -> f64 {
+        self.uav_drag
+    }
+
+    /// Lift + drag + weight on the UAV at rest, global frame (N): equals P(l) e1(l).
+    pub fn top_force(&self) -> [f64; 2] {
+        self.top_force
+    }
+
+    /// The integration nodes' arc lengths (ascending, 0 to l).
+    pub fn node_arc_lengths(&self) -> &[f64] {
+        &self.node_s
+    }
+
+    fn point(&self, s: f64, y: &Y) -> StaticPoint {
+        let (dp, k) = self.rhs.slopes(y[0], y[1]);
+        StaticPoint {
+            s,
+            tension: y[0],
+            angle: y[1],
+            curvature: k,
+            tension_slope: dp,
+            x: y[2] - self.anchor_raw[0],
+            y: y[3] - self.anchor_raw[1],
+        }
+    }
+
+    fn raw_at(&self, s: f64) -> Y {
+        let s = s.clamp(0.0, self.length);
+        let i = match self
+            .node_s
+            .binary_search_by(|v| v.partial_cmp(&s).unwrap_or(std::cmp::Ordering::Less))
+        {
+            Ok(i) => return self.node_y[i],
+            Err(i) => i,
+        };
+        // nearest neighbour among node_s[i-1] and node_s[i]
+        let j = if i == 0 {
+            0
+        } else if i >= self.node_s.len() {
+            self.node_s.len() - 1
+        } else if (s - self.node_s[i - 1]) <= (self.node_s[i] - s) {
+            i - 1
+        } else {
+            i
+        };
+        let (s0, y0) = (self.node_s[j], self.node_y[j]);
+        let rhs = self.rhs;
+        // The solution exists between the nodes, so this cannot fail; fall back to the node if it did.
+        integrate(
+            |_s, y| rhs.eval(y),
+            s0,
+            y0,
+            s,
+            &self.tol,
+            (s - s0).abs(),
+            |_, _| {},
+        )
+        .unwrap_or(y0)
+    }
+
+    /// The static state at arc length `s` (clamped to [0, l]).
+    pub fn at(&self, s: f64) -> StaticPoint {
+        let s = s.clamp(0.0, self.length);
+        let y = self.raw_at(s);
+        self.point(s, &y)
+    }
+
+    /// The static state at each of `s` (any order).
+    pub fn sample(&self, s: &[f64]) -> Vec<StaticPoint> {
+        s.iter().map(|&v| self.at(v)).collect()
+    }
+
+    /// The lowest point of the cable (s, y), over the ends and every interior minimum of y0(s).
+    fn find_lowest_point(&self) -> (f64, f64) {
+        let n = self.node_s.len();
+        let height = |y: &Y| y[3] - self.anchor_raw[1];
+        let mut best = (0.0, height(&self.node_y[0]));
+        let top = (self.length, height(&self.node_y[n - 1]));
+        if top.1 < best.1 {
+            best = top;
+        }
+        for i in 0..n - 1 {
+            let (a, b) = (self.node_y[i][1].sin(), self.node_y[i + 1][1].sin());
+            if a < 0.0 && b >= 0.0 {
+                // dy/ds = sin θ0 changes from − to +: a minimum in [s_i, s_i+1]; bisect sin θ0.
+                let (mut lo, mut hi) = (self.node_s[i], self.node_s[i + 1]);
+                for _ in 0..200 {
+                    let mid = 0.5 * (lo + hi);
+                    if mid <= lo || mid >= hi {
+                        break;
+                    }
+                    if self.raw_at(mid)[1].sin() < 0.0 {
+                        lo = mid;
+                    } else {
+                        hi = mid;
+                    }
+                }
+                let s = 0.5 * (lo + hi);
+                let h = height(&self.raw_at(s));
+                if h < best.1 {
+                    best = (s, h);
+                }
+            }
+        }
+        best
+    }
+
+    /// Integrates forward from the anchor with this solution's (P(0), θ0(0)) and compares the top with
+    /// the UAV force balance and the UAV position (checks item 2).
+    pub fn forward_residual(&self) -> Result<ForwardResidual, ModelError> {
+        let y = integrate_forward_raw(
+            &self.rhs,
+            &self.tol,
+            self.length,
+            self.summary.bottom_tension,
+            self.summary.bottom_angle,
+        )?;
+        let (c, s) = (y[1].cos(), y[1].sin());
+        Ok(ForwardResidual {
+            force: [y[0] * c - self.top_force[0], y[0] * s - self.top_force[1]],
+            position: [y[2] - self.summary.uav_x, y[3] - self.summary.uav_y],
+        })
+    }
+
+    /// Why the state is unphysical (lowest point, UAV height), or `None` when it is physical.
+    pub fn unphysical_reason(&self) -> Option<String> {
+        if self.summary.physical {
+            return None;
+        }
+        let s = &self.summary;
+        Some(format!(
+            "the static cable hangs below the anchor: its lowest point is at height {:.2} m \
+             (s = {:.1} m) and the UAV is at height {:.2} m (anchor angle {:.2}°)",
+            s.lowest_height,
+            s.lowest_s,
+            s.uav_y,
+            s.bottom_angle.to_degrees()
+        ))
+    }
+}
+
+fn integrate_forward_raw(
+    rhs: &Rhs,
+    tol: &Tolerance,
+    length: f64,
+    p0: f64,
+    theta0: f64,
+) -> Result<Y, ModelError> {
+    integrate(
+        |_s, y| rhs.eval(y),
+        0.0,
+        [p0, theta0, 0.0, 0.0],
+        length,
+        tol,
+        0.0,
+        |_, _| {},
+    )
+    .map_err(|e| ode_error(e, length))
+}
+
+/// Integrates the static ODEs forward from the anchor at (0, 0) with (P(0), θ0(0)) = (`p0`,
+/// `theta0`) at the operating point's mean wind, returning [P(l), θ0(l), x(l), y(l)].
+pub fn integrate_forward(
+    p: &Parameters,
+    op: &OperatingPoint,
+    p0: f64,
+    theta0: f64,
+) -> Result<[f64; 4], ModelError> {
+    let rhs = Rhs::new(p, op.wind_speed, p0 + p.cable_weight());
+    let tol = tolerance(p, p0);
+    integrate_forward_raw(&rhs, &tol, p.cable_length, p0, theta0)
+}
+
+/// The result of [`shoot_forward`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ShootingResult {
+    /// Anchor tension P(0) (N).
+    pub bottom_tension: f64,
+    /// Anchor angle θ0(0) (rad).
+    pub bottom_angle: f64,
+    /// UAV position reached (m).
+    pub uav_position: [f64; 2],
+    /// |P(l) e1(l) − (UAV force balance)| at the solution (N).
+    pub residual: f64,
+    /// Newton iterations used.
+    pub iterations: usize,
+}
+
+/// The equivalent forward shooting: guess (P(0), θ0(0)), integrate from the anchor, and Newton on
+/// the two top equations P(l) cos θ0(l) = F_x, P(l) sin θ0(l) = F_y (spec §3).
+pub fn shoot_forward(
+    p: &Parameters,
+    op: &OperatingPoint,
+    guess: [f64; 2],
+) -> Result<ShootingResult, ModelError> {
+    let top = top_state(p, op)?;
+    let rhs = Rhs::new(p, op.wind_speed, top.tension + p.cable_weight());
+    let tol = tolerance(p, top.tension);
+    let l = p.cable_length;
+    let residual = |x: [f64; 2]| -> Result<([f64; 2], Y), ModelError> {
+        let y = integrate_forward_raw(&rhs, &tol, l, x[0], x[1])?;
+        Ok((
+            [
+                y[0] * y[1].cos() - top.force[0],
+                y[0] * y[1].sin() - top.force[1],
+            ],
+            y,
+        ))
+    };
+    let mut x = guess;
+    let (mut r, mut y) = residual(x)?;
+    for it in 0..60 {
+        let norm = r[0].hypot(r[1]);
+        if norm <= 1e-11 * top.tension.max(1.0) {
+            return Ok(ShootingResult {
+                bottom_tension: x[0],
+                bottom_angle: x[1],
+                uav_position: [y[2], y[3]],
+                residual: norm,
+                iterations: it,
+            });
+        }
+        let hp = 1e-6 * x[0].abs().max(1e-3);
+        let ha = 1e-7;
+        let (rp, _) = residual([x[0] + hp, x[1]])?;
+        let (ra, _) = residual([x[0], x[1] + ha])?;
+        let j = [
+            [(rp[0] - r[0]) / hp, (ra[0] - r[0]) / ha],
+            [(rp[1] - r[1]) / hp, (ra[1] - r[1]) / ha],
+        ];
+        let det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
+        if det == 0.0 || !det.is_finite() {
+            break;
+        }
+        let dx = [
+            (j[1][1] * r[0] - j[0][1] * r[1]) / det,
+            (-j[1][0] * r[0] + j[0][0] * r[1]) / det,
+        ];
+        // Damped step: halve until the residual decreases and the tension stays positive.
+        let mut lambda = 1.0;
+        let mut accepted = false;
+        for _ in 0..30 {
+            let trial = [x[0] - lambda * dx[0], x[1] - lambda * dx[1]];
+            if trial[0] > 0.0 {
+                if let Ok((rt, yt)) = residual(trial) {
+                    if rt[0].hypot(rt[1]) < norm {
+                        x = trial;
+                        r = rt;
+                        y = yt;
+                        accepted = true;
+                        break;
+                    }
+                }
+            }
+            lambda *= 0.5;
+        }
+        if !accepted {
+            break;
+        }
+    }
+    let norm = r[0].hypot(r[1]);
+    if norm <= 1e-8 * top.tension.max(1.0) {
+        return Ok(ShootingResult {
+            bottom_tension: x[0],
+            bottom_angle: x[1],
+            uav_position: [y[2], y[3]],
+            residual: norm,
+            iterations: 60,
+        });
+    }
+    Err(ModelError::NoEquilibrium(format!(
+        "forward shooting did not converge (residual {norm:.3e} N)"
+    )))
+}
+
+/// Elevation of a tangent angle above the horizontal, in (−π/2, π/2]: θ for a downwind cable,
+/// π − θ when the wind (and the cable) points towards −x.
+fn elevation(theta: f64) -> f64 {
+    theta.sin().atan2(theta.cos().abs())
+}
+
+/// The equal rotor speed Ω (rad/s, all four rotors) that makes the anchor angle θ0(0) equal to
+/// `anchor_angle_rad` at the operating point's mean wind. 0 is the touch-down limit: below it the
+/// cable leaves the anchor downwards. Table 1: 548.42 rad/s for 0.
+///
+/// The angle is the elevation of the anchor tangent above the horizontal (θ0(0) itself for a
+/// downwind cable; π − θ0(0) when the mean wind is negative). It must lie in (−90°, 90°). Errors
+/// when no speed up to 1e5 rad/s reaches it.
+pub fn trim_rotor_speed(
+    p: &Parameters,
+    op: &OperatingPoint,
+    anchor_angle_rad: f64,
+) -> Result<f64, ModelError> {
+    let target = anchor_angle_rad;
+    if !target.is_finite() || target.abs() >= std::f64::consts::FRAC_PI_2 {
+        return Err(ModelError::NoEquilibrium(format!(
+            "the trim anchor angle must lie in (-90°, 90°), got {:.3}°",
+            target.to_degrees()
+        )));
+    }
+    // g(Ω) = elevation(θ0(0)) − target; no equilibrium counts as "too low".
+    let g = |omega: f64| -> f64 {
+        let o = OperatingPoint {
+            wind_speed: op.wind_speed,
+            rotor_speeds: [omega; 4],
+        };
+        match StaticSolution::solve_anchor_angle(p, &o) {
+            Ok(theta) => elevation(theta) - target,
+            Err(_) => f64::NEG_INFINITY,
+        }
+    };
+    let hover = (p.uav_weight() / (4.0 * p.lift_coefficient)).sqrt();
+    let mean = op.rotor_speeds.iter().sum::<f64>() / 4.0;
+    let start = if mean > 0.0 { mean } else { hover.max(1.0) };
+    let (mut lo, mut hi) = (start, start);
+    let (mut g_lo, mut g_hi) = (g(lo), g(hi));
+    const MAX_SPEED: f64 = 1e5;
+    while g_hi < 0.0 {
+        lo = hi;
+        g_lo = g_hi;
+        hi *= 1.25;
+        if hi > MAX_SPEED {
+            return Err(ModelError::NoEquilibrium(format!(
+                "no rotor speed up to {MAX_SPEED} rad/s gives the anchor angle {:.3}°",
+                target.to_degrees()
+            )));
+        }
+        g_hi = g(hi);
+    }
+    while g_lo > 0.0 {
+        hi = lo;
+        g_hi = g_lo;
+        lo /= 1.25;
+        if lo < 1e-6 {
+            return Err(ModelError::NoEquilibrium(format!(
+                "even a vanishing rotor speed gives an anchor angle above {:.3}°",
+                target.to_degrees()
+            )));
+        }
+        g_lo = g(lo);
+    }
+    // Regula falsi (Illinois) with bisection where g is not finite.
+    let mut side = 0;
+    for _ in 0..200 {
+        if hi - lo <= 1e-12 * hi {
+            break;
+        }
+        let mid = if g_lo.is_finite() && g_hi.is_finite() && g_hi != g_lo {
+            let m = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
+            if m > lo && m < hi {
+                m
+            } else {
+                0.5 * (lo + hi)
+            }
+        } else {
+            0.5 * (lo + hi)
+        };
+        let gm = g(mid);
+        if gm == 0.0 {
+            return Ok(mid);
+        }
+        if gm < 0.0 {
+            lo = mid;
+            g_lo = gm;
+            if side == -1 && g_hi.is_finite() {
+                g_hi *= 0.5;
+            }
+            side = -1;
+        } else {
+            hi = mid;
+            g_hi = gm;
+            if side == 1 && g_lo.is_finite() {
+                g_lo *= 0.5;
+            }
+            side = 1;
+        }
+    }
+    Ok(if g_lo.is_finite() && g_hi.is_finite() && g_hi != g_lo {
+        (lo * g_hi - hi * g_lo) / (g_hi - g_lo)
+    } else {
+        0.5 * (lo + hi)
+    })
+}
+
+impl StaticSolution {
+    /// θ0(0) only, without keeping nodes or locating the lowest point (for the trim).
+    fn solve_anchor_angle(p: &Parameters, op: &OperatingPoint) -> Result<f64, ModelError> {
+        let top = top_state(p, op)?;
+        let rhs = Rhs::new(p, op.wind_speed, top.tension + p.cable_weight());
+        let tol = tolerance(p, top.tension);
+        let y = integrate(
+            |_s, y| rhs.eval(y),
+            p.cable_length,
+            [top.tension, top.angle, 0.0, 0.0],
+            0.0,
+            &tol,
+            0.0,
+            |_, _| {},
+        )
+        .map_err(|e| ode_error(e, p.cable_length))?;
+        Ok(y[1])
+    }
+}
+
+/// The smallest equal rotor speed that makes the static state physical (the touch-down trim,
+/// rounded up to a whole rad/s), if it exists.
+pub fn minimum_physical_rotor_speed(p: &Parameters, op: &OperatingPoint) -> Option<f64> {
+    trim_rotor_speed(p, op, 0.0).ok().map(|w| w.ceil())
+}
+
+/// The message of [`ModelError::Unphysical`] for a model that cannot represent `sol`: why, and what
+/// to change.
+pub fn unphysical_message(p: &Parameters, op: &OperatingPoint, sol: &StaticSolution) -> String {
+    let why = sol.unphysical_reason().unwrap_or_default();
+    let fix = match minimum_physical_rotor_speed(p, op) {
+        Some(w) => format!(
+            "raise the rotor speeds to at least {w:.0} rad/s each (trim to anchor angle 0 at wind \
+             {} m/s)",
+            op.wind_speed
+        ),
+        None => "raise the rotor speeds".to_string(),
+    };
+    format!(
+        "{why}; the Galerkin model has no ground. To fix it, {fix}, or set tether_model = lumped \
+         (which models the cable on the ground), or set allow_unphysical_statics = true for a \
+         paper-fidelity study"
+    )
+}
+
+#[cfg(test)]
+mod tests;
