@@ -1,0 +1,77 @@
+//! CPU time per simulated second of the Galerkin model (issue 2: target N = 2 ≤ 1 ms).
+//!
+//! Run with `cargo bench --bench galerkin`. Under `cargo test` (no `--bench` argument) it runs a
+//! short smoke version so the target stays tested without slowing the suite.
+//!
+//! CPU time is the thread's on-CPU time from `/proc/thread-self/schedstat` (Linux, nanoseconds),
+//! so other processes on the machine do not inflate it; elsewhere it falls back to wall-clock time.
+//! Each figure is the best of several repeats.
+
+use std::time::Instant;
+
+/// On-CPU time of this thread in seconds, if the kernel reports it.
+fn thread_cpu_time() -> Option<f64> {
+    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    let ns: f64 = s.split_whitespace().next()?.parse().ok()?;
+    Some(ns * 1e-9)
+}
+
+/// Runs `f` and returns its CPU time (s) and whether it was measured as CPU time.
+fn cpu_time_of(f: impl FnOnce()) -> (f64, bool) {
+    let (c0, w0) = (thread_cpu_time(), Instant::now());
+    f();
+    match (c0, thread_cpu_time()) {
+        (Some(a), Some(b)) => (b - a, true),
+        _ => (w0.elapsed().as_secs_f64(), false),
+    }
+}
+use tethered_uav_fmu::model::galerkin::GalerkinSystem;
+use tethered_uav_fmu::model::{InputSignal, Inputs, Preset, Simulation, TetherSystem};
+
+fn measure(modes: usize, simulated: f64, outputs_every: Option<f64>) -> (f64, f64, bool) {
+    let (mut p, op) = Preset::PaperBase.build();
+    p.allow_unphysical_statics = true;
+    p.galerkin_modes = modes;
+    let sys = GalerkinSystem::new(&p, &op).expect("model builds");
+    let dt = sys.parameters().solver_step;
+    let mut sim = Simulation::new(sys, 0.0);
+    let inputs = InputSignal::constant(Inputs {
+        wind_speed: op.wind_speed,
+        rotor_speeds: op.rotor_speeds,
+    });
+    let (cpu, is_cpu) = cpu_time_of(|| match outputs_every {
+        None => sim.advance(simulated, &inputs).expect("finite"),
+        Some(h) => {
+            let steps = (simulated / h).round() as usize;
+            for i in 1..=steps {
+                sim.advance(i as f64 * h, &inputs).expect("finite");
+                std::hint::black_box(sim.outputs(&inputs));
+            }
+        }
+    });
+    (cpu / simulated * 1e3, dt, is_cpu)
+}
+
+fn main() {
+    let bench = std::env::args().any(|a| a == "--bench");
+    let (simulated, repeats) = if bench { (50.0, 5) } else { (1.0, 1) };
+    println!("Galerkin model, Table 1 base gust (V_A = 6 m/s, T = 6 s), RK4, one thread:");
+    for modes in [2, 8] {
+        let best = |every: Option<f64>| {
+            (0..repeats).map(|_| measure(modes, simulated, every)).fold(
+                (f64::INFINITY, 0.0, true),
+                |a, b| if b.0 < a.0 { b } else { a },
+            )
+        };
+        let (ms, dt, is_cpu) = best(None);
+        let (ms_out, _, _) = best(Some(0.01));
+        let kind = if is_cpu { "CPU" } else { "wall-clock" };
+        println!(
+            "  N = {modes:2}: {ms:8.3} ms {kind} per simulated second at dt = {dt} s \
+             ({ms_out:.3} ms with outputs every 0.01 s; best of {repeats} x {simulated} s)"
+        );
+    }
+    if !bench {
+        println!("  (smoke run; `cargo bench --bench galerkin` measures over 200 s)");
+    }
+}
