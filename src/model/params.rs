@@ -137,10 +137,10 @@ impl Default for Parameters {
             galerkin_modes: 2,
             galerkin_quadrature_points: 96,
             lumped_segments: 20,
-            lumped_axial_damping: 1.0,
+            lumped_axial_damping: 10.0,
             ground_contact: true,
             ground_stiffness: 3000.0,
-            ground_damping: 30.0,
+            ground_damping: 10.0,
             solver_step: 0.0025,
             allow_unphysical_statics: false,
         }

@@ -1,0 +1,378 @@
+use super::*;
+use crate::model::params::Preset;
+use crate::model::simulation::{InputSignal, Simulation};
+
+fn inputs(op: &OperatingPoint) -> InputSignal {
+    InputSignal::constant(Inputs {
+        wind_speed: op.wind_speed,
+        rotor_speeds: op.rotor_speeds,
+    })
+}
+
+fn build(p: &Parameters, op: &OperatingPoint) -> LumpedSystem {
+    LumpedSystem::new(p, op).expect("static equilibrium")
+}
+
+/// Largest force imbalance over the free nodes, relative to the largest force in the problem.
+fn static_imbalance(sys: &mut LumpedSystem, op: &OperatingPoint) -> f64 {
+    let mut x = vec![0.0; sys.state_len()];
+    sys.initial_state(&mut x);
+    let f = sys.node_forces(-1.0, &x, &inputs(op).value);
+    f.iter().fold(0.0, |m, v| m.max(v[0].abs()).max(v[1].abs()))
+}
+
+/// A nearly slack case: a light breeze, no pitch, and the rotors carry the UAV and the cable plus
+/// only 0.3 N, so the anchor tension is about 0.3 N and the cable hangs almost vertically.
+fn nearly_slack() -> (Parameters, OperatingPoint) {
+    let p = Parameters {
+        pitch_angle: 0.0,
+        ..Parameters::default()
+    };
+    let need = p.uav_weight() + p.cable_weight() + 0.3;
+    let omega = (need / (4.0 * p.lift_coefficient)).sqrt();
+    let op = OperatingPoint {
+        wind_speed: 0.5,
+        rotor_speeds: [omega; 4],
+    };
+    (p, op)
+}
+
+#[test]
+fn every_node_balances_at_rest() {
+    let (p_susp, op_susp) = Preset::Suspended.build();
+    let (p_base, op_base) = Preset::PaperBase.build();
+    let (p_slack, op_slack) = nearly_slack();
+    let p_off = Parameters {
+        ground_contact: false,
+        allow_unphysical_statics: true,
+        ..Parameters::default()
+    };
+    let cases = [
+        ("suspended", p_susp, op_susp),
+        ("partly grounded", p_base, op_base),
+        ("nearly slack", p_slack, op_slack),
+        ("ground off", p_off, OperatingPoint::default()),
+    ];
+    for (name, p, op) in cases {
+        for n in [7, 20, 80] {
+            let p = Parameters {
+                lumped_segments: n,
+                ..p.clone()
+            };
+            let mut sys = build(&p, &op);
+            let imbalance = static_imbalance(&mut sys, &op);
+            assert!(imbalance < 1e-8, "{name}, N = {n}: imbalance {imbalance} N");
+        }
+    }
+}
+
+#[test]
+fn table_1_as_printed_rests_partly_on_the_ground() {
+    let (p, op) = Preset::PaperBase.build();
+    let sys = build(&p, &op);
+    let s = sys.statics();
+    assert!(
+        (110.0..=125.0).contains(&s.on_ground_length),
+        "{} m on the ground",
+        s.on_ground_length
+    );
+    assert!(
+        (s.uav_x - 184.0).abs() < 3.0 && (s.uav_y - 42.0).abs() < 3.0,
+        "{s:?}"
+    );
+    assert!(s.physical);
+    // The grounded part lies flat: its nodes sit at the penalty depth ρg/k_g.
+    let depth = p.cable_linear_density * p.gravity / p.ground_stiffness;
+    let grounded = sys.static_positions()[1..]
+        .iter()
+        .filter(|r| r[1] < 0.0)
+        .count();
+    assert!(grounded >= 10, "{grounded} grounded nodes");
+    // (all but the last, which is where the cable lifts off and is only partly supported)
+    for r in &sys.static_positions()[1..grounded] {
+        assert!((r[1] + depth).abs() < 1e-3 * depth, "{r:?}");
+    }
+    // Frictionless ground and no drag on a flat cable in horizontal wind: the anchor force is
+    // horizontal (up to the penalty depth over one segment).
+    assert!(
+        s.bottom_angle.abs() < 2.0 * depth / sys.segment_length(),
+        "{}",
+        s.bottom_angle
+    );
+}
+
+#[test]
+fn ground_off_reproduces_the_hanging_cable_below_the_anchor() {
+    let p = Parameters {
+        ground_contact: false,
+        ..Parameters::default()
+    };
+    match LumpedSystem::new(&p, &OperatingPoint::default()) {
+        Err(ModelError::Unphysical(_)) => {}
+        other => panic!("expected Unphysical, got {other:?}"),
+    }
+    let p = Parameters {
+        allow_unphysical_statics: true,
+        lumped_segments: 80,
+        ..p
+    };
+    let s = *build(&p, &OperatingPoint::default()).statics();
+    // spec §3: UAV at (161.29, −20.74) m, lowest point −62.93 m, P(l) = 13.387 N (continuous, arc
+    // length l of the stretched cable; here l is unstretched, a 0.08 % difference).
+    assert!(
+        (s.uav_x - 161.29).abs() < 0.6 && (s.uav_y + 20.74).abs() < 0.6,
+        "{s:?}"
+    );
+    assert!((s.lowest_height + 62.93).abs() < 0.6, "{s:?}");
+    assert!((s.top_tension - 13.387).abs() < 0.02 * 13.387, "{s:?}");
+    assert!(!s.physical);
+}
+
+#[test]
+fn statics_converge_with_segments() {
+    for (p, op) in [Preset::Suspended.build(), Preset::PaperBase.build()] {
+        let coarse = *build(&p, &op).statics();
+        let fine = *build(
+            &Parameters {
+                lumped_segments: 80,
+                ..p.clone()
+            },
+            &op,
+        )
+        .statics();
+        // the force-method top tension is the UAV's net load for every N; the anchor force and
+        // the UAV position converge with N
+        let rel = |a: f64, b: f64| (a - b).abs() / b.abs();
+        assert!(rel(coarse.top_tension, fine.top_tension) < 5e-3);
+        assert!(
+            rel(coarse.bottom_tension, fine.bottom_tension) < 5e-3,
+            "{coarse:?} {fine:?}"
+        );
+        let moved = (coarse.uav_x - fine.uav_x).hypot(coarse.uav_y - fine.uav_y);
+        assert!(moved < 5e-3 * p.cable_length, "{coarse:?} {fine:?}");
+    }
+}
+
+#[test]
+fn stays_at_rest_without_gust() {
+    for preset in [Preset::PaperBase, Preset::Suspended] {
+        let (mut p, op) = preset.build();
+        p.gust_amplitude = 0.0;
+        let mut sim = Simulation::new(build(&p, &op), 0.0);
+        sim.advance(60.0, &inputs(&op)).unwrap();
+        let n = sim.system().segments();
+        let v = &sim.state()[2 * n..];
+        let vmax = v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        assert!(vmax < 1e-6, "{preset:?}: node speed {vmax} m/s after 60 s");
+    }
+}
+
+/// Total mechanical energy with a constant (dead) lift load and no drag, damping or ground.
+fn energy(sys: &LumpedSystem, x: &[f64], lift_force: [f64; 2]) -> (f64, f64) {
+    let p = sys.parameters();
+    let n = sys.segments();
+    let l0 = sys.segment_length();
+    let ea = p.axial_stiffness();
+    let mut kinetic = 0.0;
+    let mut potential = 0.0;
+    let mut prev = [0.0, 0.0];
+    for i in 1..=n {
+        let r = [x[2 * (i - 1)], x[2 * (i - 1) + 1]];
+        let v = [x[2 * n + 2 * (i - 1)], x[2 * n + 2 * (i - 1) + 1]];
+        let m = sys.node_mass(i);
+        kinetic += 0.5 * m * (v[0] * v[0] + v[1] * v[1]);
+        potential += m * p.gravity * r[1];
+        let stretch = ((r[0] - prev[0]).hypot(r[1] - prev[1]) - l0).max(0.0);
+        potential += 0.5 * ea / l0 * stretch * stretch;
+        prev = r;
+    }
+    potential -= lift_force[0] * prev[0] + lift_force[1] * prev[1];
+    (kinetic, kinetic + potential)
+}
+
+#[test]
+fn energy_is_conserved_without_dissipation() {
+    let (mut p, op) = Preset::Suspended.build();
+    p.cable_normal_drag_coefficient = 0.0;
+    p.uav_drag_area = 0.0;
+    p.lumped_axial_damping = 0.0;
+    p.ground_contact = false;
+    p.gust_amplitude = 0.0;
+    let sys = build(&p, &op);
+    // Released at rest from the equilibrium at 5 m/s into a steady 7 m/s wind: the lift steps up
+    // and stays constant, a dead load with potential −F_L·r_UAV.
+    let run = Inputs {
+        wind_speed: 7.0,
+        rotor_speeds: op.rotor_speeds,
+    };
+    let lift = loads::total_lift(&p, 7.0, &op.rotor_speeds);
+    let lift_force = [lift * p.pitch_angle.sin(), lift * p.pitch_angle.cos()];
+    let mut sim = Simulation::new(sys, 0.0);
+    let (_, e0) = energy(sim.system(), sim.state(), lift_force);
+    let mut ke_max: f64 = 0.0;
+    let mut drift: f64 = 0.0;
+    for k in 1..=200 {
+        sim.advance(0.1 * k as f64, &InputSignal::constant(run))
+            .unwrap();
+        let (ke, e) = energy(sim.system(), sim.state(), lift_force);
+        ke_max = ke_max.max(ke);
+        drift = drift.max((e - e0).abs());
+    }
+    assert!(ke_max > 1.0, "the UAV must move: KE_max = {ke_max} J");
+    assert!(drift < 1e-5 * ke_max, "drift {drift} J, KE_max {ke_max} J");
+}
+
+use crate::model::loads;
+
+#[test]
+fn a_compressed_segment_carries_no_force() {
+    let (p, op) = Preset::Suspended.build();
+    let mut sys = build(&p, &op);
+    let mut x = vec![0.0; sys.state_len()];
+    sys.initial_state(&mut x);
+    let u = inputs(&op).value;
+    let before = sys.segment_forces(0.0, &x, &u);
+    // Pull node 6 towards node 4 to 80 % of their distance and put node 5 half-way: segments 4
+    // and 5 (0-based) are now 20 % shorter than L0.
+    let (a, b) = ([x[6], x[7]], [x[10], x[11]]);
+    let c = [a[0] + 0.8 * (b[0] - a[0]), a[1] + 0.8 * (b[1] - a[1])];
+    x[10] = c[0];
+    x[11] = c[1];
+    x[8] = 0.5 * (a[0] + c[0]);
+    x[9] = 0.5 * (a[1] + c[1]);
+    // and give it a velocity that compresses further, so damping alone would push
+    let n = sys.segments();
+    x[2 * n + 8] = 1.0;
+    let after = sys.segment_forces(0.0, &x, &u);
+    assert!(before[4] > 1.0 && before[5] > 1.0);
+    assert_eq!(after[4], 0.0);
+    assert_eq!(after[5], 0.0);
+    let out = sys.outputs(0.0, &x, &u);
+    assert!(out.cable_slack && out.min_axial_force == 0.0);
+    // The node between the slack segments feels only weight and drag.
+    let f = sys.node_forces(0.0, &x, &u);
+    let weight = p.cable_linear_density * p.gravity * sys.segment_length();
+    assert!(
+        f[4][1] < 0.0 && (f[4][1] + weight).abs() < 0.5 * weight,
+        "{:?}",
+        f[4]
+    );
+}
+
+#[test]
+fn outputs_at_rest_are_the_statics() {
+    for (p, op) in [Preset::Suspended.build(), Preset::PaperBase.build()] {
+        let mut sys = build(&p, &op);
+        let mut x = vec![0.0; sys.state_len()];
+        sys.initial_state(&mut x);
+        let o = sys.outputs(0.0, &x, &inputs(&op).value);
+        let s = *sys.statics();
+        assert_eq!(o.top_tension, s.top_tension);
+        assert_eq!((o.uav_x, o.uav_y), (s.uav_x, s.uav_y));
+        assert_eq!(o.uav_tangential_displacement, 0.0);
+        assert_eq!(o.uav_normal_displacement, 0.0);
+        assert!(!o.cable_slack && o.min_axial_force > 0.0);
+        // at rest the cable holds the UAV against its net load (spec §3: P(l))
+        let rest = loads::uav_loads(&p, op.wind_speed, &op.rotor_speeds, [0.0, 0.0]);
+        let expect = rest.force[0].hypot(rest.force[1]);
+        assert!(
+            (o.top_tension - expect).abs() < 1e-9 * expect,
+            "{} vs {expect}",
+            o.top_tension
+        );
+        // and the top segment, half a segment lower, carries less by about ρg L0/2 sin θ
+        let seg = sys.segment_forces(0.0, &x, &inputs(&op).value);
+        let half = 0.5 * p.cable_linear_density * p.gravity * sys.segment_length();
+        let drop = expect - seg[sys.segments() - 1];
+        assert!(
+            (drop - half * s.top_angle.sin()).abs() < 0.3 * half,
+            "{drop} vs {half}"
+        );
+        assert_eq!(sys.cable_position(&x, 0.0), [0.0, 0.0]);
+        assert_eq!(sys.cable_position(&x, p.cable_length), [s.uav_x, s.uav_y]);
+        assert_eq!(
+            sys.cable_displacement(&x, 0.37 * p.cable_length),
+            [0.0, 0.0]
+        );
+    }
+}
+
+#[test]
+fn displacement_basis_is_the_static_top_direction() {
+    let (p, op) = Preset::Suspended.build();
+    let mut sys = build(&p, &op);
+    let mut x = vec![0.0; sys.state_len()];
+    sys.initial_state(&mut x);
+    let n = sys.segments();
+    let a = sys.statics().top_angle;
+    // shift the UAV by (0.3 e1 − 0.2 e2)
+    x[2 * n - 2] += 0.3 * a.cos() + 0.2 * a.sin();
+    x[2 * n - 1] += 0.3 * a.sin() - 0.2 * a.cos();
+    let o = sys.outputs(0.0, &x, &inputs(&op).value);
+    assert!((o.uav_tangential_displacement - 0.3).abs() < 1e-12);
+    assert!((o.uav_normal_displacement + 0.2).abs() < 1e-12);
+    let d = sys.cable_displacement(&x, p.cable_length);
+    assert!((d[0] - 0.3).abs() < 1e-12 && (d[1] + 0.2).abs() < 1e-12);
+}
+
+#[test]
+fn absurd_states_are_out_of_domain() {
+    let (p, op) = Preset::Suspended.build();
+    let sys = build(&p, &op);
+    let mut x = vec![0.0; sys.state_len()];
+    sys.initial_state(&mut x);
+    assert!(sys.check_state(1.0, &x).is_ok());
+    let mut bad = x.clone();
+    bad[3] = f64::NAN;
+    assert!(matches!(
+        sys.check_state(1.0, &bad),
+        Err(ModelError::OutOfDomain { .. })
+    ));
+    let mut stretched = x.clone();
+    stretched[0] += 20.0;
+    assert!(matches!(
+        sys.check_state(1.0, &stretched),
+        Err(ModelError::OutOfDomain { .. })
+    ));
+    let mut buried = x;
+    for v in buried
+        .iter_mut()
+        .take(2 * sys.segments())
+        .skip(1)
+        .step_by(2)
+    {
+        *v -= 50.0;
+    }
+    assert!(matches!(
+        sys.check_state(1.0, &buried),
+        Err(ModelError::OutOfDomain { .. })
+    ));
+}
+
+#[test]
+fn default_step_is_stable_with_80_segments_and_the_ground() {
+    let (p, op) = Preset::PaperBase.build();
+    let p = Parameters {
+        lumped_segments: 80,
+        ..p
+    };
+    let mut sim = Simulation::new(build(&p, &op), 0.0);
+    sim.advance(12.0, &inputs(&op)).unwrap();
+    let o = sim.outputs(&inputs(&op));
+    assert!(o.top_tension.is_finite() && o.top_tension < 200.0, "{o:?}");
+    assert!(o.cable_lowest_height > -0.01, "{o:?}");
+}
+
+#[test]
+fn gust_response_is_finite_and_moves_the_uav() {
+    let (p, op) = Preset::PaperBase.build();
+    let mut sim = Simulation::new(build(&p, &op), 0.0);
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for k in 1..=40 {
+        sim.advance(0.5 * k as f64, &inputs(&op)).unwrap();
+        let y = sim.outputs(&inputs(&op)).uav_y;
+        lo = lo.min(y);
+        hi = hi.max(y);
+    }
+    assert!(hi - lo > 5.0, "the gust lifts the UAV: y in {lo}..{hi}");
+}
