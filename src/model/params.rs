@@ -95,14 +95,23 @@ pub struct Parameters {
     pub galerkin_quadrature_points: usize,
     /// Number of lumped-mass segments.
     pub lumped_segments: usize,
-    /// Internal axial damping of the lumped cable, c = ζ-like coefficient in N·s (MoorDyn's BA convention:
-    /// damping force = c · (strain rate)).
+    /// Internal axial damping c of the lumped cable in N·s (MoorDyn's BA): damping force = c · (strain
+    /// rate) while a segment is stretched. Default 10 N·s: the damping ratio of the highest
+    /// (node-against-node) axial mode is ζ_N = c / (L0 √(EA ρ)) — 0.07 at N = 20, 0.27 at N = 80 for
+    /// Table 1 — while the physical axial (tip-mass) mode at 0.57 Hz gets ζ ≈ c ω / (2 EA) ≈ 0.001, i.e.
+    /// it is lightly damped. The highest mode has ω_max = 2 N √(EA/ρ) / l (932 rad/s at N = 80), and
+    /// with ζ_N < 1 RK4 at dt = 0.0025 s stays stable up to N = 80 (ω_max dt = 2.33 < 2.8).
     pub lumped_axial_damping: f64,
     /// Whether the ground (y = 0) supports the lumped cable.
     pub ground_contact: bool,
-    /// Ground penalty stiffness per unit cable length (N/m²).
+    /// Ground penalty stiffness k_g per unit cable length (N/m²); MoorDyn's kBot = k_g / d. Default
+    /// 3000 N/m²: the resting cable sinks ρg/k_g = 41 µm, and the vertical contact frequency
+    /// √(k_g/ρ) = 490 rad/s (independent of N) gives ω dt = 1.2 at the default step.
     pub ground_stiffness: f64,
-    /// Ground penalty damping per unit cable length (N·s/m²).
+    /// Ground penalty damping c_g per unit cable length (N·s/m²); MoorDyn's cBot = c_g / d. Default
+    /// 10 N·s/m²: contact damping ratio c_g / (2 √(k_g ρ)) = 0.82, so touch-downs do not bounce and the
+    /// contact eigenvalues stay inside RK4's stability region at dt = 0.0025 s (a heavily overdamped
+    /// contact, e.g. 30 N·s/m², has a real eigenvalue −c_g/ρ = −2400 1/s, unstable at that step).
     pub ground_damping: f64,
     /// Fixed internal integration step Δt (s). The paper: 0.0025 s.
     pub solver_step: f64,
@@ -500,10 +509,10 @@ pub static PARAMETERS: &[ParamSpec] = &[
     integer!(galerkin_modes, 1.0, 64.0, "Galerkin modes per direction (paper: 2; converged: >= 8)"),
     integer!(galerkin_quadrature_points, 8.0, 1024.0, "Gauss-Legendre points along the cable for the Galerkin integrals"),
     integer!(lumped_segments, 2.0, 2000.0, "Number of lumped-mass cable segments"),
-    real!(lumped_axial_damping, "", "N.s", 0.0, false, 1e9, false, "Internal axial damping of the lumped cable (force per unit strain rate)"),
+    real!(lumped_axial_damping, "", "N.s", 0.0, false, 1e9, false, "Internal axial damping of the lumped cable (force per unit strain rate, MoorDyn's BA); highest-mode damping ratio c/(L0*sqrt(EA*rho))"),
     boolean!(ground_contact, "Whether the ground supports the lumped cable"),
-    real!(ground_stiffness, "", "N/m2", 0.0, false, 1e9, false, "Ground penalty stiffness per unit cable length"),
-    real!(ground_damping, "", "N.s/m2", 0.0, false, 1e9, false, "Ground penalty damping per unit cable length"),
+    real!(ground_stiffness, "", "N/m2", 0.0, false, 1e9, false, "Ground penalty stiffness per unit cable length (keep sqrt(k/rho)*dt below ~2.5)"),
+    real!(ground_damping, "", "N.s/m2", 0.0, false, 1e9, false, "Ground penalty damping per unit cable length (keep c/rho*dt below ~2.5)"),
     real!(solver_step, "dt", "s", 0.0, true, 10.0, false, "Fixed internal integration step"),
     boolean!(allow_unphysical_statics, "Accept a static state with the cable or UAV below the anchor"),
 ];
