@@ -104,7 +104,7 @@ pub fn cable_drag_per_length(
     let [wx, wy] = relative_velocity;
     let wt = wx * tx + wy * ty;
     let normal = [wx - wt * tx, wy - wt * ty];
-    let wn = normal[0].hypot(normal[1]);
+    let wn = (normal[0] * normal[0] + normal[1] * normal[1]).sqrt();
     let kn = 0.5 * p.air_density * p.cable_normal_drag_coefficient * p.cable_diameter * wn;
     let kt =
         0.5 * p.air_density * p.cable_tangential_drag_coefficient * p.cable_diameter * wt.abs();

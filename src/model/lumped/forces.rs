@@ -17,6 +17,8 @@ pub(crate) struct CableConstants {
     pub segments: usize,
     /// Unstretched segment length L0 = l / N (m).
     pub segment_length: f64,
+    /// 1 / L0 (1/m).
+    pub inverse_length: f64,
     /// Axial stiffness EA (N).
     pub axial_stiffness: f64,
     /// Internal axial damping c (N·s): damping force = c · (dl/dt) / L0.
@@ -42,6 +44,7 @@ impl CableConstants {
         CableConstants {
             segments: n,
             segment_length: l0,
+            inverse_length: 1.0 / l0,
             axial_stiffness: p.axial_stiffness(),
             axial_damping: p.lumped_axial_damping,
             weight_per_length: p.cable_linear_density * p.gravity,
@@ -86,10 +89,15 @@ pub(crate) struct Segment {
     pub slack: bool,
 }
 
+/// Unit vector and length of `v` (zero vector for zero length). `sqrt(x² + y²)` rather than
+/// `hypot`: the components are cable-scale lengths, far from overflow, and it is several times
+/// faster in this innermost loop.
+#[inline]
 fn unit(v: [f64; 2]) -> ([f64; 2], f64) {
-    let len = v[0].hypot(v[1]);
+    let len = (v[0] * v[0] + v[1] * v[1]).sqrt();
     if len > 0.0 {
-        ([v[0] / len, v[1] / len], len)
+        let inv = 1.0 / len;
+        ([v[0] * inv, v[1] * inv], len)
     } else {
         ([0.0, 0.0], 0.0)
     }
@@ -98,12 +106,14 @@ fn unit(v: [f64; 2]) -> ([f64; 2], f64) {
 /// Axial force of a segment with stretched length `length`, stretch rate `rate` (m/s): the elastic
 /// force EA (l − L0)/L0 plus the damping c l̇ / L0 while the segment is stretched, clamped at zero
 /// (a cable cannot push); zero when slack. (With `bilateral`, the linear law in both directions.)
+#[inline]
 pub(crate) fn axial_force(c: &CableConstants, length: f64, rate: f64) -> f64 {
-    let strain = length / c.segment_length - 1.0;
+    let strain = length * c.inverse_length - 1.0;
+    let force = c.axial_stiffness * strain + c.axial_damping * rate * c.inverse_length;
     if c.bilateral {
-        c.axial_stiffness * strain + c.axial_damping * rate / c.segment_length
+        force
     } else if strain > 0.0 {
-        (c.axial_stiffness * strain + c.axial_damping * rate / c.segment_length).max(0.0)
+        force.max(0.0)
     } else {
         0.0
     }
