@@ -123,9 +123,9 @@ fn run() -> Result<(), String> {
             op.rotor_speeds[2],
             op.rotor_speeds[3]
         );
-        let _ = write!(
+        let _ = writeln!(
             j,
-            "  \"statics\": {{\"top_tension\": {:e}, \"top_angle\": {:e}, \"bottom_tension\": {:e}, \"uav_x\": {:e}, \"uav_y\": {:e}, \"on_ground_length\": {:e}, \"lowest_height\": {:e}, \"residual\": {:e}}},\n",
+            "  \"statics\": {{\"top_tension\": {:e}, \"top_angle\": {:e}, \"bottom_tension\": {:e}, \"uav_x\": {:e}, \"uav_y\": {:e}, \"on_ground_length\": {:e}, \"lowest_height\": {:e}, \"residual\": {:e}}},",
             statics.top_tension, statics.top_angle, statics.bottom_tension, statics.uav_x,
             statics.uav_y, statics.on_ground_length, statics.lowest_height, residual
         );

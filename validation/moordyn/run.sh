@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# Cross-validation against MoorDyn: installs the `moordyn` PyPI package into ./.venv (via
+# scripts/setup-venv.sh), builds the Rust example and bench, runs both models on the issue's cases
+# (Table 1 at 555 rad/s and as printed at 482 rad/s, the paper's gust, 120 s; N = 20 and 50; N = 20
+# at dt/2) and writes the tables into docs/validation.md. Extra arguments go to compare.py.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+python=$(./scripts/setup-venv.sh | tail -n 1)
+cargo build --release --quiet --example lumped_case
+exec "$python" validation/moordyn/compare.py --halve-dt --bench --write-doc "$@"
