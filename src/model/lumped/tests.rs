@@ -102,7 +102,7 @@ fn table_1_as_printed_rests_partly_on_the_ground() {
 }
 
 #[test]
-fn ground_off_reproduces_the_hanging_cable_below_the_anchor() {
+fn ground_off_is_unphysical_unless_allowed() {
     let p = Parameters {
         ground_contact: false,
         ..Parameters::default()
@@ -113,19 +113,48 @@ fn ground_off_reproduces_the_hanging_cable_below_the_anchor() {
     }
     let p = Parameters {
         allow_unphysical_statics: true,
-        lumped_segments: 80,
         ..p
     };
-    let s = *build(&p, &OperatingPoint::default()).statics();
-    // spec §3: UAV at (161.29, −20.74) m, lowest point −62.93 m, P(l) = 13.387 N (continuous, arc
-    // length l of the stretched cable; here l is unstretched, a 0.08 % difference).
-    assert!(
-        (s.uav_x - 161.29).abs() < 0.6 && (s.uav_y + 20.74).abs() < 0.6,
-        "{s:?}"
+    assert!(!build(&p, &OperatingPoint::default()).statics().physical);
+}
+
+/// With 80 segments the discrete statics approach the continuous solution of spec §3 (an
+/// independent implementation, `crate::model::statics`): the cable hanging 63 m below the anchor
+/// when the ground is off (Table 1 as printed), and the suspended 555 rad/s case. The tolerance
+/// covers the discretisation and the 0.08 % static stretch (l is unstretched here, the arc length
+/// of the stretched cable there).
+#[test]
+fn fine_statics_match_the_continuous_cable() {
+    use crate::model::statics::StaticSolution;
+    let table_1 = (
+        Parameters {
+            ground_contact: false,
+            allow_unphysical_statics: true,
+            ..Parameters::default()
+        },
+        OperatingPoint::default(),
     );
-    assert!((s.lowest_height + 62.93).abs() < 0.6, "{s:?}");
-    assert!((s.top_tension - 13.387).abs() < 0.02 * 13.387, "{s:?}");
-    assert!(!s.physical);
+    for (p, op) in [table_1, Preset::Suspended.build()] {
+        let p = Parameters {
+            lumped_segments: 80,
+            ..p
+        };
+        let continuous = *StaticSolution::solve(&p, &op).unwrap().summary();
+        let lumped = *build(&p, &op).statics();
+        let moved = (lumped.uav_x - continuous.uav_x).hypot(lumped.uav_y - continuous.uav_y);
+        assert!(moved < 3e-3 * p.cable_length, "{lumped:?}\n{continuous:?}");
+        let rel =
+            (lumped.bottom_tension - continuous.bottom_tension).abs() / continuous.bottom_tension;
+        assert!(rel < 5e-3, "{lumped:?}\n{continuous:?}");
+        assert!(
+            (lumped.top_tension - continuous.top_tension).abs() < 1e-9 * continuous.top_tension
+        );
+        assert!((lumped.top_angle - continuous.top_angle).abs() < 1e-12);
+        assert!(
+            (lumped.lowest_height - continuous.lowest_height).abs() < 3e-3 * p.cable_length,
+            "{lumped:?}\n{continuous:?}"
+        );
+    }
 }
 
 #[test]
