@@ -1,0 +1,35 @@
+"""The lumped-mass tether against MoorDyn-C on the issue's two cases (N = 20, default dt, 120 s).
+
+Runs `cargo run --release --example lumped_case` and MoorDyn through validation/moordyn/compare.py
+(about 10-20 s per case) and checks the issue's targets: static top-segment tension within 0.1 %,
+static UAV position within 0.05 m, top-tension extremes and UAV peak displacements within 1 %.
+"""
+
+import math
+import sys
+import tempfile
+from pathlib import Path
+
+import pytest
+
+pytest.importorskip("moordyn")
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "validation" / "moordyn"))
+import compare  # noqa: E402
+
+
+@pytest.mark.parametrize("preset", ["suspended", "paper-base"])
+def test_lumped_model_agrees_with_moordyn(preset):
+    with tempfile.TemporaryDirectory() as tmp:
+        r = compare.run_case(preset, 20, 0.0025, 120.0, 0.0125, Path(tmp))
+    a, b = r["rust_static"], r["md_static"]
+    # MoorDyn really relaxed to rest (otherwise the static comparison means nothing)
+    assert r["relax"][1] < 1e-6, r["relax"]
+    assert compare.rel(a["top_segment"], b["top_segment"]) < 1e-3, (a, b)
+    assert math.hypot(a["uav_x"] - b["uav_x"], a["uav_y"] - b["uav_y"]) < 0.05, (a, b)
+    assert abs(a["on_ground"] - b["on_ground"]) < 0.5, (a, b)
+    if preset == "paper-base":
+        assert 110.0 < b["on_ground"] < 125.0, b
+    # the gust moves the UAV by metres: the comparison is not of two resting systems
+    assert r["md"]["u2_peak"] > 1.0 and r["md"]["T_max"] > 1.2 * r["md"]["T_min"], r["md"]
+    for key in ["T_min", "T_max", "u1_peak", "u2_peak"]:
+        assert compare.rel(r["rust"][key], r["md"][key]) < 1e-2, (key, r["rust"], r["md"])
