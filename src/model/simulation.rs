@@ -103,21 +103,29 @@ impl<S: TetherSystem> Simulation<S> {
         let u0 = inputs.at(t);
         let um = inputs.at(t + 0.5 * h);
         let u1 = inputs.at(t + h);
+        // zip iterators: no bounds checks, so the element loops vectorize
+        let axpy = |stage: &mut [f64], a: f64, k: &[f64]| {
+            for ((s, xi), ki) in stage.iter_mut().zip(x).zip(k) {
+                *s = xi + a * ki;
+            }
+        };
         sys.derivative(t, x, &u0, k1);
-        for i in 0..x.len() {
-            stage[i] = x[i] + 0.5 * h * k1[i];
-        }
+        axpy(stage, 0.5 * h, k1);
         sys.derivative(t + 0.5 * h, stage, &um, k2);
-        for i in 0..x.len() {
-            stage[i] = x[i] + 0.5 * h * k2[i];
-        }
+        axpy(stage, 0.5 * h, k2);
         sys.derivative(t + 0.5 * h, stage, &um, k3);
-        for i in 0..x.len() {
-            stage[i] = x[i] + h * k3[i];
-        }
+        axpy(stage, h, k3);
         sys.derivative(t + h, stage, &u1, k4);
-        for i in 0..x.len() {
-            self.state[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+        let sixth = h / 6.0;
+        for ((((xi, a), b), c), d) in self
+            .state
+            .iter_mut()
+            .zip(&*k1)
+            .zip(&*k2)
+            .zip(&*k3)
+            .zip(&*k4)
+        {
+            *xi += sixth * (a + 2.0 * b + 2.0 * c + d);
         }
     }
 

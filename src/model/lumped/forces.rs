@@ -57,15 +57,6 @@ impl CableConstants {
         }
     }
 
-    /// Cable length that node `i` (1..=N) owns: L0 inside, L0/2 at the top.
-    pub fn node_length(&self, i: usize) -> f64 {
-        if i == self.segments {
-            0.5 * self.segment_length
-        } else {
-            self.segment_length
-        }
-    }
-
     /// Mass of node `i` (1..=N).
     pub fn mass(&self, i: usize) -> f64 {
         if i == self.segments {
@@ -154,45 +145,57 @@ pub(crate) fn node_forces(
 ) {
     let n = c.segments;
     let (segments, forces) = (&mut out.segments, &mut out.forces);
-    for j in 0..n {
-        let d = [pos[j + 1][0] - pos[j][0], pos[j + 1][1] - pos[j][1]];
-        let (dir, len) = unit(d);
-        let dv = [vel[j + 1][0] - vel[j][0], vel[j + 1][1] - vel[j][1]];
-        let rate = dir[0] * dv[0] + dir[1] * dv[1];
-        segments[j] = Segment {
+    // segments: iterators over neighbouring pairs (no bounds checks in the innermost loop)
+    for ((segment, r), v) in segments.iter_mut().zip(pos.windows(2)).zip(vel.windows(2)) {
+        let (dir, len) = unit([r[1][0] - r[0][0], r[1][1] - r[0][1]]);
+        let rate = dir[0] * (v[1][0] - v[0][0]) + dir[1] * (v[1][1] - v[0][1]);
+        *segment = Segment {
             direction: dir,
             length: len,
             force: axial_force(c, len, rate),
             slack: len <= c.segment_length,
         };
     }
-    forces[0] = [0.0, 0.0];
-    for i in 1..=n {
-        let below = &segments[i - 1];
-        let mut f = [
-            -below.force * below.direction[0],
-            -below.force * below.direction[1],
-        ];
-        let tangent = if i < n {
-            let above = &segments[i];
-            f[0] += above.force * above.direction[0];
-            f[1] += above.force * above.direction[1];
-            unit([pos[i + 1][0] - pos[i - 1][0], pos[i + 1][1] - pos[i - 1][1]]).0
-        } else {
-            f[0] += uav_force[0];
-            f[1] += uav_force[1];
-            below.direction
-        };
-        let length = c.node_length(i);
-        f[1] -= c.weight_per_length * length;
-        let drag = cable_drag_per_length(p, tangent, [wind - vel[i][0], -vel[i][1]]);
-        f[0] += drag[0] * length;
-        f[1] += drag[1] * length;
-        if let Some((k, cg)) = c.ground {
-            if pos[i][1] < 0.0 {
-                f[1] += (-k * pos[i][1] - cg * vel[i][1]) * length;
+    let (stiffness, damping) = c.ground.unwrap_or((0.0, 0.0));
+    let ground = c.ground.is_some();
+    let node_loads =
+        |r: [f64; 2], v: [f64; 2], tangent: [f64; 2], length: f64, f: &mut [f64; 2]| {
+            f[1] -= c.weight_per_length * length;
+            let drag = cable_drag_per_length(p, tangent, [wind - v[0], -v[1]]);
+            f[0] += drag[0] * length;
+            f[1] += drag[1] * length;
+            if ground && r[1] < 0.0 {
+                f[1] += (-stiffness * r[1] - damping * v[1]) * length;
             }
-        }
-        forces[i] = f;
+        };
+    forces[0] = [0.0, 0.0];
+    // interior nodes: the two segments, and the tangent through the neighbours (MoorDyn's q_i)
+    for (((f, seg), r), v) in forces[1..n]
+        .iter_mut()
+        .zip(segments.windows(2))
+        .zip(pos.windows(3))
+        .zip(&vel[1..n])
+    {
+        let (below, above) = (&seg[0], &seg[1]);
+        *f = [
+            above.force * above.direction[0] - below.force * below.direction[0],
+            above.force * above.direction[1] - below.force * below.direction[1],
+        ];
+        let tangent = unit([r[2][0] - r[0][0], r[2][1] - r[0][1]]).0;
+        node_loads(r[1], *v, tangent, c.segment_length, f);
     }
+    // the top node: the top segment, the UAV loads, and the top segment's direction as tangent
+    let below = &segments[n - 1];
+    let mut f = [
+        uav_force[0] - below.force * below.direction[0],
+        uav_force[1] - below.force * below.direction[1],
+    ];
+    node_loads(
+        pos[n],
+        vel[n],
+        below.direction,
+        0.5 * c.segment_length,
+        &mut f,
+    );
+    forces[n] = f;
 }

@@ -181,12 +181,15 @@ impl LumpedSystem {
     /// Loads the state into the scratch node arrays.
     fn load_state(&mut self, x: &[f64]) {
         let n = self.cable.constants.segments;
-        self.cable.pos[0] = [0.0, 0.0];
-        self.cable.vel[0] = [0.0, 0.0];
-        for i in 1..=n {
-            let k = 2 * (i - 1);
-            self.cable.pos[i] = [x[k], x[k + 1]];
-            self.cable.vel[i] = [x[2 * n + k], x[2 * n + k + 1]];
+        let (positions, velocities) = x.split_at(2 * n);
+        let cable = &mut *self.cable;
+        cable.pos[0] = [0.0, 0.0];
+        cable.vel[0] = [0.0, 0.0];
+        for (r, c) in cable.pos[1..].iter_mut().zip(positions.chunks_exact(2)) {
+            *r = [c[0], c[1]];
+        }
+        for (v, c) in cable.vel[1..].iter_mut().zip(velocities.chunks_exact(2)) {
+            *v = [c[0], c[1]];
         }
     }
 
@@ -367,12 +370,18 @@ impl TetherSystem for LumpedSystem {
         let wind = u.wind_speed + gust(&self.params, t);
         self.evaluate(wind, x, u);
         let n = self.cable.constants.segments;
-        dx[..2 * n].copy_from_slice(&x[2 * n..]);
-        for i in 1..=n {
-            let m = self.cable.constants.mass(i);
-            let k = 2 * n + 2 * (i - 1);
-            dx[k] = self.cable.scratch.forces[i][0] / m;
-            dx[k + 1] = self.cable.scratch.forces[i][1] / m;
+        let (rates, accelerations) = dx.split_at_mut(2 * n);
+        rates.copy_from_slice(&x[2 * n..]);
+        let constants = &self.cable.constants;
+        let (inner, top) = (1.0 / constants.node_mass, 1.0 / constants.top_mass);
+        for (i, (a, f)) in accelerations
+            .chunks_exact_mut(2)
+            .zip(&self.cable.scratch.forces[1..])
+            .enumerate()
+        {
+            let inverse_mass = if i + 1 == n { top } else { inner };
+            a[0] = f[0] * inverse_mass;
+            a[1] = f[1] * inverse_mass;
         }
     }
 
