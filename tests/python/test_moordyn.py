@@ -20,7 +20,7 @@ import compare  # noqa: E402
 @pytest.mark.parametrize("preset", ["suspended", "paper-base"])
 def test_lumped_model_agrees_with_moordyn(preset):
     with tempfile.TemporaryDirectory() as tmp:
-        r = compare.run_case(preset, 20, 0.0025, 120.0, 0.0125, Path(tmp))
+        r = compare.run_case(preset, 20, 0.0025, 120.0, 0.0025, Path(tmp))
     a, b = r["rust_static"], r["md_static"]
     # MoorDyn really relaxed to rest (otherwise the static comparison means nothing)
     assert r["relax"][1] < 1e-6, r["relax"]

@@ -305,6 +305,14 @@ class MoorDynCase:
             a = self.step(wind(tg), wind(tg + 0.5 * self.dt), wind(tg + self.dt))
             if (k + 1) % every == 0:
                 record((k + 1) * self.dt, a)
+        self.gust_us_per_step = 1e6 * self.step_seconds / max(self.steps, 1)
+        # MoorDyn's own cost per internal step, without the Python call: 40 internal steps per call
+        substeps, calls = 40, 100
+        start = time.perf_counter()
+        for _ in range(calls):
+            self.md.Step(self.system, self._x3(self.r), [0.0, 0.0, 0.0], self.t, substeps * self.dt)
+            self.t += substeps * self.dt
+        self.internal_us_per_step = 1e6 * (time.perf_counter() - start) / (calls * substeps)
         names = ["t", "top_tension", "bottom_tension", "u1", "u2", "uav_x", "uav_y"]
         arr = np.array(rows)
         return {name: arr[:, i] for i, name in enumerate(names)}
@@ -343,7 +351,8 @@ def run_case(preset, segments, dt, t_end, sample, work):
             "rust": extremes(rust_series), "md": extremes(md_series),
             "rust_series": rust_series, "md_series": md_series,
             "rust_us_per_step": 1e6 * meta["seconds_per_step"],
-            "md_us_per_step": 1e6 * md.step_seconds / max(md.steps, 1),
+            "md_us_per_step": md.gust_us_per_step,
+            "md_internal_us_per_step": md.internal_us_per_step,
             "relax": (md.relax_time, md.relax_residual)}
 
 
@@ -398,10 +407,13 @@ def fmt_table(results, bench_lines, command):
             lines.append(f"| {r['preset']} ({label}) | {change} | {100 * rel(a['T_max'], b['T_max']):.3f} % | {100 * rel(a['T_min'], b['T_min']):.3f} % | {100 * rel(a['u1_peak'], b['u1_peak']):.3f} % | {100 * rel(a['u2_peak'], b['u2_peak']):.3f} % |")
     lines.append("")
     lines.append("### CPU time per step (same machine, same run)\n")
-    lines.append("| case | N | dt (s) | this model, µs/step (RK4, in the example run) | MoorDyn-C, µs/step (RK4, `moordyn.Step` incl. the Python call) |")
-    lines.append("|---|---|---|---|---|")
+    lines.append("Wall-clock time per RK4 step on a shared 2-core machine. This model: the example's integration")
+    lines.append("loop (outputs every step included). MoorDyn-C: `moordyn.Step` during the gust run (one RK4 step per")
+    lines.append("call, including the Python call), and per internal RK4 step when one call makes 40 steps.\n")
+    lines.append("| case | N | dt (s) | this model (µs) | MoorDyn, per call (µs) | MoorDyn, per internal step (µs) | MoorDyn internal / this model |")
+    lines.append("|---|---|---|---|---|---|---|")
     for r in results:
-        lines.append(f"| {r['preset']} | {r['segments']} | {r['dt']:g} | {r['rust_us_per_step']:.2f} | {r['md_us_per_step']:.2f} |")
+        lines.append(f"| {r['preset']} | {r['segments']} | {r['dt']:g} | {r['rust_us_per_step']:.2f} | {r['md_us_per_step']:.2f} | {r['md_internal_us_per_step']:.2f} | {r['md_internal_us_per_step'] / r['rust_us_per_step']:.1f} |")
     if bench_lines:
         lines.append("\n`cargo bench --bench lumped` in the same run:\n")
         lines.append("```")
@@ -424,7 +436,7 @@ def main():
     ap.add_argument("--dt", type=float, default=0.0025)
     ap.add_argument("--halve-dt", action="store_true", help="also run N = 20 at dt/2")
     ap.add_argument("--t-end", type=float, default=120.0)
-    ap.add_argument("--sample", type=float, default=0.0125)
+    ap.add_argument("--sample", type=float, default=0.0, help="output interval (s); 0: every step")
     ap.add_argument("--bench", action="store_true", help="also run cargo bench --bench lumped")
     ap.add_argument("--write-doc", action="store_true", help="replace the MoorDyn section of docs/validation.md")
     ap.add_argument("--json", help="write the summary numbers to this file")
@@ -434,10 +446,10 @@ def main():
         work = Path(tmp)
         for preset in args.cases.split(","):
             for n in [int(s) for s in args.segments.split(",")]:
-                results.append(run_case(preset, n, args.dt, args.t_end, args.sample, work))
+                results.append(run_case(preset, n, args.dt, args.t_end, args.sample or args.dt, work))
                 print(f"done {preset} N={n} dt={args.dt}", file=sys.stderr)
             if args.halve_dt:
-                results.append(run_case(preset, 20, args.dt / 2, args.t_end, args.sample, work))
+                results.append(run_case(preset, 20, args.dt / 2, args.t_end, args.sample or args.dt / 2, work))
                 print(f"done {preset} N=20 dt={args.dt / 2}", file=sys.stderr)
     bench_lines = bench() if args.bench else []
     command = "validation/moordyn/run.sh"
