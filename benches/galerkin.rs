@@ -3,17 +3,45 @@
 //! Run with `cargo bench --bench galerkin`. Under `cargo test` (no `--bench` argument) it runs a
 //! short smoke version so the target stays tested without slowing the suite.
 //!
-//! CPU time is the thread's on-CPU time from `/proc/thread-self/schedstat` (Linux, nanoseconds),
-//! so other processes on the machine do not inflate it; elsewhere it falls back to wall-clock time.
+//! CPU time is the thread's CPU clock (`clock_gettime(CLOCK_THREAD_CPUTIME_ID)` on Linux), so
+//! other processes on the machine do not inflate it; elsewhere it falls back to wall-clock time.
 //! Each figure is the best of several repeats.
 
 use std::time::Instant;
 
-/// On-CPU time of this thread in seconds, if the kernel reports it.
+#[cfg(target_os = "linux")]
+mod cpu_clock {
+    #[repr(C)]
+    struct Timespec {
+        tv_sec: i64,
+        tv_nsec: i64,
+    }
+    extern "C" {
+        fn clock_gettime(clock: i32, ts: *mut Timespec) -> i32;
+    }
+    const CLOCK_THREAD_CPUTIME_ID: i32 = 3;
+
+    /// This thread's CPU time in seconds.
+    pub fn now() -> Option<f64> {
+        let mut ts = Timespec {
+            tv_sec: 0,
+            tv_nsec: 0,
+        };
+        // SAFETY: `ts` is a valid, writable timespec (64-bit time_t on the Linux targets we build).
+        let rc = unsafe { clock_gettime(CLOCK_THREAD_CPUTIME_ID, &mut ts) };
+        (rc == 0).then(|| ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9)
+    }
+}
+
+#[cfg(not(target_os = "linux"))]
+mod cpu_clock {
+    pub fn now() -> Option<f64> {
+        None
+    }
+}
+
 fn thread_cpu_time() -> Option<f64> {
-    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
-    let ns: f64 = s.split_whitespace().next()?.parse().ok()?;
-    Some(ns * 1e-9)
+    cpu_clock::now()
 }
 
 /// Runs `f` and returns its CPU time (s) and whether it was measured as CPU time.
@@ -54,7 +82,7 @@ fn measure(modes: usize, simulated: f64, outputs_every: Option<f64>) -> (f64, f6
 
 fn main() {
     let bench = std::env::args().any(|a| a == "--bench");
-    let (simulated, repeats) = if bench { (50.0, 5) } else { (1.0, 1) };
+    let (simulated, repeats) = if bench { (200.0, 3) } else { (1.0, 1) };
     println!("Galerkin model, Table 1 base gust (V_A = 6 m/s, T = 6 s), RK4, one thread:");
     for modes in [2, 8] {
         let best = |every: Option<f64>| {
@@ -72,6 +100,6 @@ fn main() {
         );
     }
     if !bench {
-        println!("  (smoke run; `cargo bench --bench galerkin` measures over 200 s)");
+        println!("  (smoke run; `cargo bench --bench galerkin` measures 3 x 200 s)");
     }
 }
