@@ -29,7 +29,7 @@ mod cpu_clock {
         };
         // SAFETY: `ts` is a valid, writable timespec (64-bit time_t on the Linux targets we build).
         let rc = unsafe { clock_gettime(CLOCK_THREAD_CPUTIME_ID, &mut ts) };
-        (rc == 0).then(|| ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9)
+        (rc == 0).then_some(ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9)
     }
 }
 
