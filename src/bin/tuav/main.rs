@@ -28,7 +28,7 @@ use std::process::ExitCode;
 
 /// Studies of the tethered quadrotor in transient wind: scenarios, sweeps and amplitude maps.
 #[derive(Debug, Parser)]
-#[command(name = "tuav", version, about, long_about = None)]
+#[command(name = "tuav", version)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
