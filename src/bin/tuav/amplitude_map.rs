@@ -146,7 +146,12 @@ pub fn run(args: &AmplitudeMapArgs) -> Result<(), CliError> {
     write_map(&args.out.join("amplitude_map.csv"), &axis, &columns)?;
     write_maxima(&args.out.join("amplitude_max.csv"), &axis, &columns)?;
     if !args.no_plots {
-        write_plot(&args.out.join("amplitude_map.png"), &axis, &columns, args.points)?;
+        write_plot(
+            &args.out.join("amplitude_map.png"),
+            &axis,
+            &columns,
+            args.points,
+        )?;
     }
     print_summary(&axis, &columns);
     println!("wrote {}", args.out.display());
@@ -199,7 +204,13 @@ fn write_maxima(path: &Path, axis: &Axis, columns: &[Column]) -> Result<(), CliE
         let n = (c.tangential.len() - 1) as f64;
         let (jt, at) = argmax(&c.tangential).unwrap_or((0, f64::NAN));
         let (jn, an) = argmax(&c.normal).unwrap_or((0, f64::NAN));
-        let pos = |j: usize, a: f64| if a.is_finite() { j as f64 / n } else { f64::NAN };
+        let pos = |j: usize, a: f64| {
+            if a.is_finite() {
+                j as f64 / n
+            } else {
+                f64::NAN
+            }
+        };
         w.row(&[
             Field::Number(v),
             Field::Number(at),
@@ -244,7 +255,10 @@ fn write_plot(path: &Path, axis: &Axis, columns: &[Column], points: usize) -> Re
 
 fn print_summary(axis: &Axis, columns: &[Column]) {
     for (direction, pick) in [
-        ("tangential", (|c: &Column| &c.tangential) as fn(&Column) -> &Vec<f64>),
+        (
+            "tangential",
+            (|c: &Column| &c.tangential) as fn(&Column) -> &Vec<f64>,
+        ),
         ("normal", |c: &Column| &c.normal),
     ] {
         let best = axis
@@ -255,7 +269,9 @@ fn print_summary(axis: &Axis, columns: &[Column]) {
             .max_by(|a, b| a.3.total_cmp(&b.3));
         let positions: Vec<f64> = columns
             .iter()
-            .filter_map(|c| argmax(pick(c)).map(|(j, _)| j as f64 / (c.tangential.len() - 1) as f64))
+            .filter_map(|c| {
+                argmax(pick(c)).map(|(j, _)| j as f64 / (c.tangential.len() - 1) as f64)
+            })
             .collect();
         let mean = positions.iter().sum::<f64>() / positions.len().max(1) as f64;
         match best {
@@ -271,7 +287,10 @@ fn print_summary(axis: &Axis, columns: &[Column]) {
     }
     let failed = columns.iter().filter(|c| c.status != "ok").count();
     if failed > 0 {
-        println!("{failed} of {} runs failed (see status in the CSV)", columns.len());
+        println!(
+            "{failed} of {} runs failed (see status in the CSV)",
+            columns.len()
+        );
     }
 }
 

@@ -28,8 +28,7 @@ impl PresetName {
             .to_possible_value()
             .map(|v| v.get_name().to_string())
             .unwrap_or_default();
-        Preset::from_name(&name)
-            .ok_or_else(|| CliError::Usage(format!("unknown preset '{name}'")))
+        Preset::from_name(&name).ok_or_else(|| CliError::Usage(format!("unknown preset '{name}'")))
     }
 }
 
@@ -183,7 +182,10 @@ pub fn parse_value(name: &str, text: &str) -> Result<f64, CliError> {
 /// Prints every settable name with its unit, allowed range, default and description.
 pub fn print_parameter_table() {
     let p = Parameters::default();
-    println!("{:<36} {:<8} {:<28} {:>12}  description", "name", "unit", "allowed", "default");
+    println!(
+        "{:<36} {:<8} {:<28} {:>12}  description",
+        "name", "unit", "allowed", "default"
+    );
     for spec in PARAMETERS {
         let unit = match spec.kind {
             ParamKind::Real { unit } => unit,
@@ -201,7 +203,11 @@ pub fn print_parameter_table() {
     let op = OperatingPoint::default();
     println!(
         "{:<36} {:<8} {:<28} {:>12}  {}",
-        "wind_speed", "m/s", ">= -200 and <= 200", op.wind_speed, "Mean horizontal wind before the gust (input)"
+        "wind_speed",
+        "m/s",
+        ">= -200 and <= 200",
+        op.wind_speed,
+        "Mean horizontal wind before the gust (input)"
     );
     for (i, name) in ROTOR_NAMES.iter().enumerate() {
         println!(
@@ -273,14 +279,26 @@ mod tests {
     fn errors_name_parameter_value_and_range() {
         let e = Case::from_args(&args(&["cable_length=-3"])).unwrap_err();
         let m = e.to_string();
-        assert!(m.contains("cable_length") && m.contains("-3") && m.contains("> 0"), "{m}");
+        assert!(
+            m.contains("cable_length") && m.contains("-3") && m.contains("> 0"),
+            "{m}"
+        );
         assert_eq!(e.exit_code(), 2);
-        let m = Case::from_args(&args(&["rotor_speed=-1"])).unwrap_err().to_string();
+        let m = Case::from_args(&args(&["rotor_speed=-1"]))
+            .unwrap_err()
+            .to_string();
         assert!(m.contains("rotor_speed = -1") && m.contains(">= 0"), "{m}");
-        let m = Case::from_args(&args(&["no_such=1"])).unwrap_err().to_string();
+        let m = Case::from_args(&args(&["no_such=1"]))
+            .unwrap_err()
+            .to_string();
         assert!(m.contains("unknown parameter 'no_such'"), "{m}");
-        let m = Case::from_args(&args(&["tether_model=fem"])).unwrap_err().to_string();
-        assert!(m.contains("tether_model = fem") && m.contains("galerkin"), "{m}");
+        let m = Case::from_args(&args(&["tether_model=fem"]))
+            .unwrap_err()
+            .to_string();
+        assert!(
+            m.contains("tether_model = fem") && m.contains("galerkin"),
+            "{m}"
+        );
         assert!(Case::from_args(&args(&["cable_length"])).is_err());
     }
 }

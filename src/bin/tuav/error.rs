@@ -45,9 +45,12 @@ impl From<ModelError> for CliError {
             ModelError::Parameter(_) | ModelError::NoEquilibrium(_) => {
                 CliError::Refused(e.to_string())
             }
-            ModelError::Unphysical(_) => CliError::Refused(format!(
-                "{e} (paper-fidelity runs accept it with --set allow_unphysical_statics=1)"
-            )),
+            ModelError::Unphysical(ref m) if !m.contains("allow_unphysical_statics") => {
+                CliError::Refused(format!(
+                    "{e} (paper-fidelity runs accept it with --set allow_unphysical_statics=1)"
+                ))
+            }
+            ModelError::Unphysical(_) => CliError::Refused(e.to_string()),
             ModelError::NonFinite { .. }
             | ModelError::OutOfDomain { .. }
             | ModelError::BadState(_) => CliError::Failed(format!("simulation failed: {e}")),

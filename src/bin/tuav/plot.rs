@@ -88,6 +88,7 @@ pub fn time_and_spectrum(
         let mut chart = ChartBuilder::on(&upper)
             .caption(title, (FONT, 24))
             .margin(12)
+            .margin_right(30)
             .x_label_area_size(40)
             .y_label_area_size(80)
             .build_cartesian_2d(t0..t1, y0..y1)?;
@@ -117,6 +118,7 @@ pub fn time_and_spectrum(
         let mut chart = ChartBuilder::on(&lower)
             .caption(format!("amplitude spectrum of {title}"), (FONT, 20))
             .margin(12)
+            .margin_right(30)
             .x_label_area_size(40)
             .y_label_area_size(80)
             .build_cartesian_2d(0.0..f_max, 0.0..a_max * 1.15)?;
@@ -150,6 +152,7 @@ pub fn xy_path(path: &Path, x: &[f64], y: &[f64], start: (f64, f64)) -> Result<(
         let mut chart = ChartBuilder::on(root)
             .caption("UAV path", (FONT, 24))
             .margin(12)
+            .margin_right(30)
             .x_label_area_size(40)
             .y_label_area_size(80)
             .build_cartesian_2d(x0..x1, y0..y1)?;
@@ -193,6 +196,7 @@ pub fn bifurcation(
             let mut chart = ChartBuilder::on(area)
                 .caption(title, (FONT, 22))
                 .margin(12)
+                .margin_right(30)
                 .x_label_area_size(40)
                 .y_label_area_size(80)
                 .build_cartesian_2d(x0..x1, y0..y1)?;

@@ -54,9 +54,8 @@ fn iso_lines(xs: &[f64], ss: &[f64], values: &[Vec<f64>], levels: &[f64]) -> Vec
     let Ok(lines) = ContourBuilder::new(nx, ns, true).lines(&grid, levels) else {
         return Vec::new();
     };
-    let inside = |p: &contour::Pt| {
-        p.x > 0.5 && p.x < nx as f64 - 0.5 && p.y > 0.5 && p.y < ns as f64 - 0.5
-    };
+    let inside =
+        |p: &contour::Pt| p.x > 0.5 && p.x < nx as f64 - 0.5 && p.y > 0.5 && p.y < ns as f64 - 0.5;
     let mut polylines = Vec::new();
     for line in &lines {
         for ring in line.geometry().0.iter() {
@@ -117,10 +116,7 @@ pub fn draw_map_panel(
     chart.draw_series(panel.values.iter().enumerate().flat_map(|(i, row)| {
         let (xe, se) = (&xe, &se);
         row.iter().enumerate().map(move |(j, &v)| {
-            Rectangle::new(
-                [(xe[i], se[j]), (xe[i + 1], se[j + 1])],
-                colour(v).filled(),
-            )
+            Rectangle::new([(xe[i], se[j]), (xe[i + 1], se[j + 1])], colour(v).filled())
         })
     }))?;
     let levels: Vec<f64> = (1..=ISO_LINES)
@@ -143,14 +139,20 @@ pub fn draw_map_panel(
         })
         .collect();
     chart
-        .draw_series(LineSeries::new(argmax.iter().map(|&(x, s, _)| (x, s)), WHITE.stroke_width(2)))?
+        .draw_series(LineSeries::new(
+            argmax.iter().map(|&(x, s, _)| (x, s)),
+            WHITE.stroke_width(2),
+        ))?
         .label("position of the maximum")
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], WHITE.stroke_width(2)));
     if let Some(&(x, s, v)) = argmax.iter().max_by(|a, b| a.2.total_cmp(&b.2)) {
         chart.draw_series([Circle::new((x, s), 6, RED.filled())])?;
         let s_end = ss[ss.len() - 1];
         chart.draw_series([Text::new(
-            format!("max {v:.3} m at {s_label} = {s:.3} (s/l = {:.3})", s / s_end),
+            format!(
+                "max {v:.3} m at {s_label} = {s:.3} (s/l = {:.3})",
+                s / s_end
+            ),
             (x, s),
             (FONT, 16).into_font().color(&RED),
         )])?;

@@ -177,12 +177,7 @@ mod tests {
     #[test]
     fn bad_times_are_refused() {
         for (t_end, output_step) in [(0.0, 0.1), (10.0, 0.0), (10.0, 20.0), (f64::NAN, 0.1)] {
-            assert!(TimeArgs {
-                t_end,
-                output_step
-            }
-            .validate()
-            .is_err());
+            assert!(TimeArgs { t_end, output_step }.validate().is_err());
         }
     }
 

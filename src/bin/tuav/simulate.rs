@@ -100,7 +100,9 @@ fn write_spectra(path: &Path, record: &Record) -> Result<(), CliError> {
 
 fn write_plots(dir: &Path, record: &Record) -> Result<(), CliError> {
     for name in &STUDIED[..3] {
-        let Some(i) = record::output_index(name) else { continue };
+        let Some(i) = record::output_index(name) else {
+            continue;
+        };
         let x = &record.columns[i];
         let spectrum = amplitude_spectrum(x, record.output_step);
         let found = signal_peaks(record, name);

@@ -27,8 +27,8 @@ pub struct Damping {
     pub peaks: usize,
 }
 
-/// Fits ln(peak) = c − σ t to the maxima of x − x̄ after `t_from` (x̄ the mean over that window)
-/// and converts σ to a damping ratio at `frequency`. None with fewer than three peaks.
+/// Fits ln(peak) = c − σ t to the maxima of x − x̄ after `t_from` (x̄ the mean over that window),
+/// ignoring maxima below 1 % of the largest, and converts σ to a damping ratio at `frequency`. None with fewer than three peaks.
 pub fn damping_estimate(times: &[f64], x: &[f64], t_from: f64, frequency: f64) -> Option<Damping> {
     let start = times.iter().position(|&t| t >= t_from)?;
     let (t, x) = (&times[start..], &x[start..]);
@@ -36,11 +36,14 @@ pub fn damping_estimate(times: &[f64], x: &[f64], t_from: f64, frequency: f64) -
         return None;
     }
     let mean = x.iter().sum::<f64>() / x.len() as f64;
-    let points: Vec<(f64, f64)> = (1..x.len() - 1)
-        .filter(|&i| {
-            let d = x[i] - mean;
-            d > 0.0 && x[i] > x[i - 1] && x[i] >= x[i + 1]
-        })
+    let maxima: Vec<usize> = (1..x.len() - 1)
+        .filter(|&i| x[i] > mean && x[i] > x[i - 1] && x[i] >= x[i + 1])
+        .collect();
+    // Peaks below 1 % of the largest are numerical ripple, not the decaying vibration.
+    let largest = maxima.iter().map(|&i| x[i] - mean).fold(0.0, f64::max);
+    let points: Vec<(f64, f64)> = maxima
+        .into_iter()
+        .filter(|&i| x[i] - mean >= 0.01 * largest)
         .map(|i| (t[i], (x[i] - mean).ln()))
         .collect();
     if points.len() < 3 {
@@ -128,7 +131,9 @@ pub fn summary(case: &Case, record: &Record) -> String {
     let _ = writeln!(out, "static state: {}", describe_statics(&record.statics));
     let _ = writeln!(out, "extremes:");
     for name in STUDIED {
-        let Some(i) = output_index(name) else { continue };
+        let Some(i) = output_index(name) else {
+            continue;
+        };
         let x = &record.columns[i];
         let (i_min, i_max) = extreme_indices(x);
         let _ = writeln!(
@@ -143,7 +148,10 @@ pub fn summary(case: &Case, record: &Record) -> String {
             record.times[i_max]
         );
     }
-    let _ = writeln!(out, "dominant frequencies (amplitude spectrum of the whole record):");
+    let _ = writeln!(
+        out,
+        "dominant frequencies (amplitude spectrum of the whole record):"
+    );
     let free_from = gust_end(case);
     let mut damping_lines = Vec::new();
     for name in &STUDIED[..3] {
@@ -152,7 +160,16 @@ pub fn summary(case: &Case, record: &Record) -> String {
             .iter()
             .map(|p| format!("{:.4} Hz ({:.3})", p.frequency, p.amplitude))
             .collect();
-        let _ = writeln!(out, "  {:<28} {}", name, if list.is_empty() { "none".to_string() } else { list.join(", ") });
+        let _ = writeln!(
+            out,
+            "  {:<28} {}",
+            name,
+            if list.is_empty() {
+                "none".to_string()
+            } else {
+                list.join(", ")
+            }
+        );
         let estimate = found.first().and_then(|p| {
             damping_estimate(&record.times, record.column(name)?, free_from, p.frequency)
                 .map(|d| (p.frequency, d))
@@ -176,7 +193,10 @@ pub fn summary(case: &Case, record: &Record) -> String {
         .map(|i| record.columns[i].iter().any(|&v| v != 0.0))
         .unwrap_or(false);
     if slack {
-        let _ = writeln!(out, "note: part of the cable went slack during the run (cable_slack = 1)");
+        let _ = writeln!(
+            out,
+            "note: part of the cable went slack during the run (cable_slack = 1)"
+        );
     }
     debug_assert_eq!(OUTPUT_NAMES.len(), record.columns.len());
     out
@@ -185,8 +205,14 @@ pub fn summary(case: &Case, record: &Record) -> String {
 /// Indices of the smallest and largest finite values (0 when none is finite).
 fn extreme_indices(x: &[f64]) -> (usize, usize) {
     let finite = || x.iter().enumerate().filter(|(_, v)| v.is_finite());
-    let i_min = finite().min_by(|a, b| a.1.total_cmp(b.1)).map(|(i, _)| i).unwrap_or(0);
-    let i_max = finite().max_by(|a, b| a.1.total_cmp(b.1)).map(|(i, _)| i).unwrap_or(0);
+    let i_min = finite()
+        .min_by(|a, b| a.1.total_cmp(b.1))
+        .map(|(i, _)| i)
+        .unwrap_or(0);
+    let i_max = finite()
+        .max_by(|a, b| a.1.total_cmp(b.1))
+        .map(|(i, _)| i)
+        .unwrap_or(0);
     (i_min, i_max)
 }
 

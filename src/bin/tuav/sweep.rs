@@ -162,10 +162,22 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
         }
         return Err(CliError::Usage("empty grid".into()));
     }
-    write_rows(&args.out.join("sweep.csv"), &axes, &points, &metrics, &results)?;
+    write_rows(
+        &args.out.join("sweep.csv"),
+        &axes,
+        &points,
+        &metrics,
+        &results,
+    )?;
     write_peaks(&args.out.join("sweep_peaks.csv"), &axes, &points, &results)?;
     if !args.no_plots {
-        write_bifurcation(&args.out.join("bifurcation.png"), &axes, &points, &results, transient)?;
+        write_bifurcation(
+            &args.out.join("bifurcation.png"),
+            &axes,
+            &points,
+            &results,
+            transient,
+        )?;
     }
     let failed = results.iter().filter(|r| r.status != "ok").count();
     println!(
