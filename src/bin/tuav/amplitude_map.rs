@@ -250,7 +250,8 @@ fn write_plot(path: &Path, axis: &Axis, columns: &[Column], points: usize) -> Re
         },
     ];
     let s_label = if same_length { "s (m)" } else { "s/l" };
-    plot::amplitude_map(path, (&axis.name, s_label), &axis.values, &ss, &panels)
+    let x_label = plot::axis_label(&axis.name, crate::case::unit_of(&axis.name));
+    plot::amplitude_map(path, (&x_label, s_label), &axis.values, &ss, &panels)
 }
 
 fn print_summary(axis: &Axis, columns: &[Column]) {

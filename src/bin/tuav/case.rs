@@ -119,6 +119,19 @@ impl Case {
     }
 }
 
+/// The unit of a settable name ("" for integers, Booleans and enumerations).
+pub fn unit_of(name: &str) -> &'static str {
+    match name {
+        "wind_speed" => "m/s",
+        "rotor_speed" => "rad/s",
+        _ if ROTOR_NAMES.contains(&name) => "rad/s",
+        _ => match param_spec(name).map(|s| s.kind) {
+            Some(ParamKind::Real { unit }) => unit,
+            _ => "",
+        },
+    }
+}
+
 /// Whether `name` is a settable name.
 pub fn is_known_name(name: &str) -> bool {
     name == "wind_speed"
@@ -263,6 +276,9 @@ mod tests {
         assert_eq!(c.op.rotor_speeds, [482.0, 482.0, 500.0, 482.0]);
         assert_eq!(c.params.tether_model, TetherKind::Galerkin);
         assert!(!c.params.ground_contact);
+        assert_eq!(unit_of("cable_length"), "m");
+        assert_eq!(unit_of("rotor_speed_2"), "rad/s");
+        assert_eq!(unit_of("galerkin_modes"), "");
     }
 
     #[test]

@@ -91,10 +91,34 @@ pub fn draw_map_panel(
     let (xe, se) = (edges(xs), edges(ss));
     let (v_lo, v_hi) = padded_range(panel.values.iter().flatten().copied());
     let (v_lo, v_hi) = (v_lo.max(0.0), v_hi);
+    // Position of the maximum along s for every x, and the overall maximum.
+    let argmax: Vec<(f64, f64, f64)> = panel
+        .values
+        .iter()
+        .zip(xs)
+        .filter_map(|(row, &x)| {
+            row.iter()
+                .enumerate()
+                .filter(|(_, v)| v.is_finite())
+                .max_by(|a, b| a.1.total_cmp(b.1))
+                .map(|(j, &v)| (x, ss[j], v))
+        })
+        .collect();
+    let best = argmax.iter().copied().max_by(|a, b| a.2.total_cmp(&b.2));
+    let s_end = ss[ss.len() - 1];
+    let caption = match best {
+        Some((x, s, v)) => format!(
+            "{}: max {v:.3} m at s/l = {:.3}, {x_label} = {x}",
+            panel.title,
+            s / s_end
+        ),
+        None => panel.title.clone(),
+    };
     let (main, legend) = area.split_horizontally(1080);
     let mut chart = ChartBuilder::on(&main)
-        .caption(&panel.title, (FONT, 22))
+        .caption(caption, (FONT, 19))
         .margin(12)
+        .margin_right(30)
         .x_label_area_size(40)
         .y_label_area_size(80)
         .build_cartesian_2d(xe[0]..xe[xe.len() - 1], se[0]..se[se.len() - 1])?;
@@ -125,19 +149,6 @@ pub fn draw_map_panel(
     for polyline in iso_lines(xs, ss, panel.values, &levels) {
         chart.draw_series(LineSeries::new(polyline, BLACK.mix(0.6)))?;
     }
-    // Position of the maximum along s for every x, and the overall maximum.
-    let argmax: Vec<(f64, f64, f64)> = panel
-        .values
-        .iter()
-        .zip(xs)
-        .filter_map(|(row, &x)| {
-            row.iter()
-                .enumerate()
-                .filter(|(_, v)| v.is_finite())
-                .max_by(|a, b| a.1.total_cmp(b.1))
-                .map(|(j, &v)| (x, ss[j], v))
-        })
-        .collect();
     chart
         .draw_series(LineSeries::new(
             argmax.iter().map(|&(x, s, _)| (x, s)),
@@ -145,17 +156,11 @@ pub fn draw_map_panel(
         ))?
         .label("position of the maximum")
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], WHITE.stroke_width(2)));
-    if let Some(&(x, s, v)) = argmax.iter().max_by(|a, b| a.2.total_cmp(&b.2)) {
-        chart.draw_series([Circle::new((x, s), 6, RED.filled())])?;
-        let s_end = ss[ss.len() - 1];
-        chart.draw_series([Text::new(
-            format!(
-                "max {v:.3} m at {s_label} = {s:.3} (s/l = {:.3})",
-                s / s_end
-            ),
-            (x, s),
-            (FONT, 16).into_font().color(&RED),
-        )])?;
+    if let Some((x, s, _)) = best {
+        chart
+            .draw_series([Circle::new((x, s), 6, RED.filled())])?
+            .label("largest amplitude")
+            .legend(|(x, y)| Circle::new((x + 10, y), 5, RED.filled()));
     }
     chart
         .configure_series_labels()

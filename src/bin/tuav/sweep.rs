@@ -242,7 +242,7 @@ fn write_bifurcation(
     results: &[RunResult],
     transient: f64,
 ) -> Result<(), CliError> {
-    let parameter = &axes[0].name;
+    let parameter = plot::axis_label(&axes[0].name, crate::case::unit_of(&axes[0].name));
     let panels: Vec<(String, String, Vec<(f64, f64)>)> = BIFURCATION_SIGNALS
         .iter()
         .enumerate()
@@ -259,5 +259,5 @@ fn write_bifurcation(
             )
         })
         .collect();
-    plot::bifurcation(path, parameter, &panels)
+    plot::bifurcation(path, &parameter, &panels)
 }
