@@ -214,28 +214,35 @@ pub fn print_parameter_table() {
         );
     }
     let op = OperatingPoint::default();
-    println!(
-        "{:<36} {:<8} {:<28} {:>12}  {}",
-        "wind_speed",
-        "m/s",
-        ">= -200 and <= 200",
-        op.wind_speed,
-        "Mean horizontal wind before the gust (input)"
-    );
-    for (i, name) in ROTOR_NAMES.iter().enumerate() {
-        println!(
-            "{:<36} {:<8} {:<28} {:>12}  Speed of rotor {} (input)",
-            name,
+    let range = ">= 0 and <= 100000";
+    let inputs = [
+        (
+            "wind_speed",
+            "m/s",
+            ">= -200 and <= 200",
+            op.wind_speed,
+            "Mean horizontal wind before the gust (input)".to_string(),
+        ),
+        (
+            "rotor_speed",
             "rad/s",
-            ">= 0 and <= 100000",
+            range,
+            op.rotor_speeds[0],
+            "All four rotor speeds at once".to_string(),
+        ),
+    ];
+    let rotors = ROTOR_NAMES.iter().enumerate().map(|(i, name)| {
+        (
+            *name,
+            "rad/s",
+            range,
             op.rotor_speeds[i],
-            i + 1
-        );
+            format!("Speed of rotor {} (input)", i + 1),
+        )
+    });
+    for (name, unit, allowed, default, description) in inputs.into_iter().chain(rotors) {
+        println!("{name:<36} {unit:<8} {allowed:<28} {default:>12}  {description}");
     }
-    println!(
-        "{:<36} {:<8} {:<28} {:>12}  All four rotor speeds at once",
-        "rotor_speed", "rad/s", ">= 0 and <= 100000", op.rotor_speeds[0]
-    );
 }
 
 #[cfg(test)]

@@ -52,7 +52,7 @@ fn range_values(name: &str, spec: &str) -> Result<Vec<f64>, CliError> {
         *slot = parse_value(name, part.trim())?;
     }
     let [start, stop, step] = numbers;
-    if !(step > 0.0) || !(stop >= start) || !start.is_finite() || !stop.is_finite() {
+    if !start.is_finite() || !stop.is_finite() || !step.is_finite() || step <= 0.0 || stop < start {
         return Err(bad());
     }
     // Count the points with a tolerance so that 100:280:1 has 181 and 0:5:0.1 has 51.

@@ -11,7 +11,10 @@ use tethered_uav_fmu::model::StaticSummary;
 const STATS: [&str; 5] = ["min", "max", "mean", "range", "freq"];
 
 /// The static-state fields, named as the FMU's calculated parameters.
-const STATIC_FIELDS: [(&str, fn(&StaticSummary) -> f64); 10] = [
+/// A static-state field: its name and how to read it.
+type StaticField = (&'static str, fn(&StaticSummary) -> f64);
+
+const STATIC_FIELDS: [StaticField; 10] = [
     ("static_top_tension", |s| s.top_tension),
     ("static_top_angle", |s| s.top_angle),
     ("static_bottom_tension", |s| s.bottom_tension),

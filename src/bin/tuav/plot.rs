@@ -180,17 +180,30 @@ pub fn xy_path(path: &Path, x: &[f64], y: &[f64], start: (f64, f64)) -> Result<(
     })
 }
 
+/// One panel of a scatter plot: title, y label and the points.
+pub struct ScatterPanel {
+    /// Panel title.
+    pub title: String,
+    /// Label of the vertical axis.
+    pub label: String,
+    /// The points (parameter, value).
+    pub points: Vec<(f64, f64)>,
+}
+
 /// A bifurcation diagram: for each parameter value, the sampled peaks of one or more signals.
-/// `panels` holds (title, y label, points (parameter, peak)).
-pub fn bifurcation(
-    path: &Path,
-    parameter: &str,
-    panels: &[(String, String, Vec<(f64, f64)>)],
-) -> Result<(), CliError> {
+pub fn bifurcation(path: &Path, parameter: &str, panels: &[ScatterPanel]) -> Result<(), CliError> {
     let height = 450 * panels.len().max(1) as u32;
     draw_png(path, (1200, height), |root| {
         let areas = root.split_evenly((panels.len().max(1), 1));
-        for (area, (title, label, points)) in areas.iter().zip(panels) {
+        for (
+            area,
+            ScatterPanel {
+                title,
+                label,
+                points,
+            },
+        ) in areas.iter().zip(panels)
+        {
             let (x0, x1) = padded_range(points.iter().map(|p| p.0));
             let (y0, y1) = padded_range(points.iter().map(|p| p.1));
             let mut chart = ChartBuilder::on(area)

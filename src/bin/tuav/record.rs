@@ -43,10 +43,10 @@ pub fn output_index(name: &str) -> Option<usize> {
 #[derive(Debug, Clone, Copy, Args)]
 pub struct TimeArgs {
     /// Simulated time (s); the gust pulse starts at `gust_start` (0 by default).
-    #[arg(long, default_value_t = 300.0)]
+    #[arg(long, default_value_t = 300.0, allow_negative_numbers = true)]
     pub t_end: f64,
     /// Output (sampling) interval of the time series (s).
-    #[arg(long, default_value_t = 0.05)]
+    #[arg(long, default_value_t = 0.05, allow_negative_numbers = true)]
     pub output_step: f64,
 }
 
@@ -130,7 +130,9 @@ pub fn run(
     });
     let n = time.intervals();
     let mut times = Vec::with_capacity(n + 1);
-    let mut columns = vec![Vec::with_capacity(n + 1); OUTPUT_COUNT];
+    let mut columns: Vec<Vec<f64>> = (0..OUTPUT_COUNT)
+        .map(|_| Vec::with_capacity(n + 1))
+        .collect();
     for k in 0..=n {
         let t = time.sample_time(k);
         if k > 0 {

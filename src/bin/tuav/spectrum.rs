@@ -28,7 +28,7 @@ pub struct Peak {
 /// The amplitude spectrum of `signal` sampled every `dt` seconds. Empty for fewer than 4 samples.
 pub fn amplitude_spectrum(signal: &[f64], dt: f64) -> Spectrum {
     let n = signal.len();
-    if n < 4 || !(dt > 0.0) {
+    if n < 4 || dt.is_nan() || dt <= 0.0 {
         return Spectrum {
             frequencies: Vec::new(),
             amplitudes: Vec::new(),
@@ -66,7 +66,7 @@ pub fn peaks(spectrum: &Spectrum, max_count: usize, relative_threshold: f64) -> 
     }
     let df = spectrum.frequencies[1] - spectrum.frequencies[0];
     let largest = a[1..].iter().cloned().fold(0.0, f64::max);
-    if !(largest > 0.0) {
+    if largest.is_nan() || largest <= 0.0 {
         return Vec::new();
     }
     let mut found: Vec<Peak> = (1..a.len() - 1)

@@ -32,7 +32,7 @@ pub struct Damping {
 pub fn damping_estimate(times: &[f64], x: &[f64], t_from: f64, frequency: f64) -> Option<Damping> {
     let start = times.iter().position(|&t| t >= t_from)?;
     let (t, x) = (&times[start..], &x[start..]);
-    if x.len() < 5 || !(frequency > 0.0) {
+    if x.len() < 5 || frequency.is_nan() || frequency <= 0.0 {
         return None;
     }
     let mean = x.iter().sum::<f64>() / x.len() as f64;
@@ -57,7 +57,7 @@ pub fn damping_estimate(times: &[f64], x: &[f64], t_from: f64, frequency: f64) -
     let (num, den) = points.iter().fold((0.0, 0.0), |(a, b), &(t, y)| {
         (a + (t - mt) * (y - my), b + (t - mt) * (t - mt))
     });
-    if !(den > 0.0) {
+    if den.is_nan() || den <= 0.0 {
         return None;
     }
     let decay_rate = -num / den;

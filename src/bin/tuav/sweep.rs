@@ -243,7 +243,7 @@ fn write_bifurcation(
     transient: f64,
 ) -> Result<(), CliError> {
     let parameter = plot::axis_label(&axes[0].name, crate::case::unit_of(&axes[0].name));
-    let panels: Vec<(String, String, Vec<(f64, f64)>)> = BIFURCATION_SIGNALS
+    let panels: Vec<plot::ScatterPanel> = BIFURCATION_SIGNALS
         .iter()
         .enumerate()
         .map(|(k, signal)| {
@@ -252,11 +252,11 @@ fn write_bifurcation(
                 .zip(results)
                 .flat_map(|(point, r)| r.peaks[k].iter().map(move |&(_, v)| (point[0], v)))
                 .collect();
-            (
-                format!("maxima of {signal} after t = {transient} s"),
-                format!("{signal} (m)"),
-                samples,
-            )
+            plot::ScatterPanel {
+                title: format!("maxima of {signal} after t = {transient} s"),
+                label: format!("{signal} (m)"),
+                points: samples,
+            }
         })
         .collect();
     plot::bifurcation(path, &parameter, &panels)
