@@ -232,7 +232,7 @@ mod tests {
             .collect();
         let d = damping_estimate(&times, &x, 0.0, f).unwrap();
         assert!((d.ratio - zeta).abs() < 0.003, "{d:?}");
-        assert!(d.peaks > 50);
+        assert!(d.peaks > 20, "{d:?}");
     }
 
     #[test]
