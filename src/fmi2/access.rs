@@ -1,0 +1,308 @@
+//! `fmi2Get*`/`fmi2Set*` and the derivative functions: value-reference lookup, causality and
+//! variability rules, range checks, then dispatch to the model through the table's key.
+//!
+//! A set call is all or nothing: every value is checked before the first one is written, so a
+//! rejected call leaves every previous value in place.
+
+use super::instance::{CallError, CallResult, Instance};
+use super::model_interface::FmuModel;
+use super::state_machine::MachineState;
+use super::types::{fmi2Status, fmi2ValueReference};
+use super::variables::{Causality, Variability, Variable, VariableType};
+
+/// The base type a function reads or writes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Access {
+    /// `fmi2*Real`.
+    Real,
+    /// `fmi2*Integer` (also enumerations).
+    Integer,
+    /// `fmi2*Boolean`.
+    Boolean,
+    /// `fmi2*String`.
+    String,
+}
+
+impl Access {
+    fn matches(self, kind: &VariableType) -> bool {
+        match self {
+            Access::Real => kind.is_real(),
+            Access::Integer => kind.is_integer(),
+            Access::Boolean => kind.is_boolean(),
+            Access::String => false,
+        }
+    }
+}
+
+/// Finds the variable of base type `access` with value reference `vr`.
+pub fn lookup<K>(
+    table: &'static [Variable<K>],
+    vr: fmi2ValueReference,
+    access: Access,
+) -> Result<&'static Variable<K>, CallError> {
+    table
+        .iter()
+        .find(|v| v.value_reference == vr && access.matches(&v.kind))
+        .ok_or_else(|| {
+            CallError::error(format!(
+                "value reference {vr} is not a {access:?} variable of this FMU"
+            ))
+        })
+}
+
+impl<M: FmuModel> Instance<M> {
+    fn variable(
+        &self,
+        vr: fmi2ValueReference,
+        access: Access,
+    ) -> Result<&'static Variable<M::Key>, CallError> {
+        lookup(M::variables(), vr, access)
+    }
+
+    /// Checks that `variable` may be set in the current state (FMI 2.0 section 4.2.4 and the
+    /// causality/variability rules).
+    fn check_settable(&self, variable: &Variable<M::Key>) -> Result<(), CallError> {
+        let state = self.state();
+        let before_init = matches!(
+            state,
+            MachineState::Instantiated | MachineState::InitializationMode
+        );
+        let ok = match variable.causality {
+            Causality::Input => true,
+            Causality::Parameter => before_init || variable.variability == Variability::Tunable,
+            Causality::Output | Causality::CalculatedParameter => false,
+        };
+        if ok {
+            Ok(())
+        } else {
+            let why = match variable.causality {
+                Causality::Output => "it is an output".to_string(),
+                Causality::CalculatedParameter => "it is a calculated parameter".to_string(),
+                _ => format!(
+                    "it is a fixed parameter and the instance is in state '{}'",
+                    state.name()
+                ),
+            };
+            Err(CallError::error(format!(
+                "{} (value reference {}) cannot be set: {why}",
+                variable.name, variable.value_reference
+            )))
+        }
+    }
+
+    /// `fmi2GetReal`.
+    pub fn get_real(&mut self, vrs: &[fmi2ValueReference], values: &mut [f64]) -> CallResult {
+        for (vr, out) in vrs.iter().zip(values.iter_mut()) {
+            let v = self.variable(*vr, Access::Real)?;
+            *out = self.core.model.get_real(v.key).map_err(CallError::error)?;
+        }
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2GetInteger` (also enumerations).
+    pub fn get_integer(&mut self, vrs: &[fmi2ValueReference], values: &mut [i32]) -> CallResult {
+        for (vr, out) in vrs.iter().zip(values.iter_mut()) {
+            let v = self.variable(*vr, Access::Integer)?;
+            *out = self
+                .core
+                .model
+                .get_integer(v.key)
+                .map_err(CallError::error)?;
+        }
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2GetBoolean`.
+    pub fn get_boolean(&mut self, vrs: &[fmi2ValueReference], values: &mut [i32]) -> CallResult {
+        for (vr, out) in vrs.iter().zip(values.iter_mut()) {
+            let v = self.variable(*vr, Access::Boolean)?;
+            *out = self
+                .core
+                .model
+                .get_boolean(v.key)
+                .map_err(CallError::error)? as i32;
+        }
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2SetReal`: all values checked (settable, finite, in range) before any is written.
+    pub fn set_real(&mut self, vrs: &[fmi2ValueReference], values: &[f64]) -> CallResult {
+        let mut checked = Vec::with_capacity(vrs.len());
+        for (vr, value) in vrs.iter().zip(values) {
+            let v = self.variable(*vr, Access::Real)?;
+            self.check_settable(v)?;
+            v.check_real(*value).map_err(CallError::error)?;
+            checked.push((v, *value));
+        }
+        for (v, value) in checked {
+            self.core
+                .model
+                .set_real(v.key, value)
+                .map_err(CallError::error)?;
+        }
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2SetInteger` (also enumerations).
+    pub fn set_integer(&mut self, vrs: &[fmi2ValueReference], values: &[i32]) -> CallResult {
+        let mut checked = Vec::with_capacity(vrs.len());
+        for (vr, value) in vrs.iter().zip(values) {
+            let v = self.variable(*vr, Access::Integer)?;
+            self.check_settable(v)?;
+            v.check_integer(*value).map_err(CallError::error)?;
+            checked.push((v, *value));
+        }
+        for (v, value) in checked {
+            self.core
+                .model
+                .set_integer(v.key, value)
+                .map_err(CallError::error)?;
+        }
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2SetBoolean`: any value other than fmi2False (0) or fmi2True (1) is refused.
+    pub fn set_boolean(&mut self, vrs: &[fmi2ValueReference], values: &[i32]) -> CallResult {
+        let mut checked = Vec::with_capacity(vrs.len());
+        for (vr, value) in vrs.iter().zip(values) {
+            let v = self.variable(*vr, Access::Boolean)?;
+            self.check_settable(v)?;
+            if *value != 0 && *value != 1 {
+                return Err(CallError::error(format!(
+                    "{} = {value} is not a Boolean: allowed {}",
+                    v.name,
+                    v.allowed_range()
+                )));
+            }
+            checked.push((v, *value == 1));
+        }
+        for (v, value) in checked {
+            self.core
+                .model
+                .set_boolean(v.key, value)
+                .map_err(CallError::error)?;
+        }
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2GetString`/`fmi2SetString`: the FMU has no String variable, so every value reference is
+    /// unknown (an empty call succeeds).
+    pub fn string_access(&self, vrs: &[fmi2ValueReference]) -> CallResult {
+        match vrs.first() {
+            None => Ok(fmi2Status::fmi2OK),
+            Some(vr) => Err(CallError::error(format!(
+                "value reference {vr} is not a String variable of this FMU (it has none)"
+            ))),
+        }
+    }
+
+    /// `fmi2SetRealInputDerivatives`: order 1 for Real inputs, finite values.
+    pub fn set_input_derivatives(
+        &mut self,
+        vrs: &[fmi2ValueReference],
+        orders: &[i32],
+        values: &[f64],
+    ) -> CallResult {
+        let mut checked = Vec::with_capacity(vrs.len());
+        for ((vr, order), value) in vrs.iter().zip(orders).zip(values) {
+            let v = self.variable(*vr, Access::Real)?;
+            if v.causality != Causality::Input {
+                return Err(CallError::error(format!(
+                    "{} is not an input: input derivatives are for inputs only",
+                    v.name
+                )));
+            }
+            if *order != 1 {
+                return Err(CallError::error(format!(
+                    "input derivative of order {order} for {}: this FMU interpolates inputs linearly (order 1 only)",
+                    v.name
+                )));
+            }
+            if !value.is_finite() {
+                return Err(CallError::error(format!(
+                    "input derivative of {} = {value} is not finite",
+                    v.name
+                )));
+            }
+            checked.push((v, *value));
+        }
+        for (v, value) in checked {
+            self.core
+                .model
+                .set_input_derivative(v.key, value)
+                .map_err(CallError::error)?;
+        }
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2GetRealOutputDerivatives`: order 1 for Real outputs.
+    pub fn get_output_derivatives(
+        &mut self,
+        vrs: &[fmi2ValueReference],
+        orders: &[i32],
+        values: &mut [f64],
+    ) -> CallResult {
+        let max = M::info().max_output_derivative_order as i32;
+        for ((vr, order), out) in vrs.iter().zip(orders).zip(values.iter_mut()) {
+            let v = self.variable(*vr, Access::Real)?;
+            if v.causality != Causality::Output {
+                return Err(CallError::error(format!(
+                    "{} is not an output: output derivatives are for outputs only",
+                    v.name
+                )));
+            }
+            if *order < 1 || *order > max {
+                return Err(CallError::error(format!(
+                    "output derivative of order {order} for {}: orders 1 ..= {max} are provided",
+                    v.name
+                )));
+            }
+            *out = self
+                .core
+                .model
+                .output_derivative(v.key)
+                .map_err(CallError::error)?;
+        }
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2GetDirectionalDerivative`: unknowns are Real outputs, knowns Real inputs.
+    pub fn directional_derivative(
+        &mut self,
+        unknowns: &[fmi2ValueReference],
+        knowns: &[fmi2ValueReference],
+        seed: &[f64],
+        result: &mut [f64],
+    ) -> CallResult {
+        let mut unknown_keys = Vec::with_capacity(unknowns.len());
+        for vr in unknowns {
+            let v = self.variable(*vr, Access::Real)?;
+            if v.causality != Causality::Output {
+                return Err(CallError::error(format!(
+                    "directional derivative of {}: unknowns must be Real outputs",
+                    v.name
+                )));
+            }
+            unknown_keys.push(v.key);
+        }
+        let mut known_keys = Vec::with_capacity(knowns.len());
+        for vr in knowns {
+            let v = self.variable(*vr, Access::Real)?;
+            if v.causality != Causality::Input {
+                return Err(CallError::error(format!(
+                    "directional derivative with respect to {}: knowns must be Real inputs",
+                    v.name
+                )));
+            }
+            known_keys.push(v.key);
+        }
+        if let Some(s) = seed.iter().find(|s| !s.is_finite()) {
+            return Err(CallError::error(format!("seed value {s} is not finite")));
+        }
+        self.core
+            .model
+            .directional_derivative(&unknown_keys, &known_keys, seed, result)
+            .map_err(CallError::error)?;
+        Ok(fmi2Status::fmi2OK)
+    }
+}

@@ -1,0 +1,131 @@
+//! FMU states: owned snapshots of an instance's [`Core`], and their portable serialization.
+//!
+//! The handle given to the master is the address of a boxed snapshot the instance keeps in its own
+//! table; a handle is looked up there before use, so a foreign, stale or freed handle is refused
+//! (never dereferenced), and every snapshot the master forgets is freed with the instance.
+
+use super::instance::{CallError, CallResult, Core, Instance};
+use super::model_interface::FmuModel;
+use super::serialization::{frame, unframe, ByteReader, ByteWriter};
+use super::state_machine::MachineState;
+use super::types::{fmi2FMUstate, fmi2Status};
+
+impl<M: FmuModel> Core<M> {
+    /// The serialized payload: the shell's fields, then the model's.
+    pub fn write(&self, out: &mut ByteWriter) {
+        out.u8(self.state as u8);
+        out.f64(self.start_time);
+        out.bool(self.stop_time.is_some());
+        out.f64(self.stop_time.unwrap_or(0.0));
+        out.f64(self.time);
+        out.f64(self.last_successful_time);
+        out.bool(self.terminated);
+        self.model.serialize(out);
+    }
+
+    /// Inverse of [`Core::write`], rejecting any inconsistent value.
+    pub fn read(input: &mut ByteReader<'_>) -> Result<Self, String> {
+        let state = input.u8()?;
+        let state = MachineState::from_u8(state)
+            .filter(|s| *s != MachineState::Fatal)
+            .ok_or_else(|| format!("serialized FMU state corrupted: machine state {state}"))?;
+        let start_time = input.finite_f64("start time")?;
+        let has_stop = input.bool()?;
+        let stop = input.finite_f64("stop time")?;
+        let time = input.finite_f64("time")?;
+        let last_successful_time = input.finite_f64("last successful time")?;
+        let terminated = input.bool()?;
+        let model = M::deserialize(input)?;
+        Ok(Core {
+            state,
+            start_time,
+            stop_time: has_stop.then_some(stop),
+            time,
+            last_successful_time,
+            terminated,
+            model,
+        })
+    }
+}
+
+impl<M: FmuModel> Instance<M> {
+    fn snapshot(&self, handle: fmi2FMUstate) -> Result<&Core<M>, CallError> {
+        self.snapshots
+            .get(&(handle as usize))
+            .map(|b| &**b)
+            .ok_or_else(|| {
+                CallError::error(format!(
+                    "FMU state {handle:p} was not created by this instance or was already freed"
+                ))
+            })
+    }
+
+    /// Stores `core` in `*slot`: reuses the snapshot `*slot` names if it is one of ours, else
+    /// allocates a new one.
+    fn store(&mut self, slot: &mut fmi2FMUstate, core: Core<M>) -> CallResult {
+        if !slot.is_null() {
+            let existing = self.snapshots.get_mut(&(*slot as usize)).ok_or_else(|| {
+                CallError::error(format!(
+                    "FMU state {:p} passed for reuse was not created by this instance",
+                    *slot
+                ))
+            })?;
+            **existing = core;
+            return Ok(fmi2Status::fmi2OK);
+        }
+        let mut boxed = Box::new(core);
+        let handle = &mut *boxed as *mut Core<M> as fmi2FMUstate;
+        self.snapshots.insert(handle as usize, boxed);
+        *slot = handle;
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2GetFMUstate`.
+    pub fn get_fmu_state(&mut self, slot: &mut fmi2FMUstate) -> CallResult {
+        let core = self.core.clone();
+        self.store(slot, core)?;
+        self.event(&format!(
+            "FMU state saved at t = {} s ({} alive)",
+            self.core.time,
+            self.snapshots.len()
+        ));
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2SetFMUstate`: the instance becomes the snapshot, machine state included.
+    pub fn set_fmu_state(&mut self, handle: fmi2FMUstate) -> CallResult {
+        let core = self.snapshot(handle)?.clone();
+        self.core = core;
+        self.event(&format!("FMU state restored to t = {} s", self.core.time));
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2FreeFMUstate`: a NULL handle is a no-op; the slot is set to NULL.
+    pub fn free_fmu_state(&mut self, slot: &mut fmi2FMUstate) -> CallResult {
+        if slot.is_null() {
+            return Ok(fmi2Status::fmi2OK);
+        }
+        self.snapshot(*slot)?;
+        self.snapshots.remove(&(*slot as usize));
+        *slot = std::ptr::null_mut();
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// The framed bytes of a snapshot.
+    pub fn serialized(&self, handle: fmi2FMUstate) -> Result<Vec<u8>, CallError> {
+        let core = self.snapshot(handle)?;
+        let mut payload = ByteWriter::new();
+        core.write(&mut payload);
+        Ok(frame(M::guid(), &payload.into_bytes()))
+    }
+
+    /// `fmi2DeSerializeFMUstate`: checks header, version, GUID, length and checksum, then every
+    /// value, before a snapshot is created.
+    pub fn deserialize_fmu_state(&mut self, bytes: &[u8], slot: &mut fmi2FMUstate) -> CallResult {
+        let payload = unframe(M::guid(), bytes).map_err(CallError::error)?;
+        let mut reader = ByteReader::new(payload);
+        let core = Core::read(&mut reader).map_err(CallError::error)?;
+        reader.finish().map_err(CallError::error)?;
+        self.store(slot, core)
+    }
+}

@@ -1,0 +1,243 @@
+//! `modelDescription.xml`, generated from a model's [`ModelInfo`] and variable table, and its GUID
+//! (the SHA-256 of the description written with a zero GUID).
+
+use super::logging::LOG_CATEGORIES;
+use super::model_interface::{FmuModel, ModelInfo};
+use super::units::{base_unit, base_unit_attributes};
+use super::variables::{Causality, Dependency, Variable, VariableType};
+use sha2::{Digest, Sha256};
+use std::collections::BTreeSet;
+use std::fmt::Write;
+
+const ZERO_GUID: &str = "{00000000-0000-0000-0000-000000000000}";
+
+/// Escapes text for an XML attribute.
+pub fn xml_escape(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&apos;"),
+            c if (c as u32) < 0x20 => {
+                let _ = write!(out, "&#{};", c as u32);
+            }
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// A real number as XML writes it (shortest round-trip form).
+pub fn xml_real(v: f64) -> String {
+    format!("{v:?}")
+}
+
+fn units_used<K>(variables: &[Variable<K>]) -> BTreeSet<&'static str> {
+    variables
+        .iter()
+        .filter_map(|v| match &v.kind {
+            VariableType::Real { unit, .. } => *unit,
+            _ => None,
+        })
+        .collect()
+}
+
+fn index_of<K>(variables: &[Variable<K>], name: &str) -> usize {
+    1 + variables
+        .iter()
+        .position(|v| v.name == name)
+        .unwrap_or_else(|| panic!("dependency on unknown variable '{name}'"))
+}
+
+fn unknown_element<K>(variables: &[Variable<K>], index: usize, deps: &[Dependency]) -> String {
+    let mut pairs: Vec<(usize, &str)> = deps
+        .iter()
+        .map(|d| (index_of(variables, d.name), d.kind))
+        .collect();
+    pairs.sort();
+    let indices: Vec<String> = pairs.iter().map(|(i, _)| i.to_string()).collect();
+    let kinds: Vec<&str> = pairs.iter().map(|(_, k)| *k).collect();
+    format!(
+        "      <Unknown index=\"{index}\" dependencies=\"{}\" dependenciesKind=\"{}\"/>\n",
+        indices.join(" "),
+        kinds.join(" ")
+    )
+}
+
+fn scalar_variable<K>(v: &Variable<K>) -> String {
+    let mut s = format!(
+        "    <ScalarVariable name=\"{}\" valueReference=\"{}\" description=\"{}\" causality=\"{}\" variability=\"{}\"",
+        xml_escape(v.name),
+        v.value_reference,
+        xml_escape(&v.description),
+        v.causality.as_str(),
+        v.variability.as_str()
+    );
+    if let Some(initial) = v.initial {
+        let _ = write!(s, " initial=\"{}\"", initial.as_str());
+    }
+    s.push_str(">\n      ");
+    match &v.kind {
+        VariableType::Real {
+            unit,
+            min,
+            max,
+            start,
+            ..
+        } => {
+            s.push_str("<Real");
+            if let Some(u) = unit {
+                let _ = write!(s, " unit=\"{}\"", xml_escape(u));
+            }
+            if min.is_finite() {
+                let _ = write!(s, " min=\"{}\"", xml_real(*min));
+            }
+            if max.is_finite() {
+                let _ = write!(s, " max=\"{}\"", xml_real(*max));
+            }
+            if let Some(x) = start {
+                let _ = write!(s, " start=\"{}\"", xml_real(*x));
+            }
+        }
+        VariableType::Integer { min, max, start } => {
+            let _ = write!(s, "<Integer min=\"{min}\" max=\"{max}\"");
+            if let Some(x) = start {
+                let _ = write!(s, " start=\"{x}\"");
+            }
+        }
+        VariableType::Boolean { start } => {
+            s.push_str("<Boolean");
+            if let Some(x) = start {
+                let _ = write!(s, " start=\"{x}\"");
+            }
+        }
+        VariableType::Enumeration {
+            type_name, start, ..
+        } => {
+            let _ = write!(s, "<Enumeration declaredType=\"{type_name}\"");
+            if let Some(x) = start {
+                let _ = write!(s, " start=\"{x}\"");
+            }
+        }
+    }
+    s.push_str("/>\n    </ScalarVariable>\n");
+    s
+}
+
+fn description_with_guid<K>(info: &ModelInfo, variables: &[Variable<K>], guid: &str) -> String {
+    let mut x = String::new();
+    x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    let _ = writeln!(
+        x,
+        "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"{}\" guid=\"{guid}\" description=\"{}\" version=\"{}\" generationTool=\"tethered-uav-fmu {}\" variableNamingConvention=\"flat\" numberOfEventIndicators=\"0\">",
+        xml_escape(info.model_name),
+        xml_escape(info.description),
+        xml_escape(info.version),
+        env!("CARGO_PKG_VERSION")
+    );
+    let _ = writeln!(
+        x,
+        "  <CoSimulation modelIdentifier=\"{}\" needsExecutionTool=\"false\" canHandleVariableCommunicationStepSize=\"true\" canInterpolateInputs=\"{}\" maxOutputDerivativeOrder=\"{}\" canRunAsynchronuously=\"false\" canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"true\" providesDirectionalDerivative=\"{}\"/>",
+        info.model_identifier,
+        info.can_interpolate_inputs,
+        info.max_output_derivative_order,
+        info.provides_directional_derivative
+    );
+    x.push_str("  <UnitDefinitions>\n");
+    for unit in units_used(variables) {
+        let exps = base_unit(unit)
+            .unwrap_or_else(|| panic!("unit '{unit}' is missing from fmi2::units::UNITS"));
+        let _ = writeln!(
+            x,
+            "    <Unit name=\"{}\">\n      <BaseUnit {}/>\n    </Unit>",
+            xml_escape(unit),
+            base_unit_attributes(exps)
+        );
+    }
+    x.push_str("  </UnitDefinitions>\n");
+    let mut enums: Vec<(&str, &[(&str, &str)])> = Vec::new();
+    for v in variables {
+        if let VariableType::Enumeration {
+            type_name, items, ..
+        } = &v.kind
+        {
+            if !enums.iter().any(|(n, _)| n == type_name) {
+                enums.push((type_name, items));
+            }
+        }
+    }
+    if !enums.is_empty() {
+        x.push_str("  <TypeDefinitions>\n");
+        for (name, items) in enums {
+            let _ = writeln!(x, "    <SimpleType name=\"{name}\">\n      <Enumeration>");
+            for (i, (item, desc)) in items.iter().enumerate() {
+                let _ = writeln!(
+                    x,
+                    "        <Item name=\"{}\" value=\"{}\" description=\"{}\"/>",
+                    xml_escape(item),
+                    i + 1,
+                    xml_escape(desc)
+                );
+            }
+            x.push_str("      </Enumeration>\n    </SimpleType>\n");
+        }
+        x.push_str("  </TypeDefinitions>\n");
+    }
+    x.push_str("  <LogCategories>\n");
+    for (name, desc) in LOG_CATEGORIES {
+        let _ = writeln!(
+            x,
+            "    <Category name=\"{name}\" description=\"{}\"/>",
+            xml_escape(desc)
+        );
+    }
+    x.push_str("  </LogCategories>\n");
+    let _ = writeln!(
+        x,
+        "  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\" stepSize=\"{}\"/>",
+        xml_real(info.default_start_time),
+        xml_real(info.default_stop_time),
+        xml_real(info.default_step_size)
+    );
+    x.push_str("  <ModelVariables>\n");
+    for (i, v) in variables.iter().enumerate() {
+        let _ = writeln!(x, "    <!-- index {} -->", i + 1);
+        x.push_str(&scalar_variable(v));
+    }
+    x.push_str("  </ModelVariables>\n  <ModelStructure>\n    <Outputs>\n");
+    for (i, v) in variables.iter().enumerate() {
+        if v.causality == Causality::Output {
+            x.push_str(&unknown_element(variables, i + 1, &v.output_dependencies));
+        }
+    }
+    x.push_str("    </Outputs>\n    <InitialUnknowns>\n");
+    for (i, v) in variables.iter().enumerate() {
+        if v.is_initial_unknown() {
+            x.push_str(&unknown_element(variables, i + 1, &v.initial_dependencies));
+        }
+    }
+    x.push_str("    </InitialUnknowns>\n  </ModelStructure>\n</fmiModelDescription>\n");
+    x
+}
+
+/// The GUID of a description: SHA-256 of the description with a zero GUID, as `{8-4-4-4-12}` hex.
+pub fn guid_of<K>(info: &ModelInfo, variables: &[Variable<K>]) -> String {
+    let digest = Sha256::digest(description_with_guid(info, variables, ZERO_GUID).as_bytes());
+    let h: String = digest[..16].iter().map(|b| format!("{b:02x}")).collect();
+    format!(
+        "{{{}-{}-{}-{}-{}}}",
+        &h[0..8],
+        &h[8..12],
+        &h[12..16],
+        &h[16..20],
+        &h[20..32]
+    )
+}
+
+/// The complete `modelDescription.xml` of model `M`.
+pub fn model_description<M: FmuModel>() -> String {
+    description_with_guid(M::info(), M::variables(), M::guid())
+}

@@ -1,0 +1,38 @@
+//! The SI units the variable tables use, with their base-unit exponents for `UnitDefinitions`.
+
+/// Exponents of (kg, m, s, rad) for each unit name used by a variable table.
+pub const UNITS: &[(&str, [i8; 4])] = &[
+    ("kg", [1, 0, 0, 0]),
+    ("m", [0, 1, 0, 0]),
+    ("s", [0, 0, 1, 0]),
+    ("rad", [0, 0, 0, 1]),
+    ("m2", [0, 2, 0, 0]),
+    ("kg/m", [1, -1, 0, 0]),
+    ("kg/m3", [1, -3, 0, 0]),
+    ("m/s", [0, 1, -1, 0]),
+    ("m/s2", [0, 1, -2, 0]),
+    ("rad/s", [0, 0, -1, 1]),
+    ("N", [1, 1, -2, 0]),
+    ("N.s", [1, 1, -1, 0]),
+    // k1 of eq (16): thrust per (rad/s)^2, N.s2/rad2.
+    ("N.s2", [1, 1, 0, -2]),
+    ("N/m2", [1, -1, -2, 0]),
+    ("N.s/m2", [1, -1, -1, 0]),
+    ("Pa", [1, -1, -2, 0]),
+];
+
+/// The base-unit exponents of `unit`, if it is defined.
+pub fn base_unit(unit: &str) -> Option<[i8; 4]> {
+    UNITS.iter().find(|(n, _)| *n == unit).map(|(_, e)| *e)
+}
+
+/// The `<BaseUnit .../>` attributes of `unit`, e.g. `kg="1" m="-1"`.
+pub fn base_unit_attributes(exponents: [i8; 4]) -> String {
+    ["kg", "m", "s", "rad"]
+        .iter()
+        .zip(exponents)
+        .filter(|(_, e)| *e != 0)
+        .map(|(n, e)| format!("{n}=\"{e}\""))
+        .collect::<Vec<_>>()
+        .join(" ")
+}

@@ -1,0 +1,257 @@
+//! The generic description of one FMU variable: the rows of a model's variable table.
+//!
+//! A model's table (for the tethered UAV: [`crate::fmi2::tethered_uav::variable_table`]) is the single
+//! source of truth for value references, names, causality, variability, initial, units, start values,
+//! descriptions, `fmi2Get*`/`fmi2Set*` dispatch (the `key`) and the `ModelStructure` dependencies.
+
+/// FMI 2.0 causality.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    /// An independent parameter set by the master.
+    Parameter,
+    /// A value computed at initialization from the parameters (and the start inputs).
+    CalculatedParameter,
+    /// Set by the master at communication points.
+    Input,
+    /// Computed by the FMU.
+    Output,
+}
+
+impl Causality {
+    /// The attribute value in `modelDescription.xml`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Causality::Parameter => "parameter",
+            Causality::CalculatedParameter => "calculatedParameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+        }
+    }
+}
+
+/// FMI 2.0 variability.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Variability {
+    /// Set before initialization, constant afterwards.
+    Fixed,
+    /// May be changed at communication points.
+    Tunable,
+    /// Changes only at discrete instants (Booleans and integers that vary).
+    Discrete,
+    /// Varies continuously in time (Reals only).
+    Continuous,
+}
+
+impl Variability {
+    /// The attribute value in `modelDescription.xml`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Variability::Fixed => "fixed",
+            Variability::Tunable => "tunable",
+            Variability::Discrete => "discrete",
+            Variability::Continuous => "continuous",
+        }
+    }
+}
+
+/// FMI 2.0 `initial` attribute.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Initial {
+    /// The start value is the value.
+    Exact,
+    /// Computed at initialization.
+    Calculated,
+}
+
+impl Initial {
+    /// The attribute value in `modelDescription.xml`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Initial::Exact => "exact",
+            Initial::Calculated => "calculated",
+        }
+    }
+}
+
+/// The base type, with its type-specific attributes.
+#[derive(Debug, Clone, PartialEq)]
+pub enum VariableType {
+    /// `fmi2Real`, accessed with `fmi2GetReal`/`fmi2SetReal`.
+    Real {
+        /// SI unit (a name defined in `UnitDefinitions`), or `None` for a plain number.
+        unit: Option<&'static str>,
+        /// Smallest allowed value (`-inf`: none).
+        min: f64,
+        /// Largest allowed value (`inf`: none).
+        max: f64,
+        /// Whether `min` itself is excluded (not expressible in XML; enforced on set).
+        min_exclusive: bool,
+        /// Start value (only for variables with a start).
+        start: Option<f64>,
+    },
+    /// `fmi2Integer`.
+    Integer {
+        /// Smallest allowed value.
+        min: i32,
+        /// Largest allowed value.
+        max: i32,
+        /// Start value.
+        start: Option<i32>,
+    },
+    /// `fmi2Boolean`.
+    Boolean {
+        /// Start value.
+        start: Option<bool>,
+    },
+    /// An enumeration, accessed with `fmi2GetInteger`/`fmi2SetInteger` (items numbered from 1).
+    Enumeration {
+        /// The `SimpleType` name in `TypeDefinitions`.
+        type_name: &'static str,
+        /// Item names and descriptions, values 1, 2, ...
+        items: &'static [(&'static str, &'static str)],
+        /// Start value.
+        start: Option<i32>,
+    },
+}
+
+impl VariableType {
+    /// Whether the variable is read and written with the `fmi2*Real` functions.
+    pub fn is_real(&self) -> bool {
+        matches!(self, VariableType::Real { .. })
+    }
+    /// Whether the variable is read and written with the `fmi2*Integer` functions.
+    pub fn is_integer(&self) -> bool {
+        matches!(
+            self,
+            VariableType::Integer { .. } | VariableType::Enumeration { .. }
+        )
+    }
+    /// Whether the variable is read and written with the `fmi2*Boolean` functions.
+    pub fn is_boolean(&self) -> bool {
+        matches!(self, VariableType::Boolean { .. })
+    }
+}
+
+/// A variable an output or initial unknown depends on, by name, with the kind of dependency.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Dependency {
+    /// Name of the known (an input or a parameter).
+    pub name: &'static str,
+    /// `dependenciesKind` for FMI 2.0 Co-Simulation: `dependent`, `fixed`, `tunable`, ...
+    pub kind: &'static str,
+}
+
+/// One row of a model's variable table. `K` is the model's own key for `fmi2Get*`/`fmi2Set*`
+/// dispatch.
+#[derive(Debug, Clone)]
+pub struct Variable<K> {
+    /// Value reference, unique over the table.
+    pub value_reference: u32,
+    /// Variable name.
+    pub name: &'static str,
+    /// Human-readable description (with the paper's symbol where there is one).
+    pub description: String,
+    /// Causality.
+    pub causality: Causality,
+    /// Variability.
+    pub variability: Variability,
+    /// `initial` attribute, when it is not the default for the causality/variability.
+    pub initial: Option<Initial>,
+    /// Base type and type attributes.
+    pub kind: VariableType,
+    /// For outputs: the inputs they depend on at a communication point (direct feed-through).
+    /// Empty: depends on the state only.
+    pub output_dependencies: Vec<Dependency>,
+    /// For initial unknowns: the knowns (inputs, parameters) their initial value depends on.
+    pub initial_dependencies: Vec<Dependency>,
+    /// The model's dispatch key.
+    pub key: K,
+}
+
+impl<K> Variable<K> {
+    /// Whether the variable is an initial unknown (listed in `ModelStructure/InitialUnknowns`).
+    pub fn is_initial_unknown(&self) -> bool {
+        matches!(
+            self.causality,
+            Causality::Output | Causality::CalculatedParameter
+        ) && self.initial != Some(Initial::Exact)
+    }
+
+    /// The allowed range of a Real or Integer variable as text, for error messages.
+    pub fn allowed_range(&self) -> String {
+        match &self.kind {
+            VariableType::Real {
+                min,
+                max,
+                min_exclusive,
+                ..
+            } => {
+                let lo = if *min_exclusive { ">" } else { ">=" };
+                match (min.is_finite(), max.is_finite()) {
+                    (true, true) => format!("{lo} {min} and <= {max}"),
+                    (true, false) => format!("{lo} {min}"),
+                    (false, true) => format!("<= {max}"),
+                    (false, false) => "any finite value".to_string(),
+                }
+            }
+            VariableType::Integer { min, max, .. } => format!(">= {min} and <= {max}"),
+            VariableType::Enumeration { items, .. } => items
+                .iter()
+                .enumerate()
+                .map(|(i, (n, _))| format!("{} ({n})", i + 1))
+                .collect::<Vec<_>>()
+                .join(", "),
+            VariableType::Boolean { .. } => "fmi2True or fmi2False".to_string(),
+        }
+    }
+
+    /// Checks a Real value against the type's range (finite, within min/max).
+    pub fn check_real(&self, value: f64) -> Result<(), String> {
+        let ok = match &self.kind {
+            VariableType::Real {
+                min,
+                max,
+                min_exclusive,
+                ..
+            } => {
+                value.is_finite()
+                    && (if *min_exclusive {
+                        value > *min
+                    } else {
+                        value >= *min
+                    })
+                    && value <= *max
+            }
+            _ => false,
+        };
+        if ok {
+            Ok(())
+        } else {
+            Err(self.range_message(&format!("{value}")))
+        }
+    }
+
+    /// Checks an Integer or Enumeration value against the range.
+    pub fn check_integer(&self, value: i32) -> Result<(), String> {
+        let ok = match &self.kind {
+            VariableType::Integer { min, max, .. } => (*min..=*max).contains(&value),
+            VariableType::Enumeration { items, .. } => {
+                value >= 1 && (value as usize) <= items.len()
+            }
+            _ => false,
+        };
+        if ok {
+            Ok(())
+        } else {
+            Err(self.range_message(&format!("{value}")))
+        }
+    }
+
+    fn range_message(&self, value: &str) -> String {
+        format!(
+            "{} = {value} is out of range: allowed {}",
+            self.name,
+            self.allowed_range()
+        )
+    }
+}
