@@ -36,7 +36,10 @@ fn package(library: &str, output: &str) -> Result<(), Box<dyn std::error::Error>
             tethered_uav_model_description().into_bytes(),
         ),
         ("binaries/linux64/TetheredUAV.so", binary),
-        ("documentation/index.html", documentation_html().into_bytes()),
+        (
+            "documentation/index.html",
+            documentation_html().into_bytes(),
+        ),
     ];
     for (name, bytes) in entries {
         zip.start_file(name, options)?;

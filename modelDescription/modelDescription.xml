@@ -1,0 +1,373 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="TetheredUAV" guid="{98c42e7a-8c5c-02cb-50fe-335d0cea1dea}" description="Tethered quadrotor UAV in transient wind: lumped-mass or Galerkin tether, 1-cos gust" version="0.1.0" generationTool="tethered-uav-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="TetheredUAV" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <UnitDefinitions>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s">
+      <BaseUnit kg="1" m="1" s="-1"/>
+    </Unit>
+    <Unit name="N.s/m2">
+      <BaseUnit kg="1" m="-1" s="-1"/>
+    </Unit>
+    <Unit name="N.s2">
+      <BaseUnit kg="1" m="1" rad="-2"/>
+    </Unit>
+    <Unit name="N/m2">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg/m">
+      <BaseUnit kg="1" m="-1"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="m2">
+      <BaseUnit m="2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="GustMode">
+      <Enumeration>
+        <Item name="single" value="1" description="one 1-cos pulse"/>
+        <Item name="periodic" value="2" description="the pulse repeated with period T"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="TetherModel">
+      <Enumeration>
+        <Item name="lumped" value="1" description="lumped-mass segments with ground contact"/>
+        <Item name="galerkin" value="2" description="the paper&apos;s Galerkin model (no ground, no slack)"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="CableDragLaw">
+      <Enumeration>
+        <Item name="paper" value="1" description="eq (7) as printed: deformed angle, force along e2"/>
+        <Item name="reference" value="2" description="eq (7) with the reference angle theta0"/>
+        <Item name="exact" value="3" description="Morison drag normal to the deformed cable"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="UavDragProjection">
+      <Enumeration>
+        <Item name="consistent" value="1" description="body axis of eqs (12)-(13)"/>
+        <Item name="paper" value="2" description="eq (15) as printed"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Calls that return fmi2Error or fmi2Fatal"/>
+    <Category name="logStatusWarning" description="Calls that return fmi2Warning or fmi2Discard"/>
+    <Category name="logEvents" description="Initialization, steps, resets and FMU-state operations"/>
+    <Category name="logFmiCalls" description="Every fmi2 function call with its arguments"/>
+    <Category name="logAll" description="All of the above"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="120.0" stepSize="0.01"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="wind_speed" valueReference="1" description="Horizontal wind before the built-in gust is added (V bar)" causality="input" variability="continuous">
+      <Real unit="m/s" min="-200.0" max="200.0" start="5.0"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="rotor_speed_1" valueReference="2" description="Speed of rotor 1 (Omega_1, eq 16)" causality="input" variability="continuous">
+      <Real unit="rad/s" min="0.0" max="100000.0" start="482.0"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="rotor_speed_2" valueReference="3" description="Speed of rotor 2 (Omega_2, eq 16)" causality="input" variability="continuous">
+      <Real unit="rad/s" min="0.0" max="100000.0" start="482.0"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="rotor_speed_3" valueReference="4" description="Speed of rotor 3 (Omega_3, eq 16)" causality="input" variability="continuous">
+      <Real unit="rad/s" min="0.0" max="100000.0" start="482.0"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="rotor_speed_4" valueReference="5" description="Speed of rotor 4 (Omega_4, eq 16)" causality="input" variability="continuous">
+      <Real unit="rad/s" min="0.0" max="100000.0" start="482.0"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="top_tension" valueReference="101" description="Cable force on the UAV |T(l)| (force method)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="bottom_tension" valueReference="102" description="Cable force on the anchor |T(0)|" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="uav_tangential_displacement" valueReference="103" description="UAV displacement along the static top tangent, u1(l)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="uav_normal_displacement" valueReference="104" description="UAV displacement along the static top normal, u2(l)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="uav_x" valueReference="105" description="UAV horizontal position relative to the anchor (downwind positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="uav_y" valueReference="106" description="UAV height relative to the anchor" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="uav_vx" valueReference="107" description="UAV horizontal velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="uav_vy" valueReference="108" description="UAV vertical velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="lift" valueReference="109" description="Total rotor lift F_L (eq 16)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="uav_drag" valueReference="110" description="Signed UAV drag F_D along the body axis (eq 14)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="total_wind_speed" valueReference="111" description="Total horizontal wind V(t) = wind_speed + gust (eq 26)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="cable_on_ground_length" valueReference="112" description="Length of cable resting on the ground (0 for Galerkin)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="cable_lowest_height" valueReference="113" description="Height of the lowest cable point relative to the anchor" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="cable_slack" valueReference="114" description="Whether some part of the cable carries no tension" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="min_axial_force" valueReference="115" description="Smallest axial force along the cable" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="cable_length" valueReference="201" description="Cable length in the static reference configuration [l (Table 1)]" causality="parameter" variability="fixed">
+      <Real unit="m" min="0.0" max="100000.0" start="200.0"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="cable_diameter" valueReference="202" description="Cable diameter [d (Table 1)]" causality="parameter" variability="fixed">
+      <Real unit="m" min="0.0" max="1.0" start="0.0034"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="cable_linear_density" valueReference="203" description="Cable mass per unit length [rho (Table 1)]" causality="parameter" variability="fixed">
+      <Real unit="kg/m" min="0.0" max="1000.0" start="0.0125"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="cable_elastic_modulus" valueReference="204" description="Cable elastic modulus; EA = E*pi*d^2/4 [E (Table 1)]" causality="parameter" variability="fixed">
+      <Real unit="Pa" min="0.0" max="10000000000000.0" start="1867000000.0"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="cable_normal_drag_coefficient" valueReference="205" description="Cable normal drag coefficient [C_dn (eq 7)]" causality="parameter" variability="fixed">
+      <Real min="0.0" max="10.0" start="1.2"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="cable_tangential_drag_coefficient" valueReference="206" description="Cable tangential drag coefficient (the paper neglects it) [C_dt (eq 6)]" causality="parameter" variability="fixed">
+      <Real min="0.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="air_density" valueReference="207" description="Air density [rho_f (Table 1)]" causality="parameter" variability="fixed">
+      <Real unit="kg/m3" min="0.0" max="100.0" start="1.29"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="uav_mass" valueReference="208" description="UAV mass [m (Table 1)]" causality="parameter" variability="fixed">
+      <Real unit="kg" min="0.0" max="100000.0" start="5.8"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="lift_coefficient" valueReference="209" description="Rotor lift coefficient: hover thrust of one rotor is k_1*Omega^2 [k_1 (eq 16)]" causality="parameter" variability="fixed">
+      <Real unit="N.s2" min="0.0" max="1.0" start="6.134e-5"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="propeller_area" valueReference="210" description="Projected area of one propeller [A (eq 16)]" causality="parameter" variability="fixed">
+      <Real unit="m2" min="0.0" max="100.0" start="0.129"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="uav_drag_area" valueReference="211" description="UAV drag area C_D*S [C_D (eq 14)]" causality="parameter" variability="fixed">
+      <Real unit="m2" min="0.0" max="100.0" start="0.064"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="pitch_angle" valueReference="212" description="UAV pitch angle; lift along (sin phi, cos phi) [phi (Table 1)]" causality="parameter" variability="fixed">
+      <Real unit="rad" min="-1.4" max="1.4" start="0.08726646259971647"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="gravity" valueReference="213" description="Gravitational acceleration [g]" causality="parameter" variability="fixed">
+      <Real unit="m/s2" min="0.0" max="100.0" start="9.81"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="gust_amplitude" valueReference="214" description="Gust amplitude of the 1-cos pulse [V_A (eq 26)]" causality="parameter" variability="tunable">
+      <Real unit="m/s" min="-100.0" max="100.0" start="6.0"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="gust_period" valueReference="215" description="Gust period (pulse duration) [T (eq 26)]" causality="parameter" variability="tunable">
+      <Real unit="s" min="0.0" max="1000000.0" start="6.0"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="gust_start" valueReference="216" description="Time at which the gust pulse starts" causality="parameter" variability="tunable">
+      <Real unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="gust_mode" valueReference="217" description="Single pulse or periodic gust" causality="parameter" variability="tunable">
+      <Enumeration declaredType="GustMode" start="1"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="tether_model" valueReference="218" description="Tether model" causality="parameter" variability="fixed">
+      <Enumeration declaredType="TetherModel" start="1"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="cable_drag_law" valueReference="219" description="Cable normal-drag law of the Galerkin model" causality="parameter" variability="fixed">
+      <Enumeration declaredType="CableDragLaw" start="1"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="uav_drag_projection" valueReference="220" description="Projection of the UAV drag velocity" causality="parameter" variability="fixed">
+      <Enumeration declaredType="UavDragProjection" start="1"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="galerkin_modes" valueReference="221" description="Galerkin modes per direction (paper: 2; converged: &gt;= 8)" causality="parameter" variability="fixed">
+      <Integer min="1" max="64" start="2"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="galerkin_quadrature_points" valueReference="222" description="Gauss-Legendre points along the cable for the Galerkin integrals" causality="parameter" variability="fixed">
+      <Integer min="8" max="1024" start="96"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="lumped_segments" valueReference="223" description="Number of lumped-mass cable segments" causality="parameter" variability="fixed">
+      <Integer min="2" max="2000" start="20"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="lumped_axial_damping" valueReference="224" description="Internal axial damping of the lumped cable (force per unit strain rate)" causality="parameter" variability="fixed">
+      <Real unit="N.s" min="0.0" max="1000000000.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="ground_contact" valueReference="225" description="Whether the ground supports the lumped cable" causality="parameter" variability="fixed">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="ground_stiffness" valueReference="226" description="Ground penalty stiffness per unit cable length" causality="parameter" variability="fixed">
+      <Real unit="N/m2" min="0.0" max="1000000000.0" start="3000.0"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="ground_damping" valueReference="227" description="Ground penalty damping per unit cable length" causality="parameter" variability="fixed">
+      <Real unit="N.s/m2" min="0.0" max="1000000000.0" start="30.0"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="solver_step" valueReference="228" description="Fixed internal integration step [dt]" causality="parameter" variability="fixed">
+      <Real unit="s" min="0.0" max="10.0" start="0.0025"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="allow_unphysical_statics" valueReference="229" description="Accept a static state with the cable or UAV below the anchor" causality="parameter" variability="fixed">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="static_top_tension" valueReference="301" description="Static top tension P(l)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="static_top_angle" valueReference="302" description="Static top angle theta0(l) above +x" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="static_bottom_tension" valueReference="303" description="Static bottom tension P(0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="static_bottom_angle" valueReference="304" description="Static anchor angle theta0(0) above +x" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="static_uav_x" valueReference="305" description="Static UAV position x_l" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="static_uav_y" valueReference="306" description="Static UAV height y_l" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="static_lowest_height" valueReference="307" description="Static height of the lowest cable point" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="static_lowest_s" valueReference="308" description="Arc length of the static lowest cable point" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="static_on_ground_length" valueReference="309" description="Static cable length resting on the ground" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="static_physical" valueReference="310" description="Whether the static state is physical (cable and UAV not below the anchor)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="6" dependencies="1 2 3 4 5" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="7" dependencies="1 2 3 4 5" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="8" dependencies="" dependenciesKind=""/>
+      <Unknown index="9" dependencies="" dependenciesKind=""/>
+      <Unknown index="10" dependencies="" dependenciesKind=""/>
+      <Unknown index="11" dependencies="" dependenciesKind=""/>
+      <Unknown index="12" dependencies="" dependenciesKind=""/>
+      <Unknown index="13" dependencies="" dependenciesKind=""/>
+      <Unknown index="14" dependencies="1 2 3 4 5" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="15" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="16" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="17" dependencies="" dependenciesKind=""/>
+      <Unknown index="18" dependencies="" dependenciesKind=""/>
+      <Unknown index="19" dependencies="" dependenciesKind=""/>
+      <Unknown index="20" dependencies="" dependenciesKind=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="6" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="7" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="8" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="9" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="10" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="11" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="12" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="13" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="14" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="15" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="16" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="17" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="18" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="19" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="20" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 38 39 40 41 42 43 44 45 46 47 49" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 38 39 40 41 42 43 44 45 46 47 49" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 38 39 40 41 42 43 44 45 46 47 49" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 38 39 40 41 42 43 44 45 46 47 49" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 38 39 40 41 42 43 44 45 46 47 49" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 38 39 40 41 42 43 44 45 46 47 49" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 38 39 40 41 42 43 44 45 46 47 49" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 38 39 40 41 42 43 44 45 46 47 49" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="58" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 38 39 40 41 42 43 44 45 46 47 49" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 38 39 40 41 42 43 44 45 46 47 49" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

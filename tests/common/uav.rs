@@ -1,0 +1,112 @@
+//! Tethered-UAV specifics for the harness: value references by name, the GUID, and a configuration
+//! the tether models available in this build can initialize.
+
+use super::{Instance, OK};
+use tethered_uav_fmu::fmi2::variables::VariableType;
+use tethered_uav_fmu::fmi2::{variable_table, FmuModel, TetheredUav};
+use tethered_uav_fmu::model::{build_simulation, OperatingPoint, Parameters, TetherKind};
+
+/// The FMU's GUID.
+pub fn guid() -> &'static str {
+    TetheredUav::guid()
+}
+
+/// The value reference of the variable `name`.
+pub fn vr(name: &str) -> u32 {
+    variable_table()
+        .iter()
+        .find(|v| v.name == name)
+        .unwrap_or_else(|| panic!("no variable {name}"))
+        .value_reference
+}
+
+/// Value references of every Real output, in table order, with their names.
+pub fn real_outputs() -> Vec<(u32, &'static str)> {
+    variable_table()
+        .iter()
+        .filter(|v| v.causality.as_str() == "output" && matches!(v.kind, VariableType::Real { .. }))
+        .map(|v| (v.value_reference, v.name))
+        .collect()
+}
+
+/// Value references of the five inputs.
+pub fn inputs() -> [u32; 5] {
+    [
+        vr("wind_speed"),
+        vr("rotor_speed_1"),
+        vr("rotor_speed_2"),
+        vr("rotor_speed_3"),
+        vr("rotor_speed_4"),
+    ]
+}
+
+/// A configuration (parameter settings beyond the defaults, and inputs) that a tether model of this
+/// build can initialize: the default lumped case, else the Galerkin model at 555 rad/s. `None`
+/// while neither model is implemented yet.
+#[derive(Debug, Clone)]
+pub struct Case {
+    pub params: Parameters,
+    pub op: OperatingPoint,
+}
+
+pub fn runnable_case() -> Option<Case> {
+    let lumped = Case {
+        params: Parameters::default(),
+        op: OperatingPoint::default(),
+    };
+    let galerkin = Case {
+        params: Parameters {
+            tether_model: TetherKind::Galerkin,
+            ..Parameters::default()
+        },
+        op: OperatingPoint {
+            wind_speed: 5.0,
+            rotor_speeds: [555.0; 4],
+        },
+    };
+    for case in [lumped, galerkin] {
+        if build_simulation(&case.params, &case.op, 0.0).is_ok() {
+            return Some(case);
+        }
+    }
+    eprintln!("SKIPPED: no tether model of this build initializes yet");
+    None
+}
+
+impl Case {
+    /// Writes the case's parameters (those differing from the defaults) and inputs.
+    pub fn apply(&self, inst: &Instance) {
+        let defaults = Parameters::default();
+        if self.params.tether_model != defaults.tether_model {
+            assert_eq!(
+                inst.set_integer(&[vr("tether_model")], &[self.params.tether_model as i32]),
+                OK
+            );
+        }
+        for spec in tethered_uav_fmu::model::PARAMETERS {
+            let (v, d) = ((spec.get)(&self.params), (spec.get)(&defaults));
+            if v != d && spec.name != "tether_model" {
+                let r = vr(spec.name);
+                let status = match spec.kind {
+                    tethered_uav_fmu::model::ParamKind::Real { .. } => inst.set_real(&[r], &[v]),
+                    tethered_uav_fmu::model::ParamKind::Boolean => inst.set_boolean(&[r], &[v as i32]),
+                    _ => inst.set_integer(&[r], &[v as i32]),
+                };
+                assert_eq!(status, OK, "{}", spec.name);
+            }
+        }
+        let op = self.op;
+        let u = [op.wind_speed, op.rotor_speeds[0], op.rotor_speeds[1], op.rotor_speeds[2], op.rotor_speeds[3]];
+        assert_eq!(inst.set_real(&inputs(), &u), OK);
+    }
+
+    /// Instantiates, applies the case and initializes at `start` (stop time `stop`).
+    pub fn initialized(&self, fmu: &std::sync::Arc<super::Fmu>, name: &str, start: f64, stop: Option<f64>) -> Instance {
+        let inst = Instance::new(fmu, name, guid());
+        assert_eq!(inst.setup(start, stop), OK);
+        self.apply(&inst);
+        assert_eq!(inst.enter_init(), OK);
+        assert_eq!(inst.exit_init(), OK, "{:?}", inst.take_log());
+        inst
+    }
+}
