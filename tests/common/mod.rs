@@ -30,7 +30,10 @@ pub fn library_path() -> PathBuf {
         return PathBuf::from(p);
     }
     let exe = std::env::current_exe().expect("test executable path");
-    let dir = exe.parent().and_then(Path::parent).expect("target/<profile>");
+    let dir = exe
+        .parent()
+        .and_then(Path::parent)
+        .expect("target/<profile>");
     dir.join("libtethered_uav_fmu.so")
 }
 
@@ -200,10 +203,17 @@ impl Instance {
     }
 
     /// Instantiates; returns the instance (None for NULL) and the log of the attempt.
-    pub fn new_with(fmu: &Arc<Fmu>, o: InstantiateOptions<'_>) -> (Option<Instance>, Vec<LogRecord>) {
+    pub fn new_with(
+        fmu: &Arc<Fmu>,
+        o: InstantiateOptions<'_>,
+    ) -> (Option<Instance>, Vec<LogRecord>) {
         let log: Box<LogSink> = Box::new(Mutex::new(Vec::new()));
         let callbacks = CallbackFunctions {
-            logger: if o.with_logger { logger as *const c_void } else { std::ptr::null() },
+            logger: if o.with_logger {
+                logger as *const c_void
+            } else {
+                std::ptr::null()
+            },
             allocate_memory: std::ptr::null(),
             free_memory: std::ptr::null(),
             step_finished: std::ptr::null(),
@@ -214,13 +224,28 @@ impl Instance {
         let ptr = |s: &Option<CString>| s.as_ref().map_or(std::ptr::null(), |s| s.as_ptr());
         // SAFETY: every pointer is NULL or valid for the call.
         let c = unsafe {
-            (fmu.f.fmi2Instantiate)(ptr(&name), o.fmu_type, ptr(&guid), ptr(&res), &callbacks, 0, o.logging_on as c_int)
+            (fmu.f.fmi2Instantiate)(
+                ptr(&name),
+                o.fmu_type,
+                ptr(&guid),
+                ptr(&res),
+                &callbacks,
+                0,
+                o.logging_on as c_int,
+            )
         };
         let records = log.lock().unwrap().clone();
         if c.is_null() {
             (None, records)
         } else {
-            (Some(Instance { fmu: fmu.clone(), c, log }), records)
+            (
+                Some(Instance {
+                    fmu: fmu.clone(),
+                    c,
+                    log,
+                }),
+                records,
+            )
         }
     }
 
@@ -231,11 +256,24 @@ impl Instance {
 
     /// Whether some logged message contains `text`.
     pub fn logged(&self, text: &str) -> bool {
-        self.log.lock().unwrap().iter().any(|r| r.message.contains(text))
+        self.log
+            .lock()
+            .unwrap()
+            .iter()
+            .any(|r| r.message.contains(text))
     }
 
     pub fn setup(&self, start: f64, stop: Option<f64>) -> Status {
-        unsafe { (self.fmu.f.fmi2SetupExperiment)(self.c, 0, 0.0, start, stop.is_some() as c_int, stop.unwrap_or(0.0)) }
+        unsafe {
+            (self.fmu.f.fmi2SetupExperiment)(
+                self.c,
+                0,
+                0.0,
+                start,
+                stop.is_some() as c_int,
+                stop.unwrap_or(0.0),
+            )
+        }
     }
     pub fn enter_init(&self) -> Status {
         unsafe { (self.fmu.f.fmi2EnterInitializationMode)(self.c) }
@@ -269,7 +307,8 @@ impl Instance {
     }
     pub fn get_integer(&self, vr: &[u32]) -> (Status, Vec<i32>) {
         let mut v = vec![-999; vr.len()];
-        let s = unsafe { (self.fmu.f.fmi2GetInteger)(self.c, vr.as_ptr(), vr.len(), v.as_mut_ptr()) };
+        let s =
+            unsafe { (self.fmu.f.fmi2GetInteger)(self.c, vr.as_ptr(), vr.len(), v.as_mut_ptr()) };
         (s, v)
     }
     pub fn set_boolean(&self, vr: &[u32], v: &[i32]) -> Status {
@@ -277,21 +316,51 @@ impl Instance {
     }
     pub fn get_boolean(&self, vr: &[u32]) -> (Status, Vec<i32>) {
         let mut v = vec![-999; vr.len()];
-        let s = unsafe { (self.fmu.f.fmi2GetBoolean)(self.c, vr.as_ptr(), vr.len(), v.as_mut_ptr()) };
+        let s =
+            unsafe { (self.fmu.f.fmi2GetBoolean)(self.c, vr.as_ptr(), vr.len(), v.as_mut_ptr()) };
         (s, v)
     }
     pub fn set_input_derivatives(&self, vr: &[u32], order: &[i32], v: &[f64]) -> Status {
-        unsafe { (self.fmu.f.fmi2SetRealInputDerivatives)(self.c, vr.as_ptr(), vr.len(), order.as_ptr(), v.as_ptr()) }
+        unsafe {
+            (self.fmu.f.fmi2SetRealInputDerivatives)(
+                self.c,
+                vr.as_ptr(),
+                vr.len(),
+                order.as_ptr(),
+                v.as_ptr(),
+            )
+        }
     }
     pub fn output_derivatives(&self, vr: &[u32], order: &[i32]) -> (Status, Vec<f64>) {
         let mut v = vec![f64::NAN; vr.len()];
-        let s = unsafe { (self.fmu.f.fmi2GetRealOutputDerivatives)(self.c, vr.as_ptr(), vr.len(), order.as_ptr(), v.as_mut_ptr()) };
+        let s = unsafe {
+            (self.fmu.f.fmi2GetRealOutputDerivatives)(
+                self.c,
+                vr.as_ptr(),
+                vr.len(),
+                order.as_ptr(),
+                v.as_mut_ptr(),
+            )
+        };
         (s, v)
     }
-    pub fn directional_derivative(&self, unknown: &[u32], known: &[u32], seed: &[f64]) -> (Status, Vec<f64>) {
+    pub fn directional_derivative(
+        &self,
+        unknown: &[u32],
+        known: &[u32],
+        seed: &[f64],
+    ) -> (Status, Vec<f64>) {
         let mut v = vec![f64::NAN; unknown.len()];
         let s = unsafe {
-            (self.fmu.f.fmi2GetDirectionalDerivative)(self.c, unknown.as_ptr(), unknown.len(), known.as_ptr(), known.len(), seed.as_ptr(), v.as_mut_ptr())
+            (self.fmu.f.fmi2GetDirectionalDerivative)(
+                self.c,
+                unknown.as_ptr(),
+                unknown.len(),
+                known.as_ptr(),
+                known.len(),
+                seed.as_ptr(),
+                v.as_mut_ptr(),
+            )
         };
         (s, v)
     }
@@ -312,11 +381,20 @@ impl Instance {
             return (s, Vec::new());
         }
         let mut buf = vec![0u8; size];
-        let s = unsafe { (self.fmu.f.fmi2SerializeFMUstate)(self.c, state, buf.as_mut_ptr() as *mut c_char, size) };
+        let s = unsafe {
+            (self.fmu.f.fmi2SerializeFMUstate)(self.c, state, buf.as_mut_ptr() as *mut c_char, size)
+        };
         (s, buf)
     }
     pub fn deserialize(&self, bytes: &[u8], state: &mut *mut c_void) -> Status {
-        unsafe { (self.fmu.f.fmi2DeSerializeFMUstate)(self.c, bytes.as_ptr() as *const c_char, bytes.len(), state) }
+        unsafe {
+            (self.fmu.f.fmi2DeSerializeFMUstate)(
+                self.c,
+                bytes.as_ptr() as *const c_char,
+                bytes.len(),
+                state,
+            )
+        }
     }
     pub fn real_status(&self, kind: c_int) -> (Status, f64) {
         let mut v = f64::NAN;
@@ -329,7 +407,10 @@ impl Instance {
         (s, v)
     }
     pub fn set_debug_logging(&self, on: bool, categories: &[&str]) -> Status {
-        let owned: Vec<CString> = categories.iter().map(|c| CString::new(*c).unwrap()).collect();
+        let owned: Vec<CString> = categories
+            .iter()
+            .map(|c| CString::new(*c).unwrap())
+            .collect();
         let ptrs: Vec<*const c_char> = owned.iter().map(|c| c.as_ptr()).collect();
         unsafe { (self.fmu.f.fmi2SetDebugLogging)(self.c, on as c_int, ptrs.len(), ptrs.as_ptr()) }
     }

@@ -89,19 +89,33 @@ impl Case {
                 let r = vr(spec.name);
                 let status = match spec.kind {
                     tethered_uav_fmu::model::ParamKind::Real { .. } => inst.set_real(&[r], &[v]),
-                    tethered_uav_fmu::model::ParamKind::Boolean => inst.set_boolean(&[r], &[v as i32]),
+                    tethered_uav_fmu::model::ParamKind::Boolean => {
+                        inst.set_boolean(&[r], &[v as i32])
+                    }
                     _ => inst.set_integer(&[r], &[v as i32]),
                 };
                 assert_eq!(status, OK, "{}", spec.name);
             }
         }
         let op = self.op;
-        let u = [op.wind_speed, op.rotor_speeds[0], op.rotor_speeds[1], op.rotor_speeds[2], op.rotor_speeds[3]];
+        let u = [
+            op.wind_speed,
+            op.rotor_speeds[0],
+            op.rotor_speeds[1],
+            op.rotor_speeds[2],
+            op.rotor_speeds[3],
+        ];
         assert_eq!(inst.set_real(&inputs(), &u), OK);
     }
 
     /// Instantiates, applies the case and initializes at `start` (stop time `stop`).
-    pub fn initialized(&self, fmu: &std::sync::Arc<super::Fmu>, name: &str, start: f64, stop: Option<f64>) -> Instance {
+    pub fn initialized(
+        &self,
+        fmu: &std::sync::Arc<super::Fmu>,
+        name: &str,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Instance {
         let inst = Instance::new(fmu, name, guid());
         assert_eq!(inst.setup(start, stop), OK);
         self.apply(&inst);
