@@ -152,7 +152,8 @@ fn illegal_call_sequences_are_refused_and_name_function_and_state() {
     let fmu = Fmu::default();
     let inst = Instance::new(&fmu, "seq", guid());
     let mut state: *mut c_void = null_mut();
-    let instantiated_illegal: [(&str, Box<dyn Fn() -> Status>); 7] = [
+    type Call<'a> = (&'static str, Box<dyn Fn() -> Status + 'a>);
+    let instantiated_illegal: [Call; 7] = [
         ("fmi2DoStep", Box::new(|| inst.do_step(0.0, 0.1))),
         ("fmi2ExitInitializationMode", Box::new(|| inst.exit_init())),
         ("fmi2Terminate", Box::new(|| inst.terminate())),
