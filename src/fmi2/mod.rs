@@ -40,3 +40,6 @@ pub use tethered_uav::{variable_table, variables_markdown, TetheredUav};
 pub fn tethered_uav_model_description() -> String {
     model_description::model_description::<TetheredUav>()
 }
+
+#[cfg(test)]
+mod boundary_tests;
