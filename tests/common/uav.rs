@@ -124,3 +124,46 @@ impl Case {
         inst
     }
 }
+
+/// The inputs of a case as the array the FMU takes.
+pub fn input_values(op: &OperatingPoint) -> [f64; 5] {
+    [
+        op.wind_speed,
+        op.rotor_speeds[0],
+        op.rotor_speeds[1],
+        op.rotor_speeds[2],
+        op.rotor_speeds[3],
+    ]
+}
+
+/// All Real outputs of an instance at its current point.
+pub fn outputs_of(inst: &Instance) -> Vec<f64> {
+    let vrs: Vec<u32> = real_outputs().iter().map(|(v, _)| *v).collect();
+    let (status, values) = inst.get_real(&vrs);
+    assert_eq!(status, OK, "{:?}", inst.take_log());
+    values
+}
+
+/// The same Real outputs from the library's own [`tethered_uav_fmu::model::Outputs`].
+pub fn library_outputs(o: &tethered_uav_fmu::model::Outputs) -> Vec<f64> {
+    let all = tethered_uav_fmu::model::output_array(o);
+    let names: Vec<&str> = real_outputs().iter().map(|(_, n)| *n).collect();
+    tethered_uav_fmu::fmi2::tethered_uav::OUTPUTS
+        .iter()
+        .zip(all)
+        .filter(|(spec, _)| names.contains(&spec.name))
+        .map(|(_, v)| v)
+        .collect()
+}
+
+/// Bitwise equality of two output vectors, naming the first difference.
+pub fn assert_bits_equal(a: &[f64], b: &[f64], context: &str) {
+    assert_eq!(a.len(), b.len());
+    for (i, (x, y)) in a.iter().zip(b).enumerate() {
+        assert!(
+            x.to_bits() == y.to_bits(),
+            "{context}: output {} differs: {x:e} vs {y:e}",
+            real_outputs()[i].1
+        );
+    }
+}

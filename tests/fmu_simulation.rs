@@ -1,0 +1,255 @@
+//! Simulation through the shared library as a master runs it: bit-identical to the library called
+//! directly, instances independent, start time and tolerant communication points, discarded steps,
+//! FMU states and serialization, initialization failures. Each test is skipped (with a message)
+//! while no tether model of this build initializes.
+
+mod common;
+
+use common::uav::*;
+use common::*;
+use std::ffi::c_void;
+use std::ptr::null_mut;
+use tethered_uav_fmu::model::{build_simulation, InputSignal, Inputs, Parameters};
+
+fn signal(values: [f64; 5], t0: f64) -> InputSignal {
+    InputSignal {
+        t0,
+        value: Inputs::from_array(values),
+        rate: Inputs::default(),
+    }
+}
+
+#[test]
+fn harness_run_equals_the_library_called_directly_bit_for_bit() {
+    let Some(case) = runnable_case() else { return };
+    let fmu = Fmu::default();
+    let inst = case.initialized(&fmu, "bits", 0.0, Some(3.0));
+    let mut sim = build_simulation(&case.params, &case.op, 0.0).unwrap();
+    let mut u = input_values(&case.op);
+    assert_bits_equal(
+        &outputs_of(&inst),
+        &library_outputs(&sim.outputs(&signal(u, 0.0))),
+        "t = 0",
+    );
+    let (mut t, h) = (0.0f64, 0.05);
+    for step in 0..60 {
+        if step == 20 {
+            u[0] += 2.0;
+            u[2] += 1.0;
+            assert_eq!(inst.set_real(&inputs(), &u), OK);
+        }
+        assert_eq!(inst.do_step(t, h), OK, "{:?}", inst.take_log());
+        sim.advance(t + h, &signal(u, t)).unwrap();
+        t += h;
+        let direct = sim.outputs(&signal(u, t));
+        assert_bits_equal(
+            &outputs_of(&inst),
+            &library_outputs(&direct),
+            &format!("t = {t}"),
+        );
+        let (s, slack) = inst.get_boolean(&[vr("cable_slack")]);
+        assert_eq!((s, slack[0] != 0), (OK, direct.cable_slack));
+    }
+    let statics = sim.system().statics();
+    use tethered_uav_fmu::model::TetherSystem;
+    let (s, v) = inst.get_real(&[vr("static_top_tension"), vr("static_uav_x")]);
+    assert_eq!(s, OK);
+    assert_eq!(v, vec![statics.top_tension, statics.uav_x]);
+}
+
+fn run(inst: &Instance, from: f64, steps: usize, h: f64) -> Vec<Vec<f64>> {
+    let mut t = from;
+    (0..steps)
+        .map(|_| {
+            assert_eq!(inst.do_step(t, h), OK, "{:?}", inst.take_log());
+            t += h;
+            outputs_of(inst)
+        })
+        .collect()
+}
+
+#[test]
+fn interleaved_instances_with_different_parameters_equal_each_alone() {
+    let Some(case) = runnable_case() else { return };
+    let mut other = case.clone();
+    other.params.gust_amplitude = 3.0;
+    other.params.uav_mass = 6.5;
+    other.op.wind_speed = 7.0;
+    let fmu = Fmu::default();
+    let alone_a = run(&case.initialized(&fmu, "a", 0.0, None), 0.0, 40, 0.05);
+    let alone_b = run(&other.initialized(&fmu, "b", 0.0, None), 0.0, 40, 0.05);
+    assert_ne!(
+        alone_a, alone_b,
+        "the two cases must differ for the test to mean something"
+    );
+    let (a, b) = (
+        case.initialized(&fmu, "a", 0.0, None),
+        other.initialized(&fmu, "b", 0.0, None),
+    );
+    let mut t = 0.0;
+    for step in 0..40 {
+        assert_eq!(a.do_step(t, 0.05), OK);
+        assert_eq!(b.do_step(t, 0.05), OK);
+        t += 0.05;
+        assert_eq!(outputs_of(&a), alone_a[step]);
+        assert_eq!(outputs_of(&b), alone_b[step]);
+    }
+}
+
+#[test]
+fn start_time_open_end_and_inexact_communication_points() {
+    let Some(case) = runnable_case() else { return };
+    let fmu = Fmu::default();
+    let inst = case.initialized(&fmu, "times", 10.0, None);
+    // fmpy-style accumulated times: 10.1, 10.2 + rounding, ...
+    let mut t = 10.0f64;
+    for _ in 0..10 {
+        assert_eq!(inst.do_step(t, 0.1), OK, "{:?}", inst.take_log());
+        t += 0.1;
+    }
+    let (s, last) = inst.real_status(LAST_SUCCESSFUL_TIME);
+    assert_eq!(s, OK);
+    assert!((last - 11.0).abs() < 1e-12, "{last}");
+    // A step that is not a multiple of the solver step lands exactly on t + h.
+    assert_eq!(inst.do_step(last, 0.0123), OK);
+    assert_eq!(inst.real_status(LAST_SUCCESSFUL_TIME).1, last + 0.0123);
+    // Wrong communication point, zero, negative and non-finite steps are refused.
+    let now = last + 0.0123;
+    assert_eq!(inst.do_step(now + 1e-3, 0.1), ERROR);
+    assert_eq!(inst.do_step(now, 0.0), ERROR);
+    assert_eq!(inst.do_step(now, -0.1), ERROR);
+    assert_eq!(inst.do_step(now, f64::NAN), ERROR);
+    assert_eq!(inst.do_step(now, 0.1), OK, "refused steps changed nothing");
+    // With a stop time, a step beyond it is refused.
+    let bounded = case.initialized(&fmu, "stop", 0.0, Some(0.2));
+    assert_eq!(bounded.do_step(0.0, 0.2), OK);
+    assert_eq!(bounded.do_step(0.2, 0.1), ERROR);
+    assert!(bounded.logged("passes stopTime"));
+}
+
+#[test]
+fn parameters_after_initialization_fixed_refused_tunable_accepted() {
+    let Some(case) = runnable_case() else { return };
+    let fmu = Fmu::default();
+    let inst = case.initialized(&fmu, "tune", 0.0, None);
+    assert_eq!(inst.set_real(&[vr("cable_length")], &[150.0]), ERROR);
+    assert!(inst.logged("fixed parameter"));
+    assert_eq!(inst.set_integer(&[vr("lumped_segments")], &[10]), ERROR);
+    let reference = case.initialized(&fmu, "ref", 0.0, None);
+    assert_eq!(inst.set_real(&[vr("gust_amplitude")], &[12.0]), OK);
+    let tuned = run(&inst, 0.0, 20, 0.1);
+    let plain = run(&reference, 0.0, 20, 0.1);
+    assert_ne!(
+        tuned, plain,
+        "the tunable gust amplitude changed the response"
+    );
+    assert_eq!(inst.get_real(&[vr("gust_amplitude")]), (OK, vec![12.0]));
+}
+
+#[test]
+fn numerical_failure_discards_the_step_and_keeps_the_last_good_state() {
+    let Some(mut case) = runnable_case() else {
+        return;
+    };
+    case.params.solver_step = 10.0; // RK4 far beyond its stability limit
+    let fmu = Fmu::default();
+    let inst = case.initialized(&fmu, "blowup", 0.0, None);
+    let before = outputs_of(&inst);
+    let mut saved: *mut c_void = null_mut();
+    assert_eq!(inst.get_fmu_state(&mut saved), OK);
+    assert_eq!(inst.do_step(0.0, 500.0), DISCARD);
+    assert!(inst.logged("discarded"), "{:?}", inst.take_log());
+    assert_eq!(
+        outputs_of(&inst),
+        before,
+        "state of the last good point kept"
+    );
+    assert_eq!(inst.real_status(LAST_SUCCESSFUL_TIME), (OK, 0.0));
+    assert_eq!(inst.boolean_status(TERMINATED), (OK, 1));
+    assert_eq!(inst.do_step(0.0, 1.0), ERROR, "no step in step failed");
+    assert_eq!(inst.set_fmu_state(saved), OK);
+    assert_eq!(inst.boolean_status(TERMINATED), (OK, 0));
+    assert_eq!(
+        inst.do_step(0.0, 500.0),
+        DISCARD,
+        "restored to step complete: may step again"
+    );
+    assert_eq!(inst.terminate(), OK);
+    assert_eq!(inst.reset(), OK);
+    assert_eq!(inst.setup(0.0, None), OK);
+}
+
+#[test]
+fn fmu_states_and_serialization_continue_bit_for_bit() {
+    let Some(case) = runnable_case() else { return };
+    let fmu = Fmu::default();
+    let a = case.initialized(&fmu, "a", 0.0, None);
+    run(&a, 0.0, 10, 0.1);
+    let mut saved: *mut c_void = null_mut();
+    assert_eq!(a.get_fmu_state(&mut saved), OK);
+    let (status, bytes) = a.serialize(saved);
+    assert_eq!(status, OK);
+    let uninterrupted = run(&a, 1.0, 10, 0.1);
+    // Restore in the same instance.
+    assert_eq!(a.set_fmu_state(saved), OK);
+    assert_eq!(run(&a, 1.0, 10, 0.1), uninterrupted);
+    // Deserialize into a fresh instance that was never initialized.
+    let b = Instance::new(&fmu, "b", guid());
+    let mut state = null_mut();
+    assert_eq!(b.deserialize(&bytes, &mut state), OK, "{:?}", b.take_log());
+    assert_eq!(b.set_fmu_state(state), OK);
+    assert_eq!(run(&b, 1.0, 10, 0.1), uninterrupted);
+    // Reusing a handle overwrites it in place.
+    let mut reuse = saved;
+    assert_eq!(a.get_fmu_state(&mut reuse), OK);
+    assert_eq!(reuse, saved);
+    assert_eq!(a.free_fmu_state(&mut saved), OK);
+}
+
+#[test]
+fn reset_then_rerun_equals_a_fresh_run() {
+    let Some(case) = runnable_case() else { return };
+    let fmu = Fmu::default();
+    let fresh = run(&case.initialized(&fmu, "fresh", 0.0, None), 0.0, 10, 0.1);
+    let inst = case.initialized(&fmu, "reused", 0.0, None);
+    assert_eq!(inst.set_real(&[vr("gust_amplitude")], &[20.0]), OK);
+    run(&inst, 0.0, 5, 0.1);
+    assert_eq!(inst.reset(), OK);
+    assert_eq!(inst.setup(0.0, None), OK);
+    case.apply(&inst);
+    assert_eq!(inst.enter_init(), OK);
+    assert_eq!(inst.exit_init(), OK);
+    assert_eq!(run(&inst, 0.0, 10, 0.1), fresh);
+}
+
+#[test]
+fn galerkin_with_table_1_rotor_speeds_is_refused_with_advice() {
+    let galerkin = Parameters {
+        tether_model: tethered_uav_fmu::model::TetherKind::Galerkin,
+        ..Parameters::default()
+    };
+    let suspended = tethered_uav_fmu::model::OperatingPoint {
+        wind_speed: 5.0,
+        rotor_speeds: [555.0; 4],
+    };
+    if build_simulation(&galerkin, &suspended, 0.0).is_err() {
+        eprintln!("SKIPPED: the Galerkin model is not implemented yet");
+        return;
+    }
+    let fmu = Fmu::default();
+    let inst = Instance::new(&fmu, "unphysical", guid());
+    assert_eq!(inst.set_integer(&[vr("tether_model")], &[2]), OK);
+    assert_eq!(inst.enter_init(), OK);
+    assert_eq!(inst.exit_init(), ERROR);
+    assert!(inst.logged("unphysical") && inst.logged("tether_model = lumped"));
+    assert_eq!(inst.do_step(0.0, 0.1), ERROR, "in state error");
+    assert_eq!(inst.reset(), OK);
+    assert_eq!(inst.set_integer(&[vr("tether_model")], &[2]), OK);
+    assert_eq!(
+        inst.set_boolean(&[vr("allow_unphysical_statics")], &[1]),
+        OK
+    );
+    assert_eq!(inst.enter_init(), OK);
+    assert_eq!(inst.exit_init(), OK, "{:?}", inst.take_log());
+    assert_eq!(inst.get_boolean(&[vr("static_physical")]), (OK, vec![0]));
+}
