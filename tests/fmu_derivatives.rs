@@ -1,0 +1,194 @@
+//! Issue 6 through the shared library: input interpolation, output derivatives, directional
+//! derivatives and the declared ModelStructure dependencies. Skipped while no tether model of this
+//! build initializes.
+
+mod common;
+
+use common::uav::*;
+use common::*;
+use std::ffi::c_void;
+use std::ptr::null_mut;
+use tethered_uav_fmu::fmi2::variable_table;
+
+const RAMP: f64 = 0.4; // m/s per s
+
+/// Runs 0..`duration` with communication step `h` and wind 5 + RAMP·t, optionally telling the FMU
+/// the input's derivative; returns (uav_x, top_tension) at every multiple of `every`.
+fn ramp_run(
+    case: &Case,
+    h: f64,
+    with_derivatives: bool,
+    duration: f64,
+    every: f64,
+) -> Vec<[f64; 2]> {
+    let fmu = Fmu::default();
+    let inst = case.initialized(&fmu, "ramp", 0.0, None);
+    let wind = vr("wind_speed");
+    let steps = (duration / h).round() as usize;
+    let per_sample = (every / h).round() as usize;
+    let mut samples = Vec::new();
+    for k in 0..steps {
+        let t = k as f64 * h;
+        assert_eq!(inst.set_real(&[wind], &[case.op.wind_speed + RAMP * t]), OK);
+        if with_derivatives {
+            assert_eq!(inst.set_input_derivatives(&[wind], &[1], &[RAMP]), OK);
+        }
+        assert_eq!(inst.do_step(t, h), OK, "{:?}", inst.take_log());
+        if (k + 1) % per_sample == 0 {
+            let (s, v) = inst.get_real(&[vr("uav_x"), vr("top_tension")]);
+            assert_eq!(s, OK);
+            samples.push([v[0], v[1]]);
+        }
+    }
+    samples
+}
+
+fn max_error(a: &[[f64; 2]], b: &[[f64; 2]], i: usize) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x[i] - y[i]).abs())
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn input_derivatives_make_coarse_steps_match_the_solver_step_run() {
+    let Some(case) = runnable_case() else { return };
+    let (duration, coarse) = (6.0, 0.5);
+    let solver_step = case.params.solver_step;
+    let reference = ramp_run(&case, solver_step, true, duration, coarse);
+    let with = ramp_run(&case, coarse, true, duration, coarse);
+    let without = ramp_run(&case, coarse, false, duration, coarse);
+    for (i, name) in ["uav_x", "top_tension"].iter().enumerate() {
+        let (e_with, e_without) = (
+            max_error(&with, &reference, i),
+            max_error(&without, &reference, i),
+        );
+        eprintln!("{name}: error with derivatives {e_with:e}, without {e_without:e}");
+        assert!(e_without > 0.0);
+        assert!(
+            e_with * 20.0 < e_without,
+            "{name}: input derivatives must cut the error at least 20x: {e_with:e} vs {e_without:e}"
+        );
+    }
+}
+
+#[test]
+fn output_derivatives_match_central_differences_of_the_trajectory() {
+    let Some(case) = runnable_case() else { return };
+    let fmu = Fmu::default();
+    let inst = case.initialized(&fmu, "dy", 0.0, None);
+    let outs = real_outputs();
+    let vrs: Vec<u32> = outs.iter().map(|(v, _)| *v).collect();
+    let delta = 1e-4;
+    // Into the gust, where everything moves.
+    let t = 2.0;
+    let mut now = 0.0;
+    while now < t - delta - 1e-12 {
+        let h = (0.05f64).min(t - delta - now);
+        assert_eq!(inst.do_step(now, h), OK);
+        now += h;
+    }
+    let minus = outputs_of(&inst);
+    assert_eq!(inst.do_step(now, delta), OK);
+    let (s, derivative) = inst.output_derivatives(&vrs, &vec![1; vrs.len()]);
+    assert_eq!(s, OK, "{:?}", inst.take_log());
+    assert_eq!(inst.do_step(now + delta, delta), OK);
+    let plus = outputs_of(&inst);
+    for (k, (_, name)) in outs.iter().enumerate() {
+        let central = (plus[k] - minus[k]) / (2.0 * delta);
+        let scale = central.abs().max(derivative[k].abs()).max(1e-3);
+        assert!(
+            (derivative[k] - central).abs() <= 1e-4 * scale,
+            "{name}: d/dt = {:e}, central difference {central:e}",
+            derivative[k]
+        );
+    }
+    assert_eq!(
+        inst.output_derivatives(&vrs[..1], &[2]).0,
+        ERROR,
+        "order 2 is not provided"
+    );
+    assert_eq!(inst.output_derivatives(&[vr("wind_speed")], &[1]).0, ERROR);
+}
+
+/// Outputs at the current state with input `j` moved by `d` (no step in between).
+fn outputs_with_input(inst: &Instance, base: &[f64; 5], j: usize, d: f64) -> Vec<f64> {
+    let mut u = *base;
+    u[j] += d;
+    assert_eq!(inst.set_real(&inputs(), &u), OK);
+    outputs_of(inst)
+}
+
+#[test]
+fn directional_derivatives_match_finite_differences_and_declared_dependencies() {
+    let Some(case) = runnable_case() else { return };
+    let fmu = Fmu::default();
+    let inst = case.initialized(&fmu, "jac", 0.0, None);
+    let mut t = 0.0;
+    for _ in 0..20 {
+        assert_eq!(inst.do_step(t, 0.1), OK);
+        t += 0.1;
+    }
+    let mut saved: *mut c_void = null_mut();
+    assert_eq!(inst.get_fmu_state(&mut saved), OK);
+    let outs = real_outputs();
+    let out_vrs: Vec<u32> = outs.iter().map(|(v, _)| *v).collect();
+    let (_, base_vec) = inst.get_real(&inputs());
+    let base: [f64; 5] = base_vec.try_into().unwrap();
+    let table = variable_table();
+    let input_names = [
+        "wind_speed",
+        "rotor_speed_1",
+        "rotor_speed_2",
+        "rotor_speed_3",
+        "rotor_speed_4",
+    ];
+    for (j, input) in input_names.iter().enumerate() {
+        let (s, analytic) = inst.directional_derivative(&out_vrs, &[inputs()[j]], &[1.0]);
+        assert_eq!(s, OK, "{:?}", inst.take_log());
+        let eps = 1e-4 * base[j].abs().max(1.0);
+        let yp = outputs_with_input(&inst, &base, j, eps);
+        let ym = outputs_with_input(&inst, &base, j, -eps);
+        assert_eq!(inst.set_fmu_state(saved), OK);
+        for (k, (_, name)) in outs.iter().enumerate() {
+            let fd = (yp[k] - ym[k]) / (2.0 * eps);
+            let scale = fd.abs().max(analytic[k].abs());
+            assert!(
+                (analytic[k] - fd).abs() <= 1e-6 * scale.max(1e-9),
+                "d{name}/d{input}: directional {:e}, finite difference {fd:e}",
+                analytic[k]
+            );
+            let declared = table
+                .iter()
+                .find(|v| v.name == *name)
+                .unwrap()
+                .output_dependencies
+                .iter()
+                .any(|d| d.name == *input);
+            if !declared {
+                assert_eq!(
+                    analytic[k], 0.0,
+                    "{name} is declared independent of {input}"
+                );
+                assert_eq!(yp[k], ym[k], "{name} is declared independent of {input}");
+            }
+        }
+    }
+    // Feed-through every model has: lift on every input, wind on the drag and total wind.
+    let (_, dlift) = inst.directional_derivative(&[vr("lift")], &inputs(), &[1.0; 5]);
+    assert!(dlift[0] != 0.0);
+    let (_, dwind) =
+        inst.directional_derivative(&[vr("total_wind_speed")], &[vr("wind_speed")], &[2.0]);
+    assert!((dwind[0] - 2.0).abs() < 1e-9, "{dwind:?}");
+    // Unknowns must be outputs, knowns inputs.
+    assert_eq!(
+        inst.directional_derivative(&[vr("wind_speed")], &[vr("wind_speed")], &[1.0])
+            .0,
+        ERROR
+    );
+    assert_eq!(
+        inst.directional_derivative(&[vr("lift")], &[vr("uav_mass")], &[1.0])
+            .0,
+        ERROR
+    );
+}
