@@ -24,17 +24,20 @@ pub const CO_SIMULATION: c_int = 1;
 pub const LAST_SUCCESSFUL_TIME: c_int = 2;
 pub const TERMINATED: c_int = 3;
 
-/// The shared library cargo built next to this test (override with `TETHERED_UAV_SO`).
+/// The shared library cargo built with this test (override with `TETHERED_UAV_SO`): `cargo test`
+/// writes the cdylib into `target/<profile>/deps/`, next to the test executable, in the same build
+/// as the test, so it is never stale.
 pub fn library_path() -> PathBuf {
     if let Ok(p) = std::env::var("TETHERED_UAV_SO") {
         return PathBuf::from(p);
     }
     let exe = std::env::current_exe().expect("test executable path");
-    let dir = exe
-        .parent()
-        .and_then(Path::parent)
-        .expect("target/<profile>");
-    dir.join("libtethered_uav_fmu.so")
+    let deps = exe.parent().expect("target/<profile>/deps");
+    let beside = deps.join("libtethered_uav_fmu.so");
+    if beside.exists() {
+        return beside;
+    }
+    deps.parent().expect("target/<profile>").join("libtethered_uav_fmu.so")
 }
 
 /// One logged message.
