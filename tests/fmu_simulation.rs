@@ -253,3 +253,26 @@ fn galerkin_with_table_1_rotor_speeds_is_refused_with_advice() {
     assert_eq!(inst.exit_init(), OK, "{:?}", inst.take_log());
     assert_eq!(inst.get_boolean(&[vr("static_physical")]), (OK, vec![0]));
 }
+
+#[test]
+fn two_instances_on_two_threads_equal_their_single_threaded_runs() {
+    let Some(case) = runnable_case() else { return };
+    let mut other = case.clone();
+    other.params.gust_amplitude = -4.0;
+    other.op.rotor_speeds[1] += 5.0;
+    let fmu = Fmu::default();
+    let single: Vec<_> = [&case, &other]
+        .iter()
+        .map(|c| run(&c.initialized(&fmu, "single", 0.0, None), 0.0, 30, 0.1))
+        .collect();
+    let threads: Vec<_> = [case, other]
+        .into_iter()
+        .map(|c| {
+            let inst = c.initialized(&fmu, "threaded", 0.0, None);
+            std::thread::spawn(move || run(&inst, 0.0, 30, 0.1))
+        })
+        .collect();
+    for (thread, alone) in threads.into_iter().zip(&single) {
+        assert_eq!(&thread.join().unwrap(), alone);
+    }
+}

@@ -37,7 +37,9 @@ pub fn library_path() -> PathBuf {
     if beside.exists() {
         return beside;
     }
-    deps.parent().expect("target/<profile>").join("libtethered_uav_fmu.so")
+    deps.parent()
+        .expect("target/<profile>")
+        .join("libtethered_uav_fmu.so")
 }
 
 /// One logged message.
