@@ -8,6 +8,11 @@
 #include <stddef.h>
 
 /*
+ Relative tolerance of the static integration.
+ */
+#define STATIC_RTOL 1e-12
+
+/*
  The status every FMI function returns.
  */
 typedef enum {
@@ -43,6 +48,21 @@ typedef enum {
 typedef void *fmi2Component;
 
 /*
+ A value reference (`unsigned int`).
+ */
+typedef unsigned int fmi2ValueReference;
+
+/*
+ A real number (`double`).
+ */
+typedef double fmi2Real;
+
+/*
+ An integer (`int`).
+ */
+typedef int fmi2Integer;
+
+/*
  A Boolean (`int`, [`fmi2True`] or [`fmi2False`]).
  */
 typedef int fmi2Boolean;
@@ -51,6 +71,21 @@ typedef int fmi2Boolean;
  A NUL-terminated string (`const char*`).
  */
 typedef const char *fmi2String;
+
+/*
+ What `fmi2Get*Status` is asked about (an `int` in C, decoded with [`StatusKind::from_raw`]).
+ */
+typedef int fmi2StatusKind;
+
+/*
+ An FMU state snapshot (`void*`).
+ */
+typedef void *fmi2FMUstate;
+
+/*
+ A byte of a serialized FMU state (`char`).
+ */
+typedef char fmi2Byte;
 
 /*
  The interface an instance is created for (an `int` in C, so that any value the master passes is
@@ -115,36 +150,6 @@ typedef struct {
 } fmi2CallbackFunctions;
 
 /*
- A real number (`double`).
- */
-typedef double fmi2Real;
-
-/*
- A value reference (`unsigned int`).
- */
-typedef unsigned int fmi2ValueReference;
-
-/*
- An integer (`int`).
- */
-typedef int fmi2Integer;
-
-/*
- An FMU state snapshot (`void*`).
- */
-typedef void *fmi2FMUstate;
-
-/*
- A byte of a serialized FMU state (`char`).
- */
-typedef char fmi2Byte;
-
-/*
- What `fmi2Get*Status` is asked about (an `int` in C, decoded with [`StatusKind::from_raw`]).
- */
-typedef int fmi2StatusKind;
-
-/*
  A character (`char`).
  */
 typedef char fmi2Char;
@@ -194,70 +199,6 @@ typedef char fmi2Char;
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
-
-/*
- Returns `"default"`.
- */
-const char *fmi2GetTypesPlatform(void);
-
-/*
- Returns `"2.0"`.
- */
-const char *fmi2GetVersion(void);
-
-/*
- Enables or disables debug logging, for all categories or the listed ones.
- */
-fmi2Status fmi2SetDebugLogging(fmi2Component c,
-                               fmi2Boolean loggingOn,
-                               size_t nCategories,
-                               const fmi2String *categories);
-
-/*
- Creates an instance; NULL if the arguments are refused (reason logged where possible).
- */
-fmi2Component fmi2Instantiate(fmi2String instanceName,
-                              fmi2Type fmuType,
-                              fmi2String fmuGUID,
-                              fmi2String fmuResourceLocation,
-                              const fmi2CallbackFunctions *functions,
-                              fmi2Boolean visible,
-                              fmi2Boolean loggingOn);
-
-/*
- Frees an instance and every FMU state it holds; NULL is ignored.
- */
-void fmi2FreeInstance(fmi2Component c);
-
-/*
- Sets the start and (optionally) stop time; the tolerance is not used (fixed-step RK4).
- */
-fmi2Status fmi2SetupExperiment(fmi2Component c,
-                               fmi2Boolean toleranceDefined,
-                               fmi2Real tolerance,
-                               fmi2Real startTime,
-                               fmi2Boolean stopTimeDefined,
-                               fmi2Real stopTime);
-
-/*
- Enters initialization mode.
- */
-fmi2Status fmi2EnterInitializationMode(fmi2Component c);
-
-/*
- Computes the static equilibrium and leaves initialization mode.
- */
-fmi2Status fmi2ExitInitializationMode(fmi2Component c);
-
-/*
- Ends the simulation (values stay readable).
- */
-fmi2Status fmi2Terminate(fmi2Component c);
-
-/*
- Returns the instance to the state right after fmi2Instantiate.
- */
-fmi2Status fmi2Reset(fmi2Component c);
 
 /*
  Reads Real variables.
@@ -319,42 +260,6 @@ fmi2Status fmi2SetString(fmi2Component c,
                          const fmi2ValueReference *vr,
                          size_t nvr,
                          const fmi2String *value);
-
-/*
- Saves the instance into a new FMU state (or into `*FMUstate` if it is one of ours).
- */
-fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *FMUstate);
-
-/*
- Restores the instance from an FMU state it created.
- */
-fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate FMUstate);
-
-/*
- Frees an FMU state and sets `*FMUstate` to NULL.
- */
-fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *FMUstate);
-
-/*
- The size of the serialized FMU state.
- */
-fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate FMUstate, size_t *size);
-
-/*
- Serializes an FMU state into the master's buffer of `size` bytes.
- */
-fmi2Status fmi2SerializeFMUstate(fmi2Component c,
-                                 fmi2FMUstate FMUstate,
-                                 fmi2Byte *serializedState,
-                                 size_t size);
-
-/*
- Creates an FMU state from serialized bytes (checked: magic, version, GUID, length, checksum).
- */
-fmi2Status fmi2DeSerializeFMUstate(fmi2Component c,
-                                   const fmi2Byte *serializedState,
-                                   size_t size,
-                                   fmi2FMUstate *FMUstate);
 
 /*
  ∂outputs/∂inputs at the current point, times the seed.
@@ -422,6 +327,106 @@ fmi2Status fmi2GetBooleanStatus(fmi2Component c, fmi2StatusKind s, fmi2Boolean *
  No String status is provided (steps are never pending): refused.
  */
 fmi2Status fmi2GetStringStatus(fmi2Component c, fmi2StatusKind s, fmi2String *value);
+
+/*
+ Saves the instance into a new FMU state (or into `*FMUstate` if it is one of ours).
+ */
+fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *FMUstate);
+
+/*
+ Restores the instance from an FMU state it created.
+ */
+fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate FMUstate);
+
+/*
+ Frees an FMU state and sets `*FMUstate` to NULL.
+ */
+fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *FMUstate);
+
+/*
+ The size of the serialized FMU state.
+ */
+fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate FMUstate, size_t *size);
+
+/*
+ Serializes an FMU state into the master's buffer of `size` bytes.
+ */
+fmi2Status fmi2SerializeFMUstate(fmi2Component c,
+                                 fmi2FMUstate FMUstate,
+                                 fmi2Byte *serializedState,
+                                 size_t size);
+
+/*
+ Creates an FMU state from serialized bytes (checked: magic, version, GUID, length, checksum).
+ */
+fmi2Status fmi2DeSerializeFMUstate(fmi2Component c,
+                                   const fmi2Byte *serializedState,
+                                   size_t size,
+                                   fmi2FMUstate *FMUstate);
+
+/*
+ Returns `"default"`.
+ */
+const char *fmi2GetTypesPlatform(void);
+
+/*
+ Returns `"2.0"`.
+ */
+const char *fmi2GetVersion(void);
+
+/*
+ Enables or disables debug logging, for all categories or the listed ones.
+ */
+fmi2Status fmi2SetDebugLogging(fmi2Component c,
+                               fmi2Boolean loggingOn,
+                               size_t nCategories,
+                               const fmi2String *categories);
+
+/*
+ Creates an instance; NULL if the arguments are refused (reason logged where possible).
+ */
+fmi2Component fmi2Instantiate(fmi2String instanceName,
+                              fmi2Type fmuType,
+                              fmi2String fmuGUID,
+                              fmi2String fmuResourceLocation,
+                              const fmi2CallbackFunctions *functions,
+                              fmi2Boolean visible,
+                              fmi2Boolean loggingOn);
+
+/*
+ Frees an instance and every FMU state it holds; NULL is ignored.
+ */
+void fmi2FreeInstance(fmi2Component c);
+
+/*
+ Sets the start and (optionally) stop time; the tolerance is not used (fixed-step RK4).
+ */
+fmi2Status fmi2SetupExperiment(fmi2Component c,
+                               fmi2Boolean toleranceDefined,
+                               fmi2Real tolerance,
+                               fmi2Real startTime,
+                               fmi2Boolean stopTimeDefined,
+                               fmi2Real stopTime);
+
+/*
+ Enters initialization mode.
+ */
+fmi2Status fmi2EnterInitializationMode(fmi2Component c);
+
+/*
+ Computes the static equilibrium and leaves initialization mode.
+ */
+fmi2Status fmi2ExitInitializationMode(fmi2Component c);
+
+/*
+ Ends the simulation (values stay readable).
+ */
+fmi2Status fmi2Terminate(fmi2Component c);
+
+/*
+ Returns the instance to the state right after fmi2Instantiate.
+ */
+fmi2Status fmi2Reset(fmi2Component c);
 
 #ifdef __cplusplus
 }  // extern "C"
