@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TetheredUAV" guid="{98c42e7a-8c5c-02cb-50fe-335d0cea1dea}" description="Tethered quadrotor UAV in transient wind: lumped-mass or Galerkin tether, 1-cos gust" version="0.1.0" generationTool="tethered-uav-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TetheredUAV" guid="{4634f14b-6c0f-82fe-d86a-c7bb3a499d6c}" description="Tethered quadrotor UAV in transient wind: lumped-mass or Galerkin tether, 1-cos gust" version="0.1.0" generationTool="tethered-uav-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TetheredUAV" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -260,20 +260,20 @@
       <Integer min="2" max="2000" start="20"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="lumped_axial_damping" valueReference="224" description="Internal axial damping of the lumped cable (force per unit strain rate)" causality="parameter" variability="fixed">
-      <Real unit="N.s" min="0.0" max="1000000000.0" start="1.0"/>
+    <ScalarVariable name="lumped_axial_damping" valueReference="224" description="Internal axial damping of the lumped cable (force per unit strain rate, MoorDyn&apos;s BA); highest-mode damping ratio c/(L0*sqrt(EA*rho))" causality="parameter" variability="fixed">
+      <Real unit="N.s" min="0.0" max="1000000000.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 45 -->
     <ScalarVariable name="ground_contact" valueReference="225" description="Whether the ground supports the lumped cable" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="ground_stiffness" valueReference="226" description="Ground penalty stiffness per unit cable length" causality="parameter" variability="fixed">
+    <ScalarVariable name="ground_stiffness" valueReference="226" description="Ground penalty stiffness per unit cable length (keep sqrt(k/rho)*dt below ~2.5)" causality="parameter" variability="fixed">
       <Real unit="N/m2" min="0.0" max="1000000000.0" start="3000.0"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="ground_damping" valueReference="227" description="Ground penalty damping per unit cable length" causality="parameter" variability="fixed">
-      <Real unit="N.s/m2" min="0.0" max="1000000000.0" start="30.0"/>
+    <ScalarVariable name="ground_damping" valueReference="227" description="Ground penalty damping per unit cable length (keep c/rho*dt below ~2.5)" causality="parameter" variability="fixed">
+      <Real unit="N.s/m2" min="0.0" max="1000000000.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 48 -->
     <ScalarVariable name="solver_step" valueReference="228" description="Fixed internal integration step [dt]" causality="parameter" variability="fixed">
