@@ -74,7 +74,12 @@ fn input_derivatives_make_coarse_steps_match_the_solver_step_run() {
 
 #[test]
 fn output_derivatives_match_central_differences_of_the_trajectory() {
-    let Some(case) = runnable_case() else { return };
+    for case in runnable_cases() {
+        output_derivatives_match(&case);
+    }
+}
+
+fn output_derivatives_match(case: &Case) {
     let fmu = Fmu::default();
     let inst = case.initialized(&fmu, "dy", 0.0, None);
     let outs = real_outputs();
@@ -99,7 +104,8 @@ fn output_derivatives_match_central_differences_of_the_trajectory() {
         let scale = central.abs().max(derivative[k].abs()).max(1e-3);
         assert!(
             (derivative[k] - central).abs() <= 1e-4 * scale,
-            "{name}: d/dt = {:e}, central difference {central:e}",
+            "{:?} {name}: d/dt = {:e}, central difference {central:e}",
+            case.params.tether_model,
             derivative[k]
         );
     }
@@ -121,7 +127,29 @@ fn outputs_with_input(inst: &Instance, base: &[f64; 5], j: usize, d: f64) -> Vec
 
 #[test]
 fn directional_derivatives_match_finite_differences_and_declared_dependencies() {
-    let Some(case) = runnable_case() else { return };
+    let cases = runnable_cases();
+    let mut nonzero = Vec::new();
+    for case in &cases {
+        nonzero.extend(directional_derivatives_match(case));
+    }
+    if cases.len() == 2 {
+        // Every declared feed-through is real in at least one of the two tether models.
+        for v in variable_table() {
+            for d in &v.output_dependencies {
+                assert!(
+                    nonzero.contains(&(v.name, d.name)),
+                    "{} is declared to depend on {} but does not in any model",
+                    v.name,
+                    d.name
+                );
+            }
+        }
+    }
+}
+
+/// Checks one case; returns the (output, input) pairs with a non-zero derivative.
+fn directional_derivatives_match(case: &Case) -> Vec<(&'static str, &'static str)> {
+    let mut nonzero = Vec::new();
     let fmu = Fmu::default();
     let inst = case.initialized(&fmu, "jac", 0.0, None);
     let mut t = 0.0;
@@ -155,7 +183,8 @@ fn directional_derivatives_match_finite_differences_and_declared_dependencies() 
             let scale = fd.abs().max(analytic[k].abs());
             assert!(
                 (analytic[k] - fd).abs() <= 1e-6 * scale.max(1e-9),
-                "d{name}/d{input}: directional {:e}, finite difference {fd:e}",
+                "{:?} d{name}/d{input}: directional {:e}, finite difference {fd:e}",
+                case.params.tether_model,
                 analytic[k]
             );
             let declared = table
@@ -165,6 +194,9 @@ fn directional_derivatives_match_finite_differences_and_declared_dependencies() 
                 .output_dependencies
                 .iter()
                 .any(|d| d.name == *input);
+            if analytic[k] != 0.0 {
+                nonzero.push((*name, *input));
+            }
             if !declared {
                 assert_eq!(
                     analytic[k], 0.0,
@@ -191,4 +223,5 @@ fn directional_derivatives_match_finite_differences_and_declared_dependencies() 
             .0,
         ERROR
     );
+    nonzero
 }

@@ -50,6 +50,16 @@ pub struct Case {
 }
 
 pub fn runnable_case() -> Option<Case> {
+    let case = runnable_cases().into_iter().next();
+    if case.is_none() {
+        eprintln!("SKIPPED: no tether model of this build initializes yet");
+    }
+    case
+}
+
+/// Every configuration of [`runnable_case`] that initializes: the default lumped case and the
+/// Galerkin model at 555 rad/s.
+pub fn runnable_cases() -> Vec<Case> {
     let lumped = Case {
         params: Parameters::default(),
         op: OperatingPoint::default(),
@@ -64,13 +74,10 @@ pub fn runnable_case() -> Option<Case> {
             rotor_speeds: [555.0; 4],
         },
     };
-    for case in [lumped, galerkin] {
-        if build_simulation(&case.params, &case.op, 0.0).is_ok() {
-            return Some(case);
-        }
-    }
-    eprintln!("SKIPPED: no tether model of this build initializes yet");
-    None
+    [lumped, galerkin]
+        .into_iter()
+        .filter(|case| build_simulation(&case.params, &case.op, 0.0).is_ok())
+        .collect()
 }
 
 impl Case {
