@@ -148,10 +148,11 @@ impl TetheredUav {
     }
 }
 
-/// The message for a model error at initialization, with what to change.
+/// The message for a model error at initialization, with what to change (the model's own advice
+/// when it gives some).
 fn explain(e: &ModelError) -> String {
     match e {
-        ModelError::Unphysical(_) => format!(
+        ModelError::Unphysical(m) if !m.contains("tether_model") => format!(
             "{e} (set tether_model = lumped, raise the rotor speeds, or set allow_unphysical_statics = true for paper-fidelity studies)"
         ),
         _ => e.to_string(),
