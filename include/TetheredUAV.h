@@ -8,6 +8,41 @@
 #include <stddef.h>
 
 /*
+ [`TetherSystem::check_state`] rejects a state whose Green–Lagrange strain exceeds this in
+ magnitude at any quadrature point. Real tethers break below 5 % strain; the static strain of
+ Table 1 is 1e-3 and the (unconverged) modal strain of a 2+2 gust run stays near 1e-2, so 0.2
+ only trips when the integration has blown up.
+ */
+#define STRAIN_LIMIT 0.2
+
+/*
+ Largest ω_max·Δt accepted at construction (classical RK4 is stable for ω Δt < 2√2 on the
+ imaginary axis).
+ */
+#define RK4_STABILITY_LIMIT 2.8
+
+/*
+ Intervals of the uniform grid on which the lowest point and the minimum axial force of the
+ deformed cable are sampled (the static lowest point is added to it).
+ */
+#define OUTPUT_GRID_INTERVALS 400
+
+/*
+ Which drag law the kernel is compiled for.
+ */
+#define LAW_PAPER 1
+
+/*
+ Eq (7) with θ0.
+ */
+#define LAW_REFERENCE 2
+
+/*
+ Morison drag normal to the deformed cable.
+ */
+#define LAW_EXACT 3
+
+/*
  Relative tolerance of the static integration.
  */
 #define STATIC_RTOL 1e-12

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TetheredUAV" guid="{4634f14b-6c0f-82fe-d86a-c7bb3a499d6c}" description="Tethered quadrotor UAV in transient wind: lumped-mass or Galerkin tether, 1-cos gust" version="0.1.0" generationTool="tethered-uav-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TetheredUAV" guid="{0cb6158a-5a60-9b72-011a-95adfe470489}" description="Tethered quadrotor UAV in transient wind: lumped-mass or Galerkin tether, 1-cos gust" version="0.1.0" generationTool="tethered-uav-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TetheredUAV" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -328,19 +328,19 @@
     <Outputs>
       <Unknown index="6" dependencies="1 2 3 4 5" dependenciesKind="dependent dependent dependent dependent dependent"/>
       <Unknown index="7" dependencies="1 2 3 4 5" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="8" dependencies="" dependenciesKind=""/>
-      <Unknown index="9" dependencies="" dependenciesKind=""/>
-      <Unknown index="10" dependencies="" dependenciesKind=""/>
-      <Unknown index="11" dependencies="" dependenciesKind=""/>
-      <Unknown index="12" dependencies="" dependenciesKind=""/>
-      <Unknown index="13" dependencies="" dependenciesKind=""/>
+      <Unknown index="8" dependencies=""/>
+      <Unknown index="9" dependencies=""/>
+      <Unknown index="10" dependencies=""/>
+      <Unknown index="11" dependencies=""/>
+      <Unknown index="12" dependencies=""/>
+      <Unknown index="13" dependencies=""/>
       <Unknown index="14" dependencies="1 2 3 4 5" dependenciesKind="dependent dependent dependent dependent dependent"/>
       <Unknown index="15" dependencies="1" dependenciesKind="dependent"/>
       <Unknown index="16" dependencies="1" dependenciesKind="dependent"/>
-      <Unknown index="17" dependencies="" dependenciesKind=""/>
-      <Unknown index="18" dependencies="" dependenciesKind=""/>
-      <Unknown index="19" dependencies="" dependenciesKind=""/>
-      <Unknown index="20" dependencies="" dependenciesKind=""/>
+      <Unknown index="17" dependencies=""/>
+      <Unknown index="18" dependencies=""/>
+      <Unknown index="19" dependencies=""/>
+      <Unknown index="20" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="6" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>

@@ -60,6 +60,10 @@ fn unknown_element<K>(variables: &[Variable<K>], index: usize, deps: &[Dependenc
     pairs.sort();
     let indices: Vec<String> = pairs.iter().map(|(i, _)| i.to_string()).collect();
     let kinds: Vec<&str> = pairs.iter().map(|(_, k)| *k).collect();
+    if pairs.is_empty() {
+        // Depends on no known: an empty list (and no kinds).
+        return format!("      <Unknown index=\"{index}\" dependencies=\"\"/>\n");
+    }
     format!(
         "      <Unknown index=\"{index}\" dependencies=\"{}\" dependenciesKind=\"{}\"/>\n",
         indices.join(" "),
