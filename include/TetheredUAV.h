@@ -8,6 +8,12 @@
 #include <stddef.h>
 
 /*
+ The most internal RK4 steps one `fmi2DoStep` may take (seconds to minutes of CPU time), so that a
+ huge communication step is refused instead of hanging the master.
+ */
+#define MAX_SOLVER_STEPS_PER_CALL 1e7
+
+/*
  [`TetherSystem::check_state`] rejects a state whose Green–Lagrange strain exceeds this in
  magnitude at any quadrature point. Real tethers break below 5 % strain; the static strain of
  Table 1 is 1e-3 and the (unconverged) modal strain of a 2+2 gust run stays near 1e-2, so 0.2

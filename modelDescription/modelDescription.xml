@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TetheredUAV" guid="{0cb6158a-5a60-9b72-011a-95adfe470489}" description="Tethered quadrotor UAV in transient wind: lumped-mass or Galerkin tether, 1-cos gust" version="0.1.0" generationTool="tethered-uav-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TetheredUAV" guid="{8d290b7b-47d0-acce-fa08-a8b4e351c752}" description="Tethered quadrotor UAV in transient wind: lumped-mass or Galerkin tether, 1-cos gust" version="0.1.0" generationTool="tethered-uav-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TetheredUAV" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -82,7 +82,7 @@
     <Category name="logStatusError" description="Calls that return fmi2Error or fmi2Fatal"/>
     <Category name="logStatusWarning" description="Calls that return fmi2Warning or fmi2Discard"/>
     <Category name="logEvents" description="Initialization, steps, resets and FMU-state operations"/>
-    <Category name="logFmiCalls" description="Every fmi2 function call with its arguments"/>
+    <Category name="logFmiCalls" description="Every fmi2 function call, by name"/>
     <Category name="logAll" description="All of the above"/>
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="120.0" stepSize="0.01"/>

@@ -119,6 +119,12 @@ fn start_time_open_end_and_inexact_communication_points() {
     assert_eq!(inst.do_step(now, 0.0), ERROR);
     assert_eq!(inst.do_step(now, -0.1), ERROR);
     assert_eq!(inst.do_step(now, f64::NAN), ERROR);
+    assert_eq!(
+        inst.do_step(now, 1e300),
+        ERROR,
+        "a huge step is refused, not run for ages"
+    );
+    assert!(inst.logged("solver steps"));
     assert_eq!(inst.do_step(now, 0.1), OK, "refused steps changed nothing");
     // With a stop time, a step beyond it is refused.
     let bounded = case.initialized(&fmu, "stop", 0.0, Some(0.2));

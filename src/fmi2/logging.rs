@@ -15,7 +15,7 @@ pub const LOG_CATEGORIES: &[(&str, &str)] = &[
         "logEvents",
         "Initialization, steps, resets and FMU-state operations",
     ),
-    ("logFmiCalls", "Every fmi2 function call with its arguments"),
+    ("logFmiCalls", "Every fmi2 function call, by name"),
     ("logAll", "All of the above"),
 ];
 

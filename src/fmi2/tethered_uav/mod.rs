@@ -47,6 +47,10 @@ pub static INFO: ModelInfo = ModelInfo {
     provides_directional_derivative: true,
 };
 
+/// The most internal RK4 steps one `fmi2DoStep` may take (seconds to minutes of CPU time), so that a
+/// huge communication step is refused instead of hanging the master.
+pub const MAX_SOLVER_STEPS_PER_CALL: f64 = 1e7;
+
 /// One tethered-UAV model instance: parameters, inputs and (once built) the simulation.
 #[derive(Debug, Clone)]
 pub struct TetheredUav {
@@ -208,6 +212,13 @@ impl FmuModel for TetheredUav {
         let Some((sim, _)) = self.simulation.as_mut() else {
             return Err(StepFailure::Error("the model is not initialized".into()));
         };
+        let solver_step = sim.system().parameters().solver_step;
+        let solver_steps = (t_end - sim.time()) / solver_step;
+        if !(solver_steps <= MAX_SOLVER_STEPS_PER_CALL) {
+            return Err(StepFailure::Error(format!(
+                "a step to t = {t_end} s would take {solver_steps:e} solver steps of {solver_step} s; at most {MAX_SOLVER_STEPS_PER_CALL:e} per fmi2DoStep (split it into several communication steps)"
+            )));
+        }
         let signal = InputSignal {
             t0: sim.time(),
             value: inputs,
