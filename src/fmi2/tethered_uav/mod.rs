@@ -214,7 +214,7 @@ impl FmuModel for TetheredUav {
         };
         let solver_step = sim.system().parameters().solver_step;
         let solver_steps = (t_end - sim.time()) / solver_step;
-        if !(solver_steps <= MAX_SOLVER_STEPS_PER_CALL) {
+        if solver_steps.is_nan() || solver_steps > MAX_SOLVER_STEPS_PER_CALL {
             return Err(StepFailure::Error(format!(
                 "a step to t = {t_end} s would take {solver_steps:e} solver steps of {solver_step} s; at most {MAX_SOLVER_STEPS_PER_CALL:e} per fmi2DoStep (split it into several communication steps)"
             )));
