@@ -63,6 +63,21 @@ fn bad_instantiations_are_refused_and_a_good_one_works_afterwards() {
     let mut no_logger = options(Some("a"), Some(guid()));
     no_logger.with_logger = false;
     assert!(Instance::new_with(&fmu, no_logger).0.is_none());
+    let name = std::ffi::CString::new("a").unwrap();
+    let g = std::ffi::CString::new(guid()).unwrap();
+    // SAFETY: valid strings; the callback structure is NULL on purpose.
+    let c = unsafe {
+        (fmu.f.fmi2Instantiate)(
+            name.as_ptr(),
+            CO_SIMULATION,
+            g.as_ptr(),
+            std::ptr::null(),
+            std::ptr::null(),
+            0,
+            0,
+        )
+    };
+    assert!(c.is_null(), "NULL callback functions are refused");
     let (good, _) = Instance::new_with(&fmu, options(Some("good"), Some(guid())));
     let good = good.expect("a correct fmi2Instantiate after refused ones");
     assert_eq!(good.setup(0.0, None), OK);
