@@ -282,3 +282,72 @@ fn two_instances_on_two_threads_equal_their_single_threaded_runs() {
         assert_eq!(&thread.join().unwrap(), alone);
     }
 }
+
+fn bits_text(rows: &[Vec<f64>]) -> String {
+    rows.iter()
+        .map(|r| {
+            r.iter()
+                .map(|v| format!("{:016x}", v.to_bits()))
+                .collect::<Vec<_>>()
+                .join(" ")
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+#[test]
+fn a_state_serialized_here_continues_bit_for_bit_in_another_process() {
+    let Some(case) = runnable_case() else { return };
+    let fmu = Fmu::default();
+    let a = case.initialized(&fmu, "parent", 0.0, None);
+    run(&a, 0.0, 10, 0.1);
+    let mut saved: *mut c_void = null_mut();
+    assert_eq!(a.get_fmu_state(&mut saved), OK);
+    let (status, bytes) = a.serialize(saved);
+    assert_eq!(status, OK);
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
+    let (state_file, output_file) = (dir.join("fmu_state.bin"), dir.join("fmu_state_outputs.txt"));
+    std::fs::write(&state_file, &bytes).unwrap();
+    let _ = std::fs::remove_file(&output_file);
+    let uninterrupted = run(&a, 1.0, 10, 0.1);
+    let child = std::process::Command::new(std::env::current_exe().unwrap())
+        .args([
+            "--ignored",
+            "--exact",
+            "serialized_state_child",
+            "--nocapture",
+            "--test-threads=1",
+        ])
+        .env("FMU_STATE_FILE", &state_file)
+        .env("FMU_OUTPUT_FILE", &output_file)
+        .output()
+        .unwrap();
+    assert!(
+        child.status.success(),
+        "{}",
+        String::from_utf8_lossy(&child.stderr)
+    );
+    assert_eq!(
+        std::fs::read_to_string(&output_file).unwrap(),
+        bits_text(&uninterrupted)
+    );
+}
+
+/// Run by the test above in a child process: deserializes the state file and continues 1 s.
+#[test]
+#[ignore = "run by a_state_serialized_here_continues_bit_for_bit_in_another_process"]
+fn serialized_state_child() {
+    let (Ok(state_file), Ok(output_file)) = (
+        std::env::var("FMU_STATE_FILE"),
+        std::env::var("FMU_OUTPUT_FILE"),
+    ) else {
+        panic!("serialized_state_child is run by its parent test only");
+    };
+    let bytes = std::fs::read(state_file).unwrap();
+    let fmu = Fmu::default();
+    let b = Instance::new(&fmu, "child", guid());
+    let mut state = null_mut();
+    assert_eq!(b.deserialize(&bytes, &mut state), OK, "{:?}", b.take_log());
+    assert_eq!(b.set_fmu_state(state), OK);
+    std::fs::write(output_file, bits_text(&run(&b, 1.0, 10, 0.1))).unwrap();
+}
