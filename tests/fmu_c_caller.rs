@@ -9,7 +9,8 @@ use std::path::PathBuf;
 use std::process::Command;
 use tethered_uav_fmu::model::{build_simulation, InputSignal, Inputs, OperatingPoint, Parameters};
 
-fn compile() -> PathBuf {
+/// Compiles the C program; returns it with the directory of the library it must load.
+fn compile() -> (PathBuf, PathBuf) {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let lib = common::library_path();
     let lib_dir = lib.parent().unwrap();
@@ -30,13 +31,16 @@ fn compile() -> PathBuf {
         "{cc} failed:\n{}",
         String::from_utf8_lossy(&output.stderr)
     );
-    exe
+    (exe, lib_dir.to_path_buf())
 }
 
 #[test]
 fn c_program_simulates_10_s_of_the_default_case() {
-    let exe = compile();
+    let (exe, lib_dir) = compile();
+    // cargo's LD_LIBRARY_PATH (which may hold an older copy in target/debug) must not win over
+    // the library built with this test.
     let output = Command::new(&exe)
+        .env("LD_LIBRARY_PATH", &lib_dir)
         .args([
             guid().to_string(),
             vr("top_tension").to_string(),
