@@ -127,13 +127,13 @@ fn guid_changes_with_the_description() {
     use tethered_uav_fmu::fmi2::{FmuModel, TetheredUav};
     let info = TetheredUav::info();
     let vars = TetheredUav::variables();
-    let guid = TetheredUav::guid();
-    assert_eq!(guid, guid_of(info, vars));
+    let guid = tethered_uav_fmu::fmi2::tethered_uav::guid();
+    assert_eq!(guid, guid_of(info, &vars));
     assert!(tethered_uav_model_description().contains(&format!("guid=\"{guid}\"")));
     let mut changed = vars.to_vec();
     changed[0].description.push('!');
     assert_ne!(guid_of(info, &changed), guid);
     let mut other = info.clone();
     other.default_stop_time = 60.0;
-    assert_ne!(guid_of(&other, vars), guid);
+    assert_ne!(guid_of(&other, &vars), guid);
 }

@@ -4,11 +4,12 @@
 //! A set call is all or nothing: every value is checked before the first one is written, so a
 //! rejected call leaves every previous value in place.
 
-use super::instance::{CallError, CallResult, Instance};
+use super::instance::{CallError, CallResult, Description, Instance};
 use super::model_interface::FmuModel;
 use super::state_machine::MachineState;
 use super::types::{fmi2Status, fmi2ValueReference};
 use super::variables::{Causality, Variability, Variable, VariableType};
+use std::sync::Arc;
 
 /// The base type a function reads or writes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -36,10 +37,10 @@ impl Access {
 
 /// Finds the variable of base type `access` with value reference `vr`.
 pub fn lookup<K>(
-    table: &'static [Variable<K>],
+    table: &[Variable<K>],
     vr: fmi2ValueReference,
     access: Access,
-) -> Result<&'static Variable<K>, CallError> {
+) -> Result<&Variable<K>, CallError> {
     table
         .iter()
         .find(|v| v.value_reference == vr && access.matches(&v.kind))
@@ -51,12 +52,9 @@ pub fn lookup<K>(
 }
 
 impl<M: FmuModel> Instance<M> {
-    fn variable(
-        &self,
-        vr: fmi2ValueReference,
-        access: Access,
-    ) -> Result<&'static Variable<M::Key>, CallError> {
-        lookup(M::variables(), vr, access)
+    /// The shared table, so that rows can be held while the model is borrowed mutably.
+    fn table(&self) -> Arc<Description<M::Key>> {
+        self.description.clone()
     }
 
     /// Checks that `variable` may be set in the current state (FMI 2.0 section 4.2.4 and the
@@ -92,8 +90,9 @@ impl<M: FmuModel> Instance<M> {
 
     /// `fmi2GetReal`.
     pub fn get_real(&mut self, vrs: &[fmi2ValueReference], values: &mut [f64]) -> CallResult {
+        let table = self.table();
         for (vr, out) in vrs.iter().zip(values.iter_mut()) {
-            let v = self.variable(*vr, Access::Real)?;
+            let v = lookup(&table.variables, *vr, Access::Real)?;
             *out = self.core.model.get_real(v.key).map_err(CallError::error)?;
         }
         Ok(fmi2Status::fmi2OK)
@@ -101,8 +100,9 @@ impl<M: FmuModel> Instance<M> {
 
     /// `fmi2GetInteger` (also enumerations).
     pub fn get_integer(&mut self, vrs: &[fmi2ValueReference], values: &mut [i32]) -> CallResult {
+        let table = self.table();
         for (vr, out) in vrs.iter().zip(values.iter_mut()) {
-            let v = self.variable(*vr, Access::Integer)?;
+            let v = lookup(&table.variables, *vr, Access::Integer)?;
             *out = self
                 .core
                 .model
@@ -114,8 +114,9 @@ impl<M: FmuModel> Instance<M> {
 
     /// `fmi2GetBoolean`.
     pub fn get_boolean(&mut self, vrs: &[fmi2ValueReference], values: &mut [i32]) -> CallResult {
+        let table = self.table();
         for (vr, out) in vrs.iter().zip(values.iter_mut()) {
-            let v = self.variable(*vr, Access::Boolean)?;
+            let v = lookup(&table.variables, *vr, Access::Boolean)?;
             *out = self
                 .core
                 .model
@@ -127,9 +128,10 @@ impl<M: FmuModel> Instance<M> {
 
     /// `fmi2SetReal`: all values checked (settable, finite, in range) before any is written.
     pub fn set_real(&mut self, vrs: &[fmi2ValueReference], values: &[f64]) -> CallResult {
+        let table = self.table();
         let mut checked = Vec::with_capacity(vrs.len());
         for (vr, value) in vrs.iter().zip(values) {
-            let v = self.variable(*vr, Access::Real)?;
+            let v = lookup(&table.variables, *vr, Access::Real)?;
             self.check_settable(v)?;
             v.check_real(*value).map_err(CallError::error)?;
             checked.push((v, *value));
@@ -145,9 +147,10 @@ impl<M: FmuModel> Instance<M> {
 
     /// `fmi2SetInteger` (also enumerations).
     pub fn set_integer(&mut self, vrs: &[fmi2ValueReference], values: &[i32]) -> CallResult {
+        let table = self.table();
         let mut checked = Vec::with_capacity(vrs.len());
         for (vr, value) in vrs.iter().zip(values) {
-            let v = self.variable(*vr, Access::Integer)?;
+            let v = lookup(&table.variables, *vr, Access::Integer)?;
             self.check_settable(v)?;
             v.check_integer(*value).map_err(CallError::error)?;
             checked.push((v, *value));
@@ -163,9 +166,10 @@ impl<M: FmuModel> Instance<M> {
 
     /// `fmi2SetBoolean`: any value other than fmi2False (0) or fmi2True (1) is refused.
     pub fn set_boolean(&mut self, vrs: &[fmi2ValueReference], values: &[i32]) -> CallResult {
+        let table = self.table();
         let mut checked = Vec::with_capacity(vrs.len());
         for (vr, value) in vrs.iter().zip(values) {
-            let v = self.variable(*vr, Access::Boolean)?;
+            let v = lookup(&table.variables, *vr, Access::Boolean)?;
             self.check_settable(v)?;
             if *value != 0 && *value != 1 {
                 return Err(CallError::error(format!(
@@ -203,9 +207,10 @@ impl<M: FmuModel> Instance<M> {
         orders: &[i32],
         values: &[f64],
     ) -> CallResult {
+        let table = self.table();
         let mut checked = Vec::with_capacity(vrs.len());
         for ((vr, order), value) in vrs.iter().zip(orders).zip(values) {
-            let v = self.variable(*vr, Access::Real)?;
+            let v = lookup(&table.variables, *vr, Access::Real)?;
             if v.causality != Causality::Input {
                 return Err(CallError::error(format!(
                     "{} is not an input: input derivatives are for inputs only",
@@ -242,9 +247,10 @@ impl<M: FmuModel> Instance<M> {
         orders: &[i32],
         values: &mut [f64],
     ) -> CallResult {
+        let table = self.table();
         let max = M::info().max_output_derivative_order as i32;
         for ((vr, order), out) in vrs.iter().zip(orders).zip(values.iter_mut()) {
-            let v = self.variable(*vr, Access::Real)?;
+            let v = lookup(&table.variables, *vr, Access::Real)?;
             if v.causality != Causality::Output {
                 return Err(CallError::error(format!(
                     "{} is not an output: output derivatives are for outputs only",
@@ -274,9 +280,10 @@ impl<M: FmuModel> Instance<M> {
         seed: &[f64],
         result: &mut [f64],
     ) -> CallResult {
+        let table = self.table();
         let mut unknown_keys = Vec::with_capacity(unknowns.len());
         for vr in unknowns {
-            let v = self.variable(*vr, Access::Real)?;
+            let v = lookup(&table.variables, *vr, Access::Real)?;
             if v.causality != Causality::Output {
                 return Err(CallError::error(format!(
                     "directional derivative of {}: unknowns must be Real outputs",
@@ -287,7 +294,7 @@ impl<M: FmuModel> Instance<M> {
         }
         let mut known_keys = Vec::with_capacity(knowns.len());
         for vr in knowns {
-            let v = self.variable(*vr, Access::Real)?;
+            let v = lookup(&table.variables, *vr, Access::Real)?;
             if v.causality != Causality::Input {
                 return Err(CallError::error(format!(
                     "directional derivative with respect to {}: knowns must be Real inputs",

@@ -11,7 +11,7 @@
 //! The helpers [`input_slice`], [`output_slice`] and [`c_str`] turn the master's pointers into
 //! checked Rust values (NULL with a non-zero length is `fmi2Error`).
 
-use super::instance::{CallError, CallResult, Instance, INSTANCE_MAGIC};
+use super::instance::{CallError, CallResult, Description, Instance, INSTANCE_MAGIC};
 use super::logging::{Category, Logger};
 use super::model_interface::FmuModel;
 use super::resource::resource_path;
@@ -22,6 +22,7 @@ use super::types::{
 use std::any::Any;
 use std::ffi::{c_char, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::Arc;
 
 /// The instance behind `component`, or `None` for NULL or a pointer without the instance mark.
 ///
@@ -180,7 +181,7 @@ pub unsafe fn c_str(s: *const c_char) -> Option<String> {
 
 /// `fmi2Instantiate` for model `M`: refuses (returns NULL, with a logged reason where a logger
 /// exists) a NULL callback structure or logger, a NULL or empty instance name, an fmuType other than
-/// Co-Simulation and a GUID other than `M::guid()`. A resource location that is not a usable `file:`
+/// Co-Simulation and a GUID other than that of `M`'s model description. A resource location that is not a usable `file:`
 /// URI is logged as a warning and ignored (the FMU needs no resources).
 ///
 /// # Safety
@@ -230,10 +231,11 @@ pub unsafe fn instantiate<M: FmuModel>(
         }
         // SAFETY: NUL-terminated or NULL per the contract.
         let given_guid = unsafe { c_str(guid) }.unwrap_or_default();
-        if given_guid != M::guid() {
+        let description = Arc::new(Description::of::<M>());
+        if given_guid != description.guid {
             return refuse(format!(
                 "GUID '{given_guid}' does not match this FMU's '{}'",
-                M::guid()
+                description.guid
             ));
         }
         // SAFETY: NUL-terminated or NULL per the contract.
@@ -253,7 +255,7 @@ pub unsafe fn instantiate<M: FmuModel>(
         };
         match M::instantiate(resources.clone()) {
             Ok(model) => {
-                let instance = Instance::new(logger, resources, model);
+                let instance = Instance::new(description, logger, resources, model);
                 instance.event("instantiated");
                 Box::into_raw(Box::new(instance)) as fmi2Component
             }

@@ -4,13 +4,14 @@
 
 use super::boundary::{call, free_instance, instantiate};
 use super::instance::CallError;
+use super::model_description::guid_of;
 use super::model_interface::{FmuModel, ModelInfo, StepFailure};
 use super::serialization::{ByteReader, ByteWriter};
 use super::state_machine::{allowed, MachineState};
 use super::types::*;
 use super::variables::{Causality, Variability, Variable, VariableType};
 use std::ffi::{c_char, c_void, CStr};
-use std::sync::{Mutex, OnceLock};
+use std::sync::Mutex;
 
 /// Input 1 is integrated; a step with input 13 panics; the output (vr 2) is the integral.
 #[derive(Debug, Clone)]
@@ -59,17 +60,11 @@ impl FmuModel for Probe {
     fn info() -> &'static ModelInfo {
         &PROBE_INFO
     }
-    fn variables() -> &'static [Variable<u32>] {
-        static T: OnceLock<Vec<Variable<u32>>> = OnceLock::new();
-        T.get_or_init(|| {
-            vec![
-                real(1, "u", Causality::Input),
-                real(2, "y", Causality::Output),
-            ]
-        })
-    }
-    fn guid() -> &'static str {
-        "{probe}"
+    fn variables() -> Vec<Variable<u32>> {
+        vec![
+            real(1, "u", Causality::Input),
+            real(2, "y", Causality::Output),
+        ]
     }
     fn instantiate(_: Option<std::path::PathBuf>) -> Result<Self, String> {
         Ok(Probe {
@@ -189,12 +184,13 @@ fn new_probe(sink: &Sink) -> fmi2Component {
         stepFinished: None,
         componentEnvironment: sink as *const Sink as *mut c_void,
     };
+    let guid = std::ffi::CString::new(guid_of(&PROBE_INFO, &Probe::variables())).unwrap();
     // SAFETY: valid strings and callbacks for the call.
     unsafe {
         instantiate::<Probe>(
             c"probe".as_ptr(),
             fmi2CoSimulation,
-            c"{probe}".as_ptr(),
+            guid.as_ptr(),
             std::ptr::null(),
             &callbacks,
             false,

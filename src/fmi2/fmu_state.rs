@@ -116,13 +116,13 @@ impl<M: FmuModel> Instance<M> {
         let core = self.snapshot(handle)?;
         let mut payload = ByteWriter::new();
         core.write(&mut payload);
-        Ok(frame(M::guid(), &payload.into_bytes()))
+        Ok(frame(&self.description.guid, &payload.into_bytes()))
     }
 
     /// `fmi2DeSerializeFMUstate`: checks header, version, GUID, length and checksum, then every
     /// value, before a snapshot is created.
     pub fn deserialize_fmu_state(&mut self, bytes: &[u8], slot: &mut fmi2FMUstate) -> CallResult {
-        let payload = unframe(M::guid(), bytes).map_err(CallError::error)?;
+        let payload = unframe(&self.description.guid, bytes).map_err(CallError::error)?;
         let mut reader = ByteReader::new(payload);
         let core = Core::read(&mut reader).map_err(CallError::error)?;
         reader.finish().map_err(CallError::error)?;

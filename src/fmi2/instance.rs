@@ -7,8 +7,10 @@ use super::logging::{Category, Logger};
 use super::model_interface::{FmuModel, StepFailure};
 use super::state_machine::MachineState;
 use super::types::{fmi2Status, StatusKind};
+use super::variables::Variable;
 use std::collections::HashMap;
 use std::path::PathBuf;
+use std::sync::Arc;
 
 /// Marks live instances, so that a stale or foreign pointer is refused rather than used.
 pub(crate) const INSTANCE_MAGIC: u64 = 0x544f_4e49_4d46_4932; // "2IFMINOT"
@@ -72,9 +74,29 @@ impl<M: FmuModel> Core<M> {
     }
 }
 
+/// A model's variable table with the GUID of its description, built once per instance.
+#[derive(Debug)]
+pub struct Description<K> {
+    /// The variable table.
+    pub variables: Vec<Variable<K>>,
+    /// The GUID of the model description.
+    pub guid: String,
+}
+
+impl<K> Description<K> {
+    /// Builds the table of model `M` and its GUID.
+    pub fn of<M: FmuModel<Key = K>>() -> Self {
+        let variables = M::variables();
+        let guid = super::model_description::guid_of(M::info(), &variables);
+        Description { variables, guid }
+    }
+}
+
 /// One instance of the FMU of model `M`.
 pub struct Instance<M: FmuModel> {
     pub(crate) magic: u64,
+    /// The variable table and GUID (shared, immutable).
+    pub description: Arc<Description<M::Key>>,
     /// The master's logger and the debug-logging settings.
     pub logger: Logger,
     pub(crate) resources: Option<PathBuf>,
@@ -86,9 +108,15 @@ pub struct Instance<M: FmuModel> {
 
 impl<M: FmuModel> Instance<M> {
     /// A fresh instance of `model` (the checks of `fmi2Instantiate` are done by the caller).
-    pub fn new(logger: Logger, resources: Option<PathBuf>, model: M) -> Self {
+    pub fn new(
+        description: Arc<Description<M::Key>>,
+        logger: Logger,
+        resources: Option<PathBuf>,
+        model: M,
+    ) -> Self {
         Instance {
             magic: INSTANCE_MAGIC,
+            description,
             logger,
             resources,
             core: Core::fresh(model),

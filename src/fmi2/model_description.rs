@@ -243,5 +243,7 @@ pub fn guid_of<K>(info: &ModelInfo, variables: &[Variable<K>]) -> String {
 
 /// The complete `modelDescription.xml` of model `M`.
 pub fn model_description<M: FmuModel>() -> String {
-    description_with_guid(M::info(), M::variables(), M::guid())
+    let variables = M::variables();
+    let guid = guid_of(M::info(), &variables);
+    description_with_guid(M::info(), &variables, &guid)
 }

@@ -49,14 +49,14 @@ pub enum StepFailure {
 /// into the instance and stay valid after any restore.
 pub trait FmuModel: Clone + Send + Sized + 'static {
     /// The model's dispatch key stored in each variable-table row.
-    type Key: Copy + std::fmt::Debug + Send + 'static;
+    type Key: Copy + std::fmt::Debug + Send + Sync + 'static;
 
     /// Static facts for the model description.
     fn info() -> &'static ModelInfo;
-    /// The variable table, in `ModelVariables` order.
-    fn variables() -> &'static [Variable<Self::Key>];
-    /// The GUID of the generated model description (see [`crate::fmi2::model_description`]).
-    fn guid() -> &'static str;
+    /// Builds the variable table, in `ModelVariables` order. The shell builds it once per instance
+    /// (with the GUID, [`crate::fmi2::model_description::guid_of`]) instead of caching it in a
+    /// static: a heap-allocated static of a shared library leaks every time a master unloads it.
+    fn variables() -> Vec<Variable<Self::Key>>;
 
     /// A fresh instance with every variable at its start value. `resources` is the parsed
     /// `fmuResourceLocation` (or `None`).

@@ -3,12 +3,12 @@
 
 use super::{Instance, OK};
 use tethered_uav_fmu::fmi2::variables::VariableType;
-use tethered_uav_fmu::fmi2::{variable_table, FmuModel, TetheredUav};
+use tethered_uav_fmu::fmi2::variable_table;
 use tethered_uav_fmu::model::{build_simulation, OperatingPoint, Parameters, TetherKind};
 
 /// The FMU's GUID.
 pub fn guid() -> &'static str {
-    TetheredUav::guid()
+    tethered_uav_fmu::fmi2::tethered_uav::guid()
 }
 
 /// The value reference of the variable `name`.

@@ -17,8 +17,8 @@ mod variables;
 
 pub use documentation::documentation_html;
 pub use variables::{
-    describe, variable_table, variables_markdown, OutputSpec, StaticSpec, UavKey, CABLE_SLACK,
-    INPUTS, OUTPUTS, STATICS,
+    build_table, describe, variable_table, variables_markdown, OutputSpec, StaticSpec, UavKey,
+    CABLE_SLACK, INPUTS, OUTPUTS, STATICS,
 };
 
 use crate::fmi2::model_description::guid_of;
@@ -152,6 +152,13 @@ impl TetheredUav {
     }
 }
 
+/// The GUID of the tethered-UAV model description (cached for library users such as tests and the
+/// command line; the FMU entry points compute their own per instance).
+pub fn guid() -> &'static str {
+    static GUID: OnceLock<String> = OnceLock::new();
+    GUID.get_or_init(|| guid_of(&INFO, variable_table()))
+}
+
 /// The message for a model error at initialization, with what to change (the model's own advice
 /// when it gives some).
 fn explain(e: &ModelError) -> String {
@@ -174,13 +181,8 @@ impl FmuModel for TetheredUav {
         &INFO
     }
 
-    fn variables() -> &'static [Variable<UavKey>] {
-        variable_table()
-    }
-
-    fn guid() -> &'static str {
-        static GUID: OnceLock<String> = OnceLock::new();
-        GUID.get_or_init(|| guid_of(&INFO, variable_table()))
+    fn variables() -> Vec<Variable<UavKey>> {
+        build_table()
     }
 
     fn instantiate(_resources: Option<PathBuf>) -> Result<Self, String> {

@@ -228,7 +228,8 @@ fn parameter_variable(index: usize, defaults: &Parameters) -> Variable<UavKey> {
     }
 }
 
-fn build_table() -> Vec<Variable<UavKey>> {
+/// Builds the variable table (the FMU builds it once per instance; see [`variable_table`]).
+pub fn build_table() -> Vec<Variable<UavKey>> {
     let defaults = Parameters::default();
     let every_known: Vec<&'static str> = ALL_INPUTS
         .iter()
@@ -319,7 +320,9 @@ fn build_table() -> Vec<Variable<UavKey>> {
     table
 }
 
-/// The variable table, in `ModelVariables` order (built once, immutable).
+/// The variable table, in `ModelVariables` order, built once and cached for library users (tests,
+/// the command line). The FMU entry points never touch this cache: they use [`build_table`] per
+/// instance, so that unloading the shared library leaks nothing.
 pub fn variable_table() -> &'static [Variable<UavKey>] {
     static TABLE: OnceLock<Vec<Variable<UavKey>>> = OnceLock::new();
     TABLE.get_or_init(build_table)
