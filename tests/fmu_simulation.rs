@@ -351,3 +351,54 @@ fn serialized_state_child() {
     assert_eq!(b.set_fmu_state(state), OK);
     std::fs::write(output_file, bits_text(&run(&b, 1.0, 10, 0.1))).unwrap();
 }
+
+#[test]
+fn calculated_parameters_depend_only_on_their_declared_knowns() {
+    let Some(case) = runnable_case() else { return };
+    let fmu = Fmu::default();
+    let statics: Vec<u32> = tethered_uav_fmu::fmi2::tethered_uav::STATICS
+        .iter()
+        .filter(|s| s.unit.is_some())
+        .map(|s| vr(s.name))
+        .collect();
+    let read = |changes: &dyn Fn(&Instance)| {
+        let inst = Instance::new(&fmu, "statics", guid());
+        case.apply(&inst);
+        changes(&inst);
+        assert_eq!(inst.enter_init(), OK);
+        let (s, v) = inst.get_real(&statics);
+        assert_eq!(s, OK, "{:?}", inst.take_log());
+        v
+    };
+    let base = read(&|_| {});
+    // Not declared: the gust and the integration step.
+    let undeclared = read(&|i| {
+        let r = [
+            vr("gust_amplitude"),
+            vr("gust_period"),
+            vr("gust_start"),
+            vr("solver_step"),
+        ];
+        assert_eq!(i.set_real(&r, &[9.0, 2.0, 1.0, 0.001]), OK);
+        assert_eq!(i.set_integer(&[vr("gust_mode")], &[2]), OK);
+    });
+    assert_eq!(undeclared, base);
+    // Declared: a physical parameter and an input.
+    assert_ne!(
+        read(&|i| assert_eq!(i.set_real(&[vr("uav_mass")], &[6.0]), OK)),
+        base
+    );
+    assert_ne!(
+        read(&|i| assert_eq!(i.set_real(&[vr("wind_speed")], &[6.0]), OK)),
+        base
+    );
+    let declared = &tethered_uav_fmu::fmi2::variable_table()
+        .iter()
+        .find(|v| v.name == "static_top_tension")
+        .unwrap()
+        .initial_dependencies;
+    assert!(declared.iter().any(|d| d.name == "uav_mass"));
+    assert!(!declared
+        .iter()
+        .any(|d| d.name == "gust_amplitude" || d.name == "solver_step"));
+}

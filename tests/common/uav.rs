@@ -2,8 +2,8 @@
 //! the tether models available in this build can initialize.
 
 use super::{Instance, OK};
-use tethered_uav_fmu::fmi2::variables::VariableType;
 use tethered_uav_fmu::fmi2::variable_table;
+use tethered_uav_fmu::fmi2::variables::VariableType;
 use tethered_uav_fmu::model::{build_simulation, OperatingPoint, Parameters, TetherKind};
 
 /// The FMU's GUID.
