@@ -110,7 +110,7 @@ fn readme_contains_the_variable_list() {
             (Some(b), Some(e)) if b < e => {
                 format!("{}{section}{}", &readme[..b], &readme[e + END.len()..])
             }
-            _ => format!("{}\n## FMU variables\n\n{section}\n", readme.trim_end()),
+            _ => format!("{}\n\n## FMU variables\n\n{section}\n", readme.trim_end()),
         };
         std::fs::write(&readme_path, updated).unwrap();
         return;
