@@ -355,6 +355,11 @@ impl FmuModel for TetheredUav {
         Ok(())
     }
 
+    /// Layout (little-endian, after the shell's header and fields): u32 parameter count, one f64 per
+    /// [`PARAMETERS`] entry; 5 f64 inputs; 5 f64 input derivatives; f64 start time; bool initialized;
+    /// bool has-simulation, and if so: 5 f64 operating point of the static equilibrium, f64 time,
+    /// u64 state length and the f64 state. Deserialization recomputes the static equilibrium from
+    /// the parameters and operating point and then sets the state, checking every value.
     fn serialize(&self, out: &mut ByteWriter) {
         out.u32(PARAMETERS.len() as u32);
         for spec in PARAMETERS {
