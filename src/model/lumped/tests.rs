@@ -141,6 +141,7 @@ fn fine_statics_match_the_continuous_cable() {
         };
         let continuous = *StaticSolution::solve(&p, &op).unwrap().summary();
         let lumped = *build(&p, &op).statics();
+        eprintln!("lumped N=80 {lumped:?}\ncontinuous  {continuous:?}");
         let moved = (lumped.uav_x - continuous.uav_x).hypot(lumped.uav_y - continuous.uav_y);
         assert!(moved < 3e-3 * p.cable_length, "{lumped:?}\n{continuous:?}");
         let rel =
@@ -247,6 +248,10 @@ fn energy_is_conserved_without_dissipation() {
         ke_max = ke_max.max(ke);
         drift = drift.max((e - e0).abs());
     }
+    eprintln!(
+        "energy drift {drift:e} J, KE_max {ke_max} J, ratio {:e}",
+        drift / ke_max
+    );
     assert!(ke_max > 1.0, "the UAV must move: KE_max = {ke_max} J");
     assert!(drift < 1e-5 * ke_max, "drift {drift} J, KE_max {ke_max} J");
 }
