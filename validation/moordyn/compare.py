@@ -25,6 +25,7 @@ Run it with `validation/moordyn/run.sh` (sets up .venv, builds, runs, writes the
 import argparse
 import json
 import math
+import re
 import subprocess
 import sys
 import tempfile
@@ -216,9 +217,9 @@ class MoorDynCase:
              (self.f_line[1] + fy - dashpot * self.v[1]) / self.mass]
         vh = [self.v[0] + 0.5 * dt * a[0], self.v[1] + 0.5 * dt * a[1]]
         self.set_wind(wind_mid)
-        start = time.perf_counter()
+        start = time.thread_time()
         f = self.md.Step(self.system, self._x3(self.r), [vh[0], 0.0, vh[1]], self.t, dt)
-        self.step_seconds += time.perf_counter() - start
+        self.step_seconds += time.thread_time() - start
         self.steps += 1
         self.f_line = [f[0], f[2]]
         self.r = [self.r[0] + dt * vh[0], self.r[1] + dt * vh[1]]
@@ -308,11 +309,11 @@ class MoorDynCase:
         self.gust_us_per_step = 1e6 * self.step_seconds / max(self.steps, 1)
         # MoorDyn's own cost per internal step, without the Python call: 40 internal steps per call
         substeps, calls = 40, 100
-        start = time.perf_counter()
+        start = time.thread_time()
         for _ in range(calls):
             self.md.Step(self.system, self._x3(self.r), [0.0, 0.0, 0.0], self.t, substeps * self.dt)
             self.t += substeps * self.dt
-        self.internal_us_per_step = 1e6 * (time.perf_counter() - start) / (calls * substeps)
+        self.internal_us_per_step = 1e6 * (time.thread_time() - start) / (calls * substeps)
         names = ["t", "top_tension", "bottom_tension", "u1", "u2", "uav_x", "uav_y"]
         arr = np.array(rows)
         return {name: arr[:, i] for i, name in enumerate(names)}
@@ -357,12 +358,19 @@ def run_case(preset, segments, dt, t_end, sample, work):
 
 
 def bench():
+    """Runs `cargo bench --bench lumped`; returns its lines and {(preset, N): CPU µs per step}."""
     out = subprocess.run(["cargo", "bench", "--quiet", "--bench", "lumped"], cwd=REPO, check=True,
                          capture_output=True, text=True).stdout
-    return [line for line in out.splitlines() if line.startswith("lumped")]
+    lines = [line for line in out.splitlines() if line.startswith("lumped")]
+    cpu = {}
+    for line in lines:
+        m = re.match(r"lumped (\S+) .*N=(\d+) dt=\S+: ([0-9.]+) us/step CPU", line)
+        if m:
+            cpu[(m.group(1), int(m.group(2)))] = float(m.group(3))
+    return lines, cpu
 
 
-def fmt_table(results, bench_lines, command):
+def fmt_table(results, bench_lines, bench_cpu, command):
     lines = []
     lines.append(f"Regenerate with `{command}` (writes this section).\n")
     lines.append("### Static state (MoorDyn: dynamic relaxation of the same discrete system)\n")
@@ -407,13 +415,17 @@ def fmt_table(results, bench_lines, command):
             lines.append(f"| {r['preset']} ({label}) | {change} | {100 * rel(a['T_max'], b['T_max']):.3f} % | {100 * rel(a['T_min'], b['T_min']):.3f} % | {100 * rel(a['u1_peak'], b['u1_peak']):.3f} % | {100 * rel(a['u2_peak'], b['u2_peak']):.3f} % |")
     lines.append("")
     lines.append("### CPU time per step (same machine, same run)\n")
-    lines.append("Wall-clock time per RK4 step on a shared 2-core machine. This model: the example's integration")
-    lines.append("loop (outputs every step included). MoorDyn-C: `moordyn.Step` during the gust run (one RK4 step per")
-    lines.append("call, including the Python call), and per internal RK4 step when one call makes 40 steps.\n")
-    lines.append("| case | N | dt (s) | this model (µs) | MoorDyn, per call (µs) | MoorDyn, per internal step (µs) | MoorDyn internal / this model |")
-    lines.append("|---|---|---|---|---|---|---|")
+    lines.append("CPU time of the integrating thread per RK4 step at dt = 0.0025 s (a shared 2-core machine; the")
+    lines.append("ratio is what matters). This model: `cargo bench --bench lumped` (120 s of the gust, pure")
+    lines.append("stepping). MoorDyn-C: per internal RK4 step when one `moordyn.Step` call makes 40 steps, and per")
+    lines.append("call during the gust run (one step per call, including the Python wrapper).\n")
+    lines.append("| case | N | this model (µs) | MoorDyn per internal step (µs) | MoorDyn per call (µs) | MoorDyn / this model |")
+    lines.append("|---|---|---|---|---|---|")
     for r in results:
-        lines.append(f"| {r['preset']} | {r['segments']} | {r['dt']:g} | {r['rust_us_per_step']:.2f} | {r['md_us_per_step']:.2f} | {r['md_internal_us_per_step']:.2f} | {r['md_internal_us_per_step'] / r['rust_us_per_step']:.1f} |")
+        ours = bench_cpu.get((r["preset"], r["segments"]))
+        if ours is None or r["dt"] != results[0]["dt"]:
+            continue
+        lines.append(f"| {r['preset']} | {r['segments']} | {ours:.2f} | {r['md_internal_us_per_step']:.2f} | {r['md_us_per_step']:.2f} | {r['md_internal_us_per_step'] / ours:.1f} |")
     if bench_lines:
         lines.append("\n`cargo bench --bench lumped` in the same run:\n")
         lines.append("```")
@@ -451,9 +463,9 @@ def main():
             if args.halve_dt:
                 results.append(run_case(preset, 20, args.dt / 2, args.t_end, args.sample or args.dt / 2, work))
                 print(f"done {preset} N=20 dt={args.dt / 2}", file=sys.stderr)
-    bench_lines = bench() if args.bench else []
+    bench_lines, bench_cpu = bench() if args.bench else ([], {})
     command = "validation/moordyn/run.sh"
-    section = fmt_table(results, bench_lines, command)
+    section = fmt_table(results, bench_lines, bench_cpu, command)
     print(section)
     if args.write_doc:
         write_doc(section)
