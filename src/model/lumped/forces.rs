@@ -144,8 +144,10 @@ pub(crate) fn node_forces(
     out: &mut ForceScratch,
 ) {
     let n = c.segments;
-    let (segments, forces) = (&mut out.segments, &mut out.forces);
-    // segments: iterators over neighbouring pairs (no bounds checks in the innermost loop)
+    // Slices of exactly the lengths the loops use, so the compiler drops the bounds checks.
+    let (pos, vel) = (&pos[..=n], &vel[..=n]);
+    let segments = &mut out.segments[..n];
+    let forces = &mut out.forces[..=n];
     for ((segment, r), v) in segments.iter_mut().zip(pos.windows(2)).zip(vel.windows(2)) {
         let (dir, len) = unit([r[1][0] - r[0][0], r[1][1] - r[0][1]]);
         let rate = dir[0] * (v[1][0] - v[0][0]) + dir[1] * (v[1][1] - v[0][1]);
@@ -170,19 +172,15 @@ pub(crate) fn node_forces(
         };
     forces[0] = [0.0, 0.0];
     // interior nodes: the two segments, and the tangent through the neighbours (MoorDyn's q_i)
-    for (((f, seg), r), v) in forces[1..n]
-        .iter_mut()
-        .zip(segments.windows(2))
-        .zip(pos.windows(3))
-        .zip(&vel[1..n])
-    {
-        let (below, above) = (&seg[0], &seg[1]);
-        *f = [
+    for i in 1..n {
+        let (below, above) = (&segments[i - 1], &segments[i]);
+        let mut f = [
             above.force * above.direction[0] - below.force * below.direction[0],
             above.force * above.direction[1] - below.force * below.direction[1],
         ];
-        let tangent = unit([r[2][0] - r[0][0], r[2][1] - r[0][1]]).0;
-        node_loads(r[1], *v, tangent, c.segment_length, f);
+        let tangent = unit([pos[i + 1][0] - pos[i - 1][0], pos[i + 1][1] - pos[i - 1][1]]).0;
+        node_loads(pos[i], vel[i], tangent, c.segment_length, &mut f);
+        forces[i] = f;
     }
     // the top node: the top segment, the UAV loads, and the top segment's direction as tangent
     let below = &segments[n - 1];

@@ -374,15 +374,13 @@ impl TetherSystem for LumpedSystem {
         rates.copy_from_slice(&x[2 * n..]);
         let constants = &self.cable.constants;
         let (inner, top) = (1.0 / constants.node_mass, 1.0 / constants.top_mass);
-        for (i, (a, f)) in accelerations
-            .chunks_exact_mut(2)
-            .zip(&self.cable.scratch.forces[1..])
-            .enumerate()
-        {
-            let inverse_mass = if i + 1 == n { top } else { inner };
-            a[0] = f[0] * inverse_mass;
-            a[1] = f[1] * inverse_mass;
+        let forces = &self.cable.scratch.forces[1..=n];
+        for (a, f) in accelerations.chunks_exact_mut(2).zip(forces) {
+            a[0] = f[0] * inner;
+            a[1] = f[1] * inner;
         }
+        accelerations[2 * n - 2] = forces[n - 1][0] * top;
+        accelerations[2 * n - 1] = forces[n - 1][1] * top;
     }
 
     fn outputs(&mut self, t: f64, x: &[f64], u: &Inputs) -> Outputs {
