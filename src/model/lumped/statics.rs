@@ -122,7 +122,7 @@ pub(crate) fn catenary_guess(c: &CableConstants, uav_force: [f64; 2]) -> Vec<[f6
 /// The continuous static cable (spec §3) as a start: the ODEs dP/ds = ρg sin θ,
 /// dθ/ds = [ρg cos θ + ½ρ_f C_dn d V|V| sin θ |sin θ|]/P, (x, y)' = (1 + P/EA)(cos θ, sin θ) are
 /// integrated by RK4 from the UAV's force balance at s = l down to the anchor, or, with the ground
-/// on, down to the touch-down point where θ reaches 0 (the rest of the cable is laid flat); then
+/// on, down to the touch-down point where sin θ reaches 0 (the rest of the cable is laid flat); then
 /// the anchor is moved to the origin. Returns nodes 1..=N, or `None` if the tension vanishes.
 pub(crate) fn continuous_guess(
     c: &CableConstants,
@@ -173,7 +173,8 @@ pub(crate) fn continuous_guess(
             if !next.iter().all(|v| v.is_finite()) || next[0] <= 1e-9 * state[0].abs().max(1.0) {
                 return None;
             }
-            if c.ground.is_some() && next[1] <= 0.0 && touchdown.is_none() {
+            // touch-down: the tangent turns horizontal (sin θ = 0, for either wind direction)
+            if c.ground.is_some() && next[1].sin() <= 0.0 && touchdown.is_none() {
                 touchdown = Some((i, state));
                 break 'segments;
             }
@@ -183,9 +184,10 @@ pub(crate) fn continuous_guess(
     }
     if let Some((i, at)) = touchdown {
         // nodes 0..=i lie flat at the touch-down height, spaced by the horizontal tension's stretch
-        let horizontal = at[0] * at[1].cos();
+        // the grounded part continues the tangent at touch-down (its horizontal direction)
+        let horizontal = (at[0] * at[1].cos()).abs();
         let spacing = c.segment_length * (1.0 + horizontal / ea);
-        let sign = if uav_force[0] < 0.0 { -1.0 } else { 1.0 };
+        let sign = if at[1].cos() < 0.0 { -1.0 } else { 1.0 };
         // the last integrated point lies between nodes i and i+1: place node i one fraction back
         let s_here = nodes_fraction(&nodes, i, at);
         for k in (0..=i).rev() {

@@ -410,3 +410,65 @@ fn gust_response_is_finite_and_moves_the_uav() {
     }
     assert!(hi - lo > 5.0, "the gust lifts the UAV: y in {lo}..{hi}");
 }
+
+/// Spec checks item 16: flipping the wind, the gust and the pitch mirrors the motion (x → −x) and
+/// leaves heights and tensions unchanged — catches sign errors in the drag and UAV loads.
+#[test]
+fn mirrored_wind_mirrors_the_motion() {
+    for preset in [Preset::Suspended, Preset::PaperBase] {
+        let (p, op) = preset.build();
+        let q = Parameters {
+            pitch_angle: -p.pitch_angle,
+            gust_amplitude: -p.gust_amplitude,
+            ..p.clone()
+        };
+        let op_q = OperatingPoint {
+            wind_speed: -op.wind_speed,
+            ..op
+        };
+        let mut a = Simulation::new(build(&p, &op), 0.0);
+        let mut b = Simulation::new(build(&q, &op_q), 0.0);
+        for k in 1..=10 {
+            a.advance(k as f64, &inputs(&op)).unwrap();
+            b.advance(k as f64, &inputs(&op_q)).unwrap();
+            let (oa, ob) = (a.outputs(&inputs(&op)), b.outputs(&inputs(&op_q)));
+            assert!(
+                (oa.uav_x + ob.uav_x).abs() < 1e-8,
+                "{preset:?} {oa:?} {ob:?}"
+            );
+            assert!((oa.uav_y - ob.uav_y).abs() < 1e-8, "{preset:?}");
+            assert!((oa.top_tension - ob.top_tension).abs() < 1e-8, "{preset:?}");
+            assert!(
+                (oa.bottom_tension - ob.bottom_tension).abs() < 1e-8,
+                "{preset:?}"
+            );
+            assert!((oa.cable_on_ground_length - ob.cable_on_ground_length).abs() < 1e-8);
+        }
+    }
+}
+
+/// The nearly slack cable in a gust: segments go slack (and carry nothing) and the model stays
+/// stable and inside its domain.
+#[test]
+fn nearly_slack_cable_survives_a_gust() {
+    let (p, op) = nearly_slack();
+    let p = Parameters {
+        gust_amplitude: 3.0,
+        ..p
+    };
+    let mut sim = Simulation::new(build(&p, &op), 0.0);
+    let mut slack_seen = false;
+    for k in 1..=200 {
+        sim.advance(0.1 * k as f64, &inputs(&op)).unwrap();
+        let o = sim.outputs(&inputs(&op));
+        assert!(
+            o.top_tension.is_finite() && o.min_axial_force >= 0.0,
+            "{o:?}"
+        );
+        slack_seen |= o.cable_slack;
+    }
+    assert!(
+        slack_seen,
+        "the 0.3 N anchor tension should not survive the gust everywhere"
+    );
+}
