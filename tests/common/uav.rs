@@ -1,0 +1,176 @@
+//! Tethered-UAV specifics for the harness: value references by name, the GUID, and a configuration
+//! the tether models available in this build can initialize.
+
+use super::{Instance, OK};
+use tethered_uav_fmu::fmi2::variable_table;
+use tethered_uav_fmu::fmi2::variables::VariableType;
+use tethered_uav_fmu::model::{build_simulation, OperatingPoint, Parameters, TetherKind};
+
+/// The FMU's GUID.
+pub fn guid() -> &'static str {
+    tethered_uav_fmu::fmi2::tethered_uav::guid()
+}
+
+/// The value reference of the variable `name`.
+pub fn vr(name: &str) -> u32 {
+    variable_table()
+        .iter()
+        .find(|v| v.name == name)
+        .unwrap_or_else(|| panic!("no variable {name}"))
+        .value_reference
+}
+
+/// Value references of every Real output, in table order, with their names.
+pub fn real_outputs() -> Vec<(u32, &'static str)> {
+    variable_table()
+        .iter()
+        .filter(|v| v.causality.as_str() == "output" && matches!(v.kind, VariableType::Real { .. }))
+        .map(|v| (v.value_reference, v.name))
+        .collect()
+}
+
+/// Value references of the five inputs.
+pub fn inputs() -> [u32; 5] {
+    [
+        vr("wind_speed"),
+        vr("rotor_speed_1"),
+        vr("rotor_speed_2"),
+        vr("rotor_speed_3"),
+        vr("rotor_speed_4"),
+    ]
+}
+
+/// A configuration (parameter settings beyond the defaults, and inputs) that a tether model of this
+/// build can initialize: the default lumped case, else the Galerkin model at 555 rad/s. `None`
+/// while neither model is implemented yet.
+#[derive(Debug, Clone)]
+pub struct Case {
+    pub params: Parameters,
+    pub op: OperatingPoint,
+}
+
+pub fn runnable_case() -> Option<Case> {
+    let case = runnable_cases().into_iter().next();
+    if case.is_none() {
+        eprintln!("SKIPPED: no tether model of this build initializes yet");
+    }
+    case
+}
+
+/// Every configuration of [`runnable_case`] that initializes: the default lumped case and the
+/// Galerkin model at 555 rad/s.
+pub fn runnable_cases() -> Vec<Case> {
+    let lumped = Case {
+        params: Parameters::default(),
+        op: OperatingPoint::default(),
+    };
+    let galerkin = Case {
+        params: Parameters {
+            tether_model: TetherKind::Galerkin,
+            ..Parameters::default()
+        },
+        op: OperatingPoint {
+            wind_speed: 5.0,
+            rotor_speeds: [555.0; 4],
+        },
+    };
+    [lumped, galerkin]
+        .into_iter()
+        .filter(|case| build_simulation(&case.params, &case.op, 0.0).is_ok())
+        .collect()
+}
+
+impl Case {
+    /// Writes the case's parameters (those differing from the defaults) and inputs.
+    pub fn apply(&self, inst: &Instance) {
+        let defaults = Parameters::default();
+        if self.params.tether_model != defaults.tether_model {
+            assert_eq!(
+                inst.set_integer(&[vr("tether_model")], &[self.params.tether_model as i32]),
+                OK
+            );
+        }
+        for spec in tethered_uav_fmu::model::PARAMETERS {
+            let (v, d) = ((spec.get)(&self.params), (spec.get)(&defaults));
+            if v != d && spec.name != "tether_model" {
+                let r = vr(spec.name);
+                let status = match spec.kind {
+                    tethered_uav_fmu::model::ParamKind::Real { .. } => inst.set_real(&[r], &[v]),
+                    tethered_uav_fmu::model::ParamKind::Boolean => {
+                        inst.set_boolean(&[r], &[v as i32])
+                    }
+                    _ => inst.set_integer(&[r], &[v as i32]),
+                };
+                assert_eq!(status, OK, "{}", spec.name);
+            }
+        }
+        let op = self.op;
+        let u = [
+            op.wind_speed,
+            op.rotor_speeds[0],
+            op.rotor_speeds[1],
+            op.rotor_speeds[2],
+            op.rotor_speeds[3],
+        ];
+        assert_eq!(inst.set_real(&inputs(), &u), OK);
+    }
+
+    /// Instantiates, applies the case and initializes at `start` (stop time `stop`).
+    pub fn initialized(
+        &self,
+        fmu: &std::sync::Arc<super::Fmu>,
+        name: &str,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Instance {
+        let inst = Instance::new(fmu, name, guid());
+        assert_eq!(inst.setup(start, stop), OK);
+        self.apply(&inst);
+        assert_eq!(inst.enter_init(), OK);
+        assert_eq!(inst.exit_init(), OK, "{:?}", inst.take_log());
+        inst
+    }
+}
+
+/// The inputs of a case as the array the FMU takes.
+pub fn input_values(op: &OperatingPoint) -> [f64; 5] {
+    [
+        op.wind_speed,
+        op.rotor_speeds[0],
+        op.rotor_speeds[1],
+        op.rotor_speeds[2],
+        op.rotor_speeds[3],
+    ]
+}
+
+/// All Real outputs of an instance at its current point.
+pub fn outputs_of(inst: &Instance) -> Vec<f64> {
+    let vrs: Vec<u32> = real_outputs().iter().map(|(v, _)| *v).collect();
+    let (status, values) = inst.get_real(&vrs);
+    assert_eq!(status, OK, "{:?}", inst.take_log());
+    values
+}
+
+/// The same Real outputs from the library's own [`tethered_uav_fmu::model::Outputs`].
+pub fn library_outputs(o: &tethered_uav_fmu::model::Outputs) -> Vec<f64> {
+    let all = tethered_uav_fmu::model::output_array(o);
+    let names: Vec<&str> = real_outputs().iter().map(|(_, n)| *n).collect();
+    tethered_uav_fmu::fmi2::tethered_uav::OUTPUTS
+        .iter()
+        .zip(all)
+        .filter(|(spec, _)| names.contains(&spec.name))
+        .map(|(_, v)| v)
+        .collect()
+}
+
+/// Bitwise equality of two output vectors, naming the first difference.
+pub fn assert_bits_equal(a: &[f64], b: &[f64], context: &str) {
+    assert_eq!(a.len(), b.len());
+    for (i, (x, y)) in a.iter().zip(b).enumerate() {
+        assert!(
+            x.to_bits() == y.to_bits(),
+            "{context}: output {} differs: {x:e} vs {y:e}",
+            real_outputs()[i].1
+        );
+    }
+}
