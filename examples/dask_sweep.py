@@ -1,0 +1,336 @@
+#!/usr/bin/env python3
+"""The `tuav sweep` parameter sweep, run by simulating the FMU with fmpy on a Dask cluster.
+
+Each grid point is one co-simulation of ``target/fmu/TetheredUAV.fmu`` (built by
+``scripts/build-fmu.sh``) on a ``dask.distributed`` worker: a LocalCluster of two worker processes
+by default, or any running scheduler with ``--scheduler tcp://host:8786``. The gathered CSV has
+the columns, rows and number format of ``tuav sweep``'s ``sweep.csv`` for the same grid, so a
+study can move from one machine (``tuav sweep``) to a cluster without changing its post-processing.
+
+    python examples/dask_sweep.py --param cable_length=100:280:10 --model galerkin \\
+        --set allow_unphysical_statics=1 --out sweep.csv
+
+The metrics repeat ``src/bin/tuav/metrics.rs`` and ``spectrum.rs``: min, max, mean, range and the
+dominant frequency (Hann window, one-sided amplitude spectrum, parabolic peak refinement) of the
+outputs sampled every ``--output-step`` seconds from t = 0 to ``--t-end``, and the static state
+``static_*`` the FMU reports as calculated parameters. Values are given as numbers (enumerations
+by their number, Booleans as 0/1).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import sys
+from pathlib import Path
+
+import numpy as np
+
+#: The FMU's outputs, in the order of ``tethered_uav_fmu::model::output_array``.
+OUTPUTS = [
+    "top_tension", "bottom_tension", "uav_tangential_displacement", "uav_normal_displacement",
+    "uav_x", "uav_y", "uav_vx", "uav_vy", "lift", "uav_drag", "total_wind_speed",
+    "cable_on_ground_length", "cable_lowest_height", "cable_slack", "min_axial_force",
+]
+STATS = ["min", "max", "mean", "range", "freq"]
+STATICS = [
+    "static_top_tension", "static_top_angle", "static_bottom_tension", "static_bottom_angle",
+    "static_uav_x", "static_uav_y", "static_lowest_height", "static_lowest_s",
+    "static_on_ground_length", "static_physical",
+]
+#: ``tuav sweep``'s default metric columns (src/bin/tuav/metrics.rs, DEFAULT_METRICS).
+DEFAULT_METRICS = [
+    "static_top_tension", "static_bottom_tension", "static_uav_x", "static_uav_y",
+    "static_lowest_height", "static_physical",
+    "top_tension_min", "top_tension_max",
+    "uav_tangential_displacement_min", "uav_tangential_displacement_max",
+    "uav_normal_displacement_min", "uav_normal_displacement_max",
+    "uav_x_min", "uav_x_max", "uav_y_min", "uav_y_max",
+    "top_tension_freq", "uav_tangential_displacement_freq", "uav_normal_displacement_freq",
+]
+#: The presets of ``tethered_uav_fmu::model::Preset::build``, as changes to the FMU's defaults.
+PRESETS = {
+    "paper-base": {},
+    "paper-tunnel": {
+        "cable_length": 14.0, "cable_diameter": 0.0055, "cable_linear_density": 0.07912,
+        "cable_elastic_modulus": 4.217e8, "uav_mass": 4.9, "gust_period": 1.0,
+    },
+    "suspended": {f"rotor_speed_{i}": 555.0 for i in range(1, 5)},
+}
+ROTORS = [f"rotor_speed_{i}" for i in range(1, 5)]
+
+
+# ----------------------------------------------------------------------------------------------
+# Numbers and grids as tuav writes and reads them
+# ----------------------------------------------------------------------------------------------
+
+def rust_float(v: float) -> str:
+    """A float as Rust's `{:?}` writes it (shortest round trip, `1e-5`, `1e16`, `NaN`)."""
+    v = float(v)
+    if math.isnan(v):
+        return "NaN"
+    text = repr(v)
+    if "e" in text:
+        mantissa, exponent = text.split("e")
+        text = f"{mantissa}e{int(exponent)}"
+    return text
+
+
+def csv_field(text: str) -> str:
+    """A text field, quoted as tuav quotes it."""
+    if any(c in text for c in ',"\n\r'):
+        return '"' + text.replace('"', '""') + '"'
+    return text
+
+
+def parse_value(text: str) -> float:
+    lowered = text.strip().lower()
+    if lowered in ("true", "false"):
+        return 1.0 if lowered == "true" else 0.0
+    return float(text)
+
+
+def parse_axis(text: str) -> tuple[str, list[float]]:
+    """`name=start:stop:step` (stop included, the tolerance of src/bin/tuav/grid.rs) or `name=v1,v2`."""
+    name, _, spec = text.partition("=")
+    name, spec = name.strip(), spec.strip()
+    if not name or not spec:
+        raise SystemExit(f"'{text}' is not of the form name=value")
+    if ":" in spec:
+        start, stop, step = (parse_value(p) for p in spec.split(":"))
+        if not (step > 0 and stop >= start):
+            raise SystemExit(f"{text} is not a range: expected start:stop:step with step > 0")
+        intervals = math.floor((stop - start) / step * (1.0 + 1e-12) + 1e-9)
+        return name, [start + i * step for i in range(intervals + 1)]
+    return name, [parse_value(v) for v in spec.split(",")]
+
+
+def product(axes: list[tuple[str, list[float]]]) -> list[list[float]]:
+    """The grid, first axis slowest (as tuav)."""
+    points: list[list[float]] = [[]]
+    for _, values in axes:
+        points = [p + [v] for p in points for v in values]
+    return points
+
+
+# ----------------------------------------------------------------------------------------------
+# Metrics (src/bin/tuav/metrics.rs, spectrum.rs)
+# ----------------------------------------------------------------------------------------------
+
+def dominant_frequency(x: np.ndarray, dt: float) -> float:
+    n = len(x)
+    if n < 4 or not dt > 0:
+        return math.nan
+    mean = sequential_sum(x) / n
+    window = 0.5 * (1.0 - np.cos(2.0 * math.pi * np.arange(n) / (n - 1)))
+    amplitude = 2.0 * np.abs(np.fft.fft((x - mean) * window))[: n // 2 + 1] / window.sum()
+    df = 1.0 / (n * dt)
+    largest = amplitude[1:].max() if len(amplitude) > 1 else 0.0
+    if not largest > 0:
+        return math.nan
+    best_k, best_a = None, -1.0
+    for k in range(1, len(amplitude) - 1):
+        a = amplitude[k]
+        if a > amplitude[k - 1] and a >= amplitude[k + 1] and a > best_a:
+            best_k, best_a = k, a
+    if best_k is None:
+        return math.nan
+    a, b, c = amplitude[best_k - 1], amplitude[best_k], amplitude[best_k + 1]
+    denominator = a - 2.0 * b + c
+    offset = min(0.5, max(-0.5, 0.5 * (a - c) / denominator)) if denominator != 0 else 0.0
+    return (best_k + offset) * df
+
+
+def sequential_sum(x) -> float:
+    total = 0.0
+    for v in x:
+        total += float(v)
+    return total
+
+
+def metric_value(name: str, series: dict[str, np.ndarray], statics: dict[str, float],
+                 dt: float) -> float:
+    if name in statics:
+        return statics[name]
+    output, _, stat = name.rpartition("_")
+    x = series[output]
+    if stat == "min":
+        return float(x.min())
+    if stat == "max":
+        return float(x.max())
+    if stat == "mean":
+        return sequential_sum(x) / len(x)
+    if stat == "range":
+        return float(x.max()) - float(x.min())
+    return dominant_frequency(x, dt)
+
+
+def check_metric(name: str) -> None:
+    if name in STATICS:
+        return
+    output, _, stat = name.rpartition("_")
+    if output not in OUTPUTS or stat not in STATS:
+        raise SystemExit(f"unknown metric '{name}'")
+
+
+# ----------------------------------------------------------------------------------------------
+# One grid point: one FMU co-simulation (runs on a Dask worker)
+# ----------------------------------------------------------------------------------------------
+
+_EXTRACTED: dict[str, str] = {}
+
+
+def simulate_point(fmu_path: str, settings: dict[str, float], t_end: float, output_step: float,
+                   metrics: list[str]) -> tuple[str, list[float]]:
+    """Simulates the FMU at `settings` (parameters and inputs by name); returns (status, metrics)."""
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
+
+    if fmu_path not in _EXTRACTED:  # once per worker process
+        _EXTRACTED[fmu_path] = extract(fmu_path)
+    md = read_model_description(fmu_path)
+    variables = {v.name: v for v in md.modelVariables}
+    fmu = FMU2Slave(guid=md.guid, unzipDirectory=_EXTRACTED[fmu_path],
+                    modelIdentifier=md.coSimulation.modelIdentifier, instanceName="sweep")
+    nan_row = [math.nan] * len(metrics)
+    try:
+        fmu.instantiate()
+        fmu.setupExperiment(startTime=0.0)
+        for name, value in settings.items():
+            v = variables[name]
+            if v.type == "Real":
+                fmu.setReal([v.valueReference], [float(value)])
+            elif v.type == "Boolean":
+                fmu.setBoolean([v.valueReference], [bool(value)])
+            else:  # Integer, Enumeration
+                fmu.setInteger([v.valueReference], [int(value)])
+        try:
+            fmu.enterInitializationMode()
+            fmu.exitInitializationMode()
+        except Exception as e:  # the model refused the case (statics, range)
+            return f"refused by the FMU: {e}", nan_row
+        statics = {}
+        for name in STATICS:
+            v = variables[name]
+            statics[name] = (float(fmu.getBoolean([v.valueReference])[0])
+                             if v.type == "Boolean" else fmu.getReal([v.valueReference])[0])
+        reals = [variables[n].valueReference for n in OUTPUTS if n != "cable_slack"]
+        slack = [variables["cable_slack"].valueReference]
+        intervals = max(1, math.ceil(t_end / output_step - 1e-9))
+        rows = []
+        t_prev = 0.0
+        for k in range(intervals + 1):
+            t = min(k * output_step, t_end)  # src/bin/tuav/record.rs, TimeArgs::sample_time
+            if k > 0:
+                try:
+                    fmu.doStep(currentCommunicationPoint=t_prev, communicationStepSize=t - t_prev)
+                except Exception as e:
+                    return f"simulation failed at t = {t_prev} s: {e}", nan_row
+            values = list(fmu.getReal(reals))
+            values.insert(OUTPUTS.index("cable_slack"), float(fmu.getBoolean(slack)[0]))
+            rows.append(values)
+            t_prev = t
+        fmu.terminate()
+    finally:
+        fmu.freeInstance()
+    table = np.array(rows)
+    series = {name: table[:, i] for i, name in enumerate(OUTPUTS)}
+    return "ok", [metric_value(m, series, statics, output_step) for m in metrics]
+
+
+# ----------------------------------------------------------------------------------------------
+# The sweep
+# ----------------------------------------------------------------------------------------------
+
+def base_settings(preset: str, sets: list[str], model: str | None) -> dict[str, float]:
+    settings = dict(PRESETS[preset])
+    for text in sets:
+        name, _, value = text.partition("=")
+        if not value:
+            raise SystemExit(f"'{text}' is not of the form name=value")
+        name = name.strip()
+        if name == "rotor_speed":
+            settings.update({r: parse_value(value) for r in ROTORS})
+        else:
+            settings[name] = parse_value(value)
+    if model is not None:
+        settings["tether_model"] = {"lumped": 1.0, "galerkin": 2.0}[model]
+    return settings
+
+
+def run_sweep(client, fmu: str, axes, base: dict[str, float], t_end: float, output_step: float,
+              metrics: list[str]) -> list[tuple[list[float], str, list[float]]]:
+    points = product(axes)
+    jobs = []
+    for point in points:
+        settings = dict(base)
+        for (name, _), value in zip(axes, point):
+            if name == "rotor_speed":
+                settings.update({r: value for r in ROTORS})
+            else:
+                settings[name] = value
+        jobs.append(client.submit(simulate_point, fmu, settings, t_end, output_step, metrics,
+                                  pure=False))
+    results = client.gather(jobs)
+    return [(p, status, values) for p, (status, values) in zip(points, results)]
+
+
+def write_csv(path: Path, axes, metrics: list[str], rows) -> None:
+    with open(path, "w", newline="") as f:
+        f.write(",".join([name for name, _ in axes] + ["status"] + metrics) + "\n")
+        for point, status, values in rows:
+            fields = [rust_float(v) for v in point] + [csv_field(status)]
+            fields += [rust_float(v) for v in values]
+            f.write(",".join(fields) + "\n")
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--fmu", default="target/fmu/TetheredUAV.fmu",
+                        help="the FMU (scripts/build-fmu.sh builds it)")
+    parser.add_argument("--param", action="append", required=True, metavar="NAME=GRID",
+                        help="swept parameter: name=start:stop:step or name=v1,v2 (repeatable)")
+    parser.add_argument("--set", action="append", default=[], metavar="NAME=VALUE")
+    parser.add_argument("--preset", choices=sorted(PRESETS), default="paper-base")
+    parser.add_argument("--model", choices=["lumped", "galerkin"])
+    parser.add_argument("--metric", action="append", default=[], metavar="NAME")
+    parser.add_argument("--t-end", type=float, default=300.0)
+    parser.add_argument("--output-step", type=float, default=0.05)
+    parser.add_argument("--scheduler", help="address of a running Dask scheduler "
+                        "(default: a LocalCluster of --workers processes)")
+    parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--out", type=Path, default=Path("sweep.csv"))
+    args = parser.parse_args(argv)
+
+    if not os.path.exists(args.fmu):
+        raise SystemExit(f"{args.fmu} not found: build it with scripts/build-fmu.sh")
+    metrics = args.metric or DEFAULT_METRICS
+    for m in metrics:
+        check_metric(m)
+    axes = [parse_axis(p) for p in args.param]
+    base = base_settings(args.preset, args.set, args.model)
+    fmu = str(Path(args.fmu).resolve())
+
+    from dask.distributed import Client, LocalCluster
+
+    if args.scheduler:
+        client, cluster = Client(args.scheduler), None
+    else:
+        cluster = LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True,
+                               dashboard_address=None)
+        client = Client(cluster)
+    try:
+        rows = run_sweep(client, fmu, axes, base, args.t_end, args.output_step, metrics)
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+    write_csv(args.out, axes, metrics, rows)
+    failed = sum(1 for _, status, _ in rows if status != "ok")
+    print(f"{len(rows)} runs ({failed} failed); wrote {args.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
