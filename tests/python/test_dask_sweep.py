@@ -1,0 +1,72 @@
+"""examples/dask_sweep.py (the FMU under fmpy on a 2-worker Dask LocalCluster) against `tuav sweep`
+on the same small grid: same columns, same rows, same values.
+
+Builds what it needs: the FMU with scripts/build-fmu.sh and the tuav binary with
+`cargo build --release --bin tuav` (both no-ops when up to date).
+"""
+
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+pytest.importorskip("fmpy")
+pytest.importorskip("dask.distributed")
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "examples"))
+import dask_sweep  # noqa: E402
+
+GRID = ["--param", "cable_length=150:200:50", "--param", "gust_amplitude=3,6"]
+CASE = ["--model", "galerkin", "--set", "allow_unphysical_statics=1", "--set", "gust_period=2"]
+TIME = ["--t-end", "10", "--output-step", "0.05"]
+
+
+@pytest.fixture(scope="module")
+def built():
+    subprocess.run(["bash", "scripts/build-fmu.sh"], cwd=ROOT, check=True,
+                   stdout=subprocess.DEVNULL)
+    subprocess.run(["cargo", "build", "--release", "--bin", "tuav"], cwd=ROOT, check=True)
+    return ROOT / "target" / "fmu" / "TetheredUAV.fmu", ROOT / "target" / "release" / "tuav"
+
+
+def read_csv(path):
+    lines = Path(path).read_text().splitlines()
+    return lines[0].split(","), [line.split(",") for line in lines[1:]]
+
+
+def test_grid_and_number_format_follow_tuav():
+    assert dask_sweep.parse_axis("cable_length=100:280:1")[1][-1] == 280.0
+    assert len(dask_sweep.parse_axis("cable_length=100:280:1")[1]) == 181
+    assert len(dask_sweep.parse_axis("gust_period=0.1:5:0.1")[1]) == 50
+    points = dask_sweep.product([("a", [1.0, 2.0]), ("b", [10.0, 20.0, 30.0])])
+    assert points[:4] == [[1.0, 10.0], [1.0, 20.0], [1.0, 30.0], [2.0, 10.0]]
+    assert [dask_sweep.rust_float(v) for v in (1.0, 1e-5, 1.5e16, -4.5e-7, math.nan, 0.1 + 0.2)] \
+        == ["1.0", "1e-5", "1.5e16", "-4.5e-7", "NaN", "0.30000000000000004"]
+
+
+def test_dask_sweep_of_the_fmu_equals_tuav_sweep(built, tmp_path):
+    fmu, tuav = built
+    subprocess.run([str(tuav), "sweep", *GRID, *CASE, *TIME, "--no-plots",
+                    "--out", str(tmp_path / "tuav")], check=True, stdout=subprocess.DEVNULL)
+    assert dask_sweep.main(["--fmu", str(fmu), *GRID, *CASE, *TIME, "--workers", "2",
+                            "--out", str(tmp_path / "dask.csv")]) == 0
+
+    header, rows = read_csv(tmp_path / "tuav" / "sweep.csv")
+    dask_header, dask_rows = read_csv(tmp_path / "dask.csv")
+    assert dask_header == header
+    assert header[:3] == ["cable_length", "gust_amplitude", "status"]
+    assert len(rows) == len(dask_rows) == 4
+    for row, dask_row in zip(rows, dask_rows):
+        assert dask_row[:3] == row[:3], (row, dask_row)  # same grid point, same number text
+        assert row[2] == "ok"
+        for name, a, b in zip(header[3:], row[3:], dask_row[3:]):
+            a, b = float(a), float(b)
+            # The FMU and the library run the same code; only the communication times may
+            # differ in their last bit (t + h against k h).
+            assert b == pytest.approx(a, rel=1e-9, abs=1e-9), (name, row[:2], a, b)
+    # The grid reached the model: the gust amplitude changes the response.
+    t_max = header.index("top_tension_max")
+    assert float(rows[1][t_max]) > float(rows[0][t_max])
