@@ -70,3 +70,24 @@ def test_dask_sweep_of_the_fmu_equals_tuav_sweep(built, tmp_path):
     # The grid reached the model: the gust amplitude changes the response.
     t_max = header.index("top_tension_max")
     assert float(rows[1][t_max]) > float(rows[0][t_max])
+
+
+def test_dask_sweep_on_a_running_scheduler(built, tmp_path):
+    """`--scheduler ADDRESS` sends the runs to an existing cluster instead of starting one."""
+    from dask.distributed import LocalCluster
+
+    fmu, tuav = built
+    grid = ["--param", "gust_amplitude=4"]
+    subprocess.run([str(tuav), "sweep", *grid, *CASE, *TIME, "--no-plots",
+                    "--out", str(tmp_path / "tuav")], check=True, stdout=subprocess.DEVNULL)
+    with LocalCluster(n_workers=1, threads_per_worker=1, processes=True,
+                      dashboard_address=None) as cluster:
+        assert dask_sweep.main(["--fmu", str(fmu), *grid, *CASE, *TIME,
+                                "--scheduler", cluster.scheduler_address,
+                                "--out", str(tmp_path / "dask.csv")]) == 0
+    header, rows = read_csv(tmp_path / "tuav" / "sweep.csv")
+    dask_header, dask_rows = read_csv(tmp_path / "dask.csv")
+    assert dask_header == header and len(dask_rows) == len(rows) == 1
+    time_domain = [i for i, name in enumerate(header) if not name.endswith("_freq")]
+    # Outside the spectra (numpy's FFT against rustfft) the values are the same to the bit.
+    assert [dask_rows[0][i] for i in time_domain] == [rows[0][i] for i in time_domain]
