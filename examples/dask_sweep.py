@@ -6,8 +6,9 @@ Each grid point is one co-simulation of ``target/fmu/TetheredUAV.fmu`` (built by
 by default, or any running scheduler with ``--scheduler tcp://host:8786``. The gathered CSV has
 the columns, rows and number format of ``tuav sweep``'s ``sweep.csv`` for the same grid, so a
 study can move from one machine (``tuav sweep``) to a cluster without changing its post-processing.
-The files are identical text except the last digits of the ``*_freq`` columns (numpy's FFT against
-rustfft); ``tests/python/test_dask_sweep.py`` checks it.
+The files are identical text except the last digits of the ``*_freq`` columns (numpy's FFT
+against rustfft) and the ``status`` text of a failed run (the FMU reports its own error);
+``tests/python/test_dask_sweep.py`` checks it.
 
     python examples/dask_sweep.py --param cable_length=100:280:10 --model galerkin \\
         --set allow_unphysical_statics=1 --out sweep.csv
