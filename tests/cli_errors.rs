@@ -126,3 +126,25 @@ fn missing_and_unknown_arguments_are_usage_errors() {
         .code(2);
     tuav().args(["simulate", "--model", "fem"]).assert().code(2);
 }
+
+#[test]
+fn oversized_requests_are_refused() {
+    refused(
+        &[
+            "sweep",
+            "--param",
+            "cable_length=1:1000:0.001",
+            "--param",
+            "cable_diameter=0.001:0.01:0.0001",
+        ],
+        &["allowed at most 1000000"],
+    );
+    refused(
+        &["simulate", "--t-end", "1e6", "--output-step", "0.001"],
+        &["--output-step = 0.001", "5 million"],
+    );
+    refused(
+        &["sweep", "--param", "cable_length=100", "--jobs", "0"],
+        &["--jobs = 0", ">= 1 and <= 256"],
+    );
+}

@@ -115,11 +115,7 @@ pub fn run(args: &AmplitudeMapArgs) -> Result<(), CliError> {
             args.points
         )));
     }
-    if args.jobs == Some(0) {
-        return Err(CliError::Usage(
-            "--jobs = 0 is out of range: allowed >= 1".into(),
-        ));
-    }
+    crate::progress::check_jobs(args.jobs)?;
     std::fs::create_dir_all(&args.out).map_err(|e| CliError::io(&args.out, e))?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.jobs.unwrap_or(0))

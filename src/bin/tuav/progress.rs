@@ -1,7 +1,21 @@
-//! The progress bar of parallel runs: indicatif on stderr, with the ETA; indicatif draws nothing
-//! when stderr is not a terminal (pipes, CI, tests).
+//! Parallel runs: the worker-thread limit and the progress bar (indicatif on stderr, with the ETA;
+//! indicatif draws nothing when stderr is not a terminal: pipes, CI, tests).
 
+use crate::error::CliError;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+
+/// Most worker threads `--jobs` may ask for.
+const MAX_JOBS: usize = 256;
+
+/// Checks `--jobs`: 1 ..= 256 when given.
+pub fn check_jobs(jobs: Option<usize>) -> Result<(), CliError> {
+    match jobs {
+        Some(n) if n == 0 || n > MAX_JOBS => Err(CliError::Usage(format!(
+            "--jobs = {n} is out of range: allowed >= 1 and <= {MAX_JOBS}"
+        ))),
+        _ => Ok(()),
+    }
+}
 
 /// A progress bar over `runs` runs, labelled `what`.
 pub fn bar(runs: usize, what: &str) -> ProgressBar {

@@ -39,6 +39,9 @@ pub fn output_index(name: &str) -> Option<usize> {
     OUTPUT_NAMES.iter().position(|n| *n == name)
 }
 
+/// Most samples one run may record (15 outputs each: 600 MB).
+const MAX_SAMPLES: f64 = 5e6;
+
 /// How long to simulate and how often to sample.
 #[derive(Debug, Clone, Copy, Args)]
 pub struct TimeArgs {
@@ -64,11 +67,11 @@ impl TimeArgs {
         if !(self.output_step > 0.0 && self.output_step <= self.t_end) {
             return bad("output-step", self.output_step, "> 0 and <= --t-end");
         }
-        if self.t_end / self.output_step > 5e7 {
+        if self.t_end / self.output_step > MAX_SAMPLES {
             return bad(
                 "output-step",
                 self.output_step,
-                "at least t_end / 5e7 (too many samples)",
+                "at least t_end / 5e6 (at most 5 million samples per run)",
             );
         }
         Ok(())

@@ -18,6 +18,9 @@ use rayon::prelude::*;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
+/// Most runs one sweep may have.
+const MAX_RUNS: usize = 1_000_000;
+
 /// The signals whose peaks make the bifurcation diagram.
 const BIFURCATION_SIGNALS: [&str; 2] = ["uav_tangential_displacement", "uav_normal_displacement"];
 
@@ -128,10 +131,12 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
             "--transient = {transient} is out of range: allowed a finite time"
         )));
     }
-    if args.jobs == Some(0) {
-        return Err(CliError::Usage(
-            "--jobs = 0 is out of range: allowed >= 1".into(),
-        ));
+    crate::progress::check_jobs(args.jobs)?;
+    let count = axes.iter().map(|a| a.values.len() as f64).product::<f64>();
+    if count > MAX_RUNS as f64 {
+        return Err(CliError::Usage(format!(
+            "the grid has {count} points: allowed at most {MAX_RUNS}"
+        )));
     }
     let points = product(&axes);
     std::fs::create_dir_all(&args.out).map_err(|e| CliError::io(&args.out, e))?;
