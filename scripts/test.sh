@@ -1,7 +1,103 @@
 #!/usr/bin/env bash
-# Runs every test of the project (extended as the FMU and its Python tests land).
-set -euo pipefail
+# Runs every test of the project; `.ci/run` runs exactly this.
+#
+# Needs only Rust (cargo with rustfmt and clippy), gcc and Python 3.11: the Python packages are
+# installed into the ignored ./.venv by scripts/setup-venv.sh. Every step runs even when an earlier
+# one failed (except those that need a failed step's product), a summary table closes the run, and
+# the exit status is non-zero if any step failed or was skipped.
+set -uo pipefail
 cd "$(dirname "$0")/.."
-cargo fmt --all -- --check
-cargo clippy --all-targets -- -D warnings
-cargo test --all-targets
+
+export CARGO_TERM_COLOR="${CARGO_TERM_COLOR:-never}"
+# Two cores, shared: cargo uses both, the tests one at a time unless they say otherwise.
+export CARGO_BUILD_JOBS="${CARGO_BUILD_JOBS:-2}"
+
+names=()
+statuses=()
+durations=()
+failed=0
+t_all=$(date +%s)
+
+# run_step NAME COMMAND...: runs the command, records PASS/FAIL and its duration.
+run_step() {
+  local name=$1
+  shift
+  echo
+  echo "==> [$name] $*"
+  local t0 rc
+  t0=$(date +%s)
+  "$@"
+  rc=$?
+  names+=("$name")
+  durations+=($(($(date +%s) - t0)))
+  if [ "$rc" -eq 0 ]; then
+    statuses+=("PASS")
+  else
+    statuses+=("FAIL (exit $rc)")
+    failed=$((failed + 1))
+  fi
+  return "$rc"
+}
+
+skip_step() {
+  local name=$1 why=$2
+  echo
+  echo "==> [$name] SKIPPED: $why"
+  names+=("$name")
+  durations+=(0)
+  statuses+=("SKIPPED ($why)")
+  failed=$((failed + 1))
+}
+
+run_step "cargo fmt" cargo fmt --all -- --check
+run_step "cargo clippy" cargo clippy --all-targets -- -D warnings
+# Release: the tests integrate long simulations, and the FMU build below reuses the artifacts.
+run_step "cargo test" cargo test --release --all-targets
+run_step "cargo doctest" cargo test --release --doc
+
+fmu_ok=0
+run_step "build FMU" ./scripts/build-fmu.sh && fmu_ok=1
+if [ "$fmu_ok" -eq 1 ] && [ ! -f target/fmu/TetheredUAV.fmu ]; then
+  echo "scripts/build-fmu.sh succeeded but target/fmu/TetheredUAV.fmu does not exist" >&2
+  statuses[${#statuses[@]} - 1]="FAIL (no target/fmu/TetheredUAV.fmu)"
+  failed=$((failed + 1))
+  fmu_ok=0
+fi
+
+venv_ok=0
+venv_python=""
+setup_venv() {
+  venv_python=$(./scripts/setup-venv.sh | tail -n 1) && [ -x "$venv_python" ]
+}
+run_step "python venv" setup_venv && venv_ok=1
+
+# pytest exits 5 when it collected no test: that is a failure here, like any non-zero exit.
+run_pytest() {
+  local rc
+  LD_LIBRARY_PATH="$PWD/.venv/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" \
+    "$venv_python" -m pytest tests/python -ra -p no:cacheprovider
+  rc=$?
+  if [ "$rc" -eq 5 ]; then
+    echo "pytest collected no test (exit 5): counted as a failure" >&2
+  fi
+  return "$rc"
+}
+if [ "$venv_ok" -eq 1 ] && [ "$fmu_ok" -eq 1 ]; then
+  run_step "pytest" run_pytest
+elif [ "$venv_ok" -ne 1 ]; then
+  skip_step "pytest" "no venv"
+else
+  skip_step "pytest" "no FMU"
+fi
+
+echo
+echo "================ test summary ================"
+for i in "${!names[@]}"; do
+  printf '  %-15s %-32s %5ss\n' "${names[$i]}" "${statuses[$i]}" "${durations[$i]}"
+done
+total=${#names[@]}
+echo "  total time: $(($(date +%s) - t_all))s"
+echo "steps: $((total - failed)) passed, $failed failed"
+if [ "$failed" -ne 0 ]; then
+  exit 1
+fi
