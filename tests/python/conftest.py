@@ -1,0 +1,205 @@
+"""Shared fixtures of the Python tests: the built FMU, the library reference run, the common case.
+
+The FMU is built by `scripts/build-fmu.sh` (`scripts/test.sh` does it before pytest); the reference
+is `examples/reference_run.rs`, the library driven directly with fmpy's communication grid and
+input sampling, built here once per session with cargo.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+REPO = Path(__file__).resolve().parents[2]
+FMU = REPO / "target" / "fmu" / "TetheredUAV.fmu"
+REFERENCE_BIN = REPO / "target" / "release" / "examples" / "reference_run"
+
+INPUT_NAMES = ["wind_speed", "rotor_speed_1", "rotor_speed_2", "rotor_speed_3", "rotor_speed_4"]
+
+# The outputs every comparison must cover (a comparison on fewer names would prove little).
+CORE_OUTPUTS = [
+    "top_tension",
+    "bottom_tension",
+    "uav_tangential_displacement",
+    "uav_normal_displacement",
+    "uav_x",
+    "uav_y",
+    "uav_vx",
+    "uav_vy",
+    "lift",
+    "uav_drag",
+    "total_wind_speed",
+    "cable_on_ground_length",
+    "cable_lowest_height",
+    "cable_slack",
+]
+
+# The case the tests run: the FMU's defaults (Table 1, the lumped tether, the paper's gust and
+# inputs). Parameters that are not inputs go here as FMU start values, e.g. {"tether_model": 2}.
+CASE_PARAMETERS: dict[str, float] = {}
+# The constant inputs of the case (the FMU's input start values are the paper's: 5 m/s, 482 rad/s).
+CASE_WIND = 5.0
+CASE_ROTOR = 482.0
+
+
+def _preload_tbb() -> None:
+    """ecospy's libecosc.so needs libtbb.so.12 from the `tbb` wheel, which lands in .venv/lib.
+    scripts/test.sh puts that folder on LD_LIBRARY_PATH; loading it here by path (RTLD_GLOBAL) lets
+    a plain `pytest` in the venv import ecospy too."""
+    lib = Path(sys.prefix) / "lib" / "libtbb.so.12"
+    if lib.exists():
+        ctypes.CDLL(str(lib), mode=ctypes.RTLD_GLOBAL)
+
+
+_preload_tbb()
+
+
+def case_start_values(**overrides: float) -> dict[str, float]:
+    """fmpy start values of the common case (parameters and the input start values)."""
+    values: dict[str, float] = dict(CASE_PARAMETERS)
+    values["wind_speed"] = CASE_WIND
+    for i in range(1, 5):
+        values[f"rotor_speed_{i}"] = CASE_ROTOR
+    values.update(overrides)
+    return values
+
+
+@pytest.fixture(scope="session")
+def fmu_path() -> str:
+    if not FMU.is_file():
+        pytest.fail(f"{FMU} does not exist: build it with ./scripts/build-fmu.sh", pytrace=False)
+    return str(FMU)
+
+
+@pytest.fixture(scope="session")
+def reference_bin() -> Path:
+    """Builds examples/reference_run.rs (release) once per session."""
+    proc = subprocess.run(
+        ["cargo", "build", "--release", "--quiet", "--example", "reference_run"],
+        cwd=REPO,
+        capture_output=True,
+        text=True,
+    )
+    if proc.returncode != 0:
+        pytest.fail(f"cargo build --example reference_run failed:\n{proc.stderr}", pytrace=False)
+    assert REFERENCE_BIN.is_file()
+    return REFERENCE_BIN
+
+
+def write_input_csv(path: Path, signals: np.ndarray) -> None:
+    """Writes a structured input array (time + inputs) as CSV with exact (repr) numbers."""
+    names = signals.dtype.names
+    with open(path, "w") as f:
+        f.write(",".join(names) + "\n")
+        for row in signals:
+            f.write(",".join(repr(float(row[n])) for n in names) + "\n")
+
+
+@pytest.fixture
+def reference(reference_bin: Path, tmp_path: Path):
+    """reference(start_values, stop, step, start=0, input=None, derivatives=False) runs the library
+    through examples/reference_run.rs and returns its CSV as a structured array."""
+    counter = iter(range(1_000_000))
+
+    def run(
+        start_values: dict[str, float],
+        stop: float,
+        step: float,
+        start: float = 0.0,
+        input: np.ndarray | None = None,
+        derivatives: bool = False,
+    ) -> np.ndarray:
+        k = next(counter)
+        out = tmp_path / f"reference_{k}.csv"
+        args = [str(reference_bin), "--out", str(out), "--start", repr(start), "--stop", repr(stop)]
+        args += ["--step", repr(step)]
+        values = dict(start_values)
+        rotors = {values.pop(f"rotor_speed_{i}", CASE_ROTOR) for i in range(1, 5)}
+        assert len(rotors) == 1, "constant rotor speeds must be equal; use an input table"
+        args += ["--wind", repr(float(values.pop("wind_speed", CASE_WIND)))]
+        args += ["--rotor", repr(float(rotors.pop()))]
+        for name, value in values.items():
+            args += ["--set", f"{name}={float(value)!r}"]
+        if input is not None:
+            table = tmp_path / f"reference_{k}_input.csv"
+            write_input_csv(table, input)
+            args += ["--input", str(table)]
+        if derivatives:
+            args.append("--derivatives")
+        proc = subprocess.run(args, capture_output=True, text=True)
+        if proc.returncode != 0:
+            pytest.fail(f"reference_run failed: {proc.stderr}", pytrace=False)
+        return np.genfromtxt(out, delimiter=",", names=True, dtype=np.float64)
+
+    return run
+
+
+def compare(result: np.ndarray, ref: np.ndarray, rtol: float = 1e-12) -> dict[str, float]:
+    """Asserts that an FMU result and a reference agree on the time grid and on every common
+    output, to `rtol` relative to each column's largest magnitude (at least 1). Returns the largest
+    relative deviation per column (0.0 where bit-identical)."""
+    assert len(result) == len(ref), f"{len(result)} result rows, {len(ref)} reference rows"
+    np.testing.assert_allclose(result["time"], ref["time"], rtol=1e-15, atol=1e-12)
+    common = [n for n in ref.dtype.names if n != "time" and n in result.dtype.names]
+    missing = [n for n in CORE_OUTPUTS if n not in common]
+    assert not missing, f"outputs missing from the comparison: {missing}"
+    deviations = {}
+    for name in common:
+        a = np.asarray(result[name], dtype=np.float64)
+        b = np.asarray(ref[name], dtype=np.float64)
+        assert np.all(np.isfinite(a)), f"{name}: non-finite FMU result"
+        scale = max(1.0, float(np.max(np.abs(b))))
+        dev = float(np.max(np.abs(a - b))) / scale
+        deviations[name] = dev
+        assert dev <= rtol, f"{name}: FMU and reference differ by {dev:.3e} (relative), allowed {rtol}"
+    return deviations
+
+
+class FmiCallLog(list):
+    """A list of fmi_call_logger lines."""
+
+    def __call__(self, line: str) -> None:
+        self.append(line)
+
+    def calls(self, name: str) -> list[str]:
+        return [c for c in self if c.startswith(name + "(")]
+
+
+def assert_quiet(capfd, recorded_warnings) -> None:
+    """fmpy prints its own warnings and the FMU's log messages to stdout: nothing may have been
+    printed, and no Python warning raised."""
+    out, err = capfd.readouterr()
+    assert out == "", f"unexpected output (fmpy warnings or FMU log messages):\n{out}"
+    assert err == "", f"unexpected stderr:\n{err}"
+    assert not recorded_warnings, [str(w.message) for w in recorded_warnings]
+
+
+@pytest.fixture
+def quiet(capfd):
+    """Use as `with quiet():` around an fmpy call to assert it printed and warned nothing."""
+    import contextlib
+    import warnings
+
+    @contextlib.contextmanager
+    def check():
+        capfd.readouterr()
+        with warnings.catch_warnings(record=True) as w:
+            warnings.simplefilter("always")
+            yield
+        assert_quiet(capfd, w)
+
+    return check
+
+
+def environment_for_tools() -> dict[str, str]:
+    """The environment for subprocesses of venv tools (fmutool, ecospy's binaries)."""
+    env = dict(os.environ)
+    lib = str(Path(sys.prefix) / "lib")
+    env["LD_LIBRARY_PATH"] = lib + (":" + env["LD_LIBRARY_PATH"] if env.get("LD_LIBRARY_PATH") else "")
+    return env

@@ -1,0 +1,106 @@
+"""A second, independent master: the Ecos co-simulation engine (ecospy from PyPI, C++) runs the FMU
+and agrees with fmpy at the same communication step, with constant inputs and with inputs changed
+between steps."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from fmpy import simulate_fmu
+
+from conftest import CASE_PARAMETERS, CORE_OUTPUTS, INPUT_NAMES, case_start_values
+
+def _import_ecospy():
+    try:
+        import ecospy  # noqa: F401  (loads libecosc.so, which needs libtbb.so.12 from .venv/lib)
+    except OSError as e:  # a broken environment must fail, not skip
+        pytest.fail(f"ecospy cannot load its library (LD_LIBRARY_PATH to .venv/lib?): {e}")
+    from ecospy import EcosLib, EcosSimulation, EcosSimulationStructure
+
+    return EcosLib, EcosSimulation, EcosSimulationStructure
+
+
+def run_ecos(fmu_path: str, step: float, stop: float, values: dict, changes: dict | None = None):
+    """Runs the FMU in Ecos with a fixed step; `values` are start values (parameters and inputs),
+    `changes` maps a step index to {input: value} set before that step. Returns a structured array
+    of time and the core outputs at every communication point."""
+    EcosLib, EcosSimulation, EcosSimulationStructure = _import_ecospy()
+    EcosLib.set_log_level("warn")
+    changes = changes or {}
+    rows = []
+    with EcosSimulationStructure() as ss:
+        ss.add_model("uav", fmu_path)
+        params = {}
+        for name, value in values.items():
+            # Ecos picks the FMI setter by the Python type: enumerations and integers as int.
+            params[f"uav::{name}"] = value if isinstance(value, (int, bool)) else float(value)
+        ss.add_parameter_set("case", params)
+        with EcosSimulation(structure=ss, step_size=step) as sim:
+            sim.init(parameter_set="case")
+
+            def record():
+                row = [sim.get_time()]
+                for name in CORE_OUTPUTS:
+                    if name == "cable_slack":
+                        row.append(float(sim.get_bool(f"uav::{name}")))
+                    else:
+                        row.append(sim.get_real(f"uav::{name}"))
+                rows.append(tuple(row))
+
+            record()
+            n = int(round(stop / step))
+            for k in range(n):
+                for name, value in changes.get(k, {}).items():
+                    sim.set_real(f"uav::{name}", float(value))
+                sim.step()
+                record()
+            sim.terminate()
+    dtype = [("time", np.float64)] + [(n, np.float64) for n in CORE_OUTPUTS]
+    return np.array(rows, dtype=dtype)
+
+
+def agree(ecos: np.ndarray, fmpy_result: np.ndarray, rtol: float) -> None:
+    assert len(ecos) == len(fmpy_result)
+    np.testing.assert_allclose(ecos["time"], fmpy_result["time"], rtol=1e-12, atol=1e-12)
+    for name in CORE_OUTPUTS:
+        a = ecos[name]
+        b = np.asarray(fmpy_result[name], dtype=np.float64)
+        assert np.all(np.isfinite(a)), name
+        scale = max(1.0, float(np.max(np.abs(b))))
+        dev = float(np.max(np.abs(a - b))) / scale
+        assert dev <= rtol, f"{name}: Ecos and fmpy differ by {dev:.3e} (relative)"
+
+
+def test_ecospy_runs_the_fmu_and_agrees_with_fmpy(fmu_path):
+    step, stop = 0.05, 10.0
+    values = case_start_values()
+    ecos = run_ecos(fmu_path, step, stop, values)
+    ref = simulate_fmu(fmu_path, start_values=values, stop_time=stop, output_interval=step)
+    agree(ecos, ref, rtol=1e-12)
+    assert np.ptp(ecos["top_tension"]) > 0.5, "the gust must move the tension"
+
+
+def test_ecospy_input_changes_agree_with_fmpy_input_table(fmu_path):
+    """Inputs set by the master between steps (Ecos) equal an input table with the same step
+    changes (fmpy)."""
+    step, stop = 0.05, 4.0
+    base = case_start_values()
+    k_change = 20  # t = 1.0 s
+    new = {"wind_speed": base["wind_speed"] + 2.0}
+    for i in range(1, 5):
+        new[f"rotor_speed_{i}"] = base[f"rotor_speed_{i}"] + 3.0 * i
+    ecos = run_ecos(fmu_path, step, stop, base, changes={k_change: new})
+
+    t_change = k_change * step
+    dtype = [("time", np.float64)] + [(n, np.float64) for n in INPUT_NAMES]
+    before = tuple(base[n] for n in INPUT_NAMES)
+    after = tuple(new[n] for n in INPUT_NAMES)
+    table = np.array([(0.0, *before), (t_change, *before), (t_change, *after), (stop, *after)],
+                     dtype=dtype)
+    ref = simulate_fmu(fmu_path, start_values=dict(CASE_PARAMETERS), input=table, stop_time=stop,
+                       output_interval=step)
+    agree(ecos, ref, rtol=1e-12)
+    # The change reached the model.
+    i = k_change + 2
+    const = run_ecos(fmu_path, step, stop, base)
+    assert abs(ecos["lift"][i] - const["lift"][i]) > 1.0
