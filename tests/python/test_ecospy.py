@@ -10,6 +10,18 @@ from fmpy import simulate_fmu
 
 from conftest import CASE_PARAMETERS, CORE_OUTPUTS, INPUT_NAMES, case_start_values
 
+# Ecos reports the FMU's log messages (with their status) at its debug level, and carries on after
+# an fmi2Error: the tests read that log and fail on any FMU error or warning.
+ECOS_LOG_LEVEL = "debug"
+FMU_PROBLEMS = ("fmi2Error", "fmi2Warning", "fmi2Discard", "fmi2Fatal")
+
+
+def assert_no_fmu_problem(capfd) -> None:
+    out, err = capfd.readouterr()
+    bad = [line for line in (out + err).splitlines() if any(p in line for p in FMU_PROBLEMS)]
+    assert not bad, "the FMU reported problems under Ecos:\n" + "\n".join(bad[:20])
+
+
 def _import_ecospy():
     try:
         import ecospy  # noqa: F401  (loads libecosc.so, which needs libtbb.so.12 from .venv/lib)
@@ -25,7 +37,7 @@ def run_ecos(fmu_path: str, step: float, stop: float, values: dict, changes: dic
     `changes` maps a step index to {input: value} set before that step. Returns a structured array
     of time and the core outputs at every communication point."""
     EcosLib, EcosSimulation, EcosSimulationStructure = _import_ecospy()
-    EcosLib.set_log_level("warn")
+    EcosLib.set_log_level(ECOS_LOG_LEVEL)
     changes = changes or {}
     rows = []
     with EcosSimulationStructure() as ss:
@@ -36,7 +48,8 @@ def run_ecos(fmu_path: str, step: float, stop: float, values: dict, changes: dic
             params[f"uav::{name}"] = value if isinstance(value, (int, bool)) else float(value)
         ss.add_parameter_set("case", params)
         with EcosSimulation(structure=ss, step_size=step) as sim:
-            sim.init(parameter_set="case")
+            if not sim.init(parameter_set="case"):
+                raise AssertionError(f"Ecos failed to initialize the FMU: {EcosLib.get_last_error()}")
 
             def record():
                 row = [sim.get_time()]
@@ -52,7 +65,8 @@ def run_ecos(fmu_path: str, step: float, stop: float, values: dict, changes: dic
             for k in range(n):
                 for name, value in changes.get(k, {}).items():
                     sim.set_real(f"uav::{name}", float(value))
-                sim.step()
+                t = sim.step()
+                assert t == pytest.approx((k + 1) * step, rel=1e-12), (t, k)
                 record()
             sim.terminate()
     dtype = [("time", np.float64)] + [(n, np.float64) for n in CORE_OUTPUTS]
@@ -71,16 +85,17 @@ def agree(ecos: np.ndarray, fmpy_result: np.ndarray, rtol: float) -> None:
         assert dev <= rtol, f"{name}: Ecos and fmpy differ by {dev:.3e} (relative)"
 
 
-def test_ecospy_runs_the_fmu_and_agrees_with_fmpy(fmu_path):
+def test_ecospy_runs_the_fmu_and_agrees_with_fmpy(fmu_path, capfd):
     step, stop = 0.05, 10.0
     values = case_start_values()
     ecos = run_ecos(fmu_path, step, stop, values)
+    assert_no_fmu_problem(capfd)
     ref = simulate_fmu(fmu_path, start_values=values, stop_time=stop, output_interval=step)
     agree(ecos, ref, rtol=1e-12)
     assert np.ptp(ecos["top_tension"]) > 0.5, "the gust must move the tension"
 
 
-def test_ecospy_input_changes_agree_with_fmpy_input_table(fmu_path):
+def test_ecospy_input_changes_agree_with_fmpy_input_table(fmu_path, capfd):
     """Inputs set by the master between steps (Ecos) equal an input table with the same step
     changes (fmpy)."""
     step, stop = 0.05, 4.0
@@ -90,6 +105,7 @@ def test_ecospy_input_changes_agree_with_fmpy_input_table(fmu_path):
     for i in range(1, 5):
         new[f"rotor_speed_{i}"] = base[f"rotor_speed_{i}"] + 3.0 * i
     ecos = run_ecos(fmu_path, step, stop, base, changes={k_change: new})
+    assert_no_fmu_problem(capfd)
 
     t_change = k_change * step
     dtype = [("time", np.float64)] + [(n, np.float64) for n in INPUT_NAMES]
