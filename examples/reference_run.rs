@@ -25,7 +25,7 @@
 //!   break points of the input table (repeated time values) inserted;
 //! - at each communication point t the inputs are the table linearly interpolated at t (the value
 //!   after a discontinuity), held over the step (`InputSignal` with rate 0), or with `--derivatives`
-//!   extrapolated with the slope of the table's segment;
+//!   extrapolated with the slope of the table's segment from the model's own time;
 //! - the step is `h = t_next − t` and the model is advanced to `t + h`;
 //! - the static equilibrium uses the inputs at the start time, as set in initialization mode.
 //!
@@ -317,7 +317,9 @@ fn run(o: &Options) -> Result<(), Box<dyn Error>> {
             next = o.stop;
         }
         let h = next - time;
-        sig = signal(time, o.inputs.interpolate(time, true), o.derivatives);
+        // The FMU extrapolates from its own time, which may differ from the master's `time` in
+        // the last bit.
+        sig = signal(sim.time(), o.inputs.interpolate(time, true), o.derivatives);
         sim.advance(time + h, &sig)
             .map_err(|e| format!("step from t = {time} s failed: {e}"))?;
         time = next;
