@@ -89,7 +89,8 @@ def plot(path: Path, result: np.ndarray, title: str, gust: tuple[float, float] |
         if gust is not None:
             ax.axvspan(gust[0], gust[1], color="orange", alpha=0.15, lw=0)
     if gust is not None:
-        ax1.text(gust[1], ax1.get_ylim()[1], " gust", va="top", ha="left", color="darkorange")
+        ax1.text(gust[1], 0.97, " gust", transform=ax1.get_xaxis_transform(), va="top", ha="left",
+                 color="darkorange")
     ax1.set_xlim(t[0], t[-1])
     fig.suptitle(title)
     fig.savefig(path, dpi=110)
@@ -147,7 +148,13 @@ def main(argv: list[str]) -> int:
         for name in calculated:
             var = variables[name]
             unit = var.unit or (var.declaredType.unit if var.declaredType is not None else "") or ""
-            print(f"  {name:34s} {float(result[name][0]):12.5g} {unit}")
+            value = result[name][0]
+            if var.type == "Boolean":
+                print(f"  {name:34s} {'true' if value else 'false':>12s}")
+            elif unit == "rad":
+                print(f"  {name:34s} {float(value):12.5g} rad ({np.degrees(float(value)):.2f} deg)")
+            else:
+                print(f"  {name:34s} {float(value):12.5g} {unit}")
     print("Extremes over the run:")
     for name, unit in [("top_tension", "N"), ("bottom_tension", "N"),
                        ("uav_tangential_displacement", "m"), ("uav_normal_displacement", "m"),

@@ -140,10 +140,11 @@ def reference(reference_bin: Path, tmp_path: Path):
     return run
 
 
-def compare(result: np.ndarray, ref: np.ndarray, rtol: float = 1e-12) -> dict[str, float]:
+def compare(result: np.ndarray, ref: np.ndarray, rtol: float = 0.0) -> dict[str, float]:
     """Asserts that an FMU result and a reference agree on the time grid and on every common
-    output, to `rtol` relative to each column's largest magnitude (at least 1). Returns the largest
-    relative deviation per column (0.0 where bit-identical)."""
+    output, to `rtol` relative to each column's largest magnitude (at least 1); by default bit for
+    bit, which is what the FMU achieves against examples/reference_run.rs (same arithmetic, same
+    steps). Returns the largest relative deviation per column."""
     assert len(result) == len(ref), f"{len(result)} result rows, {len(ref)} reference rows"
     np.testing.assert_allclose(result["time"], ref["time"], rtol=1e-15, atol=1e-12)
     common = [n for n in ref.dtype.names if n != "time" and n in result.dtype.names]

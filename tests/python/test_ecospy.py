@@ -73,7 +73,13 @@ def run_ecos(fmu_path: str, step: float, stop: float, values: dict, changes: dic
     return np.array(rows, dtype=dtype)
 
 
-def agree(ecos: np.ndarray, fmpy_result: np.ndarray, rtol: float) -> None:
+# Ecos and fmpy compute their communication points differently (Ecos accumulates its time, fmpy
+# takes start + n*h), so the step sizes the FMU receives differ in the last bits and the records
+# agree to round-off, not bit for bit (observed: about 4e-12 relative over 10 s).
+MASTER_RTOL = 1e-9
+
+
+def agree(ecos: np.ndarray, fmpy_result: np.ndarray, rtol: float = MASTER_RTOL) -> None:
     assert len(ecos) == len(fmpy_result)
     np.testing.assert_allclose(ecos["time"], fmpy_result["time"], rtol=1e-12, atol=1e-12)
     for name in CORE_OUTPUTS:
@@ -91,7 +97,7 @@ def test_ecospy_runs_the_fmu_and_agrees_with_fmpy(fmu_path, capfd):
     ecos = run_ecos(fmu_path, step, stop, values)
     assert_no_fmu_problem(capfd)
     ref = simulate_fmu(fmu_path, start_values=values, stop_time=stop, output_interval=step)
-    agree(ecos, ref, rtol=1e-12)
+    agree(ecos, ref)
     assert np.ptp(ecos["top_tension"]) > 0.5, "the gust must move the tension"
 
 
@@ -115,7 +121,7 @@ def test_ecospy_input_changes_agree_with_fmpy_input_table(fmu_path, capfd):
                      dtype=dtype)
     ref = simulate_fmu(fmu_path, start_values=dict(CASE_PARAMETERS), input=table, stop_time=stop,
                        output_interval=step)
-    agree(ecos, ref, rtol=1e-12)
+    agree(ecos, ref)
     # The change reached the model.
     i = k_change + 2
     const = run_ecos(fmu_path, step, stop, base)

@@ -107,7 +107,9 @@ def test_input_csv_equals_library(fmu_path, reference, quiet, tmp_path):
     compare(result, ref)
     # The inputs reached the model: lift follows the rotor speeds, the wind the table.
     const = reference(case_start_values(), stop=6.0, step=0.07)
-    assert np.max(np.abs(ref["lift"][1:] - const["lift"][1:])) > 0.1
+    before = const["time"] < 2.9  # the grids are the same up to the event at 3 s
+    assert np.array_equal(const["time"][before], ref["time"][: np.count_nonzero(before)])
+    assert np.max(np.abs(ref["lift"][: np.count_nonzero(before)] - const["lift"][before])) > 0.1
 
 
 @pytest.mark.parametrize("interval,stop", [(1e-3, 2.0), (0.1, 20.0)])
