@@ -52,7 +52,7 @@ skip_step() {
 run_step "cargo fmt" cargo fmt --all -- --check
 run_step "cargo clippy" cargo clippy --all-targets -- -D warnings
 # Release: the tests integrate long simulations, and the FMU build below reuses the artifacts.
-run_step "cargo test" cargo test --release --all-targets
+run_step "cargo test" cargo test --release --all-targets --no-fail-fast
 run_step "cargo doctest" cargo test --release --doc
 
 fmu_ok=0
