@@ -237,3 +237,28 @@ def test_extracted_fmu_directory_simulates(fmu_path, quiet, tmp_path):
         result = simulate_fmu(str(unzipped), start_values=case_start_values(), stop_time=0.5,
                               output_interval=0.1)
     assert len(result) == 6 and np.all(np.isfinite(result["top_tension"]))
+
+
+GALERKIN = {"tether_model": 2}
+# Table 1 with 555 rad/s: the rotors lift the whole cable, a state the Galerkin model represents.
+GALERKIN_ROTOR = 555.0
+
+
+def test_galerkin_model_equals_library(fmu_path, reference, quiet):
+    values = case_start_values(**GALERKIN, **{f"rotor_speed_{i}": GALERKIN_ROTOR for i in range(1, 5)})
+    with quiet():
+        result = simulate_fmu(fmu_path, start_values=values, stop_time=20.0, output_interval=0.1)
+    compare(result, reference(values, stop=20.0, step=0.1))
+    assert np.all(result["cable_on_ground_length"] == 0.0)  # the Galerkin model has no ground
+    assert np.ptp(result["top_tension"]) > 1.0
+
+
+def test_galerkin_model_refuses_table_1_with_a_reason(fmu_path, capfd):
+    """At 482 rad/s the Galerkin cable would hang below the anchor: initialization fails and the
+    FMU's message (printed by fmpy's logger) says what to change."""
+    capfd.readouterr()
+    with pytest.raises(Exception, match="fmi2ExitInitializationMode"):
+        simulate_fmu(fmu_path, start_values=case_start_values(**GALERKIN), stop_time=1.0)
+    out, _ = capfd.readouterr()
+    assert "[ERROR]" in out, out
+    assert "lumped" in out and "rad/s" in out, out
