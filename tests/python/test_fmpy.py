@@ -57,14 +57,15 @@ def test_validate_fmu_catches_a_broken_description(fmu_path, tmp_path):
 
 
 def test_default_experiment_equals_library(fmu_path, reference, quiet):
-    """No start time, stop time or output interval given: fmpy takes the DefaultExperiment
-    (0-120 s, step 0.01, which fmpy coarsens to 0.16 s to keep at most 1000 points)."""
+    """Nothing but the FMU given: fmpy takes the DefaultExperiment (0-120 s, step 0.01, which fmpy
+    coarsens to 0.16 s to keep at most 1000 points) and the FMU's start values, which must be the
+    paper's base case the reference runs (Table 1, 5 m/s, 482 rad/s, the gust, the lumped model)."""
     with quiet():
-        result = simulate_fmu(fmu_path, start_values=case_start_values())
+        result = simulate_fmu(fmu_path)
     assert result["time"][0] == 0.0 and result["time"][-1] == pytest.approx(120.0, abs=1e-9)
     interval = float(result["time"][1] - result["time"][0])
     assert interval == pytest.approx(0.16)
-    ref = reference(case_start_values(), stop=120.0, step=0.16)
+    ref = reference({}, stop=120.0, step=0.16)
     compare(result, ref)
     # The case responds to the gust (the comparison is not one of two constant records).
     assert np.ptp(result["top_tension"]) > 1.0
