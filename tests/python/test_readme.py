@@ -69,3 +69,22 @@ def test_readme_python_example_runs(fmu_path):
     result = namespace["result"]
     assert result["time"][-1] == pytest.approx(10.0)
     assert np.all(np.isfinite(result["top_tension"]))
+
+
+def test_readme_numbers_are_the_fmus(fmu_path, capfd):
+    """The first screen's numbers come from the FMU: the lift at rest, the lumped static state, and
+    the rotor speed the Galerkin refusal asks for."""
+    statics = ["static_uav_x", "static_uav_y", "static_on_ground_length"]
+    r = simulate_fmu(fmu_path, stop_time=0.1, output_interval=0.1, output=["lift"] + statics)
+    first_screen = "\n".join(README.splitlines()[:40])
+    assert f"{float(r['lift'][0]):.1f} N of lift" in first_screen
+    assert f"hovers {float(r['static_uav_y'][0]):.0f} m above" in first_screen
+    assert f"{float(r['static_uav_x'][0]):.0f} m downwind" in first_screen
+    assert f"{float(r['static_on_ground_length'][0]):.0f} m of the cable lie on the ground" in first_screen
+    capfd.readouterr()
+    with pytest.raises(Exception):
+        simulate_fmu(fmu_path, start_values={"tether_model": 2}, stop_time=0.1)
+    message = capfd.readouterr().out
+    speed = re.search(r"at least (\d+) rad/s", message)
+    assert speed, message
+    assert f"at least {speed.group(1)} rad/s" in first_screen
