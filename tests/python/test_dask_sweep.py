@@ -1,8 +1,8 @@
 """examples/dask_sweep.py (the FMU under fmpy on a 2-worker Dask LocalCluster) against `tuav sweep`
 on the same small grid: same columns, same rows, same values.
 
-Builds what it needs: the FMU with scripts/build-fmu.sh and the tuav binary with
-`cargo build --release --bin tuav` (both no-ops when up to date).
+Needs the FMU (scripts/build-fmu.sh; the `fmu_path` fixture of conftest.py) and builds the tuav
+binary with `cargo build --release --bin tuav` (a no-op when up to date).
 """
 
 import math
@@ -25,11 +25,12 @@ TIME = ["--t-end", "10", "--output-step", "0.05"]
 
 
 @pytest.fixture(scope="module")
-def built():
-    subprocess.run(["bash", "scripts/build-fmu.sh"], cwd=ROOT, check=True,
-                   stdout=subprocess.DEVNULL)
-    subprocess.run(["cargo", "build", "--release", "--bin", "tuav"], cwd=ROOT, check=True)
-    return ROOT / "target" / "fmu" / "TetheredUAV.fmu", ROOT / "target" / "release" / "tuav"
+def built(fmu_path):
+    proc = subprocess.run(["cargo", "build", "--release", "--quiet", "--bin", "tuav"], cwd=ROOT,
+                          capture_output=True, text=True)
+    if proc.returncode != 0:
+        pytest.fail(f"cargo build --bin tuav failed:\n{proc.stderr}", pytrace=False)
+    return Path(fmu_path), ROOT / "target" / "release" / "tuav"
 
 
 def read_csv(path):
