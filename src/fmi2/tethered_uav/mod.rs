@@ -47,6 +47,11 @@ pub static INFO: ModelInfo = ModelInfo {
     provides_directional_derivative: true,
 };
 
+/// The most solver steps one `fmi2DoStep` may take. A longer step (a communication step of 1e300 s,
+/// or any step with a tiny `solver_step`) is refused with `fmi2Error` instead of never returning.
+/// At the default `solver_step` this allows communication steps up to 25 000 s.
+pub const MAX_SOLVER_STEPS_PER_DO_STEP: f64 = 1e7;
+
 /// One tethered-UAV model instance: parameters, inputs and (once built) the simulation.
 #[derive(Debug, Clone)]
 pub struct TetheredUav {
@@ -207,6 +212,14 @@ impl FmuModel for TetheredUav {
         let Some((sim, _)) = self.simulation.as_mut() else {
             return Err(StepFailure::Error("the model is not initialized".into()));
         };
+        let dt = self.params.solver_step;
+        let needed = (t_end - sim.time()) / dt;
+        if !(needed <= MAX_SOLVER_STEPS_PER_DO_STEP) {
+            return Err(StepFailure::Error(format!(
+                "a step from t = {} s to {t_end} s needs {needed:.3e} solver steps of solver_step = {dt} s, more than the {MAX_SOLVER_STEPS_PER_DO_STEP:e} one fmi2DoStep may take: use shorter communication steps",
+                sim.time()
+            )));
+        }
         let signal = InputSignal {
             t0: sim.time(),
             value: inputs,
