@@ -364,7 +364,10 @@ enum Op {
     GetReal(Vec<u16>),
     GetInteger(Vec<u16>),
     GetBoolean(Vec<u16>),
-    String { set: bool, vrs: Vec<u16> },
+    String {
+        set: bool,
+        vrs: Vec<u16>,
+    },
     InputDerivatives(Vec<(u16, i32, ValSel)>),
     OutputDerivatives(Vec<(u16, i32)>),
     Directional(Vec<u16>, Vec<u16>, ValSel),
@@ -376,6 +379,12 @@ enum Op {
     Serialize(HandleSel, bool),
     Deserialize(u8, Mutation, HandleSel),
     Nulls(u8),
+    /// `EnterInit` then `ExitInit`, to reach the later states more often.
+    Init,
+    /// A legal setting that leads somewhere interesting, through the ordinary set calls: an
+    /// unstable solver step, the Galerkin model (unphysical at 482 rad/s), 555 rad/s on all rotors,
+    /// an input derivative, a tuned gust.
+    Preset(u8),
 }
 
 fn handle_sel() -> impl Strategy<Value = HandleSel> {
@@ -464,6 +473,8 @@ fn op() -> impl Strategy<Value = Op> {
         3 => (any::<u8>(), mutation(), prop_oneof![6 => Just(HandleSel::Null), 1 => handle_sel()])
             .prop_map(|(i, m, h)| Op::Deserialize(i, m, h)),
         2 => (0..16u8).prop_map(Op::Nulls),
+        8 => Just(Op::Init),
+        4 => (0..5u8).prop_map(Op::Preset),
     ]
 }
 
@@ -646,6 +657,14 @@ impl Run<'_> {
     /// Checks a status against the prediction, and the log of the call against the status.
     fn expect(&mut self, call: &str, got: Status, want: Status) {
         let log = self.inst.take_log();
+        if std::env::var("FMU_PROPTEST_STATS").is_ok() {
+            let key = format!(
+                "{} {:?} -> {got}",
+                call.split('(').next().unwrap(),
+                self.r.st
+            );
+            *STATS.lock().unwrap().entry(key).or_insert(0) += 1;
+        }
         self.trace.push(format!("{call} -> {got}"));
         if log
             .iter()
@@ -1168,6 +1187,29 @@ impl Run<'_> {
                 }
             }
             Op::Nulls(which) => self.nulls(*which),
+            Op::Init => {
+                self.run(&Op::EnterInit);
+                self.run(&Op::ExitInit);
+            }
+            Op::Preset(k) => {
+                let sel = |name: &str| vars().iter().position(|v| v.name == name).unwrap() as u16;
+                let valid = |u| ValSel {
+                    kind: ValKind::Valid,
+                    u,
+                };
+                let op = match k {
+                    0 => Op::SetReal(vec![(sel("solver_step"), valid(0.6))]),
+                    1 => Op::SetInteger(vec![(sel("tether_model"), valid(0.99))]),
+                    2 => Op::SetReal(
+                        (1..=4)
+                            .map(|i| (sel(&format!("rotor_speed_{i}")), valid(0.1)))
+                            .collect(),
+                    ),
+                    3 => Op::InputDerivatives(vec![(sel("wind_speed"), 1, valid(0.8))]),
+                    _ => Op::SetReal(vec![(sel("gust_amplitude"), valid(0.3))]),
+                };
+                self.run(&op);
+            }
         }
     }
 
@@ -1465,6 +1507,9 @@ impl Run<'_> {
     }
 }
 
+static STATS: Mutex<std::collections::BTreeMap<String, u64>> =
+    Mutex::new(std::collections::BTreeMap::new());
+
 fn ok_or_error(ok: bool) -> Status {
     if ok {
         OK
@@ -1565,6 +1610,9 @@ proptest! {
         static FMU: OnceLock<Arc<Fmu>> = OnceLock::new();
         let fmu = FMU.get_or_init(Fmu::default);
         check_sequence(fmu, &ops);
+        if std::env::var("FMU_PROPTEST_STATS").is_ok() {
+            eprintln!("{:#?}", STATS.lock().unwrap());
+        }
     }
 }
 
