@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TetheredUAV" guid="{98c42e7a-8c5c-02cb-50fe-335d0cea1dea}" description="Tethered quadrotor UAV in transient wind: lumped-mass or Galerkin tether, 1-cos gust" version="0.1.0" generationTool="tethered-uav-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TetheredUAV" guid="{8d290b7b-47d0-acce-fa08-a8b4e351c752}" description="Tethered quadrotor UAV in transient wind: lumped-mass or Galerkin tether, 1-cos gust" version="0.1.0" generationTool="tethered-uav-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TetheredUAV" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -82,7 +82,7 @@
     <Category name="logStatusError" description="Calls that return fmi2Error or fmi2Fatal"/>
     <Category name="logStatusWarning" description="Calls that return fmi2Warning or fmi2Discard"/>
     <Category name="logEvents" description="Initialization, steps, resets and FMU-state operations"/>
-    <Category name="logFmiCalls" description="Every fmi2 function call with its arguments"/>
+    <Category name="logFmiCalls" description="Every fmi2 function call, by name"/>
     <Category name="logAll" description="All of the above"/>
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="120.0" stepSize="0.01"/>
@@ -260,20 +260,20 @@
       <Integer min="2" max="2000" start="20"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="lumped_axial_damping" valueReference="224" description="Internal axial damping of the lumped cable (force per unit strain rate)" causality="parameter" variability="fixed">
-      <Real unit="N.s" min="0.0" max="1000000000.0" start="1.0"/>
+    <ScalarVariable name="lumped_axial_damping" valueReference="224" description="Internal axial damping of the lumped cable (force per unit strain rate, MoorDyn&apos;s BA); highest-mode damping ratio c/(L0*sqrt(EA*rho))" causality="parameter" variability="fixed">
+      <Real unit="N.s" min="0.0" max="1000000000.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 45 -->
     <ScalarVariable name="ground_contact" valueReference="225" description="Whether the ground supports the lumped cable" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="ground_stiffness" valueReference="226" description="Ground penalty stiffness per unit cable length" causality="parameter" variability="fixed">
+    <ScalarVariable name="ground_stiffness" valueReference="226" description="Ground penalty stiffness per unit cable length (keep sqrt(k/rho)*dt below ~2.5)" causality="parameter" variability="fixed">
       <Real unit="N/m2" min="0.0" max="1000000000.0" start="3000.0"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="ground_damping" valueReference="227" description="Ground penalty damping per unit cable length" causality="parameter" variability="fixed">
-      <Real unit="N.s/m2" min="0.0" max="1000000000.0" start="30.0"/>
+    <ScalarVariable name="ground_damping" valueReference="227" description="Ground penalty damping per unit cable length (keep c/rho*dt below ~2.5)" causality="parameter" variability="fixed">
+      <Real unit="N.s/m2" min="0.0" max="1000000000.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 48 -->
     <ScalarVariable name="solver_step" valueReference="228" description="Fixed internal integration step [dt]" causality="parameter" variability="fixed">
@@ -328,19 +328,19 @@
     <Outputs>
       <Unknown index="6" dependencies="1 2 3 4 5" dependenciesKind="dependent dependent dependent dependent dependent"/>
       <Unknown index="7" dependencies="1 2 3 4 5" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="8" dependencies="" dependenciesKind=""/>
-      <Unknown index="9" dependencies="" dependenciesKind=""/>
-      <Unknown index="10" dependencies="" dependenciesKind=""/>
-      <Unknown index="11" dependencies="" dependenciesKind=""/>
-      <Unknown index="12" dependencies="" dependenciesKind=""/>
-      <Unknown index="13" dependencies="" dependenciesKind=""/>
+      <Unknown index="8" dependencies=""/>
+      <Unknown index="9" dependencies=""/>
+      <Unknown index="10" dependencies=""/>
+      <Unknown index="11" dependencies=""/>
+      <Unknown index="12" dependencies=""/>
+      <Unknown index="13" dependencies=""/>
       <Unknown index="14" dependencies="1 2 3 4 5" dependenciesKind="dependent dependent dependent dependent dependent"/>
       <Unknown index="15" dependencies="1" dependenciesKind="dependent"/>
       <Unknown index="16" dependencies="1" dependenciesKind="dependent"/>
-      <Unknown index="17" dependencies="" dependenciesKind=""/>
-      <Unknown index="18" dependencies="" dependenciesKind=""/>
-      <Unknown index="19" dependencies="" dependenciesKind=""/>
-      <Unknown index="20" dependencies="" dependenciesKind=""/>
+      <Unknown index="17" dependencies=""/>
+      <Unknown index="18" dependencies=""/>
+      <Unknown index="19" dependencies=""/>
+      <Unknown index="20" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="6" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>

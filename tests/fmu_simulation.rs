@@ -119,6 +119,12 @@ fn start_time_open_end_and_inexact_communication_points() {
     assert_eq!(inst.do_step(now, 0.0), ERROR);
     assert_eq!(inst.do_step(now, -0.1), ERROR);
     assert_eq!(inst.do_step(now, f64::NAN), ERROR);
+    assert_eq!(
+        inst.do_step(now, 1e300),
+        ERROR,
+        "a huge step is refused, not run for ages"
+    );
+    assert!(inst.logged("solver steps"));
     assert_eq!(inst.do_step(now, 0.1), OK, "refused steps changed nothing");
     // With a stop time, a step beyond it is refused.
     let bounded = case.initialized(&fmu, "stop", 0.0, Some(0.2));
@@ -275,4 +281,124 @@ fn two_instances_on_two_threads_equal_their_single_threaded_runs() {
     for (thread, alone) in threads.into_iter().zip(&single) {
         assert_eq!(&thread.join().unwrap(), alone);
     }
+}
+
+fn bits_text(rows: &[Vec<f64>]) -> String {
+    rows.iter()
+        .map(|r| {
+            r.iter()
+                .map(|v| format!("{:016x}", v.to_bits()))
+                .collect::<Vec<_>>()
+                .join(" ")
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+#[test]
+fn a_state_serialized_here_continues_bit_for_bit_in_another_process() {
+    let Some(case) = runnable_case() else { return };
+    let fmu = Fmu::default();
+    let a = case.initialized(&fmu, "parent", 0.0, None);
+    run(&a, 0.0, 10, 0.1);
+    let mut saved: *mut c_void = null_mut();
+    assert_eq!(a.get_fmu_state(&mut saved), OK);
+    let (status, bytes) = a.serialize(saved);
+    assert_eq!(status, OK);
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
+    let (state_file, output_file) = (dir.join("fmu_state.bin"), dir.join("fmu_state_outputs.txt"));
+    std::fs::write(&state_file, &bytes).unwrap();
+    let _ = std::fs::remove_file(&output_file);
+    let uninterrupted = run(&a, 1.0, 10, 0.1);
+    let child = std::process::Command::new(std::env::current_exe().unwrap())
+        .args([
+            "--ignored",
+            "--exact",
+            "serialized_state_child",
+            "--nocapture",
+            "--test-threads=1",
+        ])
+        .env("FMU_STATE_FILE", &state_file)
+        .env("FMU_OUTPUT_FILE", &output_file)
+        .output()
+        .unwrap();
+    assert!(
+        child.status.success(),
+        "{}",
+        String::from_utf8_lossy(&child.stderr)
+    );
+    assert_eq!(
+        std::fs::read_to_string(&output_file).unwrap(),
+        bits_text(&uninterrupted)
+    );
+}
+
+/// Run by the test above in a child process: deserializes the state file and continues 1 s.
+#[test]
+#[ignore = "run by a_state_serialized_here_continues_bit_for_bit_in_another_process"]
+fn serialized_state_child() {
+    let (Ok(state_file), Ok(output_file)) = (
+        std::env::var("FMU_STATE_FILE"),
+        std::env::var("FMU_OUTPUT_FILE"),
+    ) else {
+        panic!("serialized_state_child is run by its parent test only");
+    };
+    let bytes = std::fs::read(state_file).unwrap();
+    let fmu = Fmu::default();
+    let b = Instance::new(&fmu, "child", guid());
+    let mut state = null_mut();
+    assert_eq!(b.deserialize(&bytes, &mut state), OK, "{:?}", b.take_log());
+    assert_eq!(b.set_fmu_state(state), OK);
+    std::fs::write(output_file, bits_text(&run(&b, 1.0, 10, 0.1))).unwrap();
+}
+
+#[test]
+fn calculated_parameters_depend_only_on_their_declared_knowns() {
+    let Some(case) = runnable_case() else { return };
+    let fmu = Fmu::default();
+    let statics: Vec<u32> = tethered_uav_fmu::fmi2::tethered_uav::STATICS
+        .iter()
+        .filter(|s| s.unit.is_some())
+        .map(|s| vr(s.name))
+        .collect();
+    let read = |changes: &dyn Fn(&Instance)| {
+        let inst = Instance::new(&fmu, "statics", guid());
+        case.apply(&inst);
+        changes(&inst);
+        assert_eq!(inst.enter_init(), OK);
+        let (s, v) = inst.get_real(&statics);
+        assert_eq!(s, OK, "{:?}", inst.take_log());
+        v
+    };
+    let base = read(&|_| {});
+    // Not declared: the gust and the integration step.
+    let undeclared = read(&|i| {
+        let r = [
+            vr("gust_amplitude"),
+            vr("gust_period"),
+            vr("gust_start"),
+            vr("solver_step"),
+        ];
+        assert_eq!(i.set_real(&r, &[9.0, 2.0, 1.0, 0.001]), OK);
+        assert_eq!(i.set_integer(&[vr("gust_mode")], &[2]), OK);
+    });
+    assert_eq!(undeclared, base);
+    // Declared: a physical parameter and an input.
+    assert_ne!(
+        read(&|i| assert_eq!(i.set_real(&[vr("uav_mass")], &[6.0]), OK)),
+        base
+    );
+    assert_ne!(
+        read(&|i| assert_eq!(i.set_real(&[vr("wind_speed")], &[6.0]), OK)),
+        base
+    );
+    let declared = &tethered_uav_fmu::fmi2::variable_table()
+        .iter()
+        .find(|v| v.name == "static_top_tension")
+        .unwrap()
+        .initial_dependencies;
+    assert!(declared.iter().any(|d| d.name == "uav_mass"));
+    assert!(!declared
+        .iter()
+        .any(|d| d.name == "gust_amplitude" || d.name == "solver_step"));
 }

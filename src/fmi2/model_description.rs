@@ -60,6 +60,10 @@ fn unknown_element<K>(variables: &[Variable<K>], index: usize, deps: &[Dependenc
     pairs.sort();
     let indices: Vec<String> = pairs.iter().map(|(i, _)| i.to_string()).collect();
     let kinds: Vec<&str> = pairs.iter().map(|(_, k)| *k).collect();
+    if pairs.is_empty() {
+        // Depends on no known: an empty list (and no kinds).
+        return format!("      <Unknown index=\"{index}\" dependencies=\"\"/>\n");
+    }
     format!(
         "      <Unknown index=\"{index}\" dependencies=\"{}\" dependenciesKind=\"{}\"/>\n",
         indices.join(" "),
@@ -239,5 +243,7 @@ pub fn guid_of<K>(info: &ModelInfo, variables: &[Variable<K>]) -> String {
 
 /// The complete `modelDescription.xml` of model `M`.
 pub fn model_description<M: FmuModel>() -> String {
-    description_with_guid(M::info(), M::variables(), M::guid())
+    let variables = M::variables();
+    let guid = guid_of(M::info(), &variables);
+    description_with_guid(M::info(), &variables, &guid)
 }

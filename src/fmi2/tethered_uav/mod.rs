@@ -17,8 +17,8 @@ mod variables;
 
 pub use documentation::documentation_html;
 pub use variables::{
-    describe, variable_table, variables_markdown, OutputSpec, StaticSpec, UavKey, CABLE_SLACK,
-    INPUTS, OUTPUTS, STATICS,
+    build_table, describe, variable_table, variables_markdown, OutputSpec, StaticSpec, UavKey,
+    CABLE_SLACK, INPUTS, OUTPUTS, STATICS,
 };
 
 use crate::fmi2::model_description::guid_of;
@@ -47,10 +47,9 @@ pub static INFO: ModelInfo = ModelInfo {
     provides_directional_derivative: true,
 };
 
-/// The most solver steps one `fmi2DoStep` may take. A longer step (a communication step of 1e300 s,
-/// or any step with a tiny `solver_step`) is refused with `fmi2Error` instead of never returning.
-/// At the default `solver_step` this allows communication steps up to 25 000 s.
-pub const MAX_SOLVER_STEPS_PER_DO_STEP: f64 = 1e7;
+/// The most internal RK4 steps one `fmi2DoStep` may take (seconds to minutes of CPU time), so that a
+/// huge communication step is refused instead of hanging the master.
+pub const MAX_SOLVER_STEPS_PER_CALL: f64 = 1e7;
 
 /// One tethered-UAV model instance: parameters, inputs and (once built) the simulation.
 #[derive(Debug, Clone)]
@@ -153,10 +152,18 @@ impl TetheredUav {
     }
 }
 
-/// The message for a model error at initialization, with what to change.
+/// The GUID of the tethered-UAV model description (cached for library users such as tests and the
+/// command line; the FMU entry points compute their own per instance).
+pub fn guid() -> &'static str {
+    static GUID: OnceLock<String> = OnceLock::new();
+    GUID.get_or_init(|| guid_of(&INFO, variable_table()))
+}
+
+/// The message for a model error at initialization, with what to change (the model's own advice
+/// when it gives some).
 fn explain(e: &ModelError) -> String {
     match e {
-        ModelError::Unphysical(_) => format!(
+        ModelError::Unphysical(m) if !m.contains("tether_model") => format!(
             "{e} (set tether_model = lumped, raise the rotor speeds, or set allow_unphysical_statics = true for paper-fidelity studies)"
         ),
         _ => e.to_string(),
@@ -174,13 +181,8 @@ impl FmuModel for TetheredUav {
         &INFO
     }
 
-    fn variables() -> &'static [Variable<UavKey>] {
-        variable_table()
-    }
-
-    fn guid() -> &'static str {
-        static GUID: OnceLock<String> = OnceLock::new();
-        GUID.get_or_init(|| guid_of(&INFO, variable_table()))
+    fn variables() -> Vec<Variable<UavKey>> {
+        build_table()
     }
 
     fn instantiate(_resources: Option<PathBuf>) -> Result<Self, String> {
@@ -212,12 +214,11 @@ impl FmuModel for TetheredUav {
         let Some((sim, _)) = self.simulation.as_mut() else {
             return Err(StepFailure::Error("the model is not initialized".into()));
         };
-        let dt = self.params.solver_step;
-        let needed = (t_end - sim.time()) / dt;
-        if !(needed <= MAX_SOLVER_STEPS_PER_DO_STEP) {
+        let solver_step = sim.system().parameters().solver_step;
+        let solver_steps = (t_end - sim.time()) / solver_step;
+        if solver_steps.is_nan() || solver_steps > MAX_SOLVER_STEPS_PER_CALL {
             return Err(StepFailure::Error(format!(
-                "a step from t = {} s to {t_end} s needs {needed:.3e} solver steps of solver_step = {dt} s, more than the {MAX_SOLVER_STEPS_PER_DO_STEP:e} one fmi2DoStep may take: use shorter communication steps",
-                sim.time()
+                "a step to t = {t_end} s would take {solver_steps:e} solver steps of {solver_step} s; at most {MAX_SOLVER_STEPS_PER_CALL:e} per fmi2DoStep (split it into several communication steps)"
             )));
         }
         let signal = InputSignal {
@@ -354,6 +355,11 @@ impl FmuModel for TetheredUav {
         Ok(())
     }
 
+    /// Layout (little-endian, after the shell's header and fields): u32 parameter count, one f64 per
+    /// [`PARAMETERS`] entry; 5 f64 inputs; 5 f64 input derivatives; f64 start time; bool initialized;
+    /// bool has-simulation, and if so: 5 f64 operating point of the static equilibrium, f64 time,
+    /// u64 state length and the f64 state. Deserialization recomputes the static equilibrium from
+    /// the parameters and operating point and then sets the state, checking every value.
     fn serialize(&self, out: &mut ByteWriter) {
         out.u32(PARAMETERS.len() as u32);
         for spec in PARAMETERS {
