@@ -746,7 +746,7 @@ impl Run<'_> {
                     StopSel::Nan => Some(f64::NAN),
                 };
                 let got = inst.setup(s, e);
-                let valid = s.is_finite() && e.is_none_or(|e| e.is_finite() && e >= s);
+                let valid = s.is_finite() && e.map_or(true, |e| e.is_finite() && e >= s);
                 let ok = allowed(F::SetupExperiment, st) && valid;
                 if ok {
                     self.r.start = s;
@@ -1285,7 +1285,7 @@ impl Run<'_> {
             && c.is_finite()
             && (c - now).abs() <= tolerance
             && r.stop
-                .is_none_or(|stop| t_end <= stop + 1e-9 * stop.abs().max(1.0))
+                .map_or(true, |stop| t_end <= stop + 1e-9 * stop.abs().max(1.0))
             && (t_end - now) / dt <= 1e7;
         let ok = allowed(F::DoStep, self.r.st) && valid;
         let may_discard =
