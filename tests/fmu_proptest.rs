@@ -1632,3 +1632,141 @@ fn the_reference_model_predicts_errors_and_notices_differences() {
     let var = var(vr_of("solver_step")).unwrap();
     assert!(!var.accepts(0.0) && var.accepts(10.0) && !var.accepts(10.5));
 }
+
+// ---------------------------------------------------------------------------------------------
+// Forged FMU states: a serialized state whose payload is changed and whose checksum is then
+// recomputed passes the frame checks, so only the FMU's validation of every value stands between
+// it and the model. Whatever it holds, the FMU must refuse it or run it without a panic, and the
+// instance must stay usable.
+
+#[derive(Debug, Clone)]
+enum Forge {
+    Xor(f64, u8),
+    F64(f64, u8),
+    U64(f64, u8),
+}
+
+fn forge() -> impl Strategy<Value = Forge> {
+    prop_oneof![
+        (0.0..1.0f64, 1..=255u8).prop_map(|(p, x)| Forge::Xor(p, x)),
+        (0.0..1.0f64, 0..8u8).prop_map(|(p, k)| Forge::F64(p, k)),
+        (0.0..1.0f64, 0..6u8).prop_map(|(p, k)| Forge::U64(p, k)),
+    ]
+}
+
+/// A serialized state of the default case after a few steps, with its payload's offset and length.
+fn victim(fmu: &Arc<Fmu>) -> &'static (Vec<u8>, usize, usize) {
+    static V: OnceLock<(Vec<u8>, usize, usize)> = OnceLock::new();
+    V.get_or_init(|| {
+        let inst = Instance::new(fmu, "victim", guid());
+        assert_eq!(inst.setup(0.0, None), OK);
+        assert_eq!(inst.enter_init(), OK);
+        assert_eq!(inst.exit_init(), OK);
+        assert_eq!(inst.do_step(0.0, 0.05), OK);
+        let mut s = null_mut();
+        assert_eq!(inst.get_fmu_state(&mut s), OK);
+        let (status, bytes) = inst.serialize(s);
+        assert_eq!(status, OK);
+        let guid_len = u32::from_le_bytes(bytes[12..16].try_into().unwrap()) as usize;
+        let start = 16 + guid_len + 8;
+        let len = u64::from_le_bytes(bytes[start - 8..start].try_into().unwrap()) as usize;
+        assert_eq!(start + len + 4, bytes.len(), "the documented layout");
+        (bytes, start, len)
+    })
+}
+
+fn check_forgery(fmu: &Arc<Fmu>, forgeries: &[Forge]) {
+    let (original, start, len) = victim(fmu);
+    let mut bytes = original.clone();
+    for f in forgeries {
+        let at = |p: f64, width: usize| start + ((p * (len - width) as f64) as usize);
+        match *f {
+            Forge::Xor(p, x) => bytes[at(p, 1)] ^= x,
+            Forge::F64(p, k) => {
+                let v = [
+                    f64::NAN,
+                    f64::INFINITY,
+                    -1e300,
+                    1e300,
+                    -1.0,
+                    0.0,
+                    f64::MIN_POSITIVE,
+                    2000.0,
+                ][k as usize];
+                let i = at(p, 8);
+                bytes[i..i + 8].copy_from_slice(&v.to_le_bytes());
+            }
+            Forge::U64(p, k) => {
+                let v = [0u64, 1, 7, u32::MAX as u64, u64::MAX, 1 << 40][k as usize];
+                let i = at(p, 8);
+                bytes[i..i + 8].copy_from_slice(&v.to_le_bytes());
+            }
+        }
+    }
+    let crc = crc32fast::hash(&bytes[*start..start + len]);
+    let n = bytes.len();
+    bytes[n - 4..].copy_from_slice(&crc.to_le_bytes());
+
+    let inst = Instance::new(fmu, "forged", guid());
+    let fresh = fresh_run(fmu);
+    let mut trace = Vec::new();
+    let mut check = |what: &str, s: Status, allowed: &[Status]| {
+        let log = inst.take_log();
+        trace.push(format!("{what} -> {s}"));
+        assert!(
+            allowed.contains(&s)
+                && !log
+                    .iter()
+                    .any(|r| r.status == FATAL || r.message.contains("panic")),
+            "{what} returned {s}: {log:?}\n{trace:?}\nforgeries {forgeries:?}"
+        );
+    };
+    let mut state = null_mut();
+    let s = inst.deserialize(&bytes, &mut state);
+    check("DeSerializeFMUstate", s, &[OK, ERROR]);
+    if s == OK {
+        check("SetFMUstate", inst.set_fmu_state(state), &[OK]);
+        let (s, _) = inst.get_real(real_outputs());
+        check("GetReal", s, &[OK, ERROR]);
+        let (s, t) = inst.real_status(LAST_SUCCESSFUL_TIME);
+        check("GetRealStatus", s, &[OK, ERROR]);
+        let t = if s == OK { t } else { 0.0 };
+        check("DoStep", inst.do_step(t, 0.05), &[OK, ERROR, DISCARD]);
+        let (s, _) = inst.output_derivatives(&real_outputs()[..2], &[1, 1]);
+        check("GetRealOutputDerivatives", s, &[OK, ERROR]);
+        let mut again = null_mut();
+        check("GetFMUstate", inst.get_fmu_state(&mut again), &[OK]);
+        let (s, round) = inst.serialize(again);
+        check("SerializeFMUstate", s, &[OK]);
+        let mut back = null_mut();
+        check(
+            "DeSerializeFMUstate (round trip)",
+            inst.deserialize(&round, &mut back),
+            &[OK],
+        );
+        check("Terminate", inst.terminate(), &[OK, ERROR]);
+    }
+    check("Reset", inst.reset(), &[OK]);
+    assert_eq!(
+        well_formed_run(&inst).as_deref(),
+        Ok(fresh),
+        "a well-formed run after a forged state and fmi2Reset; forgeries {forgeries:?}"
+    );
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig {
+        cases: cases() / 5,
+        failure_persistence: None,
+        ..ProptestConfig::default()
+    })]
+
+    #[test]
+    fn forged_states_with_valid_checksums_are_refused_or_run_without_a_panic(
+        forgeries in prop::collection::vec(forge(), 1..4)
+    ) {
+        static FMU: OnceLock<Arc<Fmu>> = OnceLock::new();
+        let fmu = FMU.get_or_init(Fmu::default);
+        check_forgery(fmu, &forgeries);
+    }
+}
