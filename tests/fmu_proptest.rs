@@ -16,7 +16,9 @@
 //! with a log message of that status, OK outputs are finite. At the end of every sequence the
 //! instance is reset and a well-formed run must equal a fresh instance's run bit for bit.
 //!
-//! `PROPTEST_CASES` overrides the number of sequences (default 10 000).
+//! `PROPTEST_CASES` overrides the number of sequences (default 10 000; the forged-state property runs
+//! a fifth of that). `FMU_PROPTEST_STATS=1` prints how often each function returned what in which
+//! state (a coverage check of the generator).
 
 mod common;
 
@@ -647,10 +649,21 @@ fn real_outputs() -> &'static [u32] {
 
 impl Run<'_> {
     fn fail(&self, what: String) -> ! {
+        let r = &self.r;
+        let fresh = Ref::fresh();
+        let mut changed: Vec<String> = r
+            .values
+            .iter()
+            .filter(|(vr, v)| fresh.values[*vr] != **v)
+            .map(|(vr, v)| format!("{} = {v:?}", var(*vr).unwrap().name))
+            .collect();
+        changed.sort();
         panic!(
-            "{what}\ncalls so far:\n  {}\nreference: {:?}",
+            "{what}\ncalls so far:\n  {}\nreference: {:?}, start {}, stop {:?}, time {}, last ok {}, terminated {}, rates {:?}, extreme {}, changed values [{}], {} FMU states alive",
             self.trace.join("\n  "),
-            self.r
+            r.st, r.start, r.stop, r.time, r.last_ok, r.terminated, r.rates, r.extreme,
+            changed.join(", "),
+            self.live.len()
         );
     }
 
