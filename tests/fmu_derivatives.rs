@@ -225,3 +225,26 @@ fn directional_derivatives_match(case: &Case) -> Vec<(&'static str, &'static str
     );
     nonzero
 }
+
+/// An input derivative that would carry its input out of the declared range within the step makes
+/// the FMU discard the step (a shorter one may be fine); the same derivative over a step that stays
+/// in range is accepted.
+#[test]
+fn input_derivative_leaving_the_range_discards_the_step() {
+    let case = runnable_case().unwrap();
+    let fmu = Fmu::default();
+    let rotor = vr("rotor_speed_1");
+    // 482 rad/s falling at 1000 rad/s²: below 0 (the lower bound) after 0.482 s.
+    let short = case.initialized(&fmu, "short", 0.0, None);
+    assert_eq!(short.set_input_derivatives(&[rotor], &[1], &[-1000.0]), OK);
+    assert_eq!(short.do_step(0.0, 0.1), OK, "{:?}", short.take_log());
+    let long = case.initialized(&fmu, "long", 0.0, None);
+    assert_eq!(long.set_input_derivatives(&[rotor], &[1], &[-1000.0]), OK);
+    assert_eq!(long.do_step(0.0, 1.0), DISCARD);
+    let log = long.take_log();
+    assert!(
+        log.iter()
+            .any(|r| r.message.contains("rotor_speed_1") && r.message.contains("out of range")),
+        "{log:?}"
+    );
+}

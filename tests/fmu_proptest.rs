@@ -1301,8 +1301,23 @@ impl Run<'_> {
                 .map_or(true, |stop| t_end <= stop + 1e-9 * stop.abs().max(1.0))
             && (t_end - now) / dt <= 1e7;
         let ok = allowed(F::DoStep, self.r.st) && valid;
-        let may_discard =
-            ok && (dt >= 1.0 || self.r.extreme || self.r.rates.iter().any(|x| x.abs() > 0.4));
+        // An input derivative that would carry its input out of the declared range by t_end makes
+        // the FMU discard the step; an input whose value the reference lost (None) may do so too.
+        let leaves_range = self.r.rates.iter().enumerate().any(|(i, rate)| {
+            let vr = i as u32 + 1;
+            *rate != 0.0
+                && match (self.r.values.get(&vr).copied().flatten(), var(vr)) {
+                    (Some(v), Some(spec)) => {
+                        !(spec.min..=spec.max).contains(&(v + rate * (t_end - now)))
+                    }
+                    _ => true,
+                }
+        });
+        let may_discard = ok
+            && (dt >= 1.0
+                || self.r.extreme
+                || leaves_range
+                || self.r.rates.iter().any(|x| x.abs() > 0.4));
         let call = format!("DoStep({c:e}, {h:e})");
         if may_discard && got == DISCARD {
             self.expect(&call, got, DISCARD);

@@ -50,15 +50,12 @@ pub struct Case {
 }
 
 pub fn runnable_case() -> Option<Case> {
-    let case = runnable_cases().into_iter().next();
-    if case.is_none() {
-        eprintln!("SKIPPED: no tether model of this build initializes yet");
-    }
-    case
+    runnable_cases().into_iter().next()
 }
 
-/// Every configuration of [`runnable_case`] that initializes: the default lumped case and the
-/// Galerkin model at 555 rad/s.
+/// The configurations the FMU tests run: the default lumped case and the Galerkin model at
+/// 555 rad/s. Both tether models exist, so each must build: a case that does not is a failure,
+/// never a skipped test.
 pub fn runnable_cases() -> Vec<Case> {
     let lumped = Case {
         params: Parameters::default(),
@@ -74,10 +71,16 @@ pub fn runnable_cases() -> Vec<Case> {
             rotor_speeds: [555.0; 4],
         },
     };
-    [lumped, galerkin]
-        .into_iter()
-        .filter(|case| build_simulation(&case.params, &case.op, 0.0).is_ok())
-        .collect()
+    let cases = vec![lumped, galerkin];
+    for case in &cases {
+        if let Err(e) = build_simulation(&case.params, &case.op, 0.0) {
+            panic!(
+                "test case {:?} does not build: {e}",
+                case.params.tether_model
+            );
+        }
+    }
+    cases
 }
 
 impl Case {

@@ -170,6 +170,16 @@ fn explain(e: &ModelError) -> String {
     }
 }
 
+/// Checks every input against its declared range ([`INPUTS`]).
+fn check_inputs(inputs: &Inputs) -> Result<(), String> {
+    for (&(name, unit, _, min, max, _), v) in INPUTS.iter().zip(inputs.to_array()) {
+        if !(min..=max).contains(&v) {
+            return Err(format!("{name} = {v} {unit} is outside [{min}, {max}]"));
+        }
+    }
+    Ok(())
+}
+
 fn key_error(key: UavKey, what: &str) -> String {
     format!("internal: {key:?} is not a {what} variable")
 }
@@ -226,6 +236,13 @@ impl FmuModel for TetheredUav {
             value: inputs,
             rate: rates,
         };
+        // Input interpolation must not carry an input outside its declared range during the step:
+        // the step is refused (a shorter one may be fine), the state untouched.
+        if let Err(e) = check_inputs(&signal.at(t_end)) {
+            return Err(StepFailure::Discard(format!(
+                "the input derivatives would take the inputs out of range by t = {t_end} s: {e}"
+            )));
+        }
         self.outputs = None;
         match sim.advance(t_end, &signal) {
             Ok(()) => {
@@ -406,6 +423,7 @@ impl FmuModel for TetheredUav {
             Ok(a)
         };
         let inputs = Inputs::from_array(read5("input")?);
+        check_inputs(&inputs).map_err(|e| format!("serialized FMU state corrupted: {e}"))?;
         let input_rates = Inputs::from_array(read5("input derivative")?);
         let start_time = input.finite_f64("start time")?;
         let initialized = input.bool()?;
