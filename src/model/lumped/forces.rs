@@ -67,33 +67,6 @@ impl CableConstants {
     }
 }
 
-/// State of one segment after a force evaluation.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub(crate) struct Segment {
-    /// Unit vector from the lower node to the upper node.
-    pub direction: [f64; 2],
-    /// Stretched length (m).
-    pub length: f64,
-    /// Axial force, ≥ 0 (elastic + damping, zero when slack) (N); negative only with `bilateral`.
-    pub force: f64,
-    /// Whether the segment is not stretched (length ≤ L0).
-    pub slack: bool,
-}
-
-/// Unit vector and length of `v` (zero vector for zero length). `sqrt(x² + y²)` rather than
-/// `hypot`: the components are cable-scale lengths, far from overflow, and it is several times
-/// faster in this innermost loop.
-#[inline]
-fn unit(v: [f64; 2]) -> ([f64; 2], f64) {
-    let len = (v[0] * v[0] + v[1] * v[1]).sqrt();
-    if len > 0.0 {
-        let inv = 1.0 / len;
-        ([v[0] * inv, v[1] * inv], len)
-    } else {
-        ([0.0, 0.0], 0.0)
-    }
-}
-
 /// Axial force of a segment with stretched length `length`, stretch rate `rate` (m/s): the elastic
 /// force EA (l − L0)/L0 plus the damping c l̇ / L0 while the segment is stretched, clamped at zero
 /// (a cable cannot push); zero when slack. (With `bilateral`, the linear law in both directions.)
@@ -110,90 +83,247 @@ pub(crate) fn axial_force(c: &CableConstants, length: f64, rate: f64) -> f64 {
     }
 }
 
-/// Segment states and node forces of one evaluation (the scratch space of [`node_forces`]).
+/// Node and segment data of one force evaluation, one array per component (structure of arrays,
+/// so that the loops over nodes and segments run four nodes at a time).
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct ForceScratch {
-    /// Segments 0..N (segment j joins nodes j and j+1).
-    pub segments: Vec<Segment>,
-    /// Net force on nodes 0..=N (index 0, the anchor, is left at zero).
-    pub forces: Vec<[f64; 2]>,
+    /// Node positions x, y and velocities vx, vy of nodes 0..=N (node 0, the anchor, stays at 0).
+    pub x: Vec<f64>,
+    /// See `x`.
+    pub y: Vec<f64>,
+    /// See `x`.
+    pub vx: Vec<f64>,
+    /// See `x`.
+    pub vy: Vec<f64>,
+    /// Unit vector (ux, uy) of segments 0..N from the lower to the upper node (segment j joins
+    /// nodes j and j+1; zero for a zero-length segment).
+    pub ux: Vec<f64>,
+    /// See `ux`.
+    pub uy: Vec<f64>,
+    /// Stretched length of segments 0..N (m).
+    pub length: Vec<f64>,
+    /// Axial force of segments 0..N, ≥ 0 (elastic + damping, zero when slack) (N); negative only
+    /// with `bilateral`.
+    pub force: Vec<f64>,
+    /// Net force (fx, fy) on nodes 0..=N (index 0, the anchor, is left at zero) (N).
+    pub fx: Vec<f64>,
+    /// See `fx`.
+    pub fy: Vec<f64>,
+    /// Whether [`node_forces`] runs its AVX2 build (set only when the CPU has AVX2).
+    pub avx2: bool,
 }
 
 impl ForceScratch {
-    /// Scratch space for `segments` segments.
+    /// Scratch space for `segments` segments, all nodes at the origin and at rest.
     pub fn new(segments: usize) -> Self {
+        let nodes = vec![0.0; segments + 1];
+        let segs = vec![0.0; segments];
         ForceScratch {
-            segments: vec![Segment::default(); segments],
-            forces: vec![[0.0; 2]; segments + 1],
+            x: nodes.clone(),
+            y: nodes.clone(),
+            vx: nodes.clone(),
+            vy: nodes.clone(),
+            ux: segs.clone(),
+            uy: segs.clone(),
+            length: segs.clone(),
+            force: segs,
+            fx: nodes.clone(),
+            fy: nodes,
+            avx2: avx2_available(),
         }
+    }
+
+    /// Loads the free nodes 1..=N from a state vector laid out as the model's: positions of nodes
+    /// 1..=N as (x, y) pairs, then their velocities. The anchor stays at rest at the origin.
+    pub fn load_state(&mut self, state: &[f64]) {
+        let n = self.fx.len() - 1;
+        let (positions, velocities) = state[..4 * n].split_at(2 * n);
+        let (x, y) = (&mut self.x[1..=n], &mut self.y[1..=n]);
+        for ((x, y), r) in x
+            .iter_mut()
+            .zip(y.iter_mut())
+            .zip(positions.chunks_exact(2))
+        {
+            *x = r[0];
+            *y = r[1];
+        }
+        let (vx, vy) = (&mut self.vx[1..=n], &mut self.vy[1..=n]);
+        for ((vx, vy), v) in vx
+            .iter_mut()
+            .zip(vy.iter_mut())
+            .zip(velocities.chunks_exact(2))
+        {
+            *vx = v[0];
+            *vy = v[1];
+        }
+        for a in [&mut self.x, &mut self.y, &mut self.vx, &mut self.vy] {
+            a[0] = 0.0;
+        }
+    }
+
+    /// Loads nodes 1..=N at positions `z` (node i at `z[i-1]`), at rest.
+    pub fn load_positions_at_rest(&mut self, z: &[[f64; 2]]) {
+        for (i, r) in z.iter().enumerate() {
+            self.x[i + 1] = r[0];
+            self.y[i + 1] = r[1];
+        }
+        for a in [&mut self.vx, &mut self.vy] {
+            a.fill(0.0);
+        }
+        self.x[0] = 0.0;
+        self.y[0] = 0.0;
+    }
+
+    /// Position of node `i` (0..=N).
+    pub fn position(&self, i: usize) -> [f64; 2] {
+        [self.x[i], self.y[i]]
+    }
+
+    /// Velocity of node `i` (0..=N).
+    pub fn velocity(&self, i: usize) -> [f64; 2] {
+        [self.vx[i], self.vy[i]]
+    }
+
+    /// Net force on node `i` (0..=N) after [`node_forces`].
+    pub fn node_force(&self, i: usize) -> [f64; 2] {
+        [self.fx[i], self.fy[i]]
+    }
+
+    /// Unit vector of segment `j` (0..N) after [`node_forces`].
+    pub fn direction(&self, j: usize) -> [f64; 2] {
+        [self.ux[j], self.uy[j]]
     }
 }
 
-/// Computes the segment states and the net force on every free node 1..=N.
+/// Whether this CPU runs the AVX2 build of [`node_forces`].
+pub(crate) fn avx2_available() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("avx2")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
+/// Computes the segment states and the net force on every free node 1..=N from the node positions
+/// and velocities loaded into `s` (see [`ForceScratch::load_state`]).
 ///
-/// `pos` and `vel` hold nodes 0..=N (node 0 is the anchor). `wind` is the total horizontal wind,
-/// `uav_force` the lift + drag + weight of the UAV (eqs 14–16, from [`crate::model::loads::uav_loads`]).
-/// `out.forces[i]` receives the force on node i. Allocates nothing.
+/// `wind` is the total horizontal wind, `uav_force` the lift + drag + weight of the UAV (eqs 14–16,
+/// from [`crate::model::loads::uav_loads`]). `s.fx[i]`, `s.fy[i]` receive the force on node i.
+/// Allocates nothing. The AVX2 build (`s.avx2`) performs the same operations in the same order as
+/// the portable one (no fused multiply-add), so the two agree bit for bit.
 pub(crate) fn node_forces(
     c: &CableConstants,
     p: &Parameters,
-    pos: &[[f64; 2]],
-    vel: &[[f64; 2]],
     wind: f64,
     uav_force: [f64; 2],
-    out: &mut ForceScratch,
+    s: &mut ForceScratch,
+) {
+    #[cfg(target_arch = "x86_64")]
+    if s.avx2 {
+        // SAFETY: `s.avx2` is only set from `avx2_available`, i.e. when the CPU reported AVX2,
+        // the one requirement of `node_forces_avx2`.
+        unsafe { node_forces_avx2(c, p, wind, uav_force, s) };
+        return;
+    }
+    node_forces_impl(c, p, wind, uav_force, s)
+}
+
+/// [`node_forces_impl`] compiled for AVX2 (four nodes per instruction).
+///
+/// # Safety
+/// The CPU must support AVX2 (checked by [`avx2_available`]).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn node_forces_avx2(
+    c: &CableConstants,
+    p: &Parameters,
+    wind: f64,
+    uav_force: [f64; 2],
+    s: &mut ForceScratch,
+) {
+    node_forces_impl(c, p, wind, uav_force, s)
+}
+
+/// The force assembly. Every segment's vector, length (one square root), unit vector and axial
+/// force are computed once, in a loop over segments, and used for both end nodes; then a loop over
+/// the interior nodes adds the weight, the drag in the tangent through the two neighbours (MoorDyn's
+/// q_i) and the ground; the top node (the top segment's direction as tangent, the UAV loads, half a
+/// segment) comes last. The conditions (zero length, slack, ground) are selects, not branches, so
+/// both loops vectorise.
+#[inline(always)]
+fn node_forces_impl(
+    c: &CableConstants,
+    p: &Parameters,
+    wind: f64,
+    uav_force: [f64; 2],
+    s: &mut ForceScratch,
 ) {
     let n = c.segments;
     // Slices of exactly the lengths the loops use, so the compiler drops the bounds checks.
-    let (pos, vel) = (&pos[..=n], &vel[..=n]);
-    let segments = &mut out.segments[..n];
-    let forces = &mut out.forces[..=n];
-    for ((segment, r), v) in segments.iter_mut().zip(pos.windows(2)).zip(vel.windows(2)) {
-        let (dir, len) = unit([r[1][0] - r[0][0], r[1][1] - r[0][1]]);
-        let rate = dir[0] * (v[1][0] - v[0][0]) + dir[1] * (v[1][1] - v[0][1]);
-        *segment = Segment {
-            direction: dir,
-            length: len,
-            force: axial_force(c, len, rate),
-            slack: len <= c.segment_length,
+    let (x, y, vx, vy) = (&s.x[..=n], &s.y[..=n], &s.vx[..=n], &s.vy[..=n]);
+    let (ux, uy) = (&mut s.ux[..n], &mut s.uy[..n]);
+    let (length, force) = (&mut s.length[..n], &mut s.force[..n]);
+    for j in 0..n {
+        let (dx, dy) = (x[j + 1] - x[j], y[j + 1] - y[j]);
+        let len = (dx * dx + dy * dy).sqrt();
+        let inv = 1.0 / len;
+        let positive = len > 0.0;
+        let (ex, ey) = if positive {
+            (dx * inv, dy * inv)
+        } else {
+            (0.0, 0.0)
         };
+        let len = if positive { len } else { 0.0 };
+        let rate = ex * (vx[j + 1] - vx[j]) + ey * (vy[j + 1] - vy[j]);
+        ux[j] = ex;
+        uy[j] = ey;
+        length[j] = len;
+        force[j] = axial_force(c, len, rate);
     }
+    let (ux, uy, force) = (&s.ux[..n], &s.uy[..n], &s.force[..n]);
+    let (fx, fy) = (&mut s.fx[..=n], &mut s.fy[..=n]);
     let (stiffness, damping) = c.ground.unwrap_or((0.0, 0.0));
     let ground = c.ground.is_some();
-    let node_loads =
-        |r: [f64; 2], v: [f64; 2], tangent: [f64; 2], length: f64, f: &mut [f64; 2]| {
-            f[1] -= c.weight_per_length * length;
-            let drag = cable_drag_per_length(p, tangent, [wind - v[0], -v[1]]);
-            f[0] += drag[0] * length;
-            f[1] += drag[1] * length;
-            if ground && r[1] < 0.0 {
-                f[1] += (-stiffness * r[1] - damping * v[1]) * length;
-            }
-        };
-    forces[0] = [0.0, 0.0];
-    // interior nodes: the two segments, and the tangent through the neighbours (MoorDyn's q_i)
+    let l0 = c.segment_length;
+    let weight = c.weight_per_length * l0;
+    fx[0] = 0.0;
+    fy[0] = 0.0;
+    // interior nodes: the two segments, and the tangent through the neighbours
     for i in 1..n {
-        let (below, above) = (&segments[i - 1], &segments[i]);
         let mut f = [
-            above.force * above.direction[0] - below.force * below.direction[0],
-            above.force * above.direction[1] - below.force * below.direction[1],
+            force[i] * ux[i] - force[i - 1] * ux[i - 1],
+            force[i] * uy[i] - force[i - 1] * uy[i - 1],
         ];
-        let tangent = unit([pos[i + 1][0] - pos[i - 1][0], pos[i + 1][1] - pos[i - 1][1]]).0;
-        node_loads(pos[i], vel[i], tangent, c.segment_length, &mut f);
-        forces[i] = f;
+        let (qx, qy) = (x[i + 1] - x[i - 1], y[i + 1] - y[i - 1]);
+        let q = (qx * qx + qy * qy).sqrt();
+        let inv = 1.0 / q;
+        let tangent = if q > 0.0 {
+            [qx * inv, qy * inv]
+        } else {
+            [0.0, 0.0]
+        };
+        f[1] -= weight;
+        let drag = cable_drag_per_length(p, tangent, [wind - vx[i], -vy[i]]);
+        f[0] += drag[0] * l0;
+        f[1] += drag[1] * l0;
+        let contact = f[1] + (-stiffness * y[i] - damping * vy[i]) * l0;
+        fx[i] = f[0];
+        fy[i] = if ground && y[i] < 0.0 { contact } else { f[1] };
     }
     // the top node: the top segment, the UAV loads, and the top segment's direction as tangent
-    let below = &segments[n - 1];
-    let mut f = [
-        uav_force[0] - below.force * below.direction[0],
-        uav_force[1] - below.force * below.direction[1],
-    ];
-    node_loads(
-        pos[n],
-        vel[n],
-        below.direction,
-        0.5 * c.segment_length,
-        &mut f,
-    );
-    forces[n] = f;
+    let half = 0.5 * l0;
+    let (ex, ey, t) = (ux[n - 1], uy[n - 1], force[n - 1]);
+    let mut f = [uav_force[0] - t * ex, uav_force[1] - t * ey];
+    f[1] -= c.weight_per_length * half;
+    let drag = cable_drag_per_length(p, [ex, ey], [wind - vx[n], -vy[n]]);
+    f[0] += drag[0] * half;
+    f[1] += drag[1] * half;
+    if ground && y[n] < 0.0 {
+        f[1] += (-stiffness * y[n] - damping * vy[n]) * half;
+    }
+    fx[n] = f[0];
+    fy[n] = f[1];
 }

@@ -24,6 +24,8 @@
 //!   net static load (the continuous θ0(l) of spec §3, so the basis is the Galerkin model's).
 
 pub(crate) mod forces;
+#[cfg(test)]
+pub(crate) mod reference;
 pub(crate) mod statics;
 #[cfg(test)]
 mod tests;
@@ -58,8 +60,6 @@ struct Cable {
     /// Largest static force imbalance left by the solver (N).
     static_residual: f64,
     /// Scratch: node positions and velocities 0..=N, segment states and node forces.
-    pos: Vec<[f64; 2]>,
-    vel: Vec<[f64; 2]>,
     scratch: ForceScratch,
 }
 
@@ -94,8 +94,6 @@ impl LumpedSystem {
                 static_tangents: vec![[1.0, 0.0]; n + 1],
                 static_positions: shape.positions,
                 static_residual: shape.residual,
-                pos: vec![[0.0; 2]; n + 1],
-                vel: vec![[0.0; 2]; n + 1],
                 scratch: ForceScratch::new(n),
                 constants,
             }),
@@ -178,32 +176,20 @@ impl LumpedSystem {
         self.cable.constants.mass(i)
     }
 
-    /// Loads the state into the scratch node arrays.
-    fn load_state(&mut self, x: &[f64]) {
-        let n = self.cable.constants.segments;
-        let (positions, velocities) = x.split_at(2 * n);
-        let cable = &mut *self.cable;
-        cable.pos[0] = [0.0, 0.0];
-        cable.vel[0] = [0.0, 0.0];
-        for (r, c) in cable.pos[1..].iter_mut().zip(positions.chunks_exact(2)) {
-            *r = [c[0], c[1]];
-        }
-        for (v, c) in cable.vel[1..].iter_mut().zip(velocities.chunks_exact(2)) {
-            *v = [c[0], c[1]];
-        }
-    }
-
     /// Evaluates every node force for state `x` in the total wind `wind`; returns the UAV loads.
     fn evaluate(&mut self, wind: f64, x: &[f64], u: &Inputs) -> super::loads::UavLoads {
-        self.load_state(x);
-        let n = self.cable.constants.segments;
-        let uav = uav_loads(&self.params, wind, &u.rotor_speeds, self.cable.vel[n]);
         let cable = &mut *self.cable;
+        cable.scratch.load_state(x);
+        let n = cable.constants.segments;
+        let uav = uav_loads(
+            &self.params,
+            wind,
+            &u.rotor_speeds,
+            cable.scratch.velocity(n),
+        );
         node_forces(
             &cable.constants,
             &self.params,
-            &cable.pos,
-            &cable.vel,
             wind,
             uav.force,
             &mut cable.scratch,
@@ -215,7 +201,10 @@ impl LumpedSystem {
     pub fn node_forces(&mut self, t: f64, x: &[f64], u: &Inputs) -> Vec<[f64; 2]> {
         let wind = u.wind_speed + gust(&self.params, t);
         self.evaluate(wind, x, u);
-        self.cable.scratch.forces[1..].to_vec()
+        let scratch = &self.cable.scratch;
+        (1..=self.segments())
+            .map(|i| scratch.node_force(i))
+            .collect()
     }
 
     /// Axial force of every segment (anchor segment first) at state `x`, zero velocity effects
@@ -223,12 +212,7 @@ impl LumpedSystem {
     pub fn segment_forces(&mut self, t: f64, x: &[f64], u: &Inputs) -> Vec<f64> {
         let wind = u.wind_speed + gust(&self.params, t);
         self.evaluate(wind, x, u);
-        self.cable
-            .scratch
-            .segments
-            .iter()
-            .map(|s| s.force)
-            .collect()
+        self.cable.scratch.force.clone()
     }
 
     /// Length of cable resting on the ground: segments between grounded nodes count fully; in a
@@ -241,7 +225,7 @@ impl LumpedSystem {
         }
         let n = self.cable.constants.segments;
         let l0 = self.cable.constants.segment_length;
-        let grounded = |i: usize| i == 0 || self.cable.pos[i][1] <= 0.0;
+        let grounded = |i: usize| i == 0 || self.cable.scratch.y[i] <= 0.0;
         let mut total = 0.0;
         for j in 0..n {
             match (grounded(j), grounded(j + 1)) {
@@ -256,7 +240,7 @@ impl LumpedSystem {
                     };
                     let mut fraction = 0.5;
                     if let Some(far) = far {
-                        let (y1, y2) = (self.cable.pos[near][1], self.cable.pos[far][1]);
+                        let (y1, y2) = (self.cable.scratch.y[near], self.cable.scratch.y[far]);
                         if y1 > 0.0 && y2 > y1 {
                             // sqrt(y) linear in s: s_td = s1 - L0 sqrt(y1)/(sqrt(y2) - sqrt(y1))
                             let back = l0 * y1.sqrt() / (y2.sqrt() - y1.sqrt());
@@ -273,28 +257,23 @@ impl LumpedSystem {
     fn evaluate_outputs(&mut self, wind: f64, x: &[f64], u: &Inputs) -> Outputs {
         let uav = self.evaluate(wind, x, u);
         let n = self.cable.constants.segments;
-        let uav_position = self.cable.pos[n];
+        let scratch = &self.cable.scratch;
+        let uav_position = scratch.position(n);
         let st = self.cable.static_positions[n];
         let e1 = self.cable.static_tangents[n];
         let d = [uav_position[0] - st[0], uav_position[1] - st[1]];
-        let lowest = self
-            .cable
-            .pos
-            .iter()
-            .fold(f64::INFINITY, |m, r| m.min(r[1]));
-        let min_force = self
-            .cable
-            .scratch
-            .segments
-            .iter()
-            .fold(f64::INFINITY, |m, s| m.min(s.force));
+        let lowest = scratch.y.iter().fold(f64::INFINITY, |m, &y| m.min(y));
+        let min_force = scratch.force.iter().fold(f64::INFINITY, |m, &f| m.min(f));
         // Force method (spec §5.2): the UAV (mass m) rides on the top node (mass m + ρL0/2), so the
         // cable force it feels is m·a_N − F_uav.
         let m = self.params.uav_mass;
         let a_top = [
-            self.cable.scratch.forces[n][0] / self.cable.constants.top_mass,
-            self.cable.scratch.forces[n][1] / self.cable.constants.top_mass,
+            scratch.fx[n] / self.cable.constants.top_mass,
+            scratch.fy[n] / self.cable.constants.top_mass,
         ];
+        let uav_velocity = scratch.velocity(n);
+        let l0 = self.cable.constants.segment_length;
+        let slack = scratch.length.iter().any(|&len| len <= l0);
         let top = [m * a_top[0] - uav.force[0], m * a_top[1] - uav.force[1]];
         let bottom = self.anchor_force(wind);
         Outputs {
@@ -304,14 +283,14 @@ impl LumpedSystem {
             uav_normal_displacement: -d[0] * e1[1] + d[1] * e1[0],
             uav_x: uav_position[0],
             uav_y: uav_position[1],
-            uav_vx: self.cable.vel[n][0],
-            uav_vy: self.cable.vel[n][1],
+            uav_vx: uav_velocity[0],
+            uav_vy: uav_velocity[1],
             lift: uav.lift,
             uav_drag: uav.drag,
             total_wind_speed: wind,
             cable_on_ground_length: self.ground_length(),
             cable_lowest_height: lowest,
-            cable_slack: self.cable.scratch.segments.iter().any(|s| s.slack),
+            cable_slack: slack,
             min_axial_force: min_force,
         }
     }
@@ -320,14 +299,15 @@ impl LumpedSystem {
     /// the weight and drag of the half segment the anchor node owns (MoorDyn's anchor force); when
     /// that half segment rests on the ground (node 1 grounded) the ground carries its weight.
     fn anchor_force(&self, wind: f64) -> [f64; 2] {
-        let seg = &self.cable.scratch.segments[0];
+        let scratch = &self.cable.scratch;
+        let (force, direction) = (scratch.force[0], scratch.direction(0));
         let half = 0.5 * self.cable.constants.segment_length;
-        let mut f = [seg.force * seg.direction[0], seg.force * seg.direction[1]];
-        let grounded = self.params.ground_contact && self.cable.pos[1][1] <= 0.0;
+        let mut f = [force * direction[0], force * direction[1]];
+        let grounded = self.params.ground_contact && scratch.y[1] <= 0.0;
         if !grounded {
             f[1] -= self.cable.constants.weight_per_length * half;
         }
-        let drag = cable_drag_per_length(&self.params, seg.direction, [wind, 0.0]);
+        let drag = cable_drag_per_length(&self.params, direction, [wind, 0.0]);
         f[0] += drag[0] * half;
         f[1] += drag[1] * half;
         f
@@ -374,13 +354,14 @@ impl TetherSystem for LumpedSystem {
         rates.copy_from_slice(&x[2 * n..]);
         let constants = &self.cable.constants;
         let (inner, top) = (1.0 / constants.node_mass, 1.0 / constants.top_mass);
-        let forces = &self.cable.scratch.forces[1..=n];
-        for (a, f) in accelerations.chunks_exact_mut(2).zip(forces) {
-            a[0] = f[0] * inner;
-            a[1] = f[1] * inner;
+        let scratch = &self.cable.scratch;
+        let (fx, fy) = (&scratch.fx[1..=n], &scratch.fy[1..=n]);
+        for ((a, fx), fy) in accelerations.chunks_exact_mut(2).zip(fx).zip(fy) {
+            a[0] = fx * inner;
+            a[1] = fy * inner;
         }
-        accelerations[2 * n - 2] = forces[n - 1][0] * top;
-        accelerations[2 * n - 1] = forces[n - 1][1] * top;
+        accelerations[2 * n - 2] = fx[n - 1] * top;
+        accelerations[2 * n - 1] = fy[n - 1] * top;
     }
 
     fn outputs(&mut self, t: f64, x: &[f64], u: &Inputs) -> Outputs {

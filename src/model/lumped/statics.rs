@@ -35,8 +35,6 @@ struct Residual<'a> {
     params: &'a Parameters,
     wind: f64,
     uav_force: [f64; 2],
-    pos: Vec<[f64; 2]>,
-    vel: Vec<[f64; 2]>,
     scratch: ForceScratch,
 }
 
@@ -53,26 +51,23 @@ impl<'a> Residual<'a> {
             params,
             wind,
             uav_force,
-            pos: vec![[0.0; 2]; n + 1],
-            vel: vec![[0.0; 2]; n + 1],
             scratch: ForceScratch::new(n),
         }
     }
 
     /// Forces on nodes 1..=N for free-node positions `z` (node i at z[i-1]), written into `out`.
     fn eval(&mut self, z: &[[f64; 2]], out: &mut [[f64; 2]]) {
-        self.pos[0] = [0.0, 0.0];
-        self.pos[1..].copy_from_slice(z);
+        self.scratch.load_positions_at_rest(z);
         node_forces(
             self.constants,
             self.params,
-            &self.pos,
-            &self.vel,
             self.wind,
             self.uav_force,
             &mut self.scratch,
         );
-        out.copy_from_slice(&self.scratch.forces[1..]);
+        for (i, f) in out.iter_mut().enumerate() {
+            *f = self.scratch.node_force(i + 1);
+        }
     }
 }
 
