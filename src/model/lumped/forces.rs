@@ -83,42 +83,54 @@ pub(crate) fn axial_force(c: &CableConstants, length: f64, rate: f64) -> f64 {
     }
 }
 
+/// The kernel's loops run over whole multiples of this many nodes or segments (two AVX2 vectors
+/// of `f64`, the vectoriser's step), so that no scalar remainder iterations are left.
+const LANES: usize = 8;
+
 /// Node and segment data of one force evaluation, one array per component (structure of arrays,
-/// so that the loops over nodes and segments run four nodes at a time).
+/// so that the loops over nodes and segments vectorise). The arrays are padded past node N and
+/// segment N − 1 to whole multiples of [`LANES`]; the padding is computed on and never read back.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct ForceScratch {
+    /// Number of segments N.
+    n: usize,
     /// Node positions x, y and velocities vx, vy of nodes 0..=N (node 0, the anchor, stays at 0).
-    pub x: Vec<f64>,
-    /// See `x`.
-    pub y: Vec<f64>,
-    /// See `x`.
-    pub vx: Vec<f64>,
-    /// See `x`.
-    pub vy: Vec<f64>,
+    x: Vec<f64>,
+    y: Vec<f64>,
+    vx: Vec<f64>,
+    vy: Vec<f64>,
     /// Unit vector (ux, uy) of segments 0..N from the lower to the upper node (segment j joins
     /// nodes j and j+1; zero for a zero-length segment).
-    pub ux: Vec<f64>,
-    /// See `ux`.
-    pub uy: Vec<f64>,
+    ux: Vec<f64>,
+    uy: Vec<f64>,
     /// Stretched length of segments 0..N (m).
-    pub length: Vec<f64>,
+    length: Vec<f64>,
     /// Axial force of segments 0..N, ≥ 0 (elastic + damping, zero when slack) (N); negative only
     /// with `bilateral`.
-    pub force: Vec<f64>,
+    force: Vec<f64>,
     /// Net force (fx, fy) on nodes 0..=N (index 0, the anchor, is left at zero) (N).
-    pub fx: Vec<f64>,
-    /// See `fx`.
-    pub fy: Vec<f64>,
+    fx: Vec<f64>,
+    fy: Vec<f64>,
     /// Whether [`node_forces`] runs its AVX2 build (set only when the CPU has AVX2).
     pub avx2: bool,
+}
+
+/// Segments 0..S and interior nodes 1..=M the kernel's loops cover: S = N and M = N − 1 rounded up
+/// to whole multiples of [`LANES`].
+fn padded_counts(n: usize) -> (usize, usize) {
+    (n.next_multiple_of(LANES), (n - 1).next_multiple_of(LANES))
 }
 
 impl ForceScratch {
     /// Scratch space for `segments` segments, all nodes at the origin and at rest.
     pub fn new(segments: usize) -> Self {
-        let nodes = vec![0.0; segments + 1];
-        let segs = vec![0.0; segments];
+        let (s, m) = padded_counts(segments);
+        // The segment loop reads nodes 0..=S; the node loop reads nodes 0..=M + 1, segments 0..=M
+        // and writes node forces 1..=M. (Segments past S are only read for padding nodes.)
+        let nodes = vec![0.0; (s + 1).max(m + 2)];
+        let segs = vec![0.0; s.max(m + 1)];
         ForceScratch {
+            n: segments,
             x: nodes.clone(),
             y: nodes.clone(),
             vx: nodes.clone(),
@@ -136,7 +148,7 @@ impl ForceScratch {
     /// Loads the free nodes 1..=N from a state vector laid out as the model's: positions of nodes
     /// 1..=N as (x, y) pairs, then their velocities. The anchor stays at rest at the origin.
     pub fn load_state(&mut self, state: &[f64]) {
-        let n = self.fx.len() - 1;
+        let n = self.n;
         let (positions, velocities) = state[..4 * n].split_at(2 * n);
         let (x, y) = (&mut self.x[1..=n], &mut self.y[1..=n]);
         for ((x, y), r) in x
@@ -156,42 +168,53 @@ impl ForceScratch {
             *vx = v[0];
             *vy = v[1];
         }
-        for a in [&mut self.x, &mut self.y, &mut self.vx, &mut self.vy] {
-            a[0] = 0.0;
-        }
     }
 
-    /// Loads nodes 1..=N at positions `z` (node i at `z[i-1]`), at rest.
-    pub fn load_positions_at_rest(&mut self, z: &[[f64; 2]]) {
-        for (i, r) in z.iter().enumerate() {
-            self.x[i + 1] = r[0];
-            self.y[i + 1] = r[1];
-        }
-        for a in [&mut self.vx, &mut self.vy] {
-            a.fill(0.0);
-        }
-        self.x[0] = 0.0;
-        self.y[0] = 0.0;
+    /// Sets node `i` (1..=N) to position `r` and velocity `v`.
+    pub fn set_node(&mut self, i: usize, r: [f64; 2], v: [f64; 2]) {
+        assert!((1..=self.n).contains(&i), "node {i} is not a free node");
+        (self.x[i], self.y[i]) = (r[0], r[1]);
+        (self.vx[i], self.vy[i]) = (v[0], v[1]);
     }
 
     /// Position of node `i` (0..=N).
     pub fn position(&self, i: usize) -> [f64; 2] {
-        [self.x[i], self.y[i]]
+        [self.x[..=self.n][i], self.y[..=self.n][i]]
     }
 
     /// Velocity of node `i` (0..=N).
     pub fn velocity(&self, i: usize) -> [f64; 2] {
-        [self.vx[i], self.vy[i]]
+        [self.vx[..=self.n][i], self.vy[..=self.n][i]]
+    }
+
+    /// Heights y of nodes 0..=N (m).
+    pub fn heights(&self) -> &[f64] {
+        &self.y[..=self.n]
     }
 
     /// Net force on node `i` (0..=N) after [`node_forces`].
     pub fn node_force(&self, i: usize) -> [f64; 2] {
-        [self.fx[i], self.fy[i]]
+        [self.fx[..=self.n][i], self.fy[..=self.n][i]]
+    }
+
+    /// Net forces (x components, y components) on nodes 0..=N after [`node_forces`] (N).
+    pub fn node_force_components(&self) -> (&[f64], &[f64]) {
+        (&self.fx[..=self.n], &self.fy[..=self.n])
     }
 
     /// Unit vector of segment `j` (0..N) after [`node_forces`].
     pub fn direction(&self, j: usize) -> [f64; 2] {
-        [self.ux[j], self.uy[j]]
+        [self.ux[..self.n][j], self.uy[..self.n][j]]
+    }
+
+    /// Stretched lengths of segments 0..N after [`node_forces`] (m).
+    pub fn lengths(&self) -> &[f64] {
+        &self.length[..self.n]
+    }
+
+    /// Axial forces of segments 0..N after [`node_forces`] (N).
+    pub fn axial_forces(&self) -> &[f64] {
+        &self.force[..self.n]
     }
 }
 
@@ -251,8 +274,9 @@ unsafe fn node_forces_avx2(
 /// force are computed once, in a loop over segments, and used for both end nodes; then a loop over
 /// the interior nodes adds the weight, the drag in the tangent through the two neighbours (MoorDyn's
 /// q_i) and the ground; the top node (the top segment's direction as tangent, the UAV loads, half a
-/// segment) comes last. The conditions (zero length, slack, ground) are selects, not branches, so
-/// both loops vectorise.
+/// segment) comes last. Both loops run over whole multiples of [`LANES`] (the padding past the top
+/// is computed and discarded; the top node's force is overwritten last), and the conditions (zero
+/// length, slack, ground) are selects, not branches, so both loops vectorise without remainder.
 #[inline(always)]
 fn node_forces_impl(
     c: &CableConstants,
@@ -262,11 +286,14 @@ fn node_forces_impl(
     s: &mut ForceScratch,
 ) {
     let n = c.segments;
+    debug_assert_eq!(n, s.n);
+    let (m_seg, m_node) = padded_counts(n);
     // Slices of exactly the lengths the loops use, so the compiler drops the bounds checks.
-    let (x, y, vx, vy) = (&s.x[..=n], &s.y[..=n], &s.vx[..=n], &s.vy[..=n]);
-    let (ux, uy) = (&mut s.ux[..n], &mut s.uy[..n]);
-    let (length, force) = (&mut s.length[..n], &mut s.force[..n]);
-    for j in 0..n {
+    let (x, y) = (&s.x[..=m_seg], &s.y[..=m_seg]);
+    let (vx, vy) = (&s.vx[..=m_seg], &s.vy[..=m_seg]);
+    let (ux, uy) = (&mut s.ux[..m_seg], &mut s.uy[..m_seg]);
+    let (length, force) = (&mut s.length[..m_seg], &mut s.force[..m_seg]);
+    for j in 0..m_seg {
         let (dx, dy) = (x[j + 1] - x[j], y[j + 1] - y[j]);
         let len = (dx * dx + dy * dy).sqrt();
         let inv = 1.0 / len;
@@ -283,16 +310,16 @@ fn node_forces_impl(
         length[j] = len;
         force[j] = axial_force(c, len, rate);
     }
-    let (ux, uy, force) = (&s.ux[..n], &s.uy[..n], &s.force[..n]);
-    let (fx, fy) = (&mut s.fx[..=n], &mut s.fy[..=n]);
+    let (x, y) = (&s.x[..m_node + 2], &s.y[..m_node + 2]);
+    let (vx, vy) = (&s.vx[..m_node + 2], &s.vy[..m_node + 2]);
+    let (ux, uy, force) = (&s.ux[..=m_node], &s.uy[..=m_node], &s.force[..=m_node]);
+    let (fx, fy) = (&mut s.fx[..=m_node], &mut s.fy[..=m_node]);
     let (stiffness, damping) = c.ground.unwrap_or((0.0, 0.0));
     let ground = c.ground.is_some();
     let l0 = c.segment_length;
     let weight = c.weight_per_length * l0;
-    fx[0] = 0.0;
-    fy[0] = 0.0;
     // interior nodes: the two segments, and the tangent through the neighbours
-    for i in 1..n {
+    for i in 1..m_node + 1 {
         let mut f = [
             force[i] * ux[i] - force[i - 1] * ux[i - 1],
             force[i] * uy[i] - force[i - 1] * uy[i - 1],
@@ -313,6 +340,11 @@ fn node_forces_impl(
         fx[i] = f[0];
         fy[i] = if ground && y[i] < 0.0 { contact } else { f[1] };
     }
+    let (y, vx, vy) = (&s.y[..=n], &s.vx[..=n], &s.vy[..=n]);
+    let (ux, uy, force) = (&s.ux[..n], &s.uy[..n], &s.force[..n]);
+    let (fx, fy) = (&mut s.fx[..=n], &mut s.fy[..=n]);
+    fx[0] = 0.0;
+    fy[0] = 0.0;
     // the top node: the top segment, the UAV loads, and the top segment's direction as tangent
     let half = 0.5 * l0;
     let (ex, ey, t) = (ux[n - 1], uy[n - 1], force[n - 1]);

@@ -212,7 +212,7 @@ impl LumpedSystem {
     pub fn segment_forces(&mut self, t: f64, x: &[f64], u: &Inputs) -> Vec<f64> {
         let wind = u.wind_speed + gust(&self.params, t);
         self.evaluate(wind, x, u);
-        self.cable.scratch.force.clone()
+        self.cable.scratch.axial_forces().to_vec()
     }
 
     /// Length of cable resting on the ground: segments between grounded nodes count fully; in a
@@ -225,7 +225,7 @@ impl LumpedSystem {
         }
         let n = self.cable.constants.segments;
         let l0 = self.cable.constants.segment_length;
-        let grounded = |i: usize| i == 0 || self.cable.scratch.y[i] <= 0.0;
+        let grounded = |i: usize| i == 0 || self.cable.scratch.heights()[i] <= 0.0;
         let mut total = 0.0;
         for j in 0..n {
             match (grounded(j), grounded(j + 1)) {
@@ -240,7 +240,10 @@ impl LumpedSystem {
                     };
                     let mut fraction = 0.5;
                     if let Some(far) = far {
-                        let (y1, y2) = (self.cable.scratch.y[near], self.cable.scratch.y[far]);
+                        let (y1, y2) = (
+                            self.cable.scratch.heights()[near],
+                            self.cable.scratch.heights()[far],
+                        );
                         if y1 > 0.0 && y2 > y1 {
                             // sqrt(y) linear in s: s_td = s1 - L0 sqrt(y1)/(sqrt(y2) - sqrt(y1))
                             let back = l0 * y1.sqrt() / (y2.sqrt() - y1.sqrt());
@@ -262,18 +265,24 @@ impl LumpedSystem {
         let st = self.cable.static_positions[n];
         let e1 = self.cable.static_tangents[n];
         let d = [uav_position[0] - st[0], uav_position[1] - st[1]];
-        let lowest = scratch.y.iter().fold(f64::INFINITY, |m, &y| m.min(y));
-        let min_force = scratch.force.iter().fold(f64::INFINITY, |m, &f| m.min(f));
+        let lowest = scratch
+            .heights()
+            .iter()
+            .fold(f64::INFINITY, |m, &y| m.min(y));
+        let min_force = scratch
+            .axial_forces()
+            .iter()
+            .fold(f64::INFINITY, |m, &f| m.min(f));
         // Force method (spec §5.2): the UAV (mass m) rides on the top node (mass m + ρL0/2), so the
         // cable force it feels is m·a_N − F_uav.
         let m = self.params.uav_mass;
         let a_top = [
-            scratch.fx[n] / self.cable.constants.top_mass,
-            scratch.fy[n] / self.cable.constants.top_mass,
+            scratch.node_force(n)[0] / self.cable.constants.top_mass,
+            scratch.node_force(n)[1] / self.cable.constants.top_mass,
         ];
         let uav_velocity = scratch.velocity(n);
         let l0 = self.cable.constants.segment_length;
-        let slack = scratch.length.iter().any(|&len| len <= l0);
+        let slack = scratch.lengths().iter().any(|&len| len <= l0);
         let top = [m * a_top[0] - uav.force[0], m * a_top[1] - uav.force[1]];
         let bottom = self.anchor_force(wind);
         Outputs {
@@ -300,10 +309,10 @@ impl LumpedSystem {
     /// that half segment rests on the ground (node 1 grounded) the ground carries its weight.
     fn anchor_force(&self, wind: f64) -> [f64; 2] {
         let scratch = &self.cable.scratch;
-        let (force, direction) = (scratch.force[0], scratch.direction(0));
+        let (force, direction) = (scratch.axial_forces()[0], scratch.direction(0));
         let half = 0.5 * self.cable.constants.segment_length;
         let mut f = [force * direction[0], force * direction[1]];
-        let grounded = self.params.ground_contact && scratch.y[1] <= 0.0;
+        let grounded = self.params.ground_contact && scratch.heights()[1] <= 0.0;
         if !grounded {
             f[1] -= self.cable.constants.weight_per_length * half;
         }
@@ -355,7 +364,8 @@ impl TetherSystem for LumpedSystem {
         let constants = &self.cable.constants;
         let (inner, top) = (1.0 / constants.node_mass, 1.0 / constants.top_mass);
         let scratch = &self.cable.scratch;
-        let (fx, fy) = (&scratch.fx[1..=n], &scratch.fy[1..=n]);
+        let (fx, fy) = scratch.node_force_components();
+        let (fx, fy) = (&fx[1..], &fy[1..]);
         for ((a, fx), fy) in accelerations.chunks_exact_mut(2).zip(fx).zip(fy) {
             a[0] = fx * inner;
             a[1] = fy * inner;

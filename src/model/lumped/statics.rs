@@ -57,7 +57,9 @@ impl<'a> Residual<'a> {
 
     /// Forces on nodes 1..=N for free-node positions `z` (node i at z[i-1]), written into `out`.
     fn eval(&mut self, z: &[[f64; 2]], out: &mut [[f64; 2]]) {
-        self.scratch.load_positions_at_rest(z);
+        for (i, &r) in z.iter().enumerate() {
+            self.scratch.set_node(i + 1, r, [0.0, 0.0]);
+        }
         node_forces(
             self.constants,
             self.params,

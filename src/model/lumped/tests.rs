@@ -543,25 +543,24 @@ fn kernel_matches_reference_assembly_bit_for_bit() {
                         }
                         let mut s = ForceScratch::new(n);
                         s.avx2 = avx2;
-                        for i in 0..=n {
-                            (s.x[i], s.y[i]) = (pos[i][0], pos[i][1]);
-                            (s.vx[i], s.vy[i]) = (vel[i][0], vel[i][1]);
+                        for i in 1..=n {
+                            s.set_node(i, pos[i], vel[i]);
                         }
                         node_forces(&c, &p, wind, uav_force, &mut s);
                         for i in 0..=n {
                             let f = want.forces[i];
                             assert_eq!(
                                 [f[0].to_bits(), f[1].to_bits()],
-                                [s.fx[i].to_bits(), s.fy[i].to_bits()],
+                                s.node_force(i).map(f64::to_bits),
                                 "n = {n}, node {i}, avx2 = {avx2}: {f:?} vs {:?}",
                                 s.node_force(i)
                             );
                         }
                         for (j, seg) in want.segments.iter().enumerate() {
                             assert_eq!(seg.direction, s.direction(j));
-                            assert_eq!(seg.length.to_bits(), s.length[j].to_bits());
-                            assert_eq!(seg.force.to_bits(), s.force[j].to_bits());
-                            assert_eq!(seg.slack, s.length[j] <= l0);
+                            assert_eq!(seg.length.to_bits(), s.lengths()[j].to_bits());
+                            assert_eq!(seg.force.to_bits(), s.axial_forces()[j].to_bits());
+                            assert_eq!(seg.slack, s.lengths()[j] <= l0);
                         }
                         compared += 1;
                     }
