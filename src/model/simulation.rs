@@ -160,7 +160,8 @@ impl<S: TetherSystem> Simulation<S> {
             } else {
                 start + steps as f64 * dt
             };
-            if self.state.iter().any(|v| !v.is_finite()) {
+            // a fold without early exit, so the check vectorises (the state is finite almost always)
+            if !self.state.iter().fold(true, |ok, v| ok & v.is_finite()) {
                 let err = ModelError::NonFinite { time: self.time };
                 self.restore(start);
                 return Err(err);

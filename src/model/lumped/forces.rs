@@ -83,9 +83,9 @@ pub(crate) fn axial_force(c: &CableConstants, length: f64, rate: f64) -> f64 {
     }
 }
 
-/// The kernel's loops run over whole multiples of this many nodes or segments (two AVX2 vectors
-/// of `f64`, the vectoriser's step), so that no scalar remainder iterations are left.
-const LANES: usize = 8;
+/// The kernel's loops run over whole multiples of this many nodes or segments (one AVX2 vector of
+/// `f64`, the vectoriser's step), so that no scalar remainder iterations are left.
+const LANES: usize = 4;
 
 /// Node and segment data of one force evaluation, one array per component (structure of arrays,
 /// so that the loops over nodes and segments vectorise). The arrays are padded past node N and
@@ -289,11 +289,81 @@ fn node_forces_impl(
     debug_assert_eq!(n, s.n);
     let (m_seg, m_node) = padded_counts(n);
     // Slices of exactly the lengths the loops use, so the compiler drops the bounds checks.
-    let (x, y) = (&s.x[..=m_seg], &s.y[..=m_seg]);
-    let (vx, vy) = (&s.vx[..=m_seg], &s.vy[..=m_seg]);
-    let (ux, uy) = (&mut s.ux[..m_seg], &mut s.uy[..m_seg]);
-    let (length, force) = (&mut s.length[..m_seg], &mut s.force[..m_seg]);
-    for j in 0..m_seg {
+    let nodes = Nodes {
+        x: &s.x[..m_seg.max(m_node + 1) + 1],
+        y: &s.y[..m_seg.max(m_node + 1) + 1],
+        vx: &s.vx[..m_seg.max(m_node + 1) + 1],
+        vy: &s.vy[..m_seg.max(m_node + 1) + 1],
+    };
+    segment_loop(
+        c,
+        &nodes,
+        &mut s.ux[..m_seg],
+        &mut s.uy[..m_seg],
+        &mut s.length[..m_seg],
+        &mut s.force[..m_seg],
+    );
+    let segments = [&s.ux[..=m_node], &s.uy[..=m_node], &s.force[..=m_node]];
+    node_loop(
+        c,
+        p,
+        wind,
+        &nodes,
+        segments,
+        &mut s.fx[..=m_node],
+        &mut s.fy[..=m_node],
+    );
+    let (fx, fy) = (&mut s.fx[..=n], &mut s.fy[..=n]);
+    fx[0] = 0.0;
+    fy[0] = 0.0;
+    let l0 = c.segment_length;
+    let (stiffness, damping) = c.ground.unwrap_or((0.0, 0.0));
+    let ground = c.ground.is_some();
+    let (y, vx, vy) = (&s.y[..=n], &s.vx[..=n], &s.vy[..=n]);
+    let (ux, uy, force) = (&s.ux[..n], &s.uy[..n], &s.force[..n]);
+    // the top node: the top segment, the UAV loads, and the top segment's direction as tangent
+    let half = 0.5 * l0;
+    let (ex, ey, t) = (ux[n - 1], uy[n - 1], force[n - 1]);
+    let mut f = [uav_force[0] - t * ex, uav_force[1] - t * ey];
+    f[1] -= c.weight_per_length * half;
+    let drag = cable_drag_per_length(p, [ex, ey], [wind - vx[n], -vy[n]]);
+    f[0] += drag[0] * half;
+    f[1] += drag[1] * half;
+    if ground && y[n] < 0.0 {
+        f[1] += (-stiffness * y[n] - damping * vy[n]) * half;
+    }
+    fx[n] = f[0];
+    fy[n] = f[1];
+}
+
+/// The node arrays the loops read (nodes 0..=N and the padding).
+struct Nodes<'a> {
+    x: &'a [f64],
+    y: &'a [f64],
+    vx: &'a [f64],
+    vy: &'a [f64],
+}
+
+/// Segments 0..S (S = `ux.len()`): unit vector, length and axial force. The outputs are separate
+/// `&mut` arguments so the compiler knows they alias nothing (no run-time overlap checks).
+#[inline(always)]
+fn segment_loop(
+    c: &CableConstants,
+    nodes: &Nodes,
+    ux: &mut [f64],
+    uy: &mut [f64],
+    length: &mut [f64],
+    force: &mut [f64],
+) {
+    let m = ux.len();
+    let (x, y, vx, vy) = (
+        &nodes.x[..=m],
+        &nodes.y[..=m],
+        &nodes.vx[..=m],
+        &nodes.vy[..=m],
+    );
+    let (uy, length, force) = (&mut uy[..m], &mut length[..m], &mut force[..m]);
+    for j in 0..m {
         let (dx, dy) = (x[j + 1] - x[j], y[j + 1] - y[j]);
         let len = (dx * dx + dy * dy).sqrt();
         let inv = 1.0 / len;
@@ -310,16 +380,31 @@ fn node_forces_impl(
         length[j] = len;
         force[j] = axial_force(c, len, rate);
     }
-    let (x, y) = (&s.x[..m_node + 2], &s.y[..m_node + 2]);
-    let (vx, vy) = (&s.vx[..m_node + 2], &s.vy[..m_node + 2]);
-    let (ux, uy, force) = (&s.ux[..=m_node], &s.uy[..=m_node], &s.force[..=m_node]);
-    let (fx, fy) = (&mut s.fx[..=m_node], &mut s.fy[..=m_node]);
+}
+
+/// Interior nodes 1..=M (M = `fx.len() − 1`): the two segments' forces, the weight, the drag in the
+/// tangent through the two neighbours (MoorDyn's q_i) and the ground. `segments` holds the unit
+/// vector components and axial forces of segments 0..=M.
+#[inline(always)]
+fn node_loop(
+    c: &CableConstants,
+    p: &Parameters,
+    wind: f64,
+    nodes: &Nodes,
+    segments: [&[f64]; 3],
+    fx: &mut [f64],
+    fy: &mut [f64],
+) {
+    let m = fx.len() - 1;
+    let (x, y) = (&nodes.x[..m + 2], &nodes.y[..m + 2]);
+    let (vx, vy) = (&nodes.vx[..m + 2], &nodes.vy[..m + 2]);
+    let [ux, uy, force] = segments.map(|a| &a[..=m]);
+    let fy = &mut fy[..=m];
     let (stiffness, damping) = c.ground.unwrap_or((0.0, 0.0));
     let ground = c.ground.is_some();
     let l0 = c.segment_length;
     let weight = c.weight_per_length * l0;
-    // interior nodes: the two segments, and the tangent through the neighbours
-    for i in 1..m_node + 1 {
+    for i in 1..m + 1 {
         let mut f = [
             force[i] * ux[i] - force[i - 1] * ux[i - 1],
             force[i] * uy[i] - force[i - 1] * uy[i - 1],
@@ -340,22 +425,4 @@ fn node_forces_impl(
         fx[i] = f[0];
         fy[i] = if ground && y[i] < 0.0 { contact } else { f[1] };
     }
-    let (y, vx, vy) = (&s.y[..=n], &s.vx[..=n], &s.vy[..=n]);
-    let (ux, uy, force) = (&s.ux[..n], &s.uy[..n], &s.force[..n]);
-    let (fx, fy) = (&mut s.fx[..=n], &mut s.fy[..=n]);
-    fx[0] = 0.0;
-    fy[0] = 0.0;
-    // the top node: the top segment, the UAV loads, and the top segment's direction as tangent
-    let half = 0.5 * l0;
-    let (ex, ey, t) = (ux[n - 1], uy[n - 1], force[n - 1]);
-    let mut f = [uav_force[0] - t * ex, uav_force[1] - t * ey];
-    f[1] -= c.weight_per_length * half;
-    let drag = cable_drag_per_length(p, [ex, ey], [wind - vx[n], -vy[n]]);
-    f[0] += drag[0] * half;
-    f[1] += drag[1] * half;
-    if ground && y[n] < 0.0 {
-        f[1] += (-stiffness * y[n] - damping * vy[n]) * half;
-    }
-    fx[n] = f[0];
-    fy[n] = f[1];
 }
