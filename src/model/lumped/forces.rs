@@ -147,6 +147,7 @@ impl ForceScratch {
 
     /// Loads the free nodes 1..=N from a state vector laid out as the model's: positions of nodes
     /// 1..=N as (x, y) pairs, then their velocities. The anchor stays at rest at the origin.
+    #[inline(always)]
     pub fn load_state(&mut self, state: &[f64]) {
         let n = self.n;
         let (positions, velocities) = state[..4 * n].split_at(2 * n);
@@ -195,11 +196,6 @@ impl ForceScratch {
     /// Net force on node `i` (0..=N) after [`node_forces`].
     pub fn node_force(&self, i: usize) -> [f64; 2] {
         [self.fx[..=self.n][i], self.fy[..=self.n][i]]
-    }
-
-    /// Net forces (x components, y components) on nodes 0..=N after [`node_forces`] (N).
-    pub fn node_force_components(&self) -> (&[f64], &[f64]) {
-        (&self.fx[..=self.n], &self.fy[..=self.n])
     }
 
     /// Unit vector of segment `j` (0..N) after [`node_forces`].
@@ -252,6 +248,72 @@ pub(crate) fn node_forces(
         return;
     }
     node_forces_impl(c, p, wind, uav_force, s)
+}
+
+/// The state derivative of the cable for the state vector `state` (the model's layout, see
+/// [`ForceScratch::load_state`]) into `dx` (same layout: the velocities, then the accelerations
+/// force / mass of nodes 1..=N), through [`node_forces`]; `s` keeps the node and segment data.
+/// Loading, force assembly and the division by the masses all run in the AVX2 build when `s.avx2`.
+pub(crate) fn state_derivative(
+    c: &CableConstants,
+    p: &Parameters,
+    wind: f64,
+    uav_force: [f64; 2],
+    state: &[f64],
+    dx: &mut [f64],
+    s: &mut ForceScratch,
+) {
+    #[cfg(target_arch = "x86_64")]
+    if s.avx2 {
+        // SAFETY: `s.avx2` is only set from `avx2_available`, i.e. when the CPU reported AVX2,
+        // the one requirement of `state_derivative_avx2`.
+        unsafe { state_derivative_avx2(c, p, wind, uav_force, state, dx, s) };
+        return;
+    }
+    state_derivative_impl(c, p, wind, uav_force, state, dx, s)
+}
+
+/// [`state_derivative_impl`] compiled for AVX2.
+///
+/// # Safety
+/// The CPU must support AVX2 (checked by [`avx2_available`]).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn state_derivative_avx2(
+    c: &CableConstants,
+    p: &Parameters,
+    wind: f64,
+    uav_force: [f64; 2],
+    state: &[f64],
+    dx: &mut [f64],
+    s: &mut ForceScratch,
+) {
+    state_derivative_impl(c, p, wind, uav_force, state, dx, s)
+}
+
+#[inline(always)]
+fn state_derivative_impl(
+    c: &CableConstants,
+    p: &Parameters,
+    wind: f64,
+    uav_force: [f64; 2],
+    state: &[f64],
+    dx: &mut [f64],
+    s: &mut ForceScratch,
+) {
+    let n = c.segments;
+    s.load_state(state);
+    node_forces_impl(c, p, wind, uav_force, s);
+    let (rates, accelerations) = dx[..4 * n].split_at_mut(2 * n);
+    rates.copy_from_slice(&state[2 * n..4 * n]);
+    let (inner, top) = (1.0 / c.node_mass, 1.0 / c.top_mass);
+    let (fx, fy) = (&s.fx[1..=n], &s.fy[1..=n]);
+    for ((a, fx), fy) in accelerations.chunks_exact_mut(2).zip(fx).zip(fy) {
+        a[0] = fx * inner;
+        a[1] = fy * inner;
+    }
+    accelerations[2 * n - 2] = fx[n - 1] * top;
+    accelerations[2 * n - 1] = fy[n - 1] * top;
 }
 
 /// [`node_forces_impl`] compiled for AVX2 (four nodes per instruction).

@@ -357,21 +357,12 @@ impl TetherSystem for LumpedSystem {
 
     fn derivative(&mut self, t: f64, x: &[f64], u: &Inputs, dx: &mut [f64]) {
         let wind = u.wind_speed + gust(&self.params, t);
-        self.evaluate(wind, x, u);
         let n = self.cable.constants.segments;
-        let (rates, accelerations) = dx.split_at_mut(2 * n);
-        rates.copy_from_slice(&x[2 * n..]);
-        let constants = &self.cable.constants;
-        let (inner, top) = (1.0 / constants.node_mass, 1.0 / constants.top_mass);
-        let scratch = &self.cable.scratch;
-        let (fx, fy) = scratch.node_force_components();
-        let (fx, fy) = (&fx[1..], &fy[1..]);
-        for ((a, fx), fy) in accelerations.chunks_exact_mut(2).zip(fx).zip(fy) {
-            a[0] = fx * inner;
-            a[1] = fy * inner;
-        }
-        accelerations[2 * n - 2] = fx[n - 1] * top;
-        accelerations[2 * n - 1] = fy[n - 1] * top;
+        let top_velocity = [x[4 * n - 2], x[4 * n - 1]];
+        let uav = uav_loads(&self.params, wind, &u.rotor_speeds, top_velocity);
+        let cable = &mut *self.cable;
+        let (c, s) = (&cable.constants, &mut cable.scratch);
+        forces::state_derivative(c, &self.params, wind, uav.force, x, dx, s);
     }
 
     fn outputs(&mut self, t: f64, x: &[f64], u: &Inputs) -> Outputs {
