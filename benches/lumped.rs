@@ -2,7 +2,9 @@
 //!
 //! `cargo bench --bench lumped` prints one line per case: the CPU time of the integrating thread
 //! (from /proc/thread-self/schedstat on Linux; wall-clock time elsewhere) divided by the number of
-//! RK4 steps. Each step is four evaluations of the right-hand side.
+//! RK4 steps. Each step is four evaluations of the right-hand side. The checksum (the sum of node
+//! 1's x at the 2400 communication points, printed to all 17 digits) identifies the trajectory: a
+//! change that is meant to leave the physics bit for bit unchanged must leave it unchanged.
 
 use std::time::Instant;
 use tethered_uav_fmu::model::lumped::LumpedSystem;
@@ -55,7 +57,7 @@ fn main() {
                 _ => (wall, "wall"),
             };
             println!(
-                "lumped {label} N={segments} dt={}: {:.3} us/step {clock} ({:.3} us wall), {} steps, checksum {checksum:.6e}",
+                "lumped {label} N={segments} dt={}: {:.3} us/step {clock} ({:.3} us wall), {} steps, checksum {checksum:.16e}",
                 p.solver_step,
                 1e6 * seconds / steps,
                 1e6 * wall / steps,
