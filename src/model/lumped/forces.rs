@@ -111,8 +111,10 @@ pub(crate) struct ForceScratch {
     /// Net force (fx, fy) on nodes 0..=N (index 0, the anchor, is left at zero) (N).
     fx: Vec<f64>,
     fy: Vec<f64>,
-    /// Whether [`node_forces`] runs its AVX2 build (set only when the CPU has AVX2).
-    pub avx2: bool,
+    /// Whether [`node_forces`] runs its AVX2 build: only ever true when [`avx2_available`] is
+    /// (private, set in [`ForceScratch::new`] and [`ForceScratch::set_avx2`]; the `unsafe` calls
+    /// rely on it).
+    avx2: bool,
 }
 
 /// Segments 0..S and interior nodes 1..=M the kernel's loops cover: S = N and M = N − 1 rounded up
@@ -169,6 +171,12 @@ impl ForceScratch {
             *vx = v[0];
             *vy = v[1];
         }
+    }
+
+    /// Chooses the AVX2 build (`true`, if the CPU has AVX2) or the portable one (`false`).
+    #[cfg(test)]
+    pub fn set_avx2(&mut self, on: bool) {
+        self.avx2 = on && avx2_available();
     }
 
     /// Sets node `i` (1..=N) to position `r` and velocity `v`.
@@ -230,7 +238,8 @@ pub(crate) fn avx2_available() -> bool {
 /// and velocities loaded into `s` (see [`ForceScratch::load_state`]).
 ///
 /// `wind` is the total horizontal wind, `uav_force` the lift + drag + weight of the UAV (eqs 14–16,
-/// from [`crate::model::loads::uav_loads`]). `s.fx[i]`, `s.fy[i]` receive the force on node i.
+/// from [`crate::model::loads::uav_loads`]). [`ForceScratch::node_force`] then gives the force on
+/// node i.
 /// Allocates nothing. The AVX2 build (`s.avx2`) performs the same operations in the same order as
 /// the portable one (no fused multiply-add), so the two agree bit for bit.
 pub(crate) fn node_forces(
@@ -242,7 +251,7 @@ pub(crate) fn node_forces(
 ) {
     #[cfg(target_arch = "x86_64")]
     if s.avx2 {
-        // SAFETY: `s.avx2` is only set from `avx2_available`, i.e. when the CPU reported AVX2,
+        // SAFETY: `s.avx2` (private) is only true when `avx2_available` is, i.e. the CPU has AVX2,
         // the one requirement of `node_forces_avx2`.
         unsafe { node_forces_avx2(c, p, wind, uav_force, s) };
         return;
@@ -265,7 +274,7 @@ pub(crate) fn state_derivative(
 ) {
     #[cfg(target_arch = "x86_64")]
     if s.avx2 {
-        // SAFETY: `s.avx2` is only set from `avx2_available`, i.e. when the CPU reported AVX2,
+        // SAFETY: `s.avx2` (private) is only true when `avx2_available` is, i.e. the CPU has AVX2,
         // the one requirement of `state_derivative_avx2`.
         unsafe { state_derivative_avx2(c, p, wind, uav_force, state, dx, s) };
         return;

@@ -542,7 +542,7 @@ fn kernel_matches_reference_assembly_bit_for_bit() {
                             continue;
                         }
                         let mut s = ForceScratch::new(n);
-                        s.avx2 = avx2;
+                        s.set_avx2(avx2);
                         for i in 1..=n {
                             s.set_node(i, pos[i], vel[i]);
                         }
@@ -569,4 +569,44 @@ fn kernel_matches_reference_assembly_bit_for_bit() {
         }
     }
     assert!(compared >= 800, "{compared}");
+}
+
+/// The state derivative is the same bit for bit in the AVX2 and the portable build, and equals
+/// the reference assembly's forces divided by the node masses.
+#[test]
+fn state_derivative_builds_agree_bit_for_bit() {
+    let (p, op) = Preset::PaperBase.build();
+    for n in [2, 5, 20, 50] {
+        let p = Parameters {
+            lumped_segments: n,
+            ..p.clone()
+        };
+        let mut sys = build(&p, &op);
+        let mut x = vec![0.0; sys.state_len()];
+        sys.initial_state(&mut x);
+        let mut rng = Uniform(0x0123_4567_89ab_cdef ^ n as u64);
+        for v in x.iter_mut() {
+            *v += 0.05 * rng.next();
+        }
+        let u = inputs(&op).value;
+        let mut derivatives = Vec::new();
+        for avx2 in [false, true] {
+            sys.cable.scratch.set_avx2(avx2);
+            let mut dx = vec![0.0; x.len()];
+            sys.derivative(0.7, &x, &u, &mut dx);
+            derivatives.push(dx);
+        }
+        let bits = |d: &[f64]| d.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&derivatives[0]), bits(&derivatives[1]), "n = {n}");
+        let forces = sys.node_forces(0.7, &x, &u);
+        for (i, f) in forces.iter().enumerate() {
+            let inv = 1.0 / sys.node_mass(i + 1);
+            let a = &derivatives[0][2 * n + 2 * i..2 * n + 2 * i + 2];
+            assert_eq!(
+                [a[0].to_bits(), a[1].to_bits()],
+                [(f[0] * inv).to_bits(), (f[1] * inv).to_bits()]
+            );
+        }
+        assert_eq!(derivatives[0][..2 * n], x[2 * n..]);
+    }
 }
