@@ -40,24 +40,7 @@ use tethered_uav_fmu::model::{
     build_simulation, output_array, InputSignal, Inputs, OperatingPoint, Parameters, OUTPUT_COUNT,
 };
 
-/// Names of the columns of [`output_array`], in its order (the FMU's output names).
-const OUTPUT_NAMES: [&str; OUTPUT_COUNT] = [
-    "top_tension",
-    "bottom_tension",
-    "uav_tangential_displacement",
-    "uav_normal_displacement",
-    "uav_x",
-    "uav_y",
-    "uav_vx",
-    "uav_vy",
-    "lift",
-    "uav_drag",
-    "total_wind_speed",
-    "cable_on_ground_length",
-    "cable_lowest_height",
-    "cable_slack",
-    "min_axial_force",
-];
+use tethered_uav_fmu::model::OUTPUT_NAMES;
 
 /// Names of the inputs, in the order of [`Inputs::to_array`].
 const INPUT_NAMES: [&str; 5] = [

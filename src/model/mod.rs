@@ -20,6 +20,6 @@ pub use params::{
     CableDragLaw, GustMode, OperatingPoint, ParamError, ParamKind, ParamSpec, Parameters, Preset,
     TetherKind, UavDragProjection, PARAMETERS,
 };
-pub use simulation::{output_array, InputSignal, Simulation, OUTPUT_COUNT};
+pub use simulation::{output_array, InputSignal, Simulation, OUTPUT_COUNT, OUTPUT_NAMES};
 pub use system::{Inputs, ModelError, Outputs, StaticSummary, TetherSystem};
 pub use tether::{build_simulation, AnyTether, TetherSimulation};

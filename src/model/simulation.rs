@@ -207,6 +207,25 @@ impl<S: TetherSystem> Simulation<S> {
 /// Number of real outputs in [`output_array`].
 pub const OUTPUT_COUNT: usize = 15;
 
+/// The names of the outputs in [`output_array`] order: the FMU's output variables, the CSV columns.
+pub const OUTPUT_NAMES: [&str; OUTPUT_COUNT] = [
+    "top_tension",
+    "bottom_tension",
+    "uav_tangential_displacement",
+    "uav_normal_displacement",
+    "uav_x",
+    "uav_y",
+    "uav_vx",
+    "uav_vy",
+    "lift",
+    "uav_drag",
+    "total_wind_speed",
+    "cable_on_ground_length",
+    "cable_lowest_height",
+    "cable_slack",
+    "min_axial_force",
+];
+
 /// The outputs as an array in declaration order, Booleans as 0/1.
 pub fn output_array(o: &Outputs) -> [f64; OUTPUT_COUNT] {
     [

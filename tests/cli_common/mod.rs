@@ -87,20 +87,5 @@ pub fn assert_png(path: &Path) {
 }
 
 /// The output names of the FMU in order: the columns after `time` in timeseries.csv.
-pub const OUTPUTS: [&str; 15] = [
-    "top_tension",
-    "bottom_tension",
-    "uav_tangential_displacement",
-    "uav_normal_displacement",
-    "uav_x",
-    "uav_y",
-    "uav_vx",
-    "uav_vy",
-    "lift",
-    "uav_drag",
-    "total_wind_speed",
-    "cable_on_ground_length",
-    "cable_lowest_height",
-    "cable_slack",
-    "min_axial_force",
-];
+#[allow(unused_imports)] // not every test binary that includes this module reads it
+pub use tethered_uav_fmu::model::OUTPUT_NAMES as OUTPUTS;

@@ -10,24 +10,7 @@ use tethered_uav_fmu::model::{
     TetherSimulation, TetherSystem, OUTPUT_COUNT,
 };
 
-/// The output names in [`output_array`] order (the FMU's output variables).
-pub const OUTPUT_NAMES: [&str; OUTPUT_COUNT] = [
-    "top_tension",
-    "bottom_tension",
-    "uav_tangential_displacement",
-    "uav_normal_displacement",
-    "uav_x",
-    "uav_y",
-    "uav_vx",
-    "uav_vy",
-    "lift",
-    "uav_drag",
-    "total_wind_speed",
-    "cable_on_ground_length",
-    "cable_lowest_height",
-    "cable_slack",
-    "min_axial_force",
-];
+pub use tethered_uav_fmu::model::OUTPUT_NAMES;
 
 /// Units of [`OUTPUT_NAMES`] ("" for the Boolean).
 pub const OUTPUT_UNITS: [&str; OUTPUT_COUNT] = [

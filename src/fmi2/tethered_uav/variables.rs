@@ -383,3 +383,17 @@ pub fn describe(kind: &VariableType) -> (String, String, String) {
         ),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The FMU's outputs are read by index from `output_array`: their names must follow the
+    /// library's order exactly.
+    #[test]
+    fn outputs_follow_the_library_order() {
+        let names: Vec<&str> = OUTPUTS.iter().map(|o| o.name).collect();
+        assert_eq!(names, crate::model::OUTPUT_NAMES);
+        assert_eq!(OUTPUTS[CABLE_SLACK].name, "cable_slack");
+    }
+}
