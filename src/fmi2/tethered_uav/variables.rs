@@ -161,13 +161,18 @@ pub const STATICS: [StaticSpec; 10] = [
     StaticSpec { name: "static_physical", unit: None, description: "Whether the static state is physical (cable and UAV not below the anchor)", get: |s| if s.physical { 1.0 } else { 0.0 } },
 ];
 
-/// Parameters the static equilibrium cannot depend on (time-dependent gust, integration step).
-const NOT_IN_STATICS: &[&str] = &[
-    "gust_amplitude",
-    "gust_period",
-    "gust_start",
-    "gust_mode",
+/// Parameters the static equilibrium cannot depend on beyond [`NOT_AT_REST`]: the time-dependent
+/// gust (the outputs at the start time do, through the total wind).
+const NOT_IN_STATICS: &[&str] = &["gust_amplitude", "gust_period", "gust_start", "gust_mode"];
+
+/// Parameters that act only on motion or on whether initialization is allowed, never on the values
+/// at the static equilibrium: the step, the gate for unphysical statics, and the damping terms
+/// (every velocity is zero at rest). Neither the initial outputs nor the statics depend on them.
+pub(crate) const NOT_AT_REST: &[&str] = &[
     "solver_step",
+    "allow_unphysical_statics",
+    "lumped_axial_damping",
+    "ground_damping",
 ];
 
 fn dependent(names: impl IntoIterator<Item = &'static str>) -> Vec<Dependency> {
@@ -235,6 +240,7 @@ pub fn build_table() -> Vec<Variable<UavKey>> {
         .iter()
         .copied()
         .chain(PARAMETERS.iter().map(|p| p.name))
+        .filter(|n| !NOT_AT_REST.contains(n))
         .collect();
     let static_knowns: Vec<&'static str> = every_known
         .iter()
@@ -395,5 +401,58 @@ mod tests {
         let names: Vec<&str> = OUTPUTS.iter().map(|o| o.name).collect();
         assert_eq!(names, crate::model::OUTPUT_NAMES);
         assert_eq!(OUTPUTS[CABLE_SLACK].name, "cable_slack");
+    }
+
+    /// The initial unknowns leave out [`NOT_AT_REST`]: changing any of those parameters must leave
+    /// the initial outputs and the static state unchanged to the last bit, in both tether models.
+    #[test]
+    fn initial_unknowns_do_not_depend_on_what_they_leave_out() {
+        use crate::model::{
+            build_simulation, output_array, InputSignal, Inputs, OperatingPoint, Parameters,
+            TetherKind, TetherSystem,
+        };
+        let galerkin = Parameters {
+            tether_model: TetherKind::Galerkin,
+            ..Parameters::default()
+        };
+        let cases = [
+            (Parameters::default(), OperatingPoint::default()),
+            (
+                galerkin,
+                OperatingPoint {
+                    wind_speed: 5.0,
+                    rotor_speeds: [555.0; 4],
+                },
+            ),
+        ];
+        let at_rest = |p: &Parameters, op: &OperatingPoint| {
+            let mut sim = build_simulation(p, op, 0.0).unwrap();
+            let u = InputSignal::constant(Inputs {
+                wind_speed: op.wind_speed,
+                rotor_speeds: op.rotor_speeds,
+            });
+            (
+                output_array(&sim.outputs(&u)).map(f64::to_bits),
+                *sim.system().statics(),
+            )
+        };
+        for (params, op) in &cases {
+            let reference = at_rest(params, op);
+            for name in NOT_AT_REST {
+                let spec = crate::model::params::param_spec(name).unwrap();
+                let mut changed = params.clone();
+                let v = (spec.get)(params);
+                let new = match spec.kind {
+                    crate::model::ParamKind::Boolean => 1.0 - v,
+                    _ => 0.5 * v,
+                };
+                spec.apply(&mut changed, new).unwrap();
+                assert_eq!(
+                    at_rest(&changed, op),
+                    reference,
+                    "{name} changed the state at rest"
+                );
+            }
+        }
     }
 }
