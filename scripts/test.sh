@@ -75,8 +75,15 @@ run_step "python venv" setup_venv && venv_ok=1
 run_pytest() {
   local rc
   LD_LIBRARY_PATH="$PWD/.venv/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" \
-    "$venv_python" -m pytest tests/python -ra -p no:cacheprovider
+    "$venv_python" -m pytest tests/python -ra -p no:cacheprovider \
+    --ignore=tests/python/test_fmpy_hardening.py
   rc=$?
+  # In a process of its own: it leaves fmpy's process-wide logger proxy pointing at its hostile
+  # loggers (see the file's docstring).
+  if [ "$rc" -eq 0 ]; then
+    "$venv_python" -m pytest tests/python/test_fmpy_hardening.py -ra -p no:cacheprovider
+    rc=$?
+  fi
   if [ "$rc" -eq 5 ]; then
     echo "pytest collected no test (exit 5): counted as a failure" >&2
   fi

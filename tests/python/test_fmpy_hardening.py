@@ -1,4 +1,8 @@
-"""fmpy against the FMU's hardening: messages full of printf conversions (%s%n) reach fmpy's logger
+"""Runs in a pytest process of its own (scripts/test.sh): fmpy's native logger proxy keeps
+process-wide state that these tests change with hostile callbacks, and a later test's FMU logging
+through it crashed the interpreter (in fmpy, not in the FMU).
+
+fmpy against the FMU's hardening: messages full of printf conversions (%s%n) reach fmpy's logger
 as text through fmpy's native logger proxy (which formats the FMU's "%s" format with vsnprintf), a
 refused instantiation (wrong GUID) raises cleanly, and a correct instance afterwards simulates.
 
