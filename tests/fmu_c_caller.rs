@@ -5,38 +5,12 @@
 mod common;
 
 use common::uav::{guid, runnable_case, vr};
-use std::path::PathBuf;
 use std::process::Command;
 use tethered_uav_fmu::model::{build_simulation, InputSignal, Inputs, OperatingPoint, Parameters};
 
-/// Compiles the C program; returns it with the directory of the library it must load.
-fn compile() -> (PathBuf, PathBuf) {
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    let lib = common::library_path();
-    let lib_dir = lib.parent().unwrap();
-    let exe = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("simulate_default");
-    let cc = std::env::var("CC").unwrap_or_else(|_| "cc".into());
-    let output = Command::new(&cc)
-        .args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic"])
-        .arg(root.join("tests/c/simulate_default.c"))
-        .arg(format!("-I{}", root.join("include").display()))
-        .arg(format!("-L{}", lib_dir.display()))
-        .arg(format!("-Wl,-rpath,{}", lib_dir.display()))
-        .args(["-ltethered_uav_fmu", "-lm", "-o"])
-        .arg(&exe)
-        .output()
-        .expect("the system C compiler runs");
-    assert!(
-        output.status.success(),
-        "{cc} failed:\n{}",
-        String::from_utf8_lossy(&output.stderr)
-    );
-    (exe, lib_dir.to_path_buf())
-}
-
 #[test]
 fn c_program_simulates_10_s_of_the_default_case() {
-    let (exe, lib_dir) = compile();
+    let (exe, lib_dir) = common::compile_c_caller("simulate_default.c");
     // cargo's LD_LIBRARY_PATH (which may hold an older copy in target/debug) must not win over
     // the library built with this test.
     let output = Command::new(&exe)

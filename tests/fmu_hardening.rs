@@ -254,37 +254,12 @@ fn instances_on_four_threads_with_state_traffic_equal_their_single_threaded_runs
     }
 }
 
-fn compile_c(source: &str) -> (PathBuf, PathBuf) {
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    let lib = library_path();
-    let lib_dir = lib.parent().unwrap().to_path_buf();
-    let name = source.trim_end_matches(".c");
-    let exe = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
-    let cc = std::env::var("CC").unwrap_or_else(|_| "cc".into());
-    let output = Command::new(&cc)
-        .args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic"])
-        .arg(root.join("tests/c").join(source))
-        .arg(format!("-I{}", root.join("include").display()))
-        .arg(format!("-L{}", lib_dir.display()))
-        .arg(format!("-Wl,-rpath,{}", lib_dir.display()))
-        .args(["-ltethered_uav_fmu", "-lm", "-o"])
-        .arg(&exe)
-        .output()
-        .expect("the system C compiler runs");
-    assert!(
-        output.status.success(),
-        "{cc} failed:\n{}",
-        String::from_utf8_lossy(&output.stderr)
-    );
-    (exe, lib_dir)
-}
-
 /// `tests/c/hardening.c`: wrong GUID, ModelExchange and unknown fmuType, empty and NULL names,
 /// NULL logger, NULL callbacks and NULL GUID are refused, messages full of `%s%n` reach a logger
 /// that runs them through vsnprintf as text, and a correct instance afterwards runs.
 #[test]
 fn hostile_c_master_with_a_printf_logger() {
-    let (exe, lib_dir) = compile_c("hardening.c");
+    let (exe, lib_dir) = compile_c_caller("hardening.c");
     let output = Command::new(&exe)
         .env("LD_LIBRARY_PATH", &lib_dir)
         .arg(guid())

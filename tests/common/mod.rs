@@ -429,3 +429,30 @@ impl Drop for Instance {
 }
 
 pub mod uav;
+
+/// Compiles `tests/c/<source>` with the system C compiler (`$CC`, default `cc`) against the shared
+/// library and the generated header; returns the program and the directory of the library it loads.
+pub fn compile_c_caller(source: &str) -> (PathBuf, PathBuf) {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let lib = library_path();
+    let lib_dir = lib.parent().unwrap().to_path_buf();
+    let name = source.trim_end_matches(".c");
+    let exe = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let cc = std::env::var("CC").unwrap_or_else(|_| "cc".into());
+    let output = std::process::Command::new(&cc)
+        .args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic"])
+        .arg(root.join("tests/c").join(source))
+        .arg(format!("-I{}", root.join("include").display()))
+        .arg(format!("-L{}", lib_dir.display()))
+        .arg(format!("-Wl,-rpath,{}", lib_dir.display()))
+        .args(["-ltethered_uav_fmu", "-lm", "-o"])
+        .arg(&exe)
+        .output()
+        .expect("the system C compiler runs");
+    assert!(
+        output.status.success(),
+        "{cc} failed:\n{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    (exe, lib_dir)
+}
