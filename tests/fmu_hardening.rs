@@ -124,22 +124,12 @@ fn serialized_states_hop_across_instances_and_processes_bit_for_bit() {
         let out_file = dir.join(format!("hop_{k}.txt"));
         std::fs::write(&state_file, &at_2).unwrap();
         let _ = std::fs::remove_file(&out_file);
-        let child = Command::new(std::env::current_exe().unwrap())
-            .args([
-                "--ignored",
-                "--exact",
-                "hop_child",
-                "--nocapture",
-                "--test-threads=1",
-            ])
-            .env("HOP_STATE_FILE", &state_file)
-            .env("HOP_OUTPUT_FILE", &out_file)
-            .output()
-            .unwrap();
-        assert!(
-            child.status.success(),
-            "{}",
-            String::from_utf8_lossy(&child.stderr)
+        run_child_test(
+            "hop_child",
+            &[
+                ("HOP_STATE_FILE", &state_file),
+                ("HOP_OUTPUT_FILE", &out_file),
+            ],
         );
         let child_rows: Vec<Vec<u64>> = std::fs::read_to_string(&out_file)
             .unwrap()

@@ -310,22 +310,12 @@ fn a_state_serialized_here_continues_bit_for_bit_in_another_process() {
     std::fs::write(&state_file, &bytes).unwrap();
     let _ = std::fs::remove_file(&output_file);
     let uninterrupted = run(&a, 1.0, 10, 0.1);
-    let child = std::process::Command::new(std::env::current_exe().unwrap())
-        .args([
-            "--ignored",
-            "--exact",
-            "serialized_state_child",
-            "--nocapture",
-            "--test-threads=1",
-        ])
-        .env("FMU_STATE_FILE", &state_file)
-        .env("FMU_OUTPUT_FILE", &output_file)
-        .output()
-        .unwrap();
-    assert!(
-        child.status.success(),
-        "{}",
-        String::from_utf8_lossy(&child.stderr)
+    common::run_child_test(
+        "serialized_state_child",
+        &[
+            ("FMU_STATE_FILE", &state_file),
+            ("FMU_OUTPUT_FILE", &output_file),
+        ],
     );
     assert_eq!(
         std::fs::read_to_string(&output_file).unwrap(),

@@ -456,3 +456,25 @@ pub fn compile_c_caller(source: &str) -> (PathBuf, PathBuf) {
     );
     (exe, lib_dir)
 }
+
+/// Runs the ignored test `name` of the current test binary in a child process with the given
+/// environment (a second process for cross-process checks) and asserts that it passed.
+pub fn run_child_test(name: &str, env: &[(&str, &Path)]) {
+    let mut command = std::process::Command::new(std::env::current_exe().unwrap());
+    command.args([
+        "--ignored",
+        "--exact",
+        name,
+        "--nocapture",
+        "--test-threads=1",
+    ]);
+    for (key, value) in env {
+        command.env(key, value);
+    }
+    let child = command.output().unwrap();
+    assert!(
+        child.status.success(),
+        "{}",
+        String::from_utf8_lossy(&child.stderr)
+    );
+}
