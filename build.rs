@@ -1,22 +1,19 @@
 //! Generates the C header of the exported FMI 2.0 functions into `OUT_DIR/TetheredUAV.h` with
-//! cbindgen. The committed copy in `include/` is compared with it by `tests/fmu_generated_files.rs`
-//! (which rewrites it with `UPDATE_GENERATED=1`).
+//! cbindgen, from the shell's export templates (`fmi2_shell::header`). The committed copy in
+//! `include/` is compared with it by `tests/fmu_generated_files.rs` (which rewrites it with
+//! `UPDATE_GENERATED=1`).
 
 fn main() {
-    println!("cargo:rerun-if-changed=src/fmi2");
     println!("cargo:rerun-if-changed=cbindgen.toml");
+    for source in fmi2_shell::header::sources() {
+        println!("cargo:rerun-if-changed={}", source.display());
+    }
     let crate_dir = std::env::var("CARGO_MANIFEST_DIR").expect("CARGO_MANIFEST_DIR");
     let out_dir = std::env::var("OUT_DIR").expect("OUT_DIR");
-    let config = cbindgen::Config::from_file(format!("{crate_dir}/cbindgen.toml"))
-        .expect("cbindgen.toml is readable");
-    match cbindgen::Builder::new()
-        .with_crate(&crate_dir)
-        .with_config(config)
-        .generate()
-    {
-        Ok(bindings) => {
-            bindings.write_to_file(format!("{out_dir}/TetheredUAV.h"));
-        }
-        Err(e) => panic!("cbindgen failed to generate the header: {e}"),
+    if let Err(e) = fmi2_shell::header::write_header(
+        std::path::Path::new(&format!("{crate_dir}/cbindgen.toml")),
+        std::path::Path::new(&format!("{out_dir}/TetheredUAV.h")),
+    ) {
+        panic!("{e}");
     }
 }

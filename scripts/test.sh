@@ -50,10 +50,10 @@ skip_step() {
 }
 
 run_step "cargo fmt" cargo fmt --all -- --check
-run_step "cargo clippy" cargo clippy --all-targets -- -D warnings
+run_step "cargo clippy" cargo clippy --workspace --all-targets -- -D warnings
 # Release: the tests integrate long simulations, and the FMU build below reuses the artifacts.
-run_step "cargo test" cargo test --release --all-targets --no-fail-fast
-run_step "cargo doctest" cargo test --release --doc
+run_step "cargo test" cargo test --release --workspace --all-targets --no-fail-fast
+run_step "cargo doctest" cargo test --release --workspace --doc
 
 fmu_ok=0
 run_step "build FMU" ./scripts/build-fmu.sh && fmu_ok=1

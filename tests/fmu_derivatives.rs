@@ -21,7 +21,7 @@ fn ramp_run(
     duration: f64,
     every: f64,
 ) -> Vec<[f64; 2]> {
-    let fmu = Fmu::default();
+    let fmu = uav_fmu();
     let inst = case.initialized(&fmu, "ramp", 0.0, None);
     let wind = vr("wind_speed");
     let steps = (duration / h).round() as usize;
@@ -80,7 +80,7 @@ fn output_derivatives_match_central_differences_of_the_trajectory() {
 }
 
 fn output_derivatives_match(case: &Case) {
-    let fmu = Fmu::default();
+    let fmu = uav_fmu();
     let inst = case.initialized(&fmu, "dy", 0.0, None);
     let outs = real_outputs();
     let vrs: Vec<u32> = outs.iter().map(|(v, _)| *v).collect();
@@ -150,7 +150,7 @@ fn directional_derivatives_match_finite_differences_and_declared_dependencies() 
 /// Checks one case; returns the (output, input) pairs with a non-zero derivative.
 fn directional_derivatives_match(case: &Case) -> Vec<(&'static str, &'static str)> {
     let mut nonzero = Vec::new();
-    let fmu = Fmu::default();
+    let fmu = uav_fmu();
     let inst = case.initialized(&fmu, "jac", 0.0, None);
     let mut t = 0.0;
     for _ in 0..20 {
@@ -232,7 +232,7 @@ fn directional_derivatives_match(case: &Case) -> Vec<(&'static str, &'static str
 #[test]
 fn input_derivative_leaving_the_range_discards_the_step() {
     let case = runnable_case().unwrap();
-    let fmu = Fmu::default();
+    let fmu = uav_fmu();
     let rotor = vr("rotor_speed_1");
     // 482 rad/s falling at 1000 rad/s²: below 0 (the lower bound) after 0.482 s.
     let short = case.initialized(&fmu, "short", 0.0, None);

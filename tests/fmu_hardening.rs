@@ -85,7 +85,7 @@ fn hop_child() {
     ) else {
         panic!("hop_child is run by its parent test only");
     };
-    let fmu = Fmu::default();
+    let fmu = uav_fmu();
     let inst = restored(&fmu, "child", &std::fs::read(state_file).unwrap());
     let rows = bits(&run(&inst, 20));
     let mut text = String::new();
@@ -106,7 +106,7 @@ fn hop_child() {
 fn serialized_states_hop_across_instances_and_processes_bit_for_bit() {
     let cases = cases();
     assert!(!cases.is_empty() || runnable_case().is_none());
-    let fmu = Fmu::default();
+    let fmu = uav_fmu();
     let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
     for (k, case) in cases.iter().enumerate() {
         let a = case.initialized(&fmu, "a", 0.0, None);
@@ -167,7 +167,7 @@ fn instances_on_four_threads_with_state_traffic_equal_their_single_threaded_runs
         c.op.rotor_speeds[2] += 4.0;
         cases.push(c);
     }
-    let fmu = Fmu::default();
+    let fmu = uav_fmu();
     // Single-threaded: 40 steps each, and the serialized state after 20.
     let single: Vec<(Vec<Vec<u64>>, Vec<u8>)> = cases
         .iter()

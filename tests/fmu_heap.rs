@@ -75,7 +75,7 @@ fn cycle(fmu: &Arc<Fmu>, case: &Case, i: usize) {
 #[test]
 fn a_thousand_instance_lifecycles_do_not_grow_the_heap() {
     let Some(case) = runnable_case() else { return };
-    let fmu = Fmu::default();
+    let fmu = uav_fmu();
     // Warm-up: lazily initialised statics of the test harness, the allocator's own structures and per-thread caches (a few kB that settle after some hundred cycles).
     for i in 0..300 {
         cycle(&fmu, &case, i);

@@ -1636,7 +1636,7 @@ proptest! {
     #[test]
     fn random_call_sequences_follow_the_fmi2_state_machine(ops in prop::collection::vec(op(), 1..40)) {
         static FMU: OnceLock<Arc<Fmu>> = OnceLock::new();
-        let fmu = FMU.get_or_init(Fmu::default);
+        let fmu = FMU.get_or_init(uav_fmu);
         check_sequence(fmu, &ops);
         if std::env::var("FMU_PROPTEST_STATS").is_ok() {
             eprintln!("{:#?}", STATS.lock().unwrap());
@@ -1651,7 +1651,7 @@ fn the_reference_model_predicts_errors_and_notices_differences() {
     assert!(!allowed(F::DoStep, St::InitMode));
     assert!(!allowed(F::Set, St::Terminated));
     assert!(allowed(F::Get, St::Error));
-    let fmu = Fmu::default();
+    let fmu = uav_fmu();
     let fresh = fresh_run(&fmu).to_vec();
     let inst = Instance::new(&fmu, "changed", guid());
     assert_eq!(inst.set_real(&[vr_of("gust_amplitude")], &[3.0]), OK);
@@ -1794,7 +1794,7 @@ proptest! {
         forgeries in prop::collection::vec(forge(), 1..4)
     ) {
         static FMU: OnceLock<Arc<Fmu>> = OnceLock::new();
-        let fmu = FMU.get_or_init(Fmu::default);
+        let fmu = FMU.get_or_init(uav_fmu);
         check_forgery(fmu, &forgeries);
     }
 }

@@ -22,7 +22,7 @@ fn options<'a>(name: Option<&'a str>, guid: Option<&'a str>) -> InstantiateOptio
 
 #[test]
 fn all_34_functions_are_exported_and_report_the_version() {
-    let fmu = Fmu::default();
+    let fmu = uav_fmu();
     assert_eq!(FUNCTION_NAMES.len(), 34);
     // SAFETY: static strings of the library.
     unsafe {
@@ -36,7 +36,7 @@ fn all_34_functions_are_exported_and_report_the_version() {
 
 #[test]
 fn bad_instantiations_are_refused_and_a_good_one_works_afterwards() {
-    let fmu = Fmu::default();
+    let fmu = uav_fmu();
     let (inst, log) = Instance::new_with(&fmu, options(Some("a"), Some("{wrong}")));
     assert!(inst.is_none());
     assert!(
@@ -86,7 +86,7 @@ fn bad_instantiations_are_refused_and_a_good_one_works_afterwards() {
 
 #[test]
 fn resource_locations_in_every_spelling_and_null_are_accepted() {
-    let fmu = Fmu::default();
+    let fmu = uav_fmu();
     for location in [
         None,
         Some("file:/tmp/x%20y/resources"),
@@ -113,7 +113,7 @@ fn resource_locations_in_every_spelling_and_null_are_accepted() {
 
 #[test]
 fn null_instance_and_null_arrays_return_error_without_crashing() {
-    let fmu = Fmu::default();
+    let fmu = uav_fmu();
     let f = &fmu.f;
     let vrs = [vr("wind_speed")];
     let mut value = [0.0];
@@ -164,7 +164,7 @@ fn null_instance_and_null_arrays_return_error_without_crashing() {
 
 #[test]
 fn illegal_call_sequences_are_refused_and_name_function_and_state() {
-    let fmu = Fmu::default();
+    let fmu = uav_fmu();
     let inst = Instance::new(&fmu, "seq", guid());
     let mut state: *mut c_void = null_mut();
     type Call<'a> = (&'static str, Box<dyn Fn() -> Status + 'a>);
@@ -221,7 +221,7 @@ fn illegal_call_sequences_are_refused_and_name_function_and_state() {
 
 #[test]
 fn bad_values_are_refused_named_and_leave_the_previous_value() {
-    let fmu = Fmu::default();
+    let fmu = uav_fmu();
     let inst = Instance::new(&fmu, "values", guid());
     assert_eq!(inst.enter_init(), OK);
     let wind = vr("wind_speed");
@@ -268,7 +268,7 @@ fn bad_values_are_refused_named_and_leave_the_previous_value() {
 
 #[test]
 fn input_derivatives_accept_order_1_for_inputs_only() {
-    let fmu = Fmu::default();
+    let fmu = uav_fmu();
     let inst = Instance::new(&fmu, "derivs", guid());
     let u = inputs();
     assert_eq!(
@@ -290,7 +290,7 @@ fn input_derivatives_accept_order_1_for_inputs_only() {
 
 #[test]
 fn log_messages_reach_the_logger_as_text_with_percent_signs() {
-    let fmu = Fmu::default();
+    let fmu = uav_fmu();
     let (inst, log) = Instance::new_with(&fmu, options(Some("%s%n"), Some("%s%n%s%n")));
     assert!(inst.is_none());
     assert!(
@@ -305,7 +305,7 @@ fn log_messages_reach_the_logger_as_text_with_percent_signs() {
 
 #[test]
 fn debug_logging_categories_switch_event_messages() {
-    let fmu = Fmu::default();
+    let fmu = uav_fmu();
     let inst = Instance::new(&fmu, "dbg", guid());
     assert_eq!(inst.set_debug_logging(true, &["logNoSuchCategory"]), ERROR);
     assert!(inst.logged("unknown log category 'logNoSuchCategory'"));
@@ -336,7 +336,7 @@ fn debug_logging_categories_switch_event_messages() {
 
 #[test]
 fn reset_returns_to_a_fresh_instance() {
-    let fmu = Fmu::default();
+    let fmu = uav_fmu();
     let inst = Instance::new(&fmu, "reset", guid());
     assert_eq!(inst.setup(3.0, Some(10.0)), OK);
     assert_eq!(inst.enter_init(), OK);
@@ -359,7 +359,7 @@ fn reset_returns_to_a_fresh_instance() {
 
 #[test]
 fn fmu_states_before_initialization_save_restore_and_serialize() {
-    let fmu = Fmu::default();
+    let fmu = uav_fmu();
     let a = Instance::new(&fmu, "a", guid());
     let length = vr("cable_length");
     assert_eq!(a.set_real(&[length], &[150.0]), OK);

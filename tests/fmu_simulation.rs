@@ -22,7 +22,7 @@ fn signal(values: [f64; 5], t0: f64) -> InputSignal {
 #[test]
 fn harness_run_equals_the_library_called_directly_bit_for_bit() {
     let Some(case) = runnable_case() else { return };
-    let fmu = Fmu::default();
+    let fmu = uav_fmu();
     let inst = case.initialized(&fmu, "bits", 0.0, Some(3.0));
     let mut sim = build_simulation(&case.params, &case.op, 0.0).unwrap();
     let mut u = input_values(&case.op);
@@ -75,7 +75,7 @@ fn interleaved_instances_with_different_parameters_equal_each_alone() {
     other.params.gust_amplitude = 3.0;
     other.params.uav_mass = 6.5;
     other.op.wind_speed = 7.0;
-    let fmu = Fmu::default();
+    let fmu = uav_fmu();
     let alone_a = run(&case.initialized(&fmu, "a", 0.0, None), 0.0, 40, 0.05);
     let alone_b = run(&other.initialized(&fmu, "b", 0.0, None), 0.0, 40, 0.05);
     assert_ne!(
@@ -99,7 +99,7 @@ fn interleaved_instances_with_different_parameters_equal_each_alone() {
 #[test]
 fn start_time_open_end_and_inexact_communication_points() {
     let Some(case) = runnable_case() else { return };
-    let fmu = Fmu::default();
+    let fmu = uav_fmu();
     let inst = case.initialized(&fmu, "times", 10.0, None);
     // fmpy-style accumulated times: 10.1, 10.2 + rounding, ...
     let mut t = 10.0f64;
@@ -136,7 +136,7 @@ fn start_time_open_end_and_inexact_communication_points() {
 #[test]
 fn parameters_after_initialization_fixed_refused_tunable_accepted() {
     let Some(case) = runnable_case() else { return };
-    let fmu = Fmu::default();
+    let fmu = uav_fmu();
     let inst = case.initialized(&fmu, "tune", 0.0, None);
     assert_eq!(inst.set_real(&[vr("cable_length")], &[150.0]), ERROR);
     assert!(inst.logged("fixed parameter"));
@@ -158,7 +158,7 @@ fn numerical_failure_discards_the_step_and_keeps_the_last_good_state() {
         return;
     };
     case.params.solver_step = 10.0; // RK4 far beyond its stability limit
-    let fmu = Fmu::default();
+    let fmu = uav_fmu();
     let inst = case.initialized(&fmu, "blowup", 0.0, None);
     let before = outputs_of(&inst);
     let mut saved: *mut c_void = null_mut();
@@ -188,7 +188,7 @@ fn numerical_failure_discards_the_step_and_keeps_the_last_good_state() {
 #[test]
 fn fmu_states_and_serialization_continue_bit_for_bit() {
     let Some(case) = runnable_case() else { return };
-    let fmu = Fmu::default();
+    let fmu = uav_fmu();
     let a = case.initialized(&fmu, "a", 0.0, None);
     run(&a, 0.0, 10, 0.1);
     let mut saved: *mut c_void = null_mut();
@@ -215,7 +215,7 @@ fn fmu_states_and_serialization_continue_bit_for_bit() {
 #[test]
 fn reset_then_rerun_equals_a_fresh_run() {
     let Some(case) = runnable_case() else { return };
-    let fmu = Fmu::default();
+    let fmu = uav_fmu();
     let fresh = run(&case.initialized(&fmu, "fresh", 0.0, None), 0.0, 10, 0.1);
     let inst = case.initialized(&fmu, "reused", 0.0, None);
     assert_eq!(inst.set_real(&[vr("gust_amplitude")], &[20.0]), OK);
@@ -242,7 +242,7 @@ fn galerkin_with_table_1_rotor_speeds_is_refused_with_advice() {
         eprintln!("SKIPPED: the Galerkin model is not implemented yet");
         return;
     }
-    let fmu = Fmu::default();
+    let fmu = uav_fmu();
     let inst = Instance::new(&fmu, "unphysical", guid());
     assert_eq!(inst.set_integer(&[vr("tether_model")], &[2]), OK);
     assert_eq!(inst.enter_init(), OK);
@@ -266,7 +266,7 @@ fn two_instances_on_two_threads_equal_their_single_threaded_runs() {
     let mut other = case.clone();
     other.params.gust_amplitude = -4.0;
     other.op.rotor_speeds[1] += 5.0;
-    let fmu = Fmu::default();
+    let fmu = uav_fmu();
     let single: Vec<_> = [&case, &other]
         .iter()
         .map(|c| run(&c.initialized(&fmu, "single", 0.0, None), 0.0, 30, 0.1))
@@ -298,7 +298,7 @@ fn bits_text(rows: &[Vec<f64>]) -> String {
 #[test]
 fn a_state_serialized_here_continues_bit_for_bit_in_another_process() {
     let Some(case) = runnable_case() else { return };
-    let fmu = Fmu::default();
+    let fmu = uav_fmu();
     let a = case.initialized(&fmu, "parent", 0.0, None);
     run(&a, 0.0, 10, 0.1);
     let mut saved: *mut c_void = null_mut();
@@ -334,7 +334,7 @@ fn serialized_state_child() {
         panic!("serialized_state_child is run by its parent test only");
     };
     let bytes = std::fs::read(state_file).unwrap();
-    let fmu = Fmu::default();
+    let fmu = uav_fmu();
     let b = Instance::new(&fmu, "child", guid());
     let mut state = null_mut();
     assert_eq!(b.deserialize(&bytes, &mut state), OK, "{:?}", b.take_log());
@@ -345,7 +345,7 @@ fn serialized_state_child() {
 #[test]
 fn calculated_parameters_depend_only_on_their_declared_knowns() {
     let Some(case) = runnable_case() else { return };
-    let fmu = Fmu::default();
+    let fmu = uav_fmu();
     let statics: Vec<u32> = tethered_uav_fmu::fmi2::tethered_uav::STATICS
         .iter()
         .filter(|s| s.unit.is_some())

@@ -151,7 +151,7 @@ fn every_function_in_every_state_follows_the_fmi2_state_table() {
             c.op = tethered_uav_fmu::model::OperatingPoint::default();
             c
         });
-    let fmu = Fmu::default();
+    let fmu = uav_fmu();
     let mut checked = 0;
     for state in ALL {
         for (name, call) in calls() {

@@ -38,7 +38,7 @@ fn steps(inst: &Instance, n: usize, h: f64) -> Vec<f64> {
 
 #[test]
 fn memcheck_workload() {
-    let fmu = Fmu::default();
+    let fmu = uav_fmu();
     // Refused instantiations, then good ones.
     assert!(
         Instance::new_with(&fmu, opts(Some("a"), Some("{wrong %s%n}")))

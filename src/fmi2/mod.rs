@@ -1,45 +1,29 @@
-//! The FMI 2.0 Co-Simulation shell over [`crate::model`].
+//! The FMI 2.0 Co-Simulation FMU of the tethered UAV: [`crate::model`] behind the generic shell of
+//! the workspace crate `fmi2-shell`.
 //!
-//! Structured like the Modelica Reference-FMUs: a model implements the one small interface
-//! [`FmuModel`] ([`model_interface`]); everything generic is written once:
+//! - [`tethered_uav`]: the tethered UAV's variable table and its [`FmuModel`] implementation;
+//! - [`exports`]: the 34 C entry points, the shell's one template instantiated for [`TetheredUav`].
 //!
-//! - [`types`]: the C types of the FMI 2.0 headers;
-//! - [`variables`], [`units`], [`model_description`]: variable-table rows and the generated
-//!   `modelDescription.xml` with its GUID;
-//! - [`state_machine`]: which call is legal in which state;
-//! - [`logging`]: the master's logger callback;
-//! - [`instance`], [`access`], [`fmu_state`]: the lifecycle, variable access and FMU states of an
-//!   instance; [`serialization`] the portable state format; [`resource`] the resource URI;
-//! - [`boundary`]: the single entry helper (panic boundary, null checks, state check) that every
-//!   function of [`exports`] goes through;
-//! - [`tethered_uav`]: the tethered UAV's variable table and its [`FmuModel`] implementation.
-//!
-//! There is no global mutable state: everything lives in the instance, so instances are independent
-//! and can run on different threads at once (the variable table and GUID are immutable, built once).
+//! The shell's modules are re-exported here under their names (`fmi2::instance`, `fmi2::types`, …)
+//! so the tests and tools of this crate reach them in one place.
 
-pub mod access;
-pub mod boundary;
-pub mod exports;
-pub mod fmu_state;
-pub mod instance;
-pub mod logging;
-pub mod model_description;
-pub mod model_interface;
-pub mod resource;
-pub mod serialization;
-pub mod state_machine;
+pub use fmi2_shell::{
+    access, boundary, fmu_state, instance, logging, model_description, model_interface, resource,
+    serialization, state_machine, types, units, variables,
+};
+pub use fmi2_shell::{FmuModel, ModelInfo, StepFailure};
+
 pub mod tethered_uav;
-pub mod types;
-pub mod units;
-pub mod variables;
 
-pub use model_interface::{FmuModel, ModelInfo, StepFailure};
+/// The model the exported C functions serve.
+pub(crate) type Model = TetheredUav;
+
+#[path = "../../crates/fmi2-shell/exports/mod.rs"]
+pub mod exports;
+
 pub use tethered_uav::{variable_table, variables_markdown, TetheredUav};
 
 /// The `modelDescription.xml` of the tethered-UAV FMU.
 pub fn tethered_uav_model_description() -> String {
     model_description::model_description::<TetheredUav>()
 }
-
-#[cfg(test)]
-mod boundary_tests;

@@ -1,13 +1,11 @@
 //! FMU states: get, set, free, serialize, deserialize.
 
-#![allow(non_snake_case)]
-#![allow(clippy::missing_safety_doc)]
-
-use super::{ok, Model};
-use crate::fmi2::boundary::{call, input_slice, output_slice};
-use crate::fmi2::instance::{CallError, Instance};
-use crate::fmi2::state_machine::allowed;
-use crate::fmi2::types::*;
+use super::Model;
+use fmi2_shell::boundary::{call, input_slice, output_slice};
+use fmi2_shell::export_support::ok;
+use fmi2_shell::instance::{CallError, Instance};
+use fmi2_shell::state_machine::allowed;
+use fmi2_shell::types::*;
 
 /// Saves the instance into a new FMU state (or into `*FMUstate` if it is one of ours).
 #[no_mangle]

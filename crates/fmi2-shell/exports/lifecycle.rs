@@ -1,13 +1,11 @@
 //! Version, instantiation, debug logging, setup, initialization, termination and reset.
 
-#![allow(non_snake_case)]
-#![allow(clippy::missing_safety_doc)]
-
-use super::{ok, Model};
-use crate::fmi2::boundary::{c_str, call, free_instance, input_slice, instantiate};
-use crate::fmi2::instance::{CallError, Instance};
-use crate::fmi2::state_machine::allowed;
-use crate::fmi2::types::*;
+use super::Model;
+use fmi2_shell::boundary::{c_str, call, free_instance, input_slice, instantiate};
+use fmi2_shell::export_support::ok;
+use fmi2_shell::instance::{CallError, Instance};
+use fmi2_shell::state_machine::allowed;
+use fmi2_shell::types::*;
 use std::ffi::c_char;
 
 /// Returns `"default"`.

@@ -1,13 +1,11 @@
 //! The Co-Simulation functions: input/output derivatives, stepping and status.
 
-#![allow(non_snake_case)]
-#![allow(clippy::missing_safety_doc)]
-
-use super::{ok, status_kind, Model};
-use crate::fmi2::boundary::{call, input_slice, output_slice};
-use crate::fmi2::instance::{CallError, Instance};
-use crate::fmi2::state_machine::allowed;
-use crate::fmi2::types::*;
+use super::Model;
+use fmi2_shell::boundary::{call, input_slice, output_slice};
+use fmi2_shell::export_support::{ok, status_kind};
+use fmi2_shell::instance::{CallError, Instance};
+use fmi2_shell::state_machine::allowed;
+use fmi2_shell::types::*;
 
 /// Sets first derivatives of Real inputs for the next step (order 1 only).
 #[no_mangle]

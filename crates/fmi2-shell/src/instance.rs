@@ -1,13 +1,13 @@
 //! One FMU instance, generic over the model: the lifecycle part of the shell (instantiate, setup,
-//! initialization, stepping, status, reset). Variable access is in [`crate::fmi2::access`], FMU
-//! states in [`crate::fmi2::fmu_state`]; the C entry points in [`crate::fmi2::exports`] call these
-//! through [`crate::fmi2::boundary`].
+//! initialization, stepping, status, reset). Variable access is in [`crate::access`], FMU
+//! states in [`crate::fmu_state`]; the C entry points in the `exports` templates call these
+//! through [`crate::boundary`].
 
-use super::logging::{Category, Logger};
-use super::model_interface::{FmuModel, StepFailure};
-use super::state_machine::MachineState;
-use super::types::{fmi2Status, StatusKind};
-use super::variables::Variable;
+use crate::logging::{Category, Logger};
+use crate::model_interface::{FmuModel, StepFailure};
+use crate::state_machine::MachineState;
+use crate::types::{fmi2Status, StatusKind};
+use crate::variables::Variable;
 use std::collections::HashMap;
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -87,7 +87,7 @@ impl<K> Description<K> {
     /// Builds the table of model `M` and its GUID.
     pub fn of<M: FmuModel<Key = K>>() -> Self {
         let variables = M::variables();
-        let guid = super::model_description::guid_of(M::info(), &variables);
+        let guid = crate::model_description::guid_of(M::info(), &variables);
         Description { variables, guid }
     }
 }

@@ -1,12 +1,12 @@
 //! The one small interface a model implements to become an FMI 2.0 Co-Simulation FMU.
 //!
 //! Everything generic (state machine, argument and null checks, logging, FMU states, serialization,
-//! the C entry points) is written once in [`crate::fmi2::instance`] and [`crate::fmi2::boundary`]; a
+//! the C entry points) is written once in [`crate::instance`] and [`crate::boundary`]; a
 //! model only describes itself ([`ModelInfo`], its variable table) and implements the few operations
 //! below, in the style of the Modelica Reference-FMUs' `model.c`.
 
-use super::serialization::{ByteReader, ByteWriter};
-use super::variables::Variable;
+use crate::serialization::{ByteReader, ByteWriter};
+use crate::variables::Variable;
 use std::path::PathBuf;
 
 /// Static facts about a model that go into `modelDescription.xml`.
@@ -54,7 +54,7 @@ pub trait FmuModel: Clone + Send + Sized + 'static {
     /// Static facts for the model description.
     fn info() -> &'static ModelInfo;
     /// Builds the variable table, in `ModelVariables` order. The shell builds it once per instance
-    /// (with the GUID, [`crate::fmi2::model_description::guid_of`]) instead of caching it in a
+    /// (with the GUID, [`crate::model_description::guid_of`]) instead of caching it in a
     /// static: a heap-allocated static of a shared library leaks every time a master unloads it.
     fn variables() -> Vec<Variable<Self::Key>>;
 

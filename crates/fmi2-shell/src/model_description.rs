@@ -1,10 +1,10 @@
 //! `modelDescription.xml`, generated from a model's [`ModelInfo`] and variable table, and its GUID
 //! (the SHA-256 of the description written with a zero GUID).
 
-use super::logging::LOG_CATEGORIES;
-use super::model_interface::{FmuModel, ModelInfo};
-use super::units::{base_unit, base_unit_attributes};
-use super::variables::{Causality, Dependency, Variable, VariableType};
+use crate::logging::LOG_CATEGORIES;
+use crate::model_interface::{FmuModel, ModelInfo};
+use crate::units::{base_unit, base_unit_attributes};
+use crate::variables::{Causality, Dependency, Variable, VariableType};
 use sha2::{Digest, Sha256};
 use std::collections::BTreeSet;
 use std::fmt::Write;

@@ -1,6 +1,6 @@
 //! The generic description of one FMU variable: the rows of a model's variable table.
 //!
-//! A model's table (for the tethered UAV: [`crate::fmi2::tethered_uav::variable_table`]) is the single
+//! A model's table (for the tethered UAV: `tethered_uav_fmu::fmi2::variable_table`) is the single
 //! source of truth for value references, names, causality, variability, initial, units, start values,
 //! descriptions, `fmi2Get*`/`fmi2Set*` dispatch (the `key`) and the `ModelStructure` dependencies.
 

@@ -1,4 +1,4 @@
-//! The one way into the FMU from C: every `extern "C"` function of [`crate::fmi2::exports`] calls
+//! The one way into the FMU from C: every `extern "C"` function of the `exports` templates calls
 //! [`call`] (or [`instantiate`]/[`free_instance`]), which
 //!
 //! 1. refuses a NULL or foreign instance pointer with `fmi2Error`,
@@ -11,12 +11,12 @@
 //! The helpers [`input_slice`], [`output_slice`] and [`c_str`] turn the master's pointers into
 //! checked Rust values (NULL with a non-zero length is `fmi2Error`).
 
-use super::instance::{CallError, CallResult, Description, Instance, INSTANCE_MAGIC};
-use super::logging::{Category, Logger};
-use super::model_interface::FmuModel;
-use super::resource::resource_path;
-use super::state_machine::{MachineState, StateSet};
-use super::types::{
+use crate::instance::{CallError, CallResult, Description, Instance, INSTANCE_MAGIC};
+use crate::logging::{Category, Logger};
+use crate::model_interface::FmuModel;
+use crate::resource::resource_path;
+use crate::state_machine::{MachineState, StateSet};
+use crate::types::{
     fmi2CallbackFunctions, fmi2CoSimulation, fmi2Component, fmi2Status, fmi2String, fmi2Type,
 };
 use std::any::Any;

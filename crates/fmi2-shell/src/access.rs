@@ -4,11 +4,11 @@
 //! A set call is all or nothing: every value is checked before the first one is written, so a
 //! rejected call leaves every previous value in place.
 
-use super::instance::{CallError, CallResult, Description, Instance};
-use super::model_interface::FmuModel;
-use super::state_machine::MachineState;
-use super::types::{fmi2Status, fmi2ValueReference};
-use super::variables::{Causality, Variability, Variable, VariableType};
+use crate::instance::{CallError, CallResult, Description, Instance};
+use crate::model_interface::FmuModel;
+use crate::state_machine::MachineState;
+use crate::types::{fmi2Status, fmi2ValueReference};
+use crate::variables::{Causality, Variability, Variable, VariableType};
 use std::sync::Arc;
 
 /// The base type a function reads or writes.

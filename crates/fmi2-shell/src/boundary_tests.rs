@@ -2,14 +2,14 @@
 //! that instance only, is logged with its message, never unwinds into the caller, and the instance
 //! can still be freed while another instance goes on.
 
-use super::boundary::{call, free_instance, instantiate};
-use super::instance::CallError;
-use super::model_description::guid_of;
-use super::model_interface::{FmuModel, ModelInfo, StepFailure};
-use super::serialization::{ByteReader, ByteWriter};
-use super::state_machine::{allowed, MachineState};
-use super::types::*;
-use super::variables::{Causality, Variability, Variable, VariableType};
+use crate::boundary::{call, free_instance, instantiate};
+use crate::instance::CallError;
+use crate::model_description::guid_of;
+use crate::model_interface::{FmuModel, ModelInfo, StepFailure};
+use crate::serialization::{ByteReader, ByteWriter};
+use crate::state_machine::{allowed, MachineState};
+use crate::types::*;
+use crate::variables::{Causality, Variability, Variable, VariableType};
 use std::ffi::{c_char, c_void, CStr};
 use std::sync::Mutex;
 

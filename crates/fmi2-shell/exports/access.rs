@@ -1,13 +1,10 @@
 //! `fmi2Get*`/`fmi2Set*` and `fmi2GetDirectionalDerivative`.
 
-#![allow(non_snake_case)]
-#![allow(clippy::missing_safety_doc)]
-
 use super::Model;
-use crate::fmi2::boundary::{call, input_slice, output_slice};
-use crate::fmi2::instance::Instance;
-use crate::fmi2::state_machine::allowed;
-use crate::fmi2::types::*;
+use fmi2_shell::boundary::{call, input_slice, output_slice};
+use fmi2_shell::instance::Instance;
+use fmi2_shell::state_machine::allowed;
+use fmi2_shell::types::*;
 
 /// Reads Real variables.
 #[no_mangle]
