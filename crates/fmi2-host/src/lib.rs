@@ -9,6 +9,9 @@
 //! arrays and strings that live for the call, as the FMI contract demands.
 
 #![allow(non_snake_case, clippy::missing_safety_doc, missing_docs)]
+// The FMU-state pointers are opaque handles passed through to the FMU, which validates them (the
+// hardening tests hand it forged ones on purpose); the host never dereferences them.
+#![allow(clippy::not_unsafe_ptr_arg_deref)]
 
 use libloading::Library;
 use std::ffi::{c_char, c_int, c_uint, c_void, CStr, CString};
