@@ -19,6 +19,8 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::sync::Mutex;
 
+pub mod checks;
+
 pub type Component = *mut c_void;
 pub type Status = c_int;
 pub const OK: Status = 0;
