@@ -70,7 +70,15 @@ pub fn bad_instantiations_are_refused_and_a_good_one_works_afterwards(fut: &FmuU
     let g = CString::new(guid).unwrap();
     // SAFETY: valid strings; the callback structure is NULL on purpose.
     let c = unsafe {
-        (fmu.f.fmi2Instantiate)(name.as_ptr(), CO_SIMULATION, g.as_ptr(), null(), null(), 0, 0)
+        (fmu.f.fmi2Instantiate)(
+            name.as_ptr(),
+            CO_SIMULATION,
+            g.as_ptr(),
+            null(),
+            null(),
+            0,
+            0,
+        )
     };
     assert!(c.is_null(), "NULL callback functions are refused");
     let (good, _) = Instance::new_with(&fmu, options(Some("good"), Some(guid)));

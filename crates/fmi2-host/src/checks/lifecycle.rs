@@ -143,7 +143,11 @@ pub fn fmu_states_after_steps_continue_bit_for_bit_across_instances(fut: &FmuUnd
     let uninterrupted = fut.run(&a, 10);
     let final_state = serialized_now(&a);
     assert_eq!(a.set_fmu_state(saved), OK);
-    assert_eq!(fut.run(&a, 10), uninterrupted, "restored in the same instance");
+    assert_eq!(
+        fut.run(&a, 10),
+        uninterrupted,
+        "restored in the same instance"
+    );
     let b = restored(fut, &fmu, "b", &bytes);
     assert_eq!(fut.run(&b, 10), uninterrupted, "deserialized in another");
     assert!(
@@ -299,7 +303,10 @@ pub fn instances_on_several_threads_equal_their_single_threaded_runs(fut: &FmuUn
             .collect();
         for (k, ((rows, bytes), cont)) in results.iter().zip(continued).enumerate() {
             assert_eq!(rows, &single[k].0, "instance {k} on its thread");
-            assert!(bytes == &single[k].1, "instance {k}: the state after 15 steps");
+            assert!(
+                bytes == &single[k].1,
+                "instance {k}: the state after 15 steps"
+            );
             assert_eq!(
                 cont.join().unwrap(),
                 single[k].0[15..],

@@ -294,8 +294,17 @@ impl FmuUnderTest {
             if let (Kind::Real { min, max, .. }, Some(start)) = (&v.kind, v.start()) {
                 let scale = start.abs().max(1.0) * 0.01 * k as f64;
                 let up = start + scale;
-                let value = if up <= *max { up } else { (start - scale).max(*min) };
-                assert_eq!(inst.set_real(&[v.value_reference], &[value]), OK, "{}", v.name);
+                let value = if up <= *max {
+                    up
+                } else {
+                    (start - scale).max(*min)
+                };
+                assert_eq!(
+                    inst.set_real(&[v.value_reference], &[value]),
+                    OK,
+                    "{}",
+                    v.name
+                );
             }
         }
     }

@@ -77,10 +77,12 @@ impl Refs {
         let is = first(&|v| v.is_integer() && settable(v));
         let b = first(&|v| v.is_boolean());
         let bs = first(&|v| v.is_boolean() && settable(v));
-        let output = first(&|v| v.is_real() && v.causality == fmi2_shell::variables::Causality::Output)
-            .expect("a Real output");
-        let input = first(&|v| v.is_real() && v.causality == fmi2_shell::variables::Causality::Input)
-            .unwrap_or(rs);
+        let output =
+            first(&|v| v.is_real() && v.causality == fmi2_shell::variables::Causality::Output)
+                .expect("a Real output");
+        let input =
+            first(&|v| v.is_real() && v.causality == fmi2_shell::variables::Causality::Input)
+                .unwrap_or(rs);
         // An unknown reference keeps the call well-formed where the type has no variable: the state
         // check comes first, so the illegal-sequence message is the same.
         let unknown = fut.unknown_vr();
@@ -102,7 +104,9 @@ type Call = fn(&Instance, &Refs) -> Status;
 
 fn calls() -> Vec<(&'static str, Call)> {
     vec![
-        ("fmi2SetDebugLogging", |i, _| i.set_debug_logging(false, &[])),
+        ("fmi2SetDebugLogging", |i, _| {
+            i.set_debug_logging(false, &[])
+        }),
         ("fmi2Reset", |i, _| i.reset()),
         ("fmi2GetFMUstate", |i, _| {
             let mut s: *mut c_void = null_mut();
@@ -142,7 +146,9 @@ fn calls() -> Vec<(&'static str, Call)> {
         ("fmi2GetRealStatus", |i, _| {
             i.real_status(LAST_SUCCESSFUL_TIME).0
         }),
-        ("fmi2GetBooleanStatus", |i, _| i.boolean_status(TERMINATED).0),
+        ("fmi2GetBooleanStatus", |i, _| {
+            i.boolean_status(TERMINATED).0
+        }),
     ]
 }
 

@@ -100,7 +100,13 @@ pub fn set_and_get_follow_causality_and_variability_in_every_state(fut: &FmuUnde
             } else if state == State::Instantiated {
                 assert_eq!(status, ERROR, "get {} when instantiated", v.name);
             } else {
-                assert_eq!(status, OK, "get {} in {state:?}: {:?}", v.name, inst.take_log());
+                assert_eq!(
+                    status,
+                    OK,
+                    "get {} in {state:?}: {:?}",
+                    v.name,
+                    inst.take_log()
+                );
                 if may_set(v, state) {
                     assert_eq!(got, value, "{} reads back in {state:?}", v.name);
                 }
@@ -227,7 +233,10 @@ pub fn out_of_range_and_mistyped_values_are_refused_named_and_change_nothing(fut
     if let [a, b, ..] = reals[..] {
         let vrs = [a.value_reference, b.value_reference];
         let starts = [a.start().unwrap(), b.start().unwrap()];
-        assert_eq!(inst.set_real(&vrs, &[a.other_value().unwrap(), f64::NAN]), ERROR);
+        assert_eq!(
+            inst.set_real(&vrs, &[a.other_value().unwrap(), f64::NAN]),
+            ERROR
+        );
         assert!(inst.logged(&format!("{} = NaN", b.name)));
         assert_eq!(inst.get_real(&vrs), (OK, starts.to_vec()));
     }
@@ -254,7 +263,12 @@ pub fn out_of_range_and_mistyped_values_are_refused_named_and_change_nothing(fut
     }
     // Calculated parameters cannot be set.
     for v in fut.with_causality(Causality::CalculatedParameter) {
-        assert_eq!(set_value(&inst, v, v.start().unwrap_or(1.0)), ERROR, "{}", v.name);
+        assert_eq!(
+            set_value(&inst, v, v.start().unwrap_or(1.0)),
+            ERROR,
+            "{}",
+            v.name
+        );
     }
     assert_eq!(inst.exit_init(), OK, "{:?}", inst.take_log());
 }
