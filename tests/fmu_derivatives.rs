@@ -248,3 +248,26 @@ fn input_derivative_leaving_the_range_discards_the_step() {
         "{log:?}"
     );
 }
+
+/// Input derivatives (before initialization): order 1 for inputs only, finite values only.
+#[test]
+fn input_derivatives_accept_order_1_for_inputs_only_and_finite_values() {
+    let fmu = uav_fmu();
+    let inst = Instance::new(&fmu, "derivs", guid());
+    let u = inputs();
+    assert_eq!(
+        inst.set_input_derivatives(&u, &[1; 5], &[0.1, 0.0, 0.0, 0.0, 0.0]),
+        OK
+    );
+    assert_eq!(inst.set_input_derivatives(&[u[0]], &[2], &[0.1]), ERROR);
+    assert!(inst.logged("order 2") && inst.logged("order 1 only"));
+    assert_eq!(
+        inst.set_input_derivatives(&[u[0]], &[1], &[f64::NAN]),
+        ERROR
+    );
+    assert_eq!(
+        inst.set_input_derivatives(&[vr("cable_length")], &[1], &[1.0]),
+        ERROR
+    );
+    assert!(inst.logged("cable_length is not an input"));
+}

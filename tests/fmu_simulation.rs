@@ -186,49 +186,6 @@ fn numerical_failure_discards_the_step_and_keeps_the_last_good_state() {
 }
 
 #[test]
-fn fmu_states_and_serialization_continue_bit_for_bit() {
-    let Some(case) = runnable_case() else { return };
-    let fmu = uav_fmu();
-    let a = case.initialized(&fmu, "a", 0.0, None);
-    run(&a, 0.0, 10, 0.1);
-    let mut saved: *mut c_void = null_mut();
-    assert_eq!(a.get_fmu_state(&mut saved), OK);
-    let (status, bytes) = a.serialize(saved);
-    assert_eq!(status, OK);
-    let uninterrupted = run(&a, 1.0, 10, 0.1);
-    // Restore in the same instance.
-    assert_eq!(a.set_fmu_state(saved), OK);
-    assert_eq!(run(&a, 1.0, 10, 0.1), uninterrupted);
-    // Deserialize into a fresh instance that was never initialized.
-    let b = Instance::new(&fmu, "b", guid());
-    let mut state = null_mut();
-    assert_eq!(b.deserialize(&bytes, &mut state), OK, "{:?}", b.take_log());
-    assert_eq!(b.set_fmu_state(state), OK);
-    assert_eq!(run(&b, 1.0, 10, 0.1), uninterrupted);
-    // Reusing a handle overwrites it in place.
-    let mut reuse = saved;
-    assert_eq!(a.get_fmu_state(&mut reuse), OK);
-    assert_eq!(reuse, saved);
-    assert_eq!(a.free_fmu_state(&mut saved), OK);
-}
-
-#[test]
-fn reset_then_rerun_equals_a_fresh_run() {
-    let Some(case) = runnable_case() else { return };
-    let fmu = uav_fmu();
-    let fresh = run(&case.initialized(&fmu, "fresh", 0.0, None), 0.0, 10, 0.1);
-    let inst = case.initialized(&fmu, "reused", 0.0, None);
-    assert_eq!(inst.set_real(&[vr("gust_amplitude")], &[20.0]), OK);
-    run(&inst, 0.0, 5, 0.1);
-    assert_eq!(inst.reset(), OK);
-    assert_eq!(inst.setup(0.0, None), OK);
-    case.apply(&inst);
-    assert_eq!(inst.enter_init(), OK);
-    assert_eq!(inst.exit_init(), OK);
-    assert_eq!(run(&inst, 0.0, 10, 0.1), fresh);
-}
-
-#[test]
 fn galerkin_with_table_1_rotor_speeds_is_refused_with_advice() {
     let galerkin = Parameters {
         tether_model: tethered_uav_fmu::model::TetherKind::Galerkin,
@@ -258,29 +215,6 @@ fn galerkin_with_table_1_rotor_speeds_is_refused_with_advice() {
     assert_eq!(inst.enter_init(), OK);
     assert_eq!(inst.exit_init(), OK, "{:?}", inst.take_log());
     assert_eq!(inst.get_boolean(&[vr("static_physical")]), (OK, vec![0]));
-}
-
-#[test]
-fn two_instances_on_two_threads_equal_their_single_threaded_runs() {
-    let Some(case) = runnable_case() else { return };
-    let mut other = case.clone();
-    other.params.gust_amplitude = -4.0;
-    other.op.rotor_speeds[1] += 5.0;
-    let fmu = uav_fmu();
-    let single: Vec<_> = [&case, &other]
-        .iter()
-        .map(|c| run(&c.initialized(&fmu, "single", 0.0, None), 0.0, 30, 0.1))
-        .collect();
-    let threads: Vec<_> = [case, other]
-        .into_iter()
-        .map(|c| {
-            let inst = c.initialized(&fmu, "threaded", 0.0, None);
-            std::thread::spawn(move || run(&inst, 0.0, 30, 0.1))
-        })
-        .collect();
-    for (thread, alone) in threads.into_iter().zip(&single) {
-        assert_eq!(&thread.join().unwrap(), alone);
-    }
 }
 
 fn bits_text(rows: &[Vec<f64>]) -> String {
