@@ -13,6 +13,8 @@
 // hardening tests hand it forged ones on purpose); the host never dereferences them.
 #![allow(clippy::not_unsafe_ptr_arg_deref)]
 
+pub mod generated;
+
 use libloading::Library;
 use std::ffi::{c_char, c_int, c_uint, c_void, CStr, CString};
 use std::path::{Path, PathBuf};

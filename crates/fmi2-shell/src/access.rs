@@ -207,6 +207,12 @@ impl<M: FmuModel> Instance<M> {
         orders: &[i32],
         values: &[f64],
     ) -> CallResult {
+        if !M::info().can_interpolate_inputs {
+            return Err(CallError::error(format!(
+                "{} cannot interpolate inputs (canInterpolateInputs = false): set the inputs at each communication point instead",
+                M::info().model_identifier
+            )));
+        }
         let table = self.table();
         let mut checked = Vec::with_capacity(vrs.len());
         for ((vr, order), value) in vrs.iter().zip(orders).zip(values) {
@@ -280,6 +286,12 @@ impl<M: FmuModel> Instance<M> {
         seed: &[f64],
         result: &mut [f64],
     ) -> CallResult {
+        if !M::info().provides_directional_derivative {
+            return Err(CallError::error(format!(
+                "{} provides no directional derivatives (providesDirectionalDerivative = false)",
+                M::info().model_identifier
+            )));
+        }
         let table = self.table();
         let mut unknown_keys = Vec::with_capacity(unknowns.len());
         for vr in unknowns {

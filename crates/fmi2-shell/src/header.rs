@@ -28,3 +28,20 @@ pub fn sources() -> Vec<PathBuf> {
         .chain([shell.join("src/types.rs")])
         .collect()
 }
+
+/// The whole build script of an FMU crate: writes `OUT_DIR/<header_name>` from the crate's
+/// `cbindgen.toml` and tells cargo when to rerun. Panics (fails the build) when cbindgen fails.
+pub fn build_script(header_name: &str) {
+    println!("cargo:rerun-if-changed=cbindgen.toml");
+    for source in sources() {
+        println!("cargo:rerun-if-changed={}", source.display());
+    }
+    let crate_dir = std::env::var("CARGO_MANIFEST_DIR").expect("CARGO_MANIFEST_DIR");
+    let out_dir = std::env::var("OUT_DIR").expect("OUT_DIR");
+    if let Err(e) = write_header(
+        &Path::new(&crate_dir).join("cbindgen.toml"),
+        &Path::new(&out_dir).join(header_name),
+    ) {
+        panic!("{e}");
+    }
+}

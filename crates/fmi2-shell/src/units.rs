@@ -19,6 +19,14 @@ pub const UNITS: &[(&str, [i8; 4])] = &[
     ("N/m2", [1, -1, -2, 0]),
     ("N.s/m2", [1, -1, -1, 0]),
     ("Pa", [1, -1, -2, 0]),
+    // Controller gains: rotor speed per height error, per integrated height error, per climb rate.
+    ("rad/(s.m)", [0, -1, -1, 1]),
+    ("rad/(s2.m)", [0, -1, -2, 1]),
+    ("rad/m", [0, -1, 0, 1]),
+    // ... and per top-tension error, integrated error and rate (N = kg.m/s2).
+    ("rad/(s.N)", [-1, -1, 1, 1]),
+    ("rad/(s2.N)", [-1, -1, 0, 1]),
+    ("rad/N", [-1, -1, 2, 1]),
 ];
 
 /// The base-unit exponents of `unit`, if it is defined.

@@ -4,6 +4,8 @@
 //! source of truth for value references, names, causality, variability, initial, units, start values,
 //! descriptions, `fmi2Get*`/`fmi2Set*` dispatch (the `key`) and the `ModelStructure` dependencies.
 
+use crate::model_description::xml_escape;
+
 /// FMI 2.0 causality.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Causality {
@@ -254,4 +256,89 @@ impl<K> Variable<K> {
             self.allowed_range()
         )
     }
+}
+
+/// A variable table as Markdown (for READMEs and FMU documentation).
+pub fn markdown_table<K>(table: &[Variable<K>]) -> String {
+    let mut s = String::from(
+        "| name | value reference | causality | variability | type | unit | start | range | description |\n|---|---|---|---|---|---|---|---|---|\n",
+    );
+    for v in table {
+        let (ty, unit, start) = describe(&v.kind);
+        let range = match v.causality {
+            Causality::Parameter | Causality::Input => v.allowed_range(),
+            _ => String::new(),
+        };
+        s.push_str(&format!(
+            "| `{}` | {} | {} | {} | {ty} | {unit} | {start} | {} | {} |\n",
+            v.name,
+            v.value_reference,
+            v.causality.as_str(),
+            v.variability.as_str(),
+            range.replace('|', "\\|"),
+            v.description.replace('|', "\\|")
+        ));
+    }
+    s
+}
+
+/// Type name, unit and start value of a variable as text.
+pub fn describe(kind: &VariableType) -> (String, String, String) {
+    match kind {
+        VariableType::Real { unit, start, .. } => (
+            "Real".into(),
+            unit.unwrap_or("").into(),
+            start.map(|x| format!("{x}")).unwrap_or_default(),
+        ),
+        VariableType::Integer { start, .. } => (
+            "Integer".into(),
+            String::new(),
+            start.map(|x| x.to_string()).unwrap_or_default(),
+        ),
+        VariableType::Boolean { start } => (
+            "Boolean".into(),
+            String::new(),
+            start.map(|x| x.to_string()).unwrap_or_default(),
+        ),
+        VariableType::Enumeration {
+            type_name,
+            items,
+            start,
+        } => (
+            format!("Enumeration `{type_name}`"),
+            String::new(),
+            start
+                .and_then(|x| items.get(x as usize - 1).map(|(n, _)| format!("{x} ({n})")))
+                .unwrap_or_default(),
+        ),
+    }
+}
+
+/// A variable table as the rows of an HTML table (name, value reference, causality, variability,
+/// type, unit, start, range, description), escaped.
+pub fn html_table_rows<K>(table: &[Variable<K>]) -> String {
+    let mut rows = String::new();
+    for v in table {
+        let (ty, unit, start) = describe(&v.kind);
+        let range = match v.causality {
+            Causality::Parameter | Causality::Input => v.allowed_range(),
+            _ => String::new(),
+        };
+        rows.push_str("<tr>");
+        for cell in [
+            format!("<code>{}</code>", xml_escape(v.name)),
+            v.value_reference.to_string(),
+            v.causality.as_str().to_string(),
+            v.variability.as_str().to_string(),
+            xml_escape(&ty),
+            xml_escape(&unit),
+            xml_escape(&start),
+            xml_escape(&range),
+            xml_escape(&v.description),
+        ] {
+            rows.push_str(&format!("<td>{cell}</td>"));
+        }
+        rows.push_str("</tr>\n");
+    }
+    rows
 }

@@ -1,33 +1,14 @@
 //! `documentation/index.html` inside the `.fmu`: what the model is, its limits, and the variable
 //! list generated from the variable table.
 
-use super::variables::{describe, variable_table};
+use super::variables::variable_table;
 use super::INFO;
 use crate::fmi2::model_description::xml_escape;
-use crate::fmi2::variables::Causality;
+use crate::fmi2::variables::html_table_rows;
 
 /// The complete HTML page.
 pub fn documentation_html() -> String {
-    let mut rows = String::new();
-    for v in variable_table() {
-        let (ty, unit, start) = describe(&v.kind);
-        let range = match v.causality {
-            Causality::Parameter | Causality::Input => v.allowed_range(),
-            _ => String::new(),
-        };
-        rows.push_str(&format!(
-            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
-            xml_escape(v.name),
-            v.value_reference,
-            v.causality.as_str(),
-            v.variability.as_str(),
-            xml_escape(&ty),
-            xml_escape(&unit),
-            xml_escape(&start),
-            xml_escape(&range),
-            xml_escape(&v.description)
-        ));
-    }
+    let rows = html_table_rows(variable_table());
     format!(
         r#"<!DOCTYPE html>
 <html lang="en">

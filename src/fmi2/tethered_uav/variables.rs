@@ -5,7 +5,10 @@
 //! equilibrium) 301…. Parameters are read from `PARAMETERS` (name, unit, range, tunable) with start
 //! values from `Parameters::default()`, so nothing about a parameter is written twice.
 
-use crate::fmi2::variables::{Causality, Dependency, Initial, Variability, Variable, VariableType};
+pub use crate::fmi2::variables::describe;
+use crate::fmi2::variables::{
+    markdown_table, Causality, Dependency, Initial, Variability, Variable, VariableType,
+};
 use crate::model::{ParamKind, Parameters, StaticSummary, PARAMETERS};
 use std::sync::OnceLock;
 
@@ -336,58 +339,7 @@ pub fn variable_table() -> &'static [Variable<UavKey>] {
 
 /// The variable list as a Markdown table (for the README and the FMU's documentation).
 pub fn variables_markdown() -> String {
-    let mut s = String::from(
-        "| name | value reference | causality | variability | type | unit | start | range | description |\n|---|---|---|---|---|---|---|---|---|\n",
-    );
-    for v in variable_table() {
-        let (ty, unit, start) = describe(&v.kind);
-        let range = match v.causality {
-            Causality::Parameter | Causality::Input => v.allowed_range(),
-            _ => String::new(),
-        };
-        s.push_str(&format!(
-            "| `{}` | {} | {} | {} | {ty} | {unit} | {start} | {} | {} |\n",
-            v.name,
-            v.value_reference,
-            v.causality.as_str(),
-            v.variability.as_str(),
-            range.replace('|', "\\|"),
-            v.description.replace('|', "\\|")
-        ));
-    }
-    s
-}
-
-/// Type name, unit and start value of a variable as text.
-pub fn describe(kind: &VariableType) -> (String, String, String) {
-    match kind {
-        VariableType::Real { unit, start, .. } => (
-            "Real".into(),
-            unit.unwrap_or("").into(),
-            start.map(|x| format!("{x}")).unwrap_or_default(),
-        ),
-        VariableType::Integer { start, .. } => (
-            "Integer".into(),
-            String::new(),
-            start.map(|x| x.to_string()).unwrap_or_default(),
-        ),
-        VariableType::Boolean { start } => (
-            "Boolean".into(),
-            String::new(),
-            start.map(|x| x.to_string()).unwrap_or_default(),
-        ),
-        VariableType::Enumeration {
-            type_name,
-            items,
-            start,
-        } => (
-            format!("Enumeration `{type_name}`"),
-            String::new(),
-            start
-                .and_then(|x| items.get(x as usize - 1).map(|(n, _)| format!("{x} ({n})")))
-                .unwrap_or_default(),
-        ),
-    }
+    markdown_table(variable_table())
 }
 
 #[cfg(test)]

@@ -1,0 +1,54 @@
+//! The committed generated files of the controller equal what the code generates:
+//! `modelDescription/modelDescription.xml`, `include/TetherController.h` (cbindgen, from build.rs)
+//! and the controller's variable list in the repository's `README.md`.
+//!
+//! To regenerate them after a change, run the command in [`UPDATE`] and commit the result.
+
+use fmi2_host::generated::{assert_header_declares_the_fmi2_api, check_current, check_section};
+use std::path::PathBuf;
+use tether_controller::{model_description, variables_markdown};
+
+const UPDATE: &str =
+    "UPDATE_GENERATED=1 cargo test --release -p tether-controller --test generated_files";
+const HEADER: &str = include_str!(concat!(env!("OUT_DIR"), "/TetherController.h"));
+
+fn crate_file(path: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(path)
+}
+
+#[test]
+fn model_description_is_current() {
+    check_current(
+        &crate_file("modelDescription/modelDescription.xml"),
+        &model_description(),
+        UPDATE,
+    );
+}
+
+#[test]
+fn c_header_is_current_and_declares_the_api() {
+    check_current(&crate_file("include/TetherController.h"), HEADER, UPDATE);
+    assert_header_declares_the_fmi2_api(HEADER);
+    assert!(HEADER.contains("#ifndef TETHER_CONTROLLER_H"));
+}
+
+#[test]
+fn readme_contains_the_variable_list() {
+    check_section(
+        &crate_file("../../README.md"),
+        (
+            "<!-- controller-variables:begin -->",
+            "<!-- controller-variables:end -->",
+        ),
+        &variables_markdown(),
+        "## Controller FMU variables",
+        UPDATE,
+    );
+}
+
+#[test]
+fn guid_is_that_of_the_description_and_differs_from_the_uav() {
+    let guid = tether_controller::guid();
+    assert!(model_description().contains(&format!("guid=\"{guid}\"")));
+    assert!(!include_str!("../../../modelDescription/modelDescription.xml").contains(guid));
+}
