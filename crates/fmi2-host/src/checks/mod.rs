@@ -123,6 +123,16 @@ impl VariableInfo {
     }
 }
 
+/// A call must never end in fmi2Fatal or a panic caught at the C boundary (a panic inside the FMU
+/// is a bug whatever the arguments).
+pub fn assert_no_panic(status: crate::Status, log: &[crate::LogRecord], context: &str) {
+    assert_ne!(status, crate::FATAL, "{context}: fmi2Fatal {log:?}");
+    assert!(
+        !log.iter().any(|r| r.message.contains("panic")),
+        "{context}: a panic inside the FMU: {log:?}"
+    );
+}
+
 /// Converts rows of a model's variable table (the single source of truth) to the checks' list.
 pub fn variables_of<K>(table: &[Variable<K>]) -> Vec<VariableInfo> {
     table

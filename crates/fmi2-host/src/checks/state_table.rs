@@ -214,6 +214,7 @@ pub fn every_function_in_every_state_follows_the_fmi2_state_table(fut: &FmuUnder
             let inst = instance_in(fut, &fmu, state).unwrap();
             let status = call(&inst, &refs);
             let log = inst.take_log();
+            super::assert_no_panic(status, &log, &format!("{name} in {state:?}"));
             let illegal = log
                 .iter()
                 .any(|r| r.message.contains("illegal call sequence"));

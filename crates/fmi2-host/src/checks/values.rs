@@ -61,6 +61,7 @@ pub fn set_and_get_follow_causality_and_variability_in_every_state(fut: &FmuUnde
             });
             let status = set_value(&inst, v, value);
             let log = inst.take_log();
+            super::assert_no_panic(status, &log, &format!("set {} in {state:?}", v.name));
             if may_set(v, state) {
                 assert_eq!(status, OK, "set {} in {state:?}: {log:?}", v.name);
                 allowed_sets += 1;
@@ -95,18 +96,14 @@ pub fn set_and_get_follow_causality_and_variability_in_every_state(fut: &FmuUnde
                 );
             }
             let (status, got) = get_value(&inst, v);
+            let log = inst.take_log();
+            super::assert_no_panic(status, &log, &format!("get {} in {state:?}", v.name));
             if state == State::Error {
                 // Allowed, but a model that failed to initialize may have no outputs to give.
             } else if state == State::Instantiated {
                 assert_eq!(status, ERROR, "get {} when instantiated", v.name);
             } else {
-                assert_eq!(
-                    status,
-                    OK,
-                    "get {} in {state:?}: {:?}",
-                    v.name,
-                    inst.take_log()
-                );
+                assert_eq!(status, OK, "get {} in {state:?}: {log:?}", v.name);
                 if may_set(v, state) {
                     assert_eq!(got, value, "{} reads back in {state:?}", v.name);
                 }
@@ -114,7 +111,6 @@ pub fn set_and_get_follow_causality_and_variability_in_every_state(fut: &FmuUnde
                     assert!(got.is_finite(), "{} = {got} in {state:?}", v.name);
                 }
             }
-            inst.take_log();
         }
     }
     assert!(allowed_sets > 0);
