@@ -8,17 +8,20 @@
 //! fmi2_host::whole_fmu_checks!(fmu_under_test);
 //! ```
 //!
-//! [`whole_fmu_checks!`](crate::whole_fmu_checks) expands to one `#[test]` per check. The checks
+//! [`whole_fmu_checks!`](crate::whole_fmu_checks) expands to one `#[test]` per check (the heap
+//! check runs in a child process of the test binary, alone). The checks
 //! read the FMU's capabilities and variables from the descriptor and assume nothing else about the
 //! model, except that its default start values initialize and that any positive multiple of
 //! [`FmuUnderTest::step`] is a step that works.
 
 mod api;
+mod heap;
 mod lifecycle;
 mod state_table;
 mod values;
 
 pub use api::*;
+pub use heap::*;
 pub use lifecycle::*;
 pub use state_table::*;
 pub use values::*;
@@ -344,6 +347,18 @@ macro_rules! whole_fmu_checks {
         );
     };
     (@each $fut:path; $($check:ident),* $(,)?) => {
+        /// The heap measurement runs alone, in a child process (nothing else may allocate).
+        #[test]
+        fn heap_growth_over_many_lifecycles_is_bounded() {
+            let path = concat!(module_path!(), "::heap_growth_measured_alone");
+            // libtest names tests by their path without the crate name.
+            $crate::checks::run_alone(path.split_once("::").unwrap().1);
+        }
+        #[test]
+        #[ignore = "run alone in a child process by heap_growth_over_many_lifecycles_is_bounded"]
+        fn heap_growth_measured_alone() {
+            $crate::checks::heap_growth_over_many_lifecycles_is_bounded(&$fut());
+        }
         $(
             #[test]
             fn $check() {
