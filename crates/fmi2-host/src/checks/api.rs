@@ -224,3 +224,63 @@ pub fn debug_logging_categories_switch_event_messages(fut: &FmuUnderTest) {
         .iter()
         .any(|r| r.category == "logFmiCalls" && r.message == "fmi2EnterInitializationMode"));
 }
+
+/// The declared capabilities hold at a communication point: input derivatives of order 1 are
+/// accepted exactly when `canInterpolateInputs`, output derivatives up to
+/// `maxOutputDerivativeOrder` (finite) and not beyond, directional derivatives (finite) exactly when
+/// `providesDirectionalDerivative`; each refusal is fmi2Error with a message.
+pub fn declared_capabilities_are_honoured(fut: &FmuUnderTest) {
+    use fmi2_shell::variables::Causality;
+    let fmu = fut.load();
+    let inst = fut.initialized(&fmu, "capabilities");
+    fut.run(&inst, 2);
+    let caps = fut.capabilities;
+    let input = fut
+        .with_causality(Causality::Input)
+        .find(|v| v.is_real())
+        .expect("a Real input");
+    let output = fut
+        .with_causality(Causality::Output)
+        .find(|v| v.is_real())
+        .expect("a Real output");
+    let refused = |status: crate::Status, what: &str| {
+        assert_eq!(status, ERROR, "{what}");
+        let log = inst.take_log();
+        assert!(log.iter().any(|r| r.status == ERROR), "{what}: {log:?}");
+    };
+
+    let status = inst.set_input_derivatives(&[input.value_reference], &[1], &[0.0]);
+    if caps.can_interpolate_inputs {
+        assert_eq!(status, OK, "{:?}", inst.take_log());
+    } else {
+        refused(status, "input derivative without canInterpolateInputs");
+    }
+
+    let max = caps.max_output_derivative_order as i32;
+    for order in 1..=max {
+        let (status, d) = inst.output_derivatives(&[output.value_reference], &[order]);
+        assert_eq!(status, OK, "order {order}: {:?}", inst.take_log());
+        assert!(
+            d[0].is_finite(),
+            "{} derivative {order} = {}",
+            output.name,
+            d[0]
+        );
+    }
+    let (status, _) = inst.output_derivatives(&[output.value_reference], &[max + 1]);
+    refused(status, "output derivative beyond maxOutputDerivativeOrder");
+
+    let (status, d) =
+        inst.directional_derivative(&[output.value_reference], &[input.value_reference], &[1.0]);
+    if caps.provides_directional_derivative {
+        assert_eq!(status, OK, "{:?}", inst.take_log());
+        assert!(d[0].is_finite());
+    } else {
+        refused(
+            status,
+            "directional derivative without providesDirectionalDerivative",
+        );
+    }
+    // The refusals changed nothing: the instance steps on.
+    assert_eq!(fut.run(&inst, 1).len(), 1);
+}

@@ -344,6 +344,7 @@ macro_rules! whole_fmu_checks {
             corrupted_and_foreign_fmu_states_are_refused,
             an_instance_that_reported_an_error_is_freed_and_others_are_untouched,
             instances_on_several_threads_equal_their_single_threaded_runs,
+            declared_capabilities_are_honoured,
         );
     };
     (@each $fut:path; $($check:ident),* $(,)?) => {
