@@ -1,0 +1,104 @@
+#!/usr/bin/env python3
+"""The closed-loop scenario of examples/closed_loop_case.py in Ecos (ecospy, C++): TetheredUAV and
+TetherController as two instances with six real connections. Ecos is a Jacobi master (it steps
+every instance, then transfers every connection) and also transfers the connections in
+initialization mode, which is the scenario's exchange.
+
+Ecos carries on after an FMU error and reports it only in its log (at its debug level): callers
+that must know pass `log_level="debug"` and read the log (tests/python/test_closed_loop.py).
+
+    LD_LIBRARY_PATH=.venv/lib .venv/bin/python examples/closed_loop_ecospy.py --out out/closed_loop_ecospy.csv
+        [--uav FMU] [--controller FMU] [--step H] [--stop T] [--gust-start T]
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time as _time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from closed_loop_case import (  # noqa: E402
+    CONTROLLER_FMU,
+    GUST_START,
+    ROTORS,
+    STEP,
+    STOP,
+    UAV_FMU,
+    as_result,
+    n_steps,
+    static_height,
+    write_csv,
+)
+
+
+def run_ecospy(uav_fmu: str | Path = UAV_FMU, controller_fmu: str | Path = CONTROLLER_FMU,
+               h: float = STEP, stop: float = STOP, gust_start: float = GUST_START,
+               log_level: str = "warn") -> dict[str, np.ndarray]:
+    """The scenario in Ecos; returns the columns of closed_loop_case.COLUMNS on t_k = k·h."""
+    from ecospy import EcosLib, EcosSimulation, EcosSimulationStructure
+
+    from fmpy import read_model_description
+
+    md = read_model_description(str(controller_fmu))
+    hover = float(next(v.start for v in md.modelVariables if v.name == "hover_rotor_speed"))
+    setpoint = static_height(uav_fmu, gust_start, hover)
+    n = n_steps(h, stop)
+    EcosLib.set_log_level(log_level)
+    rows: dict[str, list[float]] = {"time": [], "uav_y": [], "top_tension": [], "rotor_speed_1": [],
+                                    "height_error": []}
+    with EcosSimulationStructure() as ss:
+        ss.add_model("uav", str(uav_fmu))
+        ss.add_model("ctrl", str(controller_fmu))
+        ss.make_real_connection("uav::uav_y", "ctrl::uav_height")
+        ss.make_real_connection("uav::top_tension", "ctrl::top_tension")
+        for name in ROTORS:
+            ss.make_real_connection(f"ctrl::{name}", f"uav::{name}")
+        ss.add_parameter_set("scenario", {"uav::gust_start": float(gust_start),
+                                          "ctrl::height_setpoint": float(setpoint)})
+        with EcosSimulation(structure=ss, step_size=h) as sim:
+            if not sim.init(parameter_set="scenario"):
+                raise RuntimeError(f"Ecos failed to initialize: {EcosLib.get_last_error()}")
+
+            def record(k: int) -> None:
+                t = sim.get_time()
+                if abs(t - k * h) > 1e-9 * max(1.0, k * h):
+                    raise RuntimeError(f"Ecos is at t = {t!r} at step {k}, expected {k * h!r}")
+                rows["time"].append(k * h)
+                rows["uav_y"].append(sim.get_real("uav::uav_y"))
+                rows["top_tension"].append(sim.get_real("uav::top_tension"))
+                rows["rotor_speed_1"].append(sim.get_real("ctrl::rotor_speed_1"))
+                rows["height_error"].append(sim.get_real("ctrl::height_error"))
+
+            record(0)
+            for k in range(1, n + 1):
+                sim.step(1)
+                record(k)
+            sim.terminate()
+    return as_result(rows)
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--uav", default=str(UAV_FMU))
+    p.add_argument("--controller", default=str(CONTROLLER_FMU))
+    p.add_argument("--step", type=float, default=STEP)
+    p.add_argument("--stop", type=float, default=STOP)
+    p.add_argument("--gust-start", type=float, default=GUST_START)
+    p.add_argument("--log-level", default="warn", help="Ecos log level (debug shows FMU messages)")
+    p.add_argument("--out", required=True, help="CSV file to write")
+    a = p.parse_args(argv)
+    t0 = _time.perf_counter()
+    result = run_ecospy(a.uav, a.controller, a.step, a.stop, a.gust_start, a.log_level)
+    write_csv(a.out, result)
+    err = np.max(np.abs(result["uav_y"][0] - result["uav_y"]))
+    print(f"{a.out}: {len(result['time'])} rows in {_time.perf_counter() - t0:.2f} s; "
+          f"max |uav_y - uav_y(0)| = {err:.6g} m")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
