@@ -32,7 +32,11 @@ ROTORS = [f"rotor_speed_{i}" for i in range(1, 5)]
 
 # The columns every master returns: at each t_k, the UAV's outputs, the rotor speed the UAV is
 # given for [t_k, t_k+1] (the controller's output at t_k) and the controller's height_error output
-# at t_k (the error of the sample whose command is in force; 0 before the first).
+# at t_k (the error of the sample whose command is in force; 0 before the first). top_tension
+# depends directly on the rotor speeds: it is the value after the exchange at t_k (with the rotor
+# speeds of [t_k, t_k+1]), which is what Ecos lets one read; the controller is given the value
+# before the exchange (Jacobi: every output is read before any input is set), which in height mode
+# it does not use. uav_y depends on the state only.
 COLUMNS = ["time", "uav_y", "top_tension", "rotor_speed_1", "height_error"]
 
 

@@ -156,6 +156,7 @@ def run_fmpy(uav_fmu: str | Path = UAV_FMU, controller_fmu: str | Path = CONTROL
     n = n_steps(h, stop)
     rotor = [controller.output["rotor_speeds"][0]]
     herr = [controller.output["height_error"]]
+    tension: list[float] = []  # after t_0 (whose row the recorder takes after initialization)
     md = read_model_description(str(uav_fmu))
     vr = {v.name: v.valueReference for v in md.modelVariables}
     vrs = [vr[name] for name in ROTORS]
@@ -166,6 +167,9 @@ def run_fmpy(uav_fmu: str | Path = UAV_FMU, controller_fmu: str | Path = CONTROL
         controller.do_step(t, previous[names.index("uav_y")], previous[names.index("top_tension")])
         out = controller.output
         recorder.fmu.setReal(vrs, out["rotor_speeds"])
+        # top_tension depends directly on the rotor speeds: record it with the new ones, as Ecos
+        # does (it transfers the connections before the values can be read).
+        tension.append(recorder.fmu.getReal([vr["top_tension"]])[0])
         rotor.append(out["rotor_speeds"][0])
         herr.append(out["height_error"])
         return True
@@ -181,7 +185,8 @@ def run_fmpy(uav_fmu: str | Path = UAV_FMU, controller_fmu: str | Path = CONTROL
     if open_loop:
         rotor = [settings.hover] * (n + 1)
         herr = list(settings.height_setpoint - r["uav_y"])
-    return as_result({"time": r["time"], "uav_y": r["uav_y"], "top_tension": r["top_tension"],
+        tension = list(r["top_tension"][1:])
+    return as_result({"time": r["time"], "uav_y": r["uav_y"], "top_tension": [r["top_tension"][0]] + tension,
                       "rotor_speed_1": rotor, "height_error": herr})
 
 
