@@ -18,6 +18,7 @@ import pytest
 
 REPO = Path(__file__).resolve().parents[2]
 FMU = REPO / "target" / "fmu" / "TetheredUAV.fmu"
+CONTROLLER_FMU = REPO / "target" / "fmu" / "TetherController.fmu"
 REFERENCE_BIN = REPO / "target" / "release" / "examples" / "reference_run"
 
 INPUT_NAMES = ["wind_speed", "rotor_speed_1", "rotor_speed_2", "rotor_speed_3", "rotor_speed_4"]
@@ -75,6 +76,13 @@ def fmu_path() -> str:
     if not FMU.is_file():
         pytest.fail(f"{FMU} does not exist: build it with ./scripts/build-fmu.sh", pytrace=False)
     return str(FMU)
+
+
+@pytest.fixture(scope="session")
+def controller_path() -> str:
+    if not CONTROLLER_FMU.is_file():
+        pytest.fail(f"{CONTROLLER_FMU} does not exist: build it with ./scripts/build-fmu.sh", pytrace=False)
+    return str(CONTROLLER_FMU)
 
 
 @pytest.fixture(scope="session")

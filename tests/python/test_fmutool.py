@@ -1,4 +1,4 @@
-"""`fmutool -check` (fmu-manipulation-toolbox from PyPI): the FMU's modelDescription.xml validates
+"""`fmutool -check` (fmu-manipulation-toolbox from PyPI): each FMU's modelDescription.xml validates
 against the FMI 2.0 schema and passes its semantic checks."""
 
 from __future__ import annotations
@@ -8,6 +8,8 @@ import subprocess
 import sys
 import zipfile
 from pathlib import Path
+
+import pytest
 
 from conftest import environment_for_tools
 
@@ -28,8 +30,9 @@ def _plain(text: str) -> str:
     return re.sub(r"\x1b\[[0-9;]*m", "", text)
 
 
-def test_fmutool_check_reports_compliant(fmu_path):
-    proc = fmutool_check(fmu_path)
+@pytest.mark.parametrize("fmu_fixture", ["fmu_path", "controller_path"])
+def test_fmutool_check_reports_compliant(fmu_fixture, request):
+    proc = fmutool_check(request.getfixturevalue(fmu_fixture))
     out = _plain(proc.stdout + proc.stderr)
     assert proc.returncode == 0, out
     assert "compliant with FMI-2.0" in out, out
