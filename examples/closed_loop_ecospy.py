@@ -7,8 +7,9 @@ initialization mode, which is the scenario's exchange.
 Ecos carries on after an FMU error and reports it only in its log (at its debug level): callers
 that must know pass `log_level="debug"` and read the log (tests/python/test_closed_loop.py).
 
-    LD_LIBRARY_PATH=.venv/lib .venv/bin/python examples/closed_loop_ecospy.py --out out/closed_loop_ecospy.csv
+    .venv/bin/python examples/closed_loop_ecospy.py --out out/closed_loop_ecospy.csv
         [--uav FMU] [--controller FMU] [--step H] [--stop T] [--gust-start T]
+        [--log-level debug] [--set INSTANCE::NAME=VALUE ...]
 """
 
 from __future__ import annotations
@@ -35,10 +36,23 @@ from closed_loop_case import (  # noqa: E402
 )
 
 
+def _preload_tbb() -> None:
+    """ecospy's libecosc.so needs libtbb.so.12 from the `tbb` wheel, in the venv's lib folder:
+    loaded by path, so that LD_LIBRARY_PATH is not needed."""
+    import ctypes
+
+    lib = Path(sys.prefix) / "lib" / "libtbb.so.12"
+    if lib.exists():
+        ctypes.CDLL(str(lib), mode=ctypes.RTLD_GLOBAL)
+
+
 def run_ecospy(uav_fmu: str | Path = UAV_FMU, controller_fmu: str | Path = CONTROLLER_FMU,
                h: float = STEP, stop: float = STOP, gust_start: float = GUST_START,
-               log_level: str = "warn") -> dict[str, np.ndarray]:
-    """The scenario in Ecos; returns the columns of closed_loop_case.COLUMNS on t_k = k·h."""
+               log_level: str = "warn", parameters: dict[str, float] | None = None) -> dict[str, np.ndarray]:
+    """The scenario in Ecos; returns the columns of closed_loop_case.COLUMNS on t_k = k·h.
+    `parameters` adds start values to the scenario's, by Ecos name ("uav::NAME", "ctrl::NAME";
+    ints for enumerations)."""
+    _preload_tbb()
     from ecospy import EcosLib, EcosSimulation, EcosSimulationStructure
 
     from fmpy import read_model_description
@@ -57,8 +71,9 @@ def run_ecospy(uav_fmu: str | Path = UAV_FMU, controller_fmu: str | Path = CONTR
         ss.make_real_connection("uav::top_tension", "ctrl::top_tension")
         for name in ROTORS:
             ss.make_real_connection(f"ctrl::{name}", f"uav::{name}")
-        ss.add_parameter_set("scenario", {"uav::gust_start": float(gust_start),
-                                          "ctrl::height_setpoint": float(setpoint)})
+        values = {"uav::gust_start": float(gust_start), "ctrl::height_setpoint": float(setpoint)}
+        values.update(parameters or {})
+        ss.add_parameter_set("scenario", values)
         with EcosSimulation(structure=ss, step_size=h) as sim:
             if not sim.init(parameter_set="scenario"):
                 raise RuntimeError(f"Ecos failed to initialize: {EcosLib.get_last_error()}")
@@ -89,10 +104,18 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--stop", type=float, default=STOP)
     p.add_argument("--gust-start", type=float, default=GUST_START)
     p.add_argument("--log-level", default="warn", help="Ecos log level (debug shows FMU messages)")
+    p.add_argument("--set", action="append", default=[], metavar="INSTANCE::NAME=VALUE",
+                   help="extra start value, e.g. --set ctrl::height_rate_gain=30 (a float)")
     p.add_argument("--out", required=True, help="CSV file to write")
     a = p.parse_args(argv)
+    extra = {}
+    for pair in a.set:
+        name, sep, text = pair.partition("=")
+        if not sep or "::" not in name:
+            p.error(f"--set {pair}: expected INSTANCE::NAME=VALUE")
+        extra[name] = float(text)
     t0 = _time.perf_counter()
-    result = run_ecospy(a.uav, a.controller, a.step, a.stop, a.gust_start, a.log_level)
+    result = run_ecospy(a.uav, a.controller, a.step, a.stop, a.gust_start, a.log_level, extra)
     write_csv(a.out, result)
     err = np.max(np.abs(result["uav_y"][0] - result["uav_y"]))
     print(f"{a.out}: {len(result['time'])} rows in {_time.perf_counter() - t0:.2f} s; "

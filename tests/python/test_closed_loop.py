@@ -20,7 +20,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from fmpy import read_model_description, simulate_fmu
+from fmpy import read_model_description
 from fmpy.validation import validate_fmu
 
 from conftest import REPO, environment_for_tools
@@ -55,20 +55,28 @@ def assert_scenario_grid(result: dict) -> None:
 # The runs, once per module.
 
 
-@pytest.fixture(scope="module")
-def ecos_run(fmu_path, controller_path, tmp_path_factory):
+def run_ecos_cli(fmu_path, controller_path, out: Path, stop: float = case.STOP, extra=()):
     """(result, log) of examples/closed_loop_ecospy.py at Ecos' debug level."""
-    out = tmp_path_factory.mktemp("ecos") / "closed_loop_ecospy.csv"
     proc = subprocess.run(
         [sys.executable, str(REPO / "examples" / "closed_loop_ecospy.py"), "--uav", fmu_path,
-         "--controller", controller_path, "--step", repr(case.STEP), "--stop", repr(case.STOP),
-         "--gust-start", repr(case.GUST_START), "--log-level", "debug", "--out", str(out)],
+         "--controller", controller_path, "--step", repr(case.STEP), "--stop", repr(stop),
+         "--gust-start", repr(case.GUST_START), "--log-level", "debug", "--out", str(out), *extra],
         capture_output=True, text=True, env=environment_for_tools(), timeout=900,
     )
     log = proc.stdout + proc.stderr
     if proc.returncode != 0:
         pytest.fail(f"closed_loop_ecospy.py failed (exit {proc.returncode}):\n{log[-4000:]}", pytrace=False)
     return case.read_csv(out), log
+
+
+def fmu_problems(log: str) -> list[str]:
+    return [line for line in log.splitlines() if any(p in line for p in FMU_PROBLEMS)]
+
+
+@pytest.fixture(scope="module")
+def ecos_run(fmu_path, controller_path, tmp_path_factory):
+    out = tmp_path_factory.mktemp("ecos") / "closed_loop_ecospy.csv"
+    return run_ecos_cli(fmu_path, controller_path, out)
 
 
 @pytest.fixture(scope="module")
@@ -201,10 +209,19 @@ def test_python_law_equals_the_controller_fmu(controller_path):
 
 def test_ecos_log_shows_no_fmu_error(ecos_run):
     _, log = ecos_run
-    bad = [line for line in log.splitlines() if any(p in line for p in FMU_PROBLEMS)]
+    bad = fmu_problems(log)
     assert not bad, "the FMUs reported problems under Ecos:\n" + "\n".join(bad[:20])
     # The log was captured at the debug level (where Ecos puts the FMU messages).
     assert "[debug] Parameterset 'scenario' applied to 2 instances" in log, log[-2000:]
+
+
+def test_ecos_log_check_is_live(fmu_path, controller_path, tmp_path):
+    """A controller refusing its settings (hover speed below rotor_speed_min) at initialization:
+    Ecos carries on, and only its log shows the errors."""
+    _, log = run_ecos_cli(fmu_path, controller_path, tmp_path / "bad.csv", stop=0.05,
+                          extra=["--set", "ctrl::rotor_speed_min=600"])
+    bad = fmu_problems(log)
+    assert any("TetherController" in line and "fmi2Error" in line for line in bad), log[-2000:]
 
 
 def test_ecos_and_fmpy_with_python_controller_agree(ecos_run, fmpy_run, open_loop_run, fmu_path):
@@ -257,3 +274,19 @@ def test_rust_master_agrees_with_ecos(ecos_run, fmu_path, controller_path, tmp_p
     # exchange; the contract fixes only their names).
     _, rel = relative_deviation(rust["top_tension"], ecos["top_tension"])
     assert rel <= MASTER_RTOL, f"top_tension: the Rust master and Ecos differ by {rel:.3e} relative"
+
+
+# ---------------------------------------------------------------------------------------------
+# The plot script (a short run: it only has to draw).
+
+
+def test_plot_script_writes_a_png(fmu_path, controller_path, tmp_path):
+    out = tmp_path / "closed_loop.png"
+    proc = subprocess.run(
+        [sys.executable, str(REPO / "examples" / "plot_closed_loop.py"), "--uav", fmu_path,
+         "--controller", controller_path, "--stop", "6", "--gust-start", "1", "--out", str(out)],
+        capture_output=True, text=True, timeout=300,
+    )
+    assert proc.returncode == 0, proc.stderr
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert "closed loop" in proc.stdout, proc.stdout
