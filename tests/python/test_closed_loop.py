@@ -6,7 +6,8 @@
 * the Rust master examples/closed_loop.rs (its release binary),
 
 which must agree on uav_y to 1e-6 relative. Also the controller FMU alone: its description
-validates, and an input table drives its rotor speeds within their limits, equal to the Python law.
+validates, and a height held below then above the setpoint drives its rotor speeds within their
+limits, equal to the Python law's.
 
 The Ecos run is a subprocess (the example's CLI at Ecos' debug level) so that its log, where Ecos
 reports FMU errors it otherwise ignores, can be checked once for the module.
