@@ -151,7 +151,8 @@ impl Scenario {
     /// The number of communication steps, `round((stop − start)/h)`.
     pub fn steps(&self) -> Result<u64, String> {
         let n = ((self.stop - self.start) / self.step).round();
-        if !(self.step > 0.0) || !n.is_finite() || n < 1.0 {
+        let valid = self.step > 0.0 && n.is_finite() && n >= 1.0;
+        if !valid {
             return Err(format!(
                 "need step > 0 and stop > start: step = {}, start = {}, stop = {}",
                 self.step, self.start, self.stop
@@ -227,7 +228,10 @@ impl Run {
     pub fn max_abs_error(&self) -> (f64, f64) {
         self.errors()
             .map(|(t, e)| (e.abs(), t))
-            .fold((0.0, self.rows[0].time), |a, b| if b.0 > a.0 { b } else { a })
+            .fold(
+                (0.0, self.rows[0].time),
+                |a, b| if b.0 > a.0 { b } else { a },
+            )
     }
 
     /// The first time from which `|setpoint − uav_y| < band` holds at every later row; `None` if
@@ -471,9 +475,11 @@ pub fn run(
     Ok(Run { setpoint, rows })
 }
 
-/// Reads the real variable `name` of a fresh instance of `p` (e.g. a controller parameter's
-/// start value such as `rotor_speed_max`).
+/// Reads the real variable `name` of a fresh instance of `p` in initialization mode (e.g. a
+/// controller parameter's start value such as `rotor_speed_max`).
 pub fn start_value(p: &Participant, name: &str) -> Result<f64, String> {
     let f = Fmi::new(p, "probe")?;
+    f.check(f.instance.setup(0.0, None), "fmi2SetupExperiment")?;
+    f.check(f.instance.enter_init(), "fmi2EnterInitializationMode")?;
     Ok(f.get(&[p.description.vr(name)?], &format!("fmi2GetReal({name})"))?[0])
 }
