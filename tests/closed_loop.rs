@@ -1,0 +1,200 @@
+//! The Rust co-simulation master of `examples/closed_loop` (its coupling module, included here, so
+//! the test runs the example's code) on the two FMUs of the workspace.
+//!
+//! Scenario: h = 0.01 s, stop 60 s, gust_start 5 s (the gust lasts gust_period = 6 s, until 11 s);
+//! the setpoint is the initial height.
+//!
+//! - Closed loop, default gains: |setpoint − uav_y| < B = 0.5 m at every communication point from
+//!   T_c = 30 s on (measured: max 2.20 m at 9.23 s, below 1 m from 10.88 s, below 0.25 m from
+//!   23.99 s, at most 0.11 m after 30 s).
+//! - Open loop (rotor speeds at 482 rad/s): |error| exceeds B somewhere after T_c, and its maximum
+//!   is more than 5 times the closed loop's (measured: 27.0 m at 14.4 s, up to 10.8 m after 30 s,
+//!   3.3 m at 60 s).
+//! - The commanded rotor speeds stay within [rotor_speed_min, rotor_speed_max] of the controller.
+//! - The one-sample delay: the controller's height_error at t_{k+1} is setpoint − uav_y(t_k),
+//!   exactly.
+//! - The controller with all height gains 0 commands the hover speed: the UAV's trajectory equals
+//!   the open-loop one bit for bit.
+//!
+//! The binaries: the UAV is the root crate's cdylib that cargo builds beside this test
+//! (`common::library_path()`); the controller is the cdylib of `tether-controller`, a dev-dependency
+//! of the root crate so that cargo builds it (every crate type) in the same build as this test. This
+//! test never names the crate `tether_controller`, so its rlib, which holds the same 34 `fmi2…`
+//! exports as the root rlib, is not linked into the test executable. The model descriptions are the
+//! committed ones, which the generated-files tests keep equal to what the libraries generate.
+
+mod common;
+
+#[path = "../examples/closed_loop/coupling.rs"]
+mod coupling;
+
+use coupling::{ModelDescription, Participant, Run, Scenario};
+use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
+
+/// The band B (m) and the time T_c (s) from which the closed loop stays inside it.
+const BAND: f64 = 0.5;
+const SETTLED_FROM: f64 = 30.0;
+
+const SCENARIO: Scenario = Scenario {
+    start: 0.0,
+    stop: 60.0,
+    step: 0.01,
+    gust_start: 5.0,
+};
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn participant(library: &Path, model_description: &Path) -> Participant {
+    let xml = std::fs::read_to_string(model_description).expect("the model description");
+    Participant {
+        fmu: fmi2_host::Fmu::load(library).expect("the library loads"),
+        description: ModelDescription::parse(&xml).expect("the model description parses"),
+        resource_location: "file:///tmp/resources".to_string(),
+    }
+}
+
+fn uav() -> Participant {
+    participant(
+        &common::library_path(),
+        &root().join("modelDescription/modelDescription.xml"),
+    )
+}
+
+/// The controller's cdylib that cargo built with this test (see the module documentation).
+fn controller_library() -> PathBuf {
+    fmi2_host::cdylib_beside_executable("tether_controller")
+}
+
+fn controller() -> Participant {
+    participant(
+        &controller_library(),
+        &root().join("crates/tether-controller/modelDescription/modelDescription.xml"),
+    )
+}
+
+/// The closed-loop run (default gains) and the open-loop run, computed once.
+fn runs() -> &'static (Run, Run) {
+    static RUNS: OnceLock<(Run, Run)> = OnceLock::new();
+    RUNS.get_or_init(|| {
+        let (u, c) = (uav(), controller());
+        let closed = coupling::run(&u, Some((&c, &[])), &SCENARIO).expect("closed loop runs");
+        let open = coupling::run(&u, None, &SCENARIO).expect("open loop runs");
+        (closed, open)
+    })
+}
+
+fn max_error_after(run: &Run, t: f64) -> f64 {
+    run.errors()
+        .filter(|(time, _)| *time >= t)
+        .map(|(_, e)| e.abs())
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn both_runs_cover_the_grid_from_the_same_equilibrium() {
+    let (closed, open) = runs();
+    for run in [closed, open] {
+        assert_eq!(run.rows.len(), 6001);
+        for (k, row) in run.rows.iter().enumerate() {
+            assert_eq!(row.time, k as f64 * 0.01, "t_k = k·h, not accumulated");
+        }
+    }
+    assert_eq!(closed.setpoint, open.setpoint);
+    assert_eq!(
+        closed.rows[0].uav_y, closed.setpoint,
+        "starts at equilibrium"
+    );
+    assert!(
+        closed.setpoint > 1.0,
+        "a UAV in the air: {}",
+        closed.setpoint
+    );
+}
+
+#[test]
+fn the_closed_loop_holds_the_height_after_the_gust() {
+    let (closed, _) = runs();
+    let after = max_error_after(closed, SETTLED_FROM);
+    assert!(
+        after < BAND,
+        "max |error| after {SETTLED_FROM} s: {after} m (band {BAND} m)"
+    );
+    let (max, at) = closed.max_abs_error();
+    assert!(
+        max > 0.1,
+        "the gust disturbs the height: max {max} m at {at} s"
+    );
+}
+
+#[test]
+fn the_open_loop_drifts_far_more() {
+    let (closed, open) = runs();
+    let after = max_error_after(open, SETTLED_FROM);
+    assert!(
+        after > BAND,
+        "open loop max |error| after {SETTLED_FROM} s: {after} m (band {BAND} m)"
+    );
+    let (open_max, _) = open.max_abs_error();
+    let (closed_max, _) = closed.max_abs_error();
+    assert!(
+        open_max > 5.0 * closed_max,
+        "open loop max {open_max} m vs closed loop max {closed_max} m"
+    );
+}
+
+#[test]
+fn the_commanded_rotor_speeds_stay_within_the_rotor_limits() {
+    let (closed, _) = runs();
+    let c = controller();
+    let min = coupling::start_value(&c, "rotor_speed_min").unwrap();
+    let max = coupling::start_value(&c, "rotor_speed_max").unwrap();
+    assert!(min < max);
+    for row in &closed.rows {
+        for speed in row.rotor_speeds {
+            assert!(
+                (min..=max).contains(&speed),
+                "t = {}: rotor speed {speed} outside [{min}, {max}]",
+                row.time
+            );
+        }
+    }
+    // The loop does act: the command leaves the hover speed.
+    let hover = coupling::start_value(&c, "hover_rotor_speed").unwrap();
+    assert!(closed.rows.iter().any(|r| r.rotor_speeds[0] != hover));
+}
+
+#[test]
+fn the_controller_error_is_one_sample_old() {
+    let (closed, _) = runs();
+    for pair in closed.rows.windows(2) {
+        assert_eq!(
+            pair[1].height_error,
+            closed.setpoint - pair[0].uav_y,
+            "height_error at t = {}",
+            pair[1].time
+        );
+    }
+}
+
+#[test]
+fn zero_height_gains_reproduce_the_open_loop_bit_for_bit() {
+    let (_, open) = runs();
+    let (u, c) = (uav(), controller());
+    let zero = [
+        ("height_proportional_gain", 0.0),
+        ("height_integral_gain", 0.0),
+        ("height_rate_gain", 0.0),
+    ];
+    let run = coupling::run(&u, Some((&c, &zero)), &SCENARIO).expect("runs");
+    assert_eq!(run.setpoint, open.setpoint);
+    for (a, b) in run.rows.iter().zip(&open.rows) {
+        assert_eq!(
+            (a.time, a.uav_y, a.uav_x, a.top_tension, a.rotor_speeds),
+            (b.time, b.uav_y, b.uav_x, b.top_tension, b.rotor_speeds)
+        );
+    }
+    assert_eq!(run.rows.len(), open.rows.len());
+}
