@@ -198,3 +198,27 @@ fn zero_height_gains_reproduce_the_open_loop_bit_for_bit() {
     }
     assert_eq!(run.rows.len(), open.rows.len());
 }
+
+#[test]
+fn the_model_description_scan_reads_attributes_not_lookalikes() {
+    let xml = r#"<?xml version="1.0"?>
+<fmiModelDescription fmiVersion="2.0" modelName="M" guid="{g}">
+  <CoSimulation modelIdentifier="Id" canHandleVariableCommunicationStepSize="true"/>
+  <ModelVariables>
+    <ScalarVariable description="a > b, name=&quot;x&quot;" name="y" valueReference="7"/>
+    <ScalarVariableX name="z" valueReference="8"/>
+    <ScalarVariable name="w" valueReference="9"><Real start="1"/></ScalarVariable>
+  </ModelVariables>
+</fmiModelDescription>"#;
+    let d = ModelDescription::parse(xml).unwrap();
+    assert_eq!(
+        (d.guid.as_str(), d.model_identifier.as_str()),
+        ("{g}", "Id")
+    );
+    assert_eq!((d.vr("y"), d.vr("w")), (Ok(7), Ok(9)));
+    assert!(d.vr("z").is_err() && d.vr("M").is_err());
+    let no_cs = xml.replace("CoSimulation", "ModelExchange");
+    assert!(ModelDescription::parse(&no_cs)
+        .unwrap_err()
+        .contains("CoSimulation"));
+}
