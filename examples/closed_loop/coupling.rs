@@ -451,10 +451,7 @@ pub fn run(
                 }
             }
         };
-        rows.push(row);
-        if k == n {
-            break;
-        }
+        let mut row = row;
         // ... then set every connected input ...
         if let Some((c, cv)) = &c {
             u.set(&uv.rotors, &row.rotor_speeds, "fmi2SetReal(rotor speeds)")?;
@@ -463,6 +460,14 @@ pub fn run(
                 &[row.uav_y, row.top_tension],
                 "fmi2SetReal(measurements)",
             )?;
+            // top_tension depends directly on the rotor speeds: the row records it after the
+            // exchange, with the rotor speeds in force over [t_k, t_k+1] (what Ecos lets one read
+            // after its transfer). The controller was given the value before the exchange (Jacobi).
+            row.top_tension = u.get(&uv.outputs[2..], "fmi2GetReal(top_tension)")?[0];
+        }
+        rows.push(row);
+        if k == n {
+            break;
         }
         // ... then step both from t_k.
         for f in all() {
