@@ -171,7 +171,11 @@ fn clamp_rotors(settings: &Settings, command: f64) -> ([f64; 4], Saturation) {
         let wanted = command + offset;
         high |= wanted > settings.rotor_speed_max;
         low |= wanted < settings.rotor_speed_min;
-        wanted.clamp(settings.rotor_speed_min, settings.rotor_speed_max)
+        // Not `clamp`, which panics when min > max: such settings are refused at initialization
+        // (`Settings::check`), but a master may still read the outputs of the refused instance.
+        wanted
+            .max(settings.rotor_speed_min)
+            .min(settings.rotor_speed_max)
     });
     let saturation = match (high, low) {
         (false, false) => Saturation::None,
@@ -404,6 +408,8 @@ mod tests {
             ..Settings::default()
         };
         assert!(s.check().unwrap_err().contains("rotor_speed_min = 900"));
+        // The outputs of such a refused configuration can still be read, without a panic.
+        assert_eq!(Command::initial(&s).rotor_speeds, [800.0; 4]);
         assert!(Settings::default().check().is_ok());
     }
 }

@@ -40,11 +40,10 @@ fn tether_controller() -> checks::FmuUnderTest {
 
 fmi2_host::whole_fmu_checks!(tether_controller);
 
-/// The same state-table and get/set checks with the other way into state error. Fails today:
-/// fmi2GetReal of an output in state error panics inside the FMU (`Command::initial` clamps with
-/// min > max), which the shell turns into fmi2Fatal.
+/// The same state-table and get/set checks with the other way into state error: rotor limits the
+/// wrong way round. (`Command::initial` once clamped with min > max, which panicked in
+/// fmi2GetReal after the refused initialization and turned the instance Fatal.)
 #[test]
-#[ignore = "known bug: TetherController panics in fmi2GetReal after a failed initialization with rotor_speed_min > rotor_speed_max"]
 fn state_error_after_minimum_above_maximum_has_no_panic() {
     let fut = checks::FmuUnderTest {
         init_error: Some(minimum_above_maximum),
