@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TetheredUAV" guid="{bfb511b8-33f3-17b5-1098-3c2cb3f32a4f}" description="Tethered quadrotor UAV in transient wind: lumped-mass or Galerkin tether, 1-cos gust" version="0.1.0" generationTool="tethered-uav-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TetheredUAV" guid="{be048457-62a9-48eb-5be3-9585a553c9af}" description="Tethered quadrotor UAV in transient wind: lumped-mass or Galerkin tether, 1-cos gust" version="0.1.0" generationTool="tethered-uav-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TetheredUAV" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -268,15 +268,15 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="ground_stiffness" valueReference="226" description="Ground penalty stiffness per unit cable length (keep sqrt(k/rho)*dt below ~2.5)" causality="parameter" variability="fixed">
+    <ScalarVariable name="ground_stiffness" valueReference="226" description="Ground penalty stiffness per unit cable length (the lumped model refuses sqrt(k/rho)*solver_step &gt; 2.8)" causality="parameter" variability="fixed">
       <Real unit="N/m2" min="0.0" max="1000000000.0" start="3000.0"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="ground_damping" valueReference="227" description="Ground penalty damping per unit cable length (keep c/rho*dt below ~2.5)" causality="parameter" variability="fixed">
+    <ScalarVariable name="ground_damping" valueReference="227" description="Ground penalty damping per unit cable length (the lumped model refuses c/rho*solver_step &gt; 2.8)" causality="parameter" variability="fixed">
       <Real unit="N.s/m2" min="0.0" max="1000000000.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="solver_step" valueReference="228" description="Fixed internal integration step [dt]" causality="parameter" variability="fixed">
+    <ScalarVariable name="solver_step" valueReference="228" description="Fixed internal integration step; both tether models refuse a step beyond the RK4 stability limit of their fastest rate, naming the largest allowed [dt]" causality="parameter" variability="fixed">
       <Real unit="s" min="0.0" max="10.0" start="0.0025"/>
     </ScalarVariable>
     <!-- index 49 -->

@@ -8,9 +8,10 @@ mod common;
 use common::uav::vr;
 use common::{checks, Instance, OK};
 
-/// RK4 far beyond its stability limit: a 500 s step from these settings is discarded.
-fn unstable_solver(inst: &Instance) {
-    assert_eq!(inst.set_real(&[vr("solver_step")], &[10.0]), OK);
+/// [`common::uav::diverging_case`]: the Galerkin model in a 95 m/s headwind gust leaves its validity
+/// domain about 5.5 s in, so the step to 8 s is discarded.
+fn diverging(inst: &Instance) {
+    common::uav::diverging_case().apply(inst);
 }
 
 /// The Galerkin model at the paper's Table 1 rotor speeds cannot lift its cable: initialization
@@ -27,8 +28,8 @@ fn tethered_uav() -> checks::FmuUnderTest {
         capabilities: checks::Capabilities::of(&tethered_uav_fmu::fmi2::tethered_uav::INFO),
         step: 0.05,
         discard: Some(checks::Discard {
-            prepare: unstable_solver,
-            step: 500.0,
+            prepare: diverging,
+            step: common::uav::DIVERGING_STEP,
         }),
         init_error: Some(galerkin_at_table_1),
     }

@@ -154,16 +154,13 @@ fn parameters_after_initialization_fixed_refused_tunable_accepted() {
 
 #[test]
 fn numerical_failure_discards_the_step_and_keeps_the_last_good_state() {
-    let Some(mut case) = runnable_case() else {
-        return;
-    };
-    case.params.solver_step = 10.0; // RK4 far beyond its stability limit
+    let case = diverging_case(); // leaves the Galerkin model's validity domain at t ≈ 5.5 s
     let fmu = uav_fmu();
     let inst = case.initialized(&fmu, "blowup", 0.0, None);
     let before = outputs_of(&inst);
     let mut saved: *mut c_void = null_mut();
     assert_eq!(inst.get_fmu_state(&mut saved), OK);
-    assert_eq!(inst.do_step(0.0, 500.0), DISCARD);
+    assert_eq!(inst.do_step(0.0, DIVERGING_STEP), DISCARD);
     assert!(inst.logged("discarded"), "{:?}", inst.take_log());
     assert_eq!(
         outputs_of(&inst),
@@ -176,7 +173,7 @@ fn numerical_failure_discards_the_step_and_keeps_the_last_good_state() {
     assert_eq!(inst.set_fmu_state(saved), OK);
     assert_eq!(inst.boolean_status(TERMINATED), (OK, 0));
     assert_eq!(
-        inst.do_step(0.0, 500.0),
+        inst.do_step(0.0, DIVERGING_STEP),
         DISCARD,
         "restored to step complete: may step again"
     );

@@ -151,13 +151,11 @@ fn memcheck_workload() {
     assert_eq!(inst.terminate(), OK);
     assert_eq!(inst.get_real(&[vr("top_tension")]).0, OK);
     assert_eq!(inst.reset(), OK);
-    let mut unstable = case.clone();
-    unstable.params.solver_step = 10.0;
     assert_eq!(inst.setup(0.0, None), OK);
-    unstable.apply(&inst);
+    diverging_case().apply(&inst);
     assert_eq!(inst.enter_init(), OK);
     assert_eq!(inst.exit_init(), OK);
-    assert_eq!(inst.do_step(0.0, 500.0), DISCARD);
+    assert_eq!(inst.do_step(0.0, DIVERGING_STEP), DISCARD);
     assert_eq!(inst.boolean_status(TERMINATED), (OK, 1));
     assert_eq!(inst.real_status(LAST_SUCCESSFUL_TIME), (OK, 0.0));
     assert!(inst.take_log().iter().any(|r| r.status == DISCARD));

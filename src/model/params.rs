@@ -511,9 +511,9 @@ pub static PARAMETERS: &[ParamSpec] = &[
     integer!(lumped_segments, 2.0, 2000.0, "Number of lumped-mass cable segments"),
     real!(lumped_axial_damping, "", "N.s", 0.0, false, 1e9, false, "Internal axial damping of the lumped cable (force per unit strain rate, MoorDyn's BA); highest-mode damping ratio c/(L0*sqrt(EA*rho))"),
     boolean!(ground_contact, "Whether the ground supports the lumped cable"),
-    real!(ground_stiffness, "", "N/m2", 0.0, false, 1e9, false, "Ground penalty stiffness per unit cable length (keep sqrt(k/rho)*dt below ~2.5)"),
-    real!(ground_damping, "", "N.s/m2", 0.0, false, 1e9, false, "Ground penalty damping per unit cable length (keep c/rho*dt below ~2.5)"),
-    real!(solver_step, "dt", "s", 0.0, true, 10.0, false, "Fixed internal integration step"),
+    real!(ground_stiffness, "", "N/m2", 0.0, false, 1e9, false, "Ground penalty stiffness per unit cable length (the lumped model refuses sqrt(k/rho)*solver_step > 2.8)"),
+    real!(ground_damping, "", "N.s/m2", 0.0, false, 1e9, false, "Ground penalty damping per unit cable length (the lumped model refuses c/rho*solver_step > 2.8)"),
+    real!(solver_step, "dt", "s", 0.0, true, 10.0, false, "Fixed internal integration step; both tether models refuse a step beyond the RK4 stability limit of their fastest rate, naming the largest allowed"),
     boolean!(allow_unphysical_statics, "Accept a static state with the cable or UAV below the anchor"),
 ];
 

@@ -83,6 +83,24 @@ pub fn runnable_cases() -> Vec<Case> {
     cases
 }
 
+/// A legal configuration whose integration leaves the model's validity domain: the Galerkin model
+/// at 555 rad/s in a 95 m/s headwind gust (gust_amplitude = -100 m/s over 20 s). Its cable strain
+/// passes the Galerkin bound of 0.2 from about 5.5 s on: a step from 0 to [`DIVERGING_STEP`] ends
+/// with a strain of 0.38 and is discarded. (The bound is checked at communication points, and the
+/// excursion is transient: a step to 20 s or beyond ends back inside it.) (A
+/// solver step beyond RK4's stability limit, the old way to provoke this, is now refused at
+/// initialization by both tether models.)
+pub fn diverging_case() -> Case {
+    let mut case = runnable_cases().pop().expect("the Galerkin case");
+    assert_eq!(case.params.tether_model, TetherKind::Galerkin);
+    case.params.gust_amplitude = -100.0;
+    case.params.gust_period = 20.0;
+    case
+}
+
+/// The communication step from 0 that [`diverging_case`] discards.
+pub const DIVERGING_STEP: f64 = 8.0;
+
 impl Case {
     /// Writes the case's parameters (those differing from the defaults) and inputs.
     pub fn apply(&self, inst: &Instance) {

@@ -30,8 +30,9 @@ pub(crate) mod statics;
 #[cfg(test)]
 mod tests;
 
+use super::galerkin::RK4_STABILITY_LIMIT;
 use super::loads::{cable_drag_per_length, gust, uav_loads};
-use super::params::{OperatingPoint, Parameters};
+use super::params::{OperatingPoint, ParamError, Parameters};
 use super::system::{Inputs, ModelError, Outputs, StaticSummary, TetherSystem};
 use forces::{node_forces, CableConstants, ForceScratch};
 
@@ -84,6 +85,7 @@ impl LumpedSystem {
         super::params::validate_operating_point(op)?;
         let constants = CableConstants::new(params);
         let n = constants.segments;
+        check_step(params, &constants)?;
         let rest = uav_loads(params, op.wind_speed, &op.rotor_speeds, [0.0, 0.0]);
         let shape = statics::solve_statics(&constants, params, op.wind_speed, rest.force)
             .map_err(ModelError::NoEquilibrium)?;
@@ -442,4 +444,42 @@ impl TetherSystem for LumpedSystem {
         let d = [r[0] - r0[0], r[1] - r0[1]];
         [d[0] * e1[0] + d[1] * e1[1], -d[0] * e1[1] + d[1] * e1[0]]
     }
+}
+
+/// The fastest rate of the discrete cable (1/s): the highest axial chain mode
+/// ω = 2 √(EA / (L0 · ρ L0)), the highest mode of the internal damping 4 c / (L0 · ρ L0), and the
+/// ground contact √(k_g / ρ) and c_g / ρ, whichever is largest.
+pub(crate) fn fastest_rate(p: &Parameters, c: &CableConstants) -> f64 {
+    let l0 = c.segment_length;
+    let axial = 2.0 * (c.axial_stiffness / (l0 * c.node_mass)).sqrt();
+    let damping = 4.0 * c.axial_damping / (l0 * c.node_mass);
+    let (ground_k, ground_c) = match c.ground {
+        Some((k, d)) => (
+            (k / p.cable_linear_density).sqrt(),
+            d / p.cable_linear_density,
+        ),
+        None => (0.0, 0.0),
+    };
+    axial.max(damping).max(ground_k).max(ground_c)
+}
+
+/// Refuses a `solver_step` beyond the RK4 stability limit of the discrete cable, naming the
+/// largest step that works, so that an unstable configuration fails at initialization with advice
+/// instead of diverging in the first steps.
+fn check_step(p: &Parameters, c: &CableConstants) -> Result<(), ModelError> {
+    let rate = fastest_rate(p, c);
+    let dt_max = RK4_STABILITY_LIMIT / rate;
+    if p.solver_step > dt_max {
+        return Err(ModelError::Parameter(ParamError {
+            name: "solver_step",
+            value: p.solver_step,
+            allowed: format!(
+                "> 0 and <= {dt_max:.3e} for lumped_segments = {} on this cable (RK4 stability: \
+                 segments of {:.3} m have a fastest rate of {rate:.1} 1/s; reduce solver_step or \
+                 lumped_segments)",
+                c.segments, c.segment_length
+            ),
+        }));
+    }
+    Ok(())
 }

@@ -610,3 +610,30 @@ fn state_derivative_builds_agree_bit_for_bit() {
         assert_eq!(derivatives[0][..2 * n], x[2 * n..]);
     }
 }
+
+/// A short cable of many light segments is too stiff for the default step: it is refused at
+/// construction with the largest stable step, and that step (or anything below it) works.
+#[test]
+fn unstable_step_is_refused_with_the_stable_limit() {
+    let (mut p, op) = Preset::Suspended.build();
+    p.cable_length = 9.0;
+    let err = LumpedSystem::new(&p, &op).unwrap_err();
+    let ModelError::Parameter(e) = &err else {
+        panic!("expected a parameter error, got {err}");
+    };
+    assert_eq!(e.name, "solver_step");
+    assert!(e.allowed.contains("lumped_segments = 20"), "{}", e.allowed);
+    let dt_max = RK4_STABILITY_LIMIT / fastest_rate(&p, &CableConstants::new(&p));
+    assert!(dt_max < p.solver_step && dt_max > 1e-4, "{dt_max}");
+    // at 90 % of the limit the cable is built and integrates a gust without diverging
+    p.solver_step = 0.9 * dt_max;
+    let sys = LumpedSystem::new(&p, &op).unwrap();
+    let mut sim = Simulation::new(sys, 0.0);
+    sim.advance(2.0, &inputs(&op)).unwrap();
+    // and the default Table 1 cable is accepted up to N = 80, as docs/validation.md says
+    let (mut q, op) = Preset::Suspended.build();
+    q.lumped_segments = 80;
+    assert!(LumpedSystem::new(&q, &op).is_ok());
+    q.lumped_segments = 120;
+    assert!(LumpedSystem::new(&q, &op).is_err());
+}
