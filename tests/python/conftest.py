@@ -19,7 +19,6 @@ import pytest
 REPO = Path(__file__).resolve().parents[2]
 FMU = REPO / "target" / "fmu" / "TetheredUAV.fmu"
 CONTROLLER_FMU = REPO / "target" / "fmu" / "TetherController.fmu"
-REFERENCE_BIN = REPO / "target" / "release" / "examples" / "reference_run"
 
 INPUT_NAMES = ["wind_speed", "rotor_speed_1", "rotor_speed_2", "rotor_speed_3", "rotor_speed_4"]
 
@@ -85,19 +84,31 @@ def controller_path() -> str:
     return str(CONTROLLER_FMU)
 
 
-@pytest.fixture(scope="session")
-def reference_bin() -> Path:
-    """Builds examples/reference_run.rs (release) once per session."""
+def build_example(name: str) -> Path:
+    """Builds the Rust example `examples/<name>` (release) and returns its binary."""
     proc = subprocess.run(
-        ["cargo", "build", "--release", "--quiet", "--example", "reference_run"],
+        ["cargo", "build", "--release", "--quiet", "--example", name],
         cwd=REPO,
         capture_output=True,
         text=True,
     )
     if proc.returncode != 0:
-        pytest.fail(f"cargo build --example reference_run failed:\n{proc.stderr}", pytrace=False)
-    assert REFERENCE_BIN.is_file()
-    return REFERENCE_BIN
+        pytest.fail(f"cargo build --example {name} failed:\n{proc.stderr}", pytrace=False)
+    binary = REPO / "target" / "release" / "examples" / name
+    assert binary.is_file()
+    return binary
+
+
+@pytest.fixture(scope="session")
+def reference_bin() -> Path:
+    """Builds examples/reference_run.rs (release) once per session."""
+    return build_example("reference_run")
+
+
+@pytest.fixture(scope="session")
+def closed_loop_bin() -> Path:
+    """Builds the Rust co-simulation master examples/closed_loop (release) once per session."""
+    return build_example("closed_loop")
 
 
 def write_input_csv(path: Path, signals: np.ndarray) -> None:

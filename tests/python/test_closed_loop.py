@@ -31,7 +31,6 @@ sys.path.insert(0, str(REPO / "examples"))
 import closed_loop_case as case  # noqa: E402
 from closed_loop_fmpy import LawSettings, PythonController, run_fmpy  # noqa: E402
 
-RUST_MASTER = REPO / "target" / "release" / "examples" / "closed_loop"
 RUST_HEADER = ["time", "uav_y", "uav_x", "top_tension", "rotor_speed_1", "height_error",
                "integral_action", "saturated"]
 SCENARIO = {"h": case.STEP, "stop": case.STOP, "gust_start": case.GUST_START}
@@ -250,13 +249,10 @@ def test_ecos_and_fmpy_with_python_controller_agree(ecos_run, fmpy_run, open_loo
 # (d) The Rust master, examples/closed_loop.rs.
 
 
-def test_rust_master_agrees_with_ecos(ecos_run, fmu_path, controller_path, tmp_path):
-    if not RUST_MASTER.is_file():
-        pytest.fail(f"{RUST_MASTER} does not exist: build it with "
-                    "`cargo build --release --example closed_loop`", pytrace=False)
+def test_rust_master_agrees_with_ecos(ecos_run, fmu_path, controller_path, closed_loop_bin, tmp_path):
     out = tmp_path / "closed_loop_rust.csv"
     proc = subprocess.run(
-        [str(RUST_MASTER), "--uav", fmu_path, "--controller", controller_path,
+        [str(closed_loop_bin), "--uav", fmu_path, "--controller", controller_path,
          "--step", repr(case.STEP), "--stop", repr(case.STOP), "--gust-start", repr(case.GUST_START),
          "--out", str(out)],
         capture_output=True, text=True, timeout=900,
