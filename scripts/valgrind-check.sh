@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# Runs the C callers of tests/c/ and the Rust harness (the memcheck_workload test of
+# Runs the C callers of tests/c/ (among them closed_loop.c, which couples both FMUs of the
+# workspace through dlopen) and the Rust harness (the memcheck_workload test of
 # tests/fmu_valgrind.rs) under valgrind memcheck; fails on any invalid access, use of uninitialised
 # memory, or leak (definite, indirect or possible).
 #
 # Usage: scripts/valgrind-check.sh [LIB_DIR HARNESS_EXE]
-#   LIB_DIR      directory holding libtethered_uav_fmu.so
+#   LIB_DIR      directory holding libtethered_uav_fmu.so and libtether_controller.so
 #   HARNESS_EXE  the fmu_valgrind test binary
 # Without arguments it builds both (release) with cargo first. Installs valgrind with apt-get when
 # it is missing (Debian; needs root).
@@ -34,11 +35,24 @@ else
   echo "usage: $0 [LIB_DIR HARNESS_EXE]" >&2
   exit 2
 fi
-[ -f "$lib_dir/libtethered_uav_fmu.so" ] || { echo "no libtethered_uav_fmu.so in $lib_dir" >&2; exit 1; }
+for lib in libtethered_uav_fmu.so libtether_controller.so; do
+  [ -f "$lib_dir/$lib" ] || { echo "no $lib in $lib_dir" >&2; exit 1; }
+done
 
 md=modelDescription/modelDescription.xml
-guid=$(grep -o 'guid="[^"]*"' "$md" | head -1 | cut -d'"' -f2)
-vr_of() { grep -o "name=\"$1\" valueReference=\"[0-9]*\"" "$md" | grep -o '[0-9]*"$' | tr -d '"'; }
+controller_md=crates/tether-controller/modelDescription/modelDescription.xml
+guid_of() { grep -o 'guid="[^"]*"' "$1" | head -1 | cut -d'"' -f2; }
+guid=$(guid_of "$md")
+# The value references of the named variables of a model description, comma-separated.
+vrs_in() {
+  local file=$1 name out=()
+  shift
+  for name in "$@"; do
+    out+=("$(grep -o "name=\"$name\" valueReference=\"[0-9]*\"" "$file" | grep -o '[0-9]*"$' | tr -d '"')")
+  done
+  (IFS=,; echo "${out[*]}")
+}
+vr_of() { vrs_in "$md" "$1"; }
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -47,6 +61,8 @@ for prog in simulate_default hardening; do
   "$cc" -std=c99 -g -O1 -Wall -Wextra -Werror -pedantic "tests/c/$prog.c" -Iinclude \
     -L"$lib_dir" -Wl,-rpath,"$lib_dir" -ltethered_uav_fmu -lm -o "$work/$prog"
 done
+"$cc" -std=c99 -g -O1 -Wall -Wextra -Werror -pedantic tests/c/closed_loop.c -Iinclude -ldl \
+  -o "$work/closed_loop"
 
 memcheck() {
   local name=$1
@@ -65,4 +81,8 @@ memcheck() {
 
 memcheck simulate_default "$work/simulate_default" "$guid" "$(vr_of top_tension)" "$(vr_of uav_x)"
 memcheck hardening "$work/hardening" "$guid"
+memcheck "closed loop, both FMUs" "$work/closed_loop" "$lib_dir/libtethered_uav_fmu.so" "$guid" \
+  "$lib_dir/libtether_controller.so" "$(guid_of "$controller_md")" 0.01 100 0.2 \
+  "$(vrs_in "$md" rotor_speed_1 rotor_speed_2 rotor_speed_3 rotor_speed_4 uav_y top_tension gust_start)" \
+  "$(vrs_in "$controller_md" uav_height top_tension height_setpoint rotor_speed_1 rotor_speed_2 rotor_speed_3 rotor_speed_4)"
 memcheck "rust harness" "$harness" --exact memcheck_workload --test-threads=1

@@ -222,3 +222,89 @@ fn the_model_description_scan_reads_attributes_not_lookalikes() {
         .unwrap_err()
         .contains("CoSimulation"));
 }
+
+/// The value references a C master needs, comma-separated, from a model description.
+fn vr_list(description: &ModelDescription, names: &[&str]) -> String {
+    names
+        .iter()
+        .map(|n| {
+            description
+                .vr(n)
+                .expect("a variable of the table")
+                .to_string()
+        })
+        .collect::<Vec<_>>()
+        .join(",")
+}
+
+/// `tests/c/closed_loop.c`, a C master that loads both shared libraries with dlopen (they export
+/// the same names) and runs the same algorithm, gives the Rust master's run bit for bit: uav_y,
+/// top_tension (after the exchange) and rotor_speed_1 at every communication point.
+#[test]
+fn a_c_master_with_dlopen_gives_the_same_run_bit_for_bit() {
+    let exe = common::compile_c("closed_loop.c", &["-ldl"]);
+    let (u, c) = (uav(), controller());
+    let uav_vrs = vr_list(
+        &u.description,
+        &[
+            "rotor_speed_1",
+            "rotor_speed_2",
+            "rotor_speed_3",
+            "rotor_speed_4",
+            "uav_y",
+            "top_tension",
+            "gust_start",
+        ],
+    );
+    let controller_vrs = vr_list(
+        &c.description,
+        &[
+            "uav_height",
+            "top_tension",
+            "height_setpoint",
+            "rotor_speed_1",
+            "rotor_speed_2",
+            "rotor_speed_3",
+            "rotor_speed_4",
+        ],
+    );
+    let steps = SCENARIO.steps().unwrap();
+    let output = std::process::Command::new(&exe)
+        .arg(common::library_path())
+        .arg(&u.description.guid)
+        .arg(controller_library())
+        .arg(&c.description.guid)
+        .args([
+            format!("{}", SCENARIO.step),
+            steps.to_string(),
+            format!("{}", SCENARIO.gust_start),
+            uav_vrs,
+            controller_vrs,
+        ])
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(output.status.success(), "{stderr}");
+    let rows: Vec<[f64; 4]> = String::from_utf8_lossy(&output.stdout)
+        .lines()
+        .map(|l| {
+            let v: Vec<f64> = l.split(' ').map(|x| x.parse().unwrap()).collect();
+            [v[0], v[1], v[2], v[3]]
+        })
+        .collect();
+    let (closed, _) = runs();
+    assert_eq!(rows.len(), closed.rows.len());
+    for (c_row, rust) in rows.iter().zip(&closed.rows) {
+        let expected = [
+            rust.time,
+            rust.uav_y,
+            rust.top_tension,
+            rust.rotor_speeds[0],
+        ];
+        assert_eq!(
+            c_row.map(f64::to_bits),
+            expected.map(f64::to_bits),
+            "C {c_row:?} vs Rust {expected:?}"
+        );
+    }
+}

@@ -200,6 +200,7 @@ fn c_callers_and_rust_harness_are_clean_under_valgrind_memcheck() {
     assert!(
         text.contains("memcheck clean: simulate_default")
             && text.contains("memcheck clean: hardening")
+            && text.contains("memcheck clean: closed loop, both FMUs")
             && text.contains("memcheck clean: rust harness"),
         "{text}"
     );

@@ -25,9 +25,18 @@ pub mod uav;
 /// Compiles `tests/c/<source>` with the system C compiler (`$CC`, default `cc`) against the shared
 /// library and the generated header; returns the program and the directory of the library it loads.
 pub fn compile_c_caller(source: &str) -> (PathBuf, PathBuf) {
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let lib = library_path();
     let lib_dir = lib.parent().unwrap().to_path_buf();
+    let rpath = format!("-Wl,-rpath,{}", lib_dir.display());
+    let link_dir = format!("-L{}", lib_dir.display());
+    let exe = compile_c(source, &[&link_dir, &rpath, "-ltethered_uav_fmu", "-lm"]);
+    (exe, lib_dir)
+}
+
+/// Compiles `tests/c/<source>` with the system C compiler (`$CC`, default `cc`), strict C99,
+/// against the generated header, with the extra linker arguments `link`; returns the program.
+pub fn compile_c(source: &str, link: &[&str]) -> PathBuf {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let name = source.trim_end_matches(".c");
     let exe = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
     let cc = std::env::var("CC").unwrap_or_else(|_| "cc".into());
@@ -35,9 +44,8 @@ pub fn compile_c_caller(source: &str) -> (PathBuf, PathBuf) {
         .args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic"])
         .arg(root.join("tests/c").join(source))
         .arg(format!("-I{}", root.join("include").display()))
-        .arg(format!("-L{}", lib_dir.display()))
-        .arg(format!("-Wl,-rpath,{}", lib_dir.display()))
-        .args(["-ltethered_uav_fmu", "-lm", "-o"])
+        .args(link)
+        .arg("-o")
         .arg(&exe)
         .output()
         .expect("the system C compiler runs");
@@ -46,7 +54,7 @@ pub fn compile_c_caller(source: &str) -> (PathBuf, PathBuf) {
         "{cc} failed:\n{}",
         String::from_utf8_lossy(&output.stderr)
     );
-    (exe, lib_dir)
+    exe
 }
 
 /// Runs the ignored test `name` of the current test binary in a child process with the given
