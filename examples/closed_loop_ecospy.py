@@ -48,7 +48,7 @@ def _preload_tbb() -> None:
 
 def run_ecospy(uav_fmu: str | Path = UAV_FMU, controller_fmu: str | Path = CONTROLLER_FMU,
                h: float = STEP, stop: float = STOP, gust_start: float = GUST_START,
-               log_level: str = "warn", parameters: dict[str, float] | None = None) -> dict[str, np.ndarray]:
+               log_level: str = "warn", parameters: dict[str, float | int | bool] | None = None) -> dict[str, np.ndarray]:
     """The scenario in Ecos; returns the columns of closed_loop_case.COLUMNS on t_k = k·h.
     `parameters` adds start values to the scenario's, by Ecos name ("uav::NAME", "ctrl::NAME";
     ints for enumerations)."""
@@ -105,15 +105,33 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--gust-start", type=float, default=GUST_START)
     p.add_argument("--log-level", default="warn", help="Ecos log level (debug shows FMU messages)")
     p.add_argument("--set", action="append", default=[], metavar="INSTANCE::NAME=VALUE",
-                   help="extra start value, e.g. --set ctrl::height_rate_gain=30 (a float)")
+                   help="extra start value, e.g. --set ctrl::height_rate_gain=30 (typed from the model "
+                   "descriptions; Ecos cannot set Enumeration variables)")
     p.add_argument("--out", required=True, help="CSV file to write")
     a = p.parse_args(argv)
-    extra = {}
+    from fmpy import read_model_description
+
+    kinds = {instance: {v.name: v.type for v in read_model_description(path).modelVariables}
+             for instance, path in (("uav", a.uav), ("ctrl", a.controller))}
+    extra: dict[str, float | int | bool] = {}
     for pair in a.set:
         name, sep, text = pair.partition("=")
-        if not sep or "::" not in name:
-            p.error(f"--set {pair}: expected INSTANCE::NAME=VALUE")
-        extra[name] = float(text)
+        instance, _, variable = name.partition("::")
+        kind = kinds.get(instance, {}).get(variable)
+        if not sep or kind is None:
+            p.error(f"--set {pair}: expected INSTANCE::NAME=VALUE with INSTANCE uav or ctrl and NAME "
+                    "one of its variables")
+        if kind == "Enumeration":
+            # Measured with ecospy 0.7.2: Ecos registers no Enumeration variable, logs a warning
+            # ("No variable named ... of type int") and goes on with the start value.
+            p.error(f"--set {pair}: Ecos cannot set Enumeration variables (it ignores them with a "
+                    "warning); use examples/closed_loop_fmpy.py or the Rust master for this setting")
+        # Ecos picks the setter from the Python type: int for Integer variables.
+        try:
+            extra[name] = (int(text) if kind == "Integer"
+                           else text.lower() in ("1", "true") if kind == "Boolean" else float(text))
+        except ValueError:
+            p.error(f"--set {pair}: {text!r} is not a valid {kind} value")
     t0 = _time.perf_counter()
     result = run_ecospy(a.uav, a.controller, a.step, a.stop, a.gust_start, a.log_level, extra)
     write_csv(a.out, result)
