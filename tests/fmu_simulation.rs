@@ -214,6 +214,39 @@ fn galerkin_with_table_1_rotor_speeds_is_refused_with_advice() {
     assert_eq!(inst.get_boolean(&[vr("static_physical")]), (OK, vec![0]));
 }
 
+/// A lumped cable too stiff for its solver step (9 m in 20 segments at the default 0.0025 s) is
+/// refused at initialization with the parameter, its value and the largest stable step; that step
+/// then runs.
+#[test]
+fn an_unstable_lumped_solver_step_is_refused_with_the_largest_stable_step() {
+    let fmu = uav_fmu();
+    let inst = Instance::new(&fmu, "stiff", guid());
+    assert_eq!(inst.set_real(&[vr("cable_length")], &[9.0]), OK);
+    assert_eq!(inst.enter_init(), OK);
+    assert_eq!(inst.exit_init(), ERROR);
+    let log = inst.take_log();
+    let message = log
+        .iter()
+        .map(|r| r.message.as_str())
+        .find(|m| m.contains("solver_step = 0.0025"))
+        .unwrap_or_else(|| panic!("no solver_step message: {log:?}"));
+    assert!(message.contains("lumped_segments = 20"), "{message}");
+    // "<= 1.234e-3 for ...": the largest stable step, parsed from the message, works.
+    let limit: f64 = message
+        .split("<= ")
+        .nth(1)
+        .and_then(|rest| rest.split(' ').next())
+        .and_then(|x| x.parse().ok())
+        .unwrap_or_else(|| panic!("no limit in {message}"));
+    assert!(limit > 1e-5 && limit < 0.0025, "{limit}");
+    assert_eq!(inst.reset(), OK);
+    assert_eq!(inst.set_real(&[vr("cable_length")], &[9.0]), OK);
+    assert_eq!(inst.set_real(&[vr("solver_step")], &[0.95 * limit]), OK);
+    assert_eq!(inst.enter_init(), OK);
+    assert_eq!(inst.exit_init(), OK, "{:?}", inst.take_log());
+    assert_eq!(inst.do_step(0.0, 1.0), OK, "{:?}", inst.take_log());
+}
+
 fn bits_text(rows: &[Vec<f64>]) -> String {
     rows.iter()
         .map(|r| {
