@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TetherController" guid="{db224563-9a96-8ab6-8e37-1e7417bb1899}" description="Sampled PI height or top-tension controller with rate damping and anti-windup for the tethered UAV: four rotor speeds" version="0.1.0" generationTool="tethered-uav-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TetherController" guid="{c3ee0c53-23f8-bd28-0a05-012617d94353}" description="Sampled PI height or top-tension controller with rate damping and anti-windup for the tethered UAV: four rotor speeds" version="0.1.0" generationTool="tethered-uav-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TetherController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -116,15 +116,15 @@
     </ScalarVariable>
     <!-- index 17 -->
     <ScalarVariable name="tension_proportional_gain" valueReference="205" description="Rotor speed per newton of tension error [K_p]" causality="parameter" variability="tunable">
-      <Real unit="rad/(s.N)" min="0.0" max="1000000000.0" start="2.0"/>
+      <Real unit="rad/(s.N)" min="0.0" max="1000000000.0" start="5.0"/>
     </ScalarVariable>
     <!-- index 18 -->
     <ScalarVariable name="tension_integral_gain" valueReference="206" description="Rotor speed per newton-second of integrated tension error [K_i]" causality="parameter" variability="tunable">
-      <Real unit="rad/(s2.N)" min="0.0" max="1000000000.0" start="0.5"/>
+      <Real unit="rad/(s2.N)" min="0.0" max="1000000000.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 19 -->
     <ScalarVariable name="tension_rate_gain" valueReference="207" description="Rotor speed per N/s of measured tension rate, subtracted [K_d]" causality="parameter" variability="tunable">
-      <Real unit="rad/N" min="0.0" max="1000000000.0" start="0.0"/>
+      <Real unit="rad/N" min="0.0" max="1000000000.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 20 -->
     <ScalarVariable name="hover_rotor_speed" valueReference="208" description="Feed-forward rotor speed: the command at zero error and integral [Omega_hover]" causality="parameter" variability="fixed">

@@ -64,8 +64,9 @@ pub struct Settings {
 }
 
 impl Default for Settings {
-    /// Gains tuned on the Table 1 base case (lumped tether, 5 m/s wind, the paper's 6 m/s, 6 s
-    /// gust) at `T_s` = 0.01 s; see `docs/closed-loop.md`.
+    /// Height gains tuned on the Table 1 base case (lumped tether, 5 m/s wind, the paper's 6 m/s,
+    /// 6 s gust) at `T_s` = 0.01 s; tension gains the best of a coarse scan on the same case, which
+    /// cut the peak tension but leave the swing lightly damped; see `docs/closed-loop.md`.
     fn default() -> Self {
         Settings {
             controlled: ControlledVariable::Height,
@@ -75,9 +76,9 @@ impl Default for Settings {
                 rate: 60.0,
             },
             tension_gains: Gains {
-                proportional: 2.0,
-                integral: 0.5,
-                rate: 0.0,
+                proportional: 5.0,
+                integral: 2.0,
+                rate: 1.0,
             },
             hover_rotor_speed: 482.0,
             rotor_speed_min: 100.0,
@@ -386,7 +387,7 @@ mod tests {
         };
         let mut c = Controller::new(settings, 0.0);
         c.advance(0.01, &at(0.0));
-        let u = 482.0 + 2.0 * 2.0; // 2 N below the tension setpoint
+        let u = 482.0 + 5.0 * 2.0; // 2 N below the tension setpoint (no rate at the first sample)
         assert_eq!(c.output.rotor_speeds, [u - 10.0, u, u + 10.0, 1000.0]);
         assert!(c.output.saturated, "rotor 4 is clamped at rotor_speed_max");
     }
