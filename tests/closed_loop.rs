@@ -28,7 +28,7 @@ mod common;
 #[path = "../examples/closed_loop/coupling.rs"]
 mod coupling;
 
-use coupling::{ModelDescription, Participant, Run, Scenario};
+use coupling::{Hold, ModelDescription, Participant, Run, Scenario};
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
@@ -41,6 +41,7 @@ const SCENARIO: Scenario = Scenario {
     stop: 60.0,
     step: 0.01,
     gust_start: 5.0,
+    hold: Hold::Height,
 };
 
 fn root() -> PathBuf {
@@ -307,4 +308,39 @@ fn a_c_master_with_dlopen_gives_the_same_run_bit_for_bit() {
             "C {c_row:?} vs Rust {expected:?}"
         );
     }
+}
+
+/// Tension mode (`controlled_variable = tension`, the default tension gains, the setpoint the
+/// initial top tension) on the same gust: the peak tension is well below the open loop's
+/// (measured with the Python replica: 26.3 N against 45.5 N), and the tension error after 30 s is
+/// smaller (1.4 N against 5.5 N). The height is not held (docs/closed-loop.md).
+#[test]
+fn tension_mode_cuts_the_peak_tension() {
+    let (u, c) = (uav(), controller());
+    let scenario = Scenario {
+        hold: Hold::Tension,
+        ..SCENARIO
+    };
+    let tension = coupling::run(&u, Some((&c, &[])), &scenario).expect("tension mode runs");
+    let (_, open) = runs();
+    let setpoint = open.rows[0].top_tension;
+    assert_eq!(tension.rows[0].top_tension, setpoint, "same equilibrium");
+    let peak = |run: &Run| run.rows.iter().map(|r| r.top_tension).fold(0.0, f64::max);
+    let error_after = |run: &Run| {
+        run.rows
+            .iter()
+            .filter(|r| r.time >= SETTLED_FROM)
+            .map(|r| (r.top_tension - setpoint).abs())
+            .fold(0.0, f64::max)
+    };
+    let (closed_peak, open_peak) = (peak(&tension), peak(open));
+    assert!(
+        closed_peak < 0.7 * open_peak,
+        "peak tension {closed_peak} N against {open_peak} N open loop"
+    );
+    let (closed_error, open_error) = (error_after(&tension), error_after(open));
+    assert!(
+        closed_error < 0.5 * open_error,
+        "tension error after {SETTLED_FROM} s: {closed_error} N against {open_error} N open loop"
+    );
 }

@@ -8,14 +8,15 @@
 //! `C.rotor_speed_i -> UAV.rotor_speed_i` (i = 1..4).
 //!
 //! Initialization (as the Ecos engine does it):
-//! 1. instantiate both; set the controller parameters given by the caller;
+//! 1. instantiate both; set the controller parameters given by the caller and its
+//!    `controlled_variable` ([`Hold`]);
 //! 2. `fmi2SetupExperiment(start, stop)` on both, `fmi2EnterInitializationMode` on both;
 //! 3. set `UAV.gust_start`;
 //! 4. still in initialization mode, two rounds of exchange: read `C.rotor_speed_1..4` and set them
 //!    as `UAV.rotor_speed_1..4`; then read `UAV.uav_y` and `UAV.top_tension` and set them as
 //!    `C.uav_height` and `C.top_tension`;
-//! 5. set `C.height_setpoint` to the `UAV.uav_y` read in step 4 (the static equilibrium height:
-//!    the scenario holds the initial height);
+//! 5. set `C.height_setpoint` and `C.tension_setpoint` to the `UAV.uav_y` and `UAV.top_tension`
+//!    read in step 4 (the static equilibrium: the scenario holds the initial height, or tension);
 //! 6. `fmi2ExitInitializationMode` on both.
 //!
 //! Stepping: fixed communication step `h`, Jacobi. For `k = 0, 1, …, n−1` with
@@ -134,6 +135,15 @@ pub struct Participant {
     pub resource_location: String,
 }
 
+/// What the controller holds, at the value the UAV starts with.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Hold {
+    /// `controlled_variable = height`, `height_setpoint` = the UAV's initial `uav_y`.
+    Height,
+    /// `controlled_variable = tension`, `tension_setpoint` = the UAV's initial `top_tension`.
+    Tension,
+}
+
 /// The experiment.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Scenario {
@@ -145,6 +155,8 @@ pub struct Scenario {
     pub step: f64,
     /// The UAV's `gust_start` (s).
     pub gust_start: f64,
+    /// What the controller holds (ignored in open loop).
+    pub hold: Hold,
 }
 
 impl Scenario {
@@ -317,6 +329,8 @@ struct UavVrs {
 struct ControllerVrs {
     measurements: [u32; 2], // uav_height, top_tension
     height_setpoint: u32,
+    tension_setpoint: u32,
+    controlled_variable: u32,
     outputs: [u32; 6], // rotor_speed_1..4, height_error, integral_action
     saturated: u32,
 }
@@ -360,6 +374,8 @@ pub fn run(
             let vrs = ControllerVrs {
                 measurements: try_vrs(d, ["uav_height", "top_tension"])?,
                 height_setpoint: d.vr("height_setpoint")?,
+                tension_setpoint: d.vr("tension_setpoint")?,
+                controlled_variable: d.vr("controlled_variable")?,
                 outputs: try_vrs(
                     d,
                     [
@@ -377,6 +393,16 @@ pub fn run(
             for (name, value) in parameters {
                 c.set(&[d.vr(name)?], &[*value], &format!("fmi2SetReal({name})"))?;
             }
+            // The enumeration ControlledVariable: 1 = height, 2 = tension.
+            let controlled = match scenario.hold {
+                Hold::Height => 1,
+                Hold::Tension => 2,
+            };
+            c.check(
+                c.instance
+                    .set_integer(&[vrs.controlled_variable], &[controlled]),
+                "fmi2SetInteger(controlled_variable)",
+            )?;
             Some((c, vrs))
         }
     };
@@ -406,9 +432,9 @@ pub fn run(
     if let Some((c, cv)) = &c {
         c.set(&cv.measurements, &[y[0], y[2]], "fmi2SetReal(measurements)")?;
         c.set(
-            &[cv.height_setpoint],
-            &[setpoint],
-            "fmi2SetReal(height_setpoint)",
+            &[cv.height_setpoint, cv.tension_setpoint],
+            &[setpoint, y[2]],
+            "fmi2SetReal(setpoints)",
         )?;
     }
     for f in all() {

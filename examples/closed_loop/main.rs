@@ -22,7 +22,7 @@
 mod coupling;
 
 use clap::Parser;
-use coupling::{ModelDescription, Participant, Run, Scenario};
+use coupling::{Hold, ModelDescription, Participant, Run, Scenario};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -44,12 +44,22 @@ struct Args {
     /// The UAV's gust_start (s).
     #[arg(long, default_value_t = 5.0)]
     gust_start: f64,
+    /// What the controller holds at its initial value: the UAV's height or its top tension.
+    #[arg(long, value_enum, default_value_t = HoldArg::Height)]
+    hold: HoldArg,
     /// The UAV alone, rotor speeds at their start values.
     #[arg(long)]
     open_loop: bool,
     /// The CSV file to write.
     #[arg(long)]
     out: PathBuf,
+}
+
+/// `--hold`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum HoldArg {
+    Height,
+    Tension,
 }
 
 /// An unpacked FMU: the participant and the directory it lives in (removed on drop).
@@ -88,7 +98,7 @@ fn summary(run: &Run) -> String {
     let (max, at) = run.max_abs_error();
     let last = run.rows.last().expect("at least one row");
     format!(
-        "setpoint: {} m\nmax |height error|: {max} m at {at} s\n|error| < 0.25 m from: {}\n\
+        "initial height (the height setpoint): {} m\nmax |height error|: {max} m at {at} s\n|error| < 0.25 m from: {}\n\
          |error| < 1 m from: {}\nfinal error: {} m at {} s",
         run.setpoint,
         format_time(run.settled_below(0.25)),
@@ -104,6 +114,10 @@ fn main_result(args: Args) -> Result<String, String> {
         stop: args.stop,
         step: args.step,
         gust_start: args.gust_start,
+        hold: match args.hold {
+            HoldArg::Height => Hold::Height,
+            HoldArg::Tension => Hold::Tension,
+        },
     };
     let (uav, _uav_dir) = unpack(&args.uav)?;
     let run = if args.open_loop {
