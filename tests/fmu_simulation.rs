@@ -182,6 +182,25 @@ fn numerical_failure_discards_the_step_and_keeps_the_last_good_state() {
     assert_eq!(inst.setup(0.0, None), OK);
 }
 
+/// The excursion of [`diverging_case`] is over by 20 s (the cable strain is back inside the
+/// Galerkin bound), yet one step from 0 to 20 s is discarded as the short steps are: the validity
+/// domain is checked along the way, not only at the communication point.
+#[test]
+fn an_excursion_out_of_the_validity_domain_is_caught_inside_a_long_step() {
+    let case = diverging_case();
+    let fmu = uav_fmu();
+    let inst = case.initialized(&fmu, "long step", 0.0, None);
+    assert_eq!(inst.do_step(0.0, 20.0), DISCARD, "{:?}", inst.take_log());
+    assert!(inst.logged("strain"), "{:?}", inst.take_log());
+    // Steps of 1 s are discarded at the first one that crosses the excursion, not later.
+    let inst = case.initialized(&fmu, "short steps", 0.0, None);
+    let mut t = 0.0;
+    while inst.do_step(t, 1.0) == OK {
+        t += 1.0;
+    }
+    assert!((5.0..8.0).contains(&t), "discarded at the step from {t} s");
+}
+
 #[test]
 fn galerkin_with_table_1_rotor_speeds_is_refused_with_advice() {
     let galerkin = Parameters {

@@ -2,6 +2,12 @@
 
 use super::system::{Inputs, ModelError, Outputs, TetherSystem};
 
+/// The longest stretch of simulated time (s) [`Simulation::advance`] integrates without checking
+/// the model's validity domain ([`TetherSystem::check_state`]): a state that leaves the domain for
+/// longer than this is caught even inside one long communication step. The check only reads the
+/// state, so results that stay inside the domain are unchanged to the bit.
+pub const VALIDITY_CHECK_INTERVAL: f64 = 0.05;
+
 /// Inputs over a communication step: u(t) = value + rate · (t − t0) (FMI input interpolation, order 1).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct InputSignal {
@@ -130,8 +136,9 @@ impl<S: TetherSystem> Simulation<S> {
     }
 
     /// Integrates to `t_end` with steps of `solver_step`, the last one shortened so the time lands on
-    /// `t_end` exactly. On a non-finite state or one outside the model's validity domain, the state
-    /// and time of the call's start are restored and the error returned.
+    /// `t_end` exactly. On a non-finite state or one outside the model's validity domain (checked at
+    /// `t_end` and at least every [`VALIDITY_CHECK_INTERVAL`] on the way), the state and time of the
+    /// call's start are restored and the error returned.
     pub fn advance(&mut self, t_end: f64, inputs: &InputSignal) -> Result<(), ModelError> {
         let dt = self.system.parameters().solver_step;
         if t_end.is_nan() || t_end < self.time || !t_end.is_finite() {
@@ -142,6 +149,7 @@ impl<S: TetherSystem> Simulation<S> {
         }
         let start = self.time;
         self.saved.copy_from_slice(&self.state);
+        let check_every = ((VALIDITY_CHECK_INTERVAL / dt).floor() as u64).max(1);
         let mut steps: u64 = 0;
         loop {
             let remaining = t_end - self.time;
@@ -165,6 +173,15 @@ impl<S: TetherSystem> Simulation<S> {
                 let err = ModelError::NonFinite { time: self.time };
                 self.restore(start);
                 return Err(err);
+            }
+            // The validity domain is checked along the way too, at least every
+            // VALIDITY_CHECK_INTERVAL of simulated time, so that an excursion out of it is caught
+            // whatever the communication step (not only when it lasts until t_end).
+            if steps % check_every == 0 && self.time < t_end {
+                if let Err(e) = self.system.check_state(self.time, &self.state) {
+                    self.restore(start);
+                    return Err(e);
+                }
             }
         }
         self.time = t_end;

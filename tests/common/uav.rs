@@ -85,9 +85,9 @@ pub fn runnable_cases() -> Vec<Case> {
 
 /// A legal configuration whose integration leaves the model's validity domain: the Galerkin model
 /// at 555 rad/s in a 95 m/s headwind gust (gust_amplitude = -100 m/s over 20 s). Its cable strain
-/// passes the Galerkin bound of 0.2 from about 5.5 s on: a step from 0 to [`DIVERGING_STEP`] ends
-/// with a strain of 0.38 and is discarded. (The bound is checked at communication points, and the
-/// excursion is transient: a step to 20 s or beyond ends back inside it.) (A
+/// passes the Galerkin bound of 0.2 from about 5.5 s on (0.38 at 8 s), so a step from 0 to
+/// [`DIVERGING_STEP`] is discarded. The excursion is transient, but the bound is checked along the
+/// way (`model::VALIDITY_CHECK_INTERVAL`), so a longer step is discarded too. (A
 /// solver step beyond RK4's stability limit, the old way to provoke this, is now refused at
 /// initialization by both tether models.)
 pub fn diverging_case() -> Case {

@@ -612,8 +612,9 @@ impl TetherSystem for GalerkinSystem {
                     time: t,
                     reason: format!(
                         "the cable strain {eps:.3e} at s = {:.2} m exceeds the Galerkin model's \
-                         bound {STRAIN_LIMIT} (the integration has diverged: reduce solver_step \
-                         or use tether_model = lumped)",
+                         bound {STRAIN_LIMIT}: the integration has diverged or the loads are beyond \
+                         what the small-vibration model covers (reduce solver_step or the loads, or \
+                         use tether_model = lumped)",
                         quad.s[i]
                     ),
                 });
