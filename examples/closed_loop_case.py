@@ -40,6 +40,15 @@ ROTORS = [f"rotor_speed_{i}" for i in range(1, 5)]
 COLUMNS = ["time", "uav_y", "top_tension", "rotor_speed_1", "height_error"]
 
 
+def add_scenario_arguments(parser) -> None:
+    """The command-line options every closed-loop script shares: the two FMUs and the scenario."""
+    parser.add_argument("--uav", default=str(UAV_FMU))
+    parser.add_argument("--controller", default=str(CONTROLLER_FMU))
+    parser.add_argument("--step", type=float, default=STEP)
+    parser.add_argument("--stop", type=float, default=STOP)
+    parser.add_argument("--gust-start", type=float, default=GUST_START)
+
+
 def n_steps(step: float, stop: float) -> int:
     n = int(round(stop / step))
     if abs(n * step - stop) > 1e-9 * max(1.0, stop):

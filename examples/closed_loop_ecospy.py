@@ -23,6 +23,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from closed_loop_case import (  # noqa: E402
+    add_scenario_arguments,
     CONTROLLER_FMU,
     GUST_START,
     ROTORS,
@@ -98,11 +99,7 @@ def run_ecospy(uav_fmu: str | Path = UAV_FMU, controller_fmu: str | Path = CONTR
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--uav", default=str(UAV_FMU))
-    p.add_argument("--controller", default=str(CONTROLLER_FMU))
-    p.add_argument("--step", type=float, default=STEP)
-    p.add_argument("--stop", type=float, default=STOP)
-    p.add_argument("--gust-start", type=float, default=GUST_START)
+    add_scenario_arguments(p)
     p.add_argument("--log-level", default="warn", help="Ecos log level (debug shows FMU messages)")
     p.add_argument("--set", action="append", default=[], metavar="INSTANCE::NAME=VALUE",
                    help="extra start value, e.g. --set ctrl::height_rate_gain=30 (typed from the model "

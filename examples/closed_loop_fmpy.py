@@ -27,6 +27,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from closed_loop_case import (  # noqa: E402
+    add_scenario_arguments,
     CONTROLLER_FMU,
     GUST_START,
     ROTORS,
@@ -192,11 +193,7 @@ def run_fmpy(uav_fmu: str | Path = UAV_FMU, controller_fmu: str | Path = CONTROL
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--uav", default=str(UAV_FMU))
-    p.add_argument("--controller", default=str(CONTROLLER_FMU))
-    p.add_argument("--step", type=float, default=STEP)
-    p.add_argument("--stop", type=float, default=STOP)
-    p.add_argument("--gust-start", type=float, default=GUST_START)
+    add_scenario_arguments(p)
     p.add_argument("--open-loop", action="store_true", help="rotor speeds held at the hover speed")
     p.add_argument("--out", required=True, help="CSV file to write")
     a = p.parse_args(argv)

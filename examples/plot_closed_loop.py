@@ -20,7 +20,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from closed_loop_case import CONTROLLER_FMU, GUST_START, REPO, STEP, STOP, UAV_FMU, read_csv  # noqa: E402
+from closed_loop_case import REPO, add_scenario_arguments, read_csv  # noqa: E402
 from closed_loop_fmpy import run_fmpy  # noqa: E402
 
 
@@ -33,11 +33,7 @@ def gust_duration(uav_fmu: str | Path) -> float:
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--uav", default=str(UAV_FMU))
-    p.add_argument("--controller", default=str(CONTROLLER_FMU))
-    p.add_argument("--step", type=float, default=STEP)
-    p.add_argument("--stop", type=float, default=STOP)
-    p.add_argument("--gust-start", type=float, default=GUST_START)
+    add_scenario_arguments(p)
     p.add_argument("--closed-csv", default=None, help="closed-loop result CSV (default: run fmpy)")
     p.add_argument("--out", default=str(REPO / "out" / "closed_loop.png"))
     a = p.parse_args(argv)

@@ -8,8 +8,8 @@
 //! so the tests and tools of this crate reach them in one place.
 
 pub use fmi2_shell::{
-    access, boundary, fmu_state, instance, logging, model_description, model_interface, resource,
-    serialization, state_machine, types, units, variables,
+    access, boundary, documentation, fmu_state, instance, logging, model_description,
+    model_interface, resource, serialization, state_machine, types, units, variables,
 };
 pub use fmi2_shell::{FmuModel, ModelInfo, StepFailure};
 

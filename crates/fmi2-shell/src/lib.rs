@@ -13,7 +13,7 @@
 //!   instance; [`serialization`] the portable state format; [`resource`] the resource URI;
 //! - [`boundary`]: the single entry helper (panic boundary, null checks, state check) that every
 //!   exported function goes through;
-//! - [`package`]: writing the `.fmu` archive; [`header`] (feature `header`, for build scripts):
+//! - [`package`]: writing the `.fmu` archive; [`documentation`] its HTML page; [`header`] (feature `header`, for build scripts):
 //!   the cbindgen C header of the exports.
 //!
 //! The crate exports no C symbol itself. The 34 `#[no_mangle]` functions are templates in
@@ -27,6 +27,7 @@
 
 pub mod access;
 pub mod boundary;
+pub mod documentation;
 pub mod export_support;
 pub mod fmu_state;
 #[cfg(feature = "header")]

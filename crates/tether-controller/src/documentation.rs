@@ -3,21 +3,15 @@
 
 use crate::fmu::INFO;
 use crate::variables::variable_table;
-use fmi2_shell::model_description::xml_escape;
-use fmi2_shell::variables::html_table_rows;
+use fmi2_shell::documentation::documentation_page;
 
-/// The complete HTML page.
+/// The complete HTML page (the shell's layout).
 pub fn documentation_html() -> String {
-    format!(
-        r#"<!DOCTYPE html>
-<html lang="en">
-<head><meta charset="utf-8"><title>{name} FMU</title>
-<style>body{{font-family:sans-serif;max-width:70em;margin:auto}}table{{border-collapse:collapse}}td,th{{border:1px solid #ccc;padding:2px 6px;font-size:90%}}</style>
-</head>
-<body>
-<h1>{name} &mdash; FMI 2.0 Co-Simulation FMU, version {version}</h1>
-<p>{description}.</p>
-<h2>The law</h2>
+    documentation_page(&INFO, SECTIONS, variable_table())
+}
+
+/// The model's own sections of the page.
+const SECTIONS: &str = r#"<h2>The law</h2>
 <p>At each sample <i>t<sub>k</sub></i> = start + <i>k</i>&middot;<code>sample_period</code> the
 controller reads the held measurement <i>y<sub>k</sub></i> (<code>uav_height</code>, or
 <code>top_tension</code> when <code>controlled_variable = tension</code>) and its setpoint, and computes
@@ -37,16 +31,4 @@ same values and the coupled result does not depend on the master's ordering.</p>
 <code>TetheredUAV.rotor_speed_1..4</code>; use a communication step equal to
 <code>sample_period</code> (a shorter step holds the command, a longer one samples a held input
 several times).</p>
-<h2>Variables</h2>
-<table>
-<tr><th>name</th><th>value reference</th><th>causality</th><th>variability</th><th>type</th><th>unit</th><th>start</th><th>range</th><th>description</th></tr>
-{rows}</table>
-</body>
-</html>
-"#,
-        name = INFO.model_name,
-        version = INFO.version,
-        description = xml_escape(INFO.description),
-        rows = html_table_rows(variable_table()),
-    )
-}
+"#;

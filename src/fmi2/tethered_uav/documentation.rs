@@ -3,22 +3,15 @@
 
 use super::variables::variable_table;
 use super::INFO;
-use crate::fmi2::model_description::xml_escape;
-use crate::fmi2::variables::html_table_rows;
+use crate::fmi2::documentation::documentation_page;
 
-/// The complete HTML page.
+/// The complete HTML page (the shell's layout).
 pub fn documentation_html() -> String {
-    let rows = html_table_rows(variable_table());
-    format!(
-        r#"<!DOCTYPE html>
-<html lang="en">
-<head><meta charset="utf-8"><title>{name} FMU</title>
-<style>body{{font-family:sans-serif;max-width:70em;margin:auto}}table{{border-collapse:collapse}}td,th{{border:1px solid #ccc;padding:2px 6px;font-size:90%}}</style>
-</head>
-<body>
-<h1>{name} &mdash; FMI 2.0 Co-Simulation FMU, version {version}</h1>
-<p>{description}.</p>
-<h2>The model</h2>
+    documentation_page(&INFO, SECTIONS, variable_table())
+}
+
+/// The model's own sections of the page.
+const SECTIONS: &str = r#"<h2>The model</h2>
 <p>A quadrotor UAV tethered to a ground anchor by an elastic cable, in a horizontal wind
 <code>wind_speed</code> plus a built-in 1&minus;cos gust of amplitude <code>gust_amplitude</code> and
 period <code>gust_period</code> starting at <code>gust_start</code> (eq 26 of <i>Vibration Response
@@ -50,15 +43,4 @@ lumped model, or rotor speeds of about 550 rad/s and more).</li>
 tunable. Values outside the ranges below are refused with <code>fmi2Error</code>.</li>
 <li>Co-Simulation only; Linux x86-64 binary.</li>
 </ul>
-<h2>Variables</h2>
-<table>
-<tr><th>name</th><th>value reference</th><th>causality</th><th>variability</th><th>type</th><th>unit</th><th>start</th><th>range</th><th>description</th></tr>
-{rows}</table>
-</body>
-</html>
-"#,
-        name = INFO.model_name,
-        version = INFO.version,
-        description = xml_escape(INFO.description),
-    )
-}
+"#;
