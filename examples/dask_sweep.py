@@ -13,7 +13,7 @@ against rustfft) and the ``status`` text of a failed run (the FMU reports its ow
     python examples/dask_sweep.py --param cable_length=100:280:10 --model galerkin \\
         --set allow_unphysical_statics=1 --out sweep.csv
 
-The metrics repeat ``src/bin/tuav/metrics.rs`` and ``spectrum.rs``: min, max, mean, range and the
+The metrics repeat ``crates/tuav/src/metrics.rs`` and ``spectrum.rs``: min, max, mean, range and the
 dominant frequency (Hann window, one-sided amplitude spectrum, parabolic peak refinement) of the
 outputs sampled every ``--output-step`` seconds from t = 0 to ``--t-end``, and the static state
 ``static_*`` the FMU reports as calculated parameters. Values are given as numbers (enumerations
@@ -30,7 +30,7 @@ from pathlib import Path
 
 import numpy as np
 
-#: The FMU's outputs, in the order of ``tethered_uav_fmu::model::output_array``.
+#: The FMU's outputs, in the order of ``tether_model::output_array``.
 OUTPUTS = [
     "top_tension", "bottom_tension", "uav_tangential_displacement", "uav_normal_displacement",
     "uav_x", "uav_y", "uav_vx", "uav_vy", "lift", "uav_drag", "total_wind_speed",
@@ -42,7 +42,7 @@ STATICS = [
     "static_uav_x", "static_uav_y", "static_lowest_height", "static_lowest_s",
     "static_on_ground_length", "static_physical",
 ]
-#: ``tuav sweep``'s default metric columns (src/bin/tuav/metrics.rs, DEFAULT_METRICS).
+#: ``tuav sweep``'s default metric columns (crates/tuav/src/metrics.rs, DEFAULT_METRICS).
 DEFAULT_METRICS = [
     "static_top_tension", "static_bottom_tension", "static_uav_x", "static_uav_y",
     "static_lowest_height", "static_physical",
@@ -52,7 +52,7 @@ DEFAULT_METRICS = [
     "uav_x_min", "uav_x_max", "uav_y_min", "uav_y_max",
     "top_tension_freq", "uav_tangential_displacement_freq", "uav_normal_displacement_freq",
 ]
-#: The presets of ``tethered_uav_fmu::model::Preset::build``, as changes to the FMU's defaults.
+#: The presets of ``tether_model::Preset::build``, as changes to the FMU's defaults.
 PRESETS = {
     "paper-base": {},
     "paper-tunnel": {
@@ -95,7 +95,7 @@ def parse_value(text: str) -> float:
 
 
 def parse_axis(text: str) -> tuple[str, list[float]]:
-    """`name=start:stop:step` (stop included, the tolerance of src/bin/tuav/grid.rs) or `name=v1,v2`."""
+    """`name=start:stop:step` (stop included, the tolerance of crates/tuav/src/grid.rs) or `name=v1,v2`."""
     name, _, spec = text.partition("=")
     name, spec = name.strip(), spec.strip()
     if not name or not spec:
@@ -118,7 +118,7 @@ def product(axes: list[tuple[str, list[float]]]) -> list[list[float]]:
 
 
 # ----------------------------------------------------------------------------------------------
-# Metrics (src/bin/tuav/metrics.rs, spectrum.rs)
+# Metrics (crates/tuav/src/metrics.rs, spectrum.rs)
 # ----------------------------------------------------------------------------------------------
 
 def dominant_frequency(x: np.ndarray, dt: float) -> float:
@@ -224,7 +224,7 @@ def simulate_point(fmu_path: str, settings: dict[str, float], t_end: float, outp
         rows = []
         t_prev = 0.0
         for k in range(intervals + 1):
-            t = min(k * output_step, t_end)  # src/bin/tuav/record.rs, TimeArgs::sample_time
+            t = min(k * output_step, t_end)  # crates/tuav/src/record.rs, TimeArgs::sample_time
             if k > 0:
                 try:
                     fmu.doStep(currentCommunicationPoint=t_prev, communicationStepSize=t - t_prev)

@@ -6,7 +6,7 @@ mod common;
 
 use common::uav::{guid, runnable_case, vr};
 use std::process::Command;
-use tethered_uav_fmu::model::{build_simulation, InputSignal, Inputs, OperatingPoint, Parameters};
+use tether_model::{build_simulation, InputSignal, Inputs, OperatingPoint, Parameters};
 
 #[test]
 fn c_program_simulates_10_s_of_the_default_case() {

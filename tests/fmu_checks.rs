@@ -24,8 +24,8 @@ fn tethered_uav() -> checks::FmuUnderTest {
     checks::FmuUnderTest {
         library: common::library_path(),
         guid: common::uav::guid().to_string(),
-        variables: checks::variables_of(tethered_uav_fmu::fmi2::variable_table()),
-        capabilities: checks::Capabilities::of(&tethered_uav_fmu::fmi2::tethered_uav::INFO),
+        variables: checks::variables_of(tethered_uav_fmu::variable_table()),
+        capabilities: checks::Capabilities::of(&tethered_uav_fmu::INFO),
         step: 0.05,
         discard: Some(checks::Discard {
             prepare: diverging,

@@ -8,7 +8,7 @@ use common::uav::*;
 use common::*;
 use std::ffi::c_void;
 use std::ptr::null_mut;
-use tethered_uav_fmu::fmi2::variable_table;
+use tethered_uav_fmu::variable_table;
 
 const RAMP: f64 = 0.4; // m/s per s
 

@@ -7,7 +7,7 @@
 
 use fmi2_host::generated::{assert_header_declares_the_fmi2_api, check_current, check_section};
 use std::path::PathBuf;
-use tethered_uav_fmu::fmi2::{tethered_uav_model_description, variables_markdown};
+use tethered_uav_fmu::{tethered_uav_model_description, variables_markdown};
 
 const UPDATE: &str = "UPDATE_GENERATED=1 cargo test --release --test fmu_generated_files";
 
@@ -48,11 +48,12 @@ fn readme_contains_the_variable_list() {
 
 #[test]
 fn guid_changes_with_the_description() {
-    use tethered_uav_fmu::fmi2::model_description::guid_of;
-    use tethered_uav_fmu::fmi2::{FmuModel, TetheredUav};
+    use fmi2_shell::model_description::guid_of;
+    use fmi2_shell::FmuModel;
+    use tethered_uav_fmu::TetheredUav;
     let info = TetheredUav::info();
     let vars = TetheredUav::variables();
-    let guid = tethered_uav_fmu::fmi2::tethered_uav::guid();
+    let guid = tethered_uav_fmu::guid();
     assert_eq!(guid, guid_of(info, &vars));
     assert!(tethered_uav_model_description().contains(&format!("guid=\"{guid}\"")));
     let mut changed = vars.to_vec();

@@ -11,7 +11,7 @@ use std::path::PathBuf;
 use std::process::Command;
 use std::ptr::null_mut;
 use std::sync::Arc;
-use tethered_uav_fmu::model::TetherKind;
+use tether_model::TetherKind;
 
 const H: f64 = 0.05;
 
@@ -70,7 +70,7 @@ fn cases() -> Vec<Case> {
     galerkin.op.rotor_speeds = [555.0; 4];
     [base, few, galerkin]
         .into_iter()
-        .filter(|c| tethered_uav_fmu::model::build_simulation(&c.params, &c.op, 0.0).is_ok())
+        .filter(|c| tether_model::build_simulation(&c.params, &c.op, 0.0).is_ok())
         .collect()
 }
 

@@ -7,7 +7,7 @@ mod common;
 use std::io::Read;
 use std::path::PathBuf;
 use std::process::Command;
-use tethered_uav_fmu::fmi2::{tethered_uav_model_description, variable_table};
+use tethered_uav_fmu::{tethered_uav_model_description, variable_table};
 
 #[test]
 fn fmu_archive_holds_exactly_the_three_entries() {

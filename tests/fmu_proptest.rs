@@ -24,14 +24,14 @@ mod common;
 
 use common::uav::guid;
 use common::*;
+use fmi2_shell::variables::{Causality, Variability, VariableType};
 use proptest::prelude::*;
 use std::collections::HashMap;
 use std::ffi::{c_char, c_int, c_void, CString};
 use std::ptr::{null, null_mut};
 use std::sync::{Arc, Mutex, OnceLock};
-use tethered_uav_fmu::fmi2::variable_table;
-use tethered_uav_fmu::fmi2::variables::{Causality, Variability, VariableType};
-use tethered_uav_fmu::model::{build_simulation, OperatingPoint, Parameters, PARAMETERS};
+use tether_model::{build_simulation, OperatingPoint, Parameters, PARAMETERS};
+use tethered_uav_fmu::variable_table;
 
 // ---------------------------------------------------------------------------------------------
 // The variables as the model description declares them.

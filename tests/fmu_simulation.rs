@@ -9,7 +9,7 @@ use common::uav::*;
 use common::*;
 use std::ffi::c_void;
 use std::ptr::null_mut;
-use tethered_uav_fmu::model::{build_simulation, InputSignal, Inputs, Parameters};
+use tether_model::{build_simulation, InputSignal, Inputs, Parameters};
 
 fn signal(values: [f64; 5], t0: f64) -> InputSignal {
     InputSignal {
@@ -51,7 +51,7 @@ fn harness_run_equals_the_library_called_directly_bit_for_bit() {
         assert_eq!((s, slack[0] != 0), (OK, direct.cable_slack));
     }
     let statics = sim.system().statics();
-    use tethered_uav_fmu::model::TetherSystem;
+    use tether_model::TetherSystem;
     let (s, v) = inst.get_real(&[vr("static_top_tension"), vr("static_uav_x")]);
     assert_eq!(s, OK);
     assert_eq!(v, vec![statics.top_tension, statics.uav_x]);
@@ -204,10 +204,10 @@ fn an_excursion_out_of_the_validity_domain_is_caught_inside_a_long_step() {
 #[test]
 fn galerkin_with_table_1_rotor_speeds_is_refused_with_advice() {
     let galerkin = Parameters {
-        tether_model: tethered_uav_fmu::model::TetherKind::Galerkin,
+        tether_model: tether_model::TetherKind::Galerkin,
         ..Parameters::default()
     };
-    let suspended = tethered_uav_fmu::model::OperatingPoint {
+    let suspended = tether_model::OperatingPoint {
         wind_speed: 5.0,
         rotor_speeds: [555.0; 4],
     };
@@ -329,7 +329,7 @@ fn serialized_state_child() {
 fn calculated_parameters_depend_only_on_their_declared_knowns() {
     let Some(case) = runnable_case() else { return };
     let fmu = uav_fmu();
-    let statics: Vec<u32> = tethered_uav_fmu::fmi2::tethered_uav::STATICS
+    let statics: Vec<u32> = tethered_uav_fmu::variables::STATICS
         .iter()
         .filter(|s| s.unit.is_some())
         .map(|s| vr(s.name))
@@ -365,7 +365,7 @@ fn calculated_parameters_depend_only_on_their_declared_knowns() {
         read(&|i| assert_eq!(i.set_real(&[vr("wind_speed")], &[6.0]), OK)),
         base
     );
-    let declared = &tethered_uav_fmu::fmi2::variable_table()
+    let declared = &tethered_uav_fmu::variable_table()
         .iter()
         .find(|v| v.name == "static_top_tension")
         .unwrap()

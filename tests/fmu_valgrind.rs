@@ -13,7 +13,7 @@ use std::ffi::{c_char, c_void};
 use std::path::PathBuf;
 use std::process::Command;
 use std::ptr::{null, null_mut};
-use tethered_uav_fmu::model::TetherKind;
+use tether_model::TetherKind;
 
 fn opts<'a>(name: Option<&'a str>, guid: Option<&'a str>) -> InstantiateOptions<'a> {
     InstantiateOptions {
@@ -170,7 +170,7 @@ fn memcheck_workload() {
     let mut g = case.clone();
     g.params.tether_model = TetherKind::Galerkin;
     g.op.rotor_speeds = [555.0; 4];
-    if tethered_uav_fmu::model::build_simulation(&g.params, &g.op, 0.0).is_ok() {
+    if tether_model::build_simulation(&g.params, &g.op, 0.0).is_ok() {
         g.apply(&galerkin);
         assert_eq!(galerkin.enter_init(), OK);
         assert_eq!(galerkin.exit_init(), OK, "{:?}", galerkin.take_log());

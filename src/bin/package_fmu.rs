@@ -3,8 +3,8 @@
 //!
 //! Usage: `package_fmu <path of the built cdylib> <output .fmu>` (run by `scripts/build-fmu.sh`).
 
-use tethered_uav_fmu::fmi2::tethered_uav::documentation_html;
-use tethered_uav_fmu::fmi2::TetheredUav;
+use tethered_uav_fmu::documentation_html;
+use tethered_uav_fmu::TetheredUav;
 
 fn main() {
     fmi2_shell::package::package_main::<TetheredUav>(&documentation_html());

@@ -2,13 +2,13 @@
 //! the tether models available in this build can initialize.
 
 use super::{Instance, OK};
-use tethered_uav_fmu::fmi2::variable_table;
-use tethered_uav_fmu::fmi2::variables::VariableType;
-use tethered_uav_fmu::model::{build_simulation, OperatingPoint, Parameters, TetherKind};
+use fmi2_shell::variables::VariableType;
+use tether_model::{build_simulation, OperatingPoint, Parameters, TetherKind};
+use tethered_uav_fmu::variable_table;
 
 /// The FMU's GUID.
 pub fn guid() -> &'static str {
-    tethered_uav_fmu::fmi2::tethered_uav::guid()
+    tethered_uav_fmu::guid()
 }
 
 /// The value reference of the variable `name`.
@@ -111,15 +111,13 @@ impl Case {
                 OK
             );
         }
-        for spec in tethered_uav_fmu::model::PARAMETERS {
+        for spec in tether_model::PARAMETERS {
             let (v, d) = ((spec.get)(&self.params), (spec.get)(&defaults));
             if v != d && spec.name != "tether_model" {
                 let r = vr(spec.name);
                 let status = match spec.kind {
-                    tethered_uav_fmu::model::ParamKind::Real { .. } => inst.set_real(&[r], &[v]),
-                    tethered_uav_fmu::model::ParamKind::Boolean => {
-                        inst.set_boolean(&[r], &[v as i32])
-                    }
+                    tether_model::ParamKind::Real { .. } => inst.set_real(&[r], &[v]),
+                    tether_model::ParamKind::Boolean => inst.set_boolean(&[r], &[v as i32]),
                     _ => inst.set_integer(&[r], &[v as i32]),
                 };
                 assert_eq!(status, OK, "{}", spec.name);
@@ -172,11 +170,11 @@ pub fn outputs_of(inst: &Instance) -> Vec<f64> {
     values
 }
 
-/// The same Real outputs from the library's own [`tethered_uav_fmu::model::Outputs`].
-pub fn library_outputs(o: &tethered_uav_fmu::model::Outputs) -> Vec<f64> {
-    let all = tethered_uav_fmu::model::output_array(o);
+/// The same Real outputs from the library's own [`tether_model::Outputs`].
+pub fn library_outputs(o: &tether_model::Outputs) -> Vec<f64> {
+    let all = tether_model::output_array(o);
     let names: Vec<&str> = real_outputs().iter().map(|(_, n)| *n).collect();
-    tethered_uav_fmu::fmi2::tethered_uav::OUTPUTS
+    tethered_uav_fmu::variables::OUTPUTS
         .iter()
         .zip(all)
         .filter(|(spec, _)| names.contains(&spec.name))

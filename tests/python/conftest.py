@@ -1,7 +1,7 @@
 """Shared fixtures of the Python tests: the built FMU, the library reference run, the common case.
 
 The FMU is built by `scripts/build-fmu.sh` (`scripts/test.sh` does it before pytest); the reference
-is `examples/reference_run.rs`, the library driven directly with fmpy's communication grid and
+is `crates/tether-model/examples/reference_run.rs`, the library driven directly with fmpy's communication grid and
 input sampling, built here once per session with cargo.
 """
 
@@ -84,10 +84,11 @@ def controller_path() -> str:
     return str(CONTROLLER_FMU)
 
 
-def build_example(name: str) -> Path:
-    """Builds the Rust example `examples/<name>` (release) and returns its binary."""
+def build_example(name: str, package: str) -> Path:
+    """Builds the Rust example `name` of the workspace crate `package` (release) and returns its
+    binary."""
     proc = subprocess.run(
-        ["cargo", "build", "--release", "--quiet", "--example", name],
+        ["cargo", "build", "--release", "--quiet", "-p", package, "--example", name],
         cwd=REPO,
         capture_output=True,
         text=True,
@@ -101,14 +102,14 @@ def build_example(name: str) -> Path:
 
 @pytest.fixture(scope="session")
 def reference_bin() -> Path:
-    """Builds examples/reference_run.rs (release) once per session."""
-    return build_example("reference_run")
+    """Builds crates/tether-model/examples/reference_run.rs (release) once per session."""
+    return build_example("reference_run", "tether-model")
 
 
 @pytest.fixture(scope="session")
 def closed_loop_bin() -> Path:
     """Builds the Rust co-simulation master examples/closed_loop (release) once per session."""
-    return build_example("closed_loop")
+    return build_example("closed_loop", "tethered-uav-fmu")
 
 
 def write_input_csv(path: Path, signals: np.ndarray) -> None:
@@ -123,7 +124,7 @@ def write_input_csv(path: Path, signals: np.ndarray) -> None:
 @pytest.fixture
 def reference(reference_bin: Path, tmp_path: Path):
     """reference(start_values, stop, step, start=0, input=None, derivatives=False) runs the library
-    through examples/reference_run.rs and returns its CSV as a structured array."""
+    through crates/tether-model/examples/reference_run.rs and returns its CSV as a structured array."""
     counter = iter(range(1_000_000))
 
     def run(
@@ -162,7 +163,7 @@ def reference(reference_bin: Path, tmp_path: Path):
 def compare(result: np.ndarray, ref: np.ndarray, rtol: float = 0.0) -> dict[str, float]:
     """Asserts that an FMU result and a reference agree on the time grid and on every common
     output, to `rtol` relative to each column's largest magnitude (at least 1); by default bit for
-    bit, which is what the FMU achieves against examples/reference_run.rs (same arithmetic, same
+    bit, which is what the FMU achieves against crates/tether-model/examples/reference_run.rs (same arithmetic, same
     steps). Returns the largest relative deviation per column."""
     assert len(result) == len(ref), f"{len(result)} result rows, {len(ref)} reference rows"
     np.testing.assert_allclose(result["time"], ref["time"], rtol=1e-15, atol=1e-12)

@@ -2,7 +2,7 @@
 on the same small grid: same columns, same rows, same values.
 
 Needs the FMU (scripts/build-fmu.sh; the `fmu_path` fixture of conftest.py) and builds the tuav
-binary with `cargo build --release --bin tuav` (a no-op when up to date).
+binary with `cargo build --release -p tuav` (a no-op when up to date).
 """
 
 import math
@@ -26,7 +26,7 @@ TIME = ["--t-end", "10", "--output-step", "0.05"]
 
 @pytest.fixture(scope="module")
 def built(fmu_path):
-    proc = subprocess.run(["cargo", "build", "--release", "--quiet", "--bin", "tuav"], cwd=ROOT,
+    proc = subprocess.run(["cargo", "build", "--release", "--quiet", "-p", "tuav", "--bin", "tuav"], cwd=ROOT,
                           capture_output=True, text=True)
     if proc.returncode != 0:
         pytest.fail(f"cargo build --bin tuav failed:\n{proc.stderr}", pytrace=False)

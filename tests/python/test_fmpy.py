@@ -1,6 +1,6 @@
 """The FMU under fmpy (from PyPI): validation, co-simulation with the default experiment, input
 tables, output intervals, the FMI call log and input derivatives. Every result must be finite and
-equal to the library's own run (examples/reference_run.rs) with the same steps and inputs."""
+equal to the library's own run (crates/tether-model/examples/reference_run.rs) with the same steps and inputs."""
 
 from __future__ import annotations
 

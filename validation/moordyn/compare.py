@@ -2,7 +2,7 @@
 """Cross-validation of the lumped-mass tether model against MoorDyn-C (PyPI package `moordyn`).
 
 For each case the script
-1. runs the Rust model (`cargo run --release --example lumped_case`), which writes its parameters,
+1. runs the Rust model (`cargo run --release -p tether-model --example lumped_case`), which writes its parameters,
    operating point, static state and time series;
 2. builds a MoorDyn input file from the same parameters: one line of N segments in air (fluid density
    rho_f, same diameter, EA, internal damping BA = lumped_axial_damping, normal drag Cd = C_dn, no added
@@ -12,7 +12,7 @@ For each case the script
    higher). The wind V(t) = mean + gust is MoorDyn's external "wave" kinematics (WaveKin = 1) at every
    node; MoorDyn's RK4 (tScheme RK4) integrates the line with dtM = dt;
 3. integrates the UAV in this script (velocity Verlet, the coupled point moving with the half-step
-   velocity during each MoorDyn step) with the same lift, drag and weight as src/model/loads.rs
+   velocity during each MoorDyn step) with the same lift, drag and weight as crates/tether-model/src/loads.rs
    (eqs 14-16, re-implemented below), the UAV mass plus MoorDyn's top-node mass;
 4. finds MoorDyn's own static state by dynamic relaxation of the coupled system at the mean wind (a
    temporary dashpot on the UAV speeds it up; it does not change the equilibrium), then runs the gust;
@@ -39,7 +39,7 @@ DEPTH = 1000.0  # MoorDyn "water" depth: the anchor sits on the seabed at z = -D
 BEGIN, END = "<!-- moordyn:begin -->", "<!-- moordyn:end -->"
 
 
-# ---------------------------------------------------------------- loads (mirror of src/model/loads.rs)
+# ---------------------------------------------------------------- loads (mirror of crates/tether-model/src/loads.rs)
 class Loads:
     """Gust (eq 26), rotor lift (eq 16) and UAV drag + weight (eqs 14-15), as in loads.rs."""
 
@@ -122,7 +122,7 @@ def ground_length(pos, l0):
 def run_rust(preset, segments, dt, t_end, sample, work):
     tag = f"{preset}_N{segments}_dt{dt:g}"
     csv, js = work / f"rust_{tag}.csv", work / f"rust_{tag}.json"
-    cmd = ["cargo", "run", "--release", "--quiet", "--example", "lumped_case", "--",
+    cmd = ["cargo", "run", "--release", "--quiet", "-p", "tether-model", "--example", "lumped_case", "--",
            "--preset", preset, "--segments", str(segments), "--dt", repr(dt), "--t-end", repr(t_end),
            "--sample", repr(sample), "--csv", str(csv), "--json", str(js)]
     subprocess.run(cmd, cwd=REPO, check=True)
@@ -358,8 +358,8 @@ def run_case(preset, segments, dt, t_end, sample, work):
 
 
 def bench():
-    """Runs `cargo bench --bench lumped`; returns its lines and {(preset, N): CPU µs per step}."""
-    out = subprocess.run(["cargo", "bench", "--quiet", "--bench", "lumped"], cwd=REPO, check=True,
+    """Runs `cargo bench -p tether-model --bench lumped`; returns its lines and {(preset, N): CPU µs per step}."""
+    out = subprocess.run(["cargo", "bench", "--quiet", "-p", "tether-model", "--bench", "lumped"], cwd=REPO, check=True,
                          capture_output=True, text=True).stdout
     lines = [line for line in out.splitlines() if line.startswith("lumped")]
     cpu = {}
@@ -416,7 +416,7 @@ def fmt_table(results, bench_lines, bench_cpu, command):
     lines.append("")
     lines.append("### CPU time per step (same machine, same run)\n")
     lines.append("CPU time of the integrating thread per RK4 step at dt = 0.0025 s (a shared 2-core machine; the")
-    lines.append("ratio is what matters). This model: `cargo bench --bench lumped` (120 s of the gust, pure")
+    lines.append("ratio is what matters). This model: `cargo bench -p tether-model --bench lumped` (120 s of the gust, pure")
     lines.append("stepping). MoorDyn-C: per internal RK4 step when one `moordyn.Step` call makes 40 steps, and per")
     lines.append("call during the gust run (one step per call, including the Python wrapper).\n")
     lines.append("| case | N | this model (µs) | MoorDyn per internal step (µs) | MoorDyn per call (µs) | MoorDyn / this model |")
@@ -427,7 +427,7 @@ def fmt_table(results, bench_lines, bench_cpu, command):
             continue
         lines.append(f"| {r['preset']} | {r['segments']} | {ours:.2f} | {r['md_internal_us_per_step']:.2f} | {r['md_us_per_step']:.2f} | {r['md_internal_us_per_step'] / ours:.1f} |")
     if bench_lines:
-        lines.append("\n`cargo bench --bench lumped` in the same run:\n")
+        lines.append("\n`cargo bench -p tether-model --bench lumped` in the same run:\n")
         lines.append("```")
         lines.extend(bench_lines)
         lines.append("```")
@@ -449,7 +449,7 @@ def main():
     ap.add_argument("--halve-dt", action="store_true", help="also run N = 20 at dt/2")
     ap.add_argument("--t-end", type=float, default=120.0)
     ap.add_argument("--sample", type=float, default=0.0, help="output interval (s); 0: every step")
-    ap.add_argument("--bench", action="store_true", help="also run cargo bench --bench lumped")
+    ap.add_argument("--bench", action="store_true", help="also run cargo bench -p tether-model --bench lumped")
     ap.add_argument("--write-doc", action="store_true", help="replace the MoorDyn section of docs/validation.md")
     ap.add_argument("--json", help="write the summary numbers to this file")
     args = ap.parse_args()

@@ -6,5 +6,5 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 python=$(./scripts/setup-venv.sh | tail -n 1)
-cargo build --release --quiet --example lumped_case
+cargo build --release --quiet -p tether-model --example lumped_case
 exec "$python" validation/moordyn/compare.py --halve-dt --bench --write-doc "$@"

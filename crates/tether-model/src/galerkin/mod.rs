@@ -1,0 +1,644 @@
+//! The paper's Galerkin tether–UAV model (spec §4–5), for any number n of modes per direction.
+//!
+//! * Modes: U_k(s) = sin(β_k s/l) in both directions with β tan β = ρl/m ([`modes`]).
+//! * Unknowns: q = [q11..q1n, q21..q2n], u1 = Σ q1k U_k along e1(s), u2 = Σ q2k U_k along e2(s);
+//!   state x = (q, q̇), 4n numbers.
+//! * Equations: M q̈ = Q_g − F_int(q) + Q_drag(q, q̇, t) + Q_uav(q̇, t) ([`operators`]), with
+//!   M, Q_g precomputed, F_int and Q_drag by Gauss–Legendre quadrature at every evaluation (one
+//!   pass over the points, no trigonometric functions: the deformed angle enters through
+//!   sin θ = (sin θ0 (1 + e1) + cos θ0 e2)/|r,s|), and Q_uav from the tip values and
+//!   [`crate::loads::uav_loads`].
+//! * Outputs: the force-method tensions (spec §5.2), the UAV motion, the loads and the validity
+//!   flags (lowest point, minimum axial force).
+
+mod kernel;
+pub mod modes;
+pub mod operators;
+pub mod quadrature;
+#[cfg(test)]
+mod tests;
+
+use std::sync::Arc;
+
+pub use modes::{beta_root, beta_roots, Modes};
+pub use operators::{CubicOperators, Operators, PointData};
+
+use super::loads::{total_wind, uav_loads, UavLoads};
+use super::params::{CableDragLaw, OperatingPoint, ParamError, Parameters};
+use super::statics::{unphysical_message, StaticSolution};
+use super::system::{Inputs, ModelError, Outputs, StaticSummary, TetherSystem};
+
+/// [`TetherSystem::check_state`] rejects a state whose Green–Lagrange strain exceeds this in
+/// magnitude at any quadrature point. Real tethers break below 5 % strain; the static strain of
+/// Table 1 is 1e-3 and the (unconverged) modal strain of a 2+2 gust run stays near 1e-2, so 0.2
+/// only trips when the integration has blown up.
+pub const STRAIN_LIMIT: f64 = 0.2;
+
+/// Largest ω_max·Δt accepted at construction (classical RK4 is stable for ω Δt < 2√2 on the
+/// imaginary axis).
+pub const RK4_STABILITY_LIMIT: f64 = 2.8;
+
+/// Intervals of the uniform grid on which the lowest point and the minimum axial force of the
+/// deformed cable are sampled (the static lowest point is added to it).
+pub const OUTPUT_GRID_INTERVALS: usize = 400;
+
+/// Linear structural modes (drag off) from K1 φ = ω² M φ.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModalAnalysis {
+    /// Frequencies ω/2π in Hz, ascending (negative: −√|λ|/2π for an unstable direction).
+    pub frequencies_hz: Vec<f64>,
+    /// Mode shapes φ (each 2n long, M-normalised), in the order of `frequencies_hz`.
+    pub shapes: Vec<Vec<f64>>,
+}
+
+#[derive(Debug, Clone)]
+struct Scratch {
+    kernel: kernel::KernelScratch,
+    force: Vec<f64>,
+    dx: Vec<f64>,
+}
+
+/// The Galerkin model in its static equilibrium, implementing [`TetherSystem`].
+#[derive(Debug, Clone)]
+pub struct GalerkinSystem {
+    params: Parameters,
+    op: OperatingPoint,
+    solution: Arc<StaticSolution>,
+    summary: StaticSummary,
+    modes: Modes,
+    quad: Arc<PointData>,
+    blocks: Arc<kernel::Blocks>,
+    grid: Arc<PointData>,
+    ops: Arc<Operators>,
+    ea: f64,
+    rho: f64,
+    /// ½ ρ_f C_dn d.
+    kn: f64,
+    /// ½ ρ_f C_dt d.
+    kt: f64,
+    top_sin: f64,
+    top_cos: f64,
+    omega_max: f64,
+    /// Whether the AVX2 build of the kernel runs on this CPU.
+    avx2: bool,
+    scratch: Box<Scratch>,
+}
+
+impl GalerkinSystem {
+    /// Solves the statics at `op` and builds the model.
+    ///
+    /// Errors: a parameter out of range; no static equilibrium; an unphysical static state (cable
+    /// or UAV below the anchor) unless `params.allow_unphysical_statics`, as
+    /// [`ModelError::Unphysical`] with the reason and the fix; a `solver_step` beyond the RK4
+    /// stability limit of the chosen modes.
+    pub fn new(params: &Parameters, op: &OperatingPoint) -> Result<Self, ModelError> {
+        params.validate()?;
+        super::params::validate_operating_point(op)?;
+        let solution = StaticSolution::solve(params, op)?;
+        if !solution.is_physical() && !params.allow_unphysical_statics {
+            return Err(ModelError::Unphysical(unphysical_message(
+                params, op, &solution,
+            )));
+        }
+        let summary = *solution.summary();
+        let l = params.cable_length;
+        let n = params.galerkin_modes;
+        let mu = params.cable_linear_density * l / params.uav_mass;
+        let modes = Modes::new(mu, n, l);
+        let (qs, qw) = quadrature::gauss_legendre_on(params.galerkin_quadrature_points, 0.0, l);
+        let quad = PointData::new(&solution, &modes, &qs, &qw);
+        let mut gs: Vec<f64> = (0..=OUTPUT_GRID_INTERVALS)
+            .map(|i| l * i as f64 / OUTPUT_GRID_INTERVALS as f64)
+            .collect();
+        gs.push(summary.lowest_s);
+        gs.sort_by(|a, b| a.total_cmp(b));
+        gs.dedup();
+        let gw = vec![0.0; gs.len()];
+        let grid = PointData::new(&solution, &modes, &gs, &gw);
+        let ea = params.axial_stiffness();
+        let ops = Operators::new(
+            &quad,
+            &modes,
+            params.cable_linear_density,
+            ea,
+            params.uav_mass,
+            params.gravity,
+            summary.top_angle,
+        )
+        .map_err(ModelError::NoEquilibrium)?;
+        let (top_sin, top_cos) = summary.top_angle.sin_cos();
+        let blocks = kernel::Blocks::new(&quad, n);
+        let mut sys = GalerkinSystem {
+            params: params.clone(),
+            op: *op,
+            solution: Arc::new(solution),
+            summary,
+            modes,
+            quad: Arc::new(quad),
+            grid: Arc::new(grid),
+            ops: Arc::new(ops),
+            ea,
+            rho: params.cable_linear_density,
+            kn: 0.5
+                * params.air_density
+                * params.cable_normal_drag_coefficient
+                * params.cable_diameter,
+            kt: 0.5
+                * params.air_density
+                * params.cable_tangential_drag_coefficient
+                * params.cable_diameter,
+            top_sin,
+            top_cos,
+            omega_max: 0.0,
+            avx2: kernel::avx2_available(),
+            scratch: Box::new(Scratch {
+                kernel: kernel::KernelScratch::new(blocks.np),
+                force: vec![0.0; 2 * n],
+                dx: vec![0.0; 4 * n],
+            }),
+            blocks: Arc::new(blocks),
+        };
+        let modal = sys.modal_analysis();
+        let f_max = modal
+            .frequencies_hz
+            .iter()
+            .fold(0.0_f64, |a, f| a.max(f.abs()));
+        sys.omega_max = 2.0 * std::f64::consts::PI * f_max;
+        let dt = params.solver_step;
+        if sys.omega_max * dt > RK4_STABILITY_LIMIT {
+            let dt_max = RK4_STABILITY_LIMIT / sys.omega_max;
+            return Err(ModelError::Parameter(ParamError {
+                name: "solver_step",
+                value: dt,
+                allowed: format!(
+                    "> 0 and <= {dt_max:.3e} for {n} Galerkin modes (RK4 stability: the fastest \
+                     structural mode has omega = {:.1} rad/s)",
+                    sys.omega_max
+                ),
+            }));
+        }
+        Ok(sys)
+    }
+
+    /// Modes per direction n.
+    pub fn mode_count(&self) -> usize {
+        self.modes.len()
+    }
+
+    /// The mode set (β_k).
+    pub fn modes(&self) -> &Modes {
+        &self.modes
+    }
+
+    /// The continuous static solution the model is built on.
+    pub fn static_solution(&self) -> &StaticSolution {
+        &self.solution
+    }
+
+    /// The operating point the statics were computed at.
+    pub fn operating_point(&self) -> &OperatingPoint {
+        &self.op
+    }
+
+    /// The quadrature points with their static fields and mode values.
+    pub fn quadrature(&self) -> &PointData {
+        &self.quad
+    }
+
+    /// The precomputed constant operators (M block, Q_g, K1, c0, tip values).
+    pub fn operators(&self) -> &Operators {
+        &self.ops
+    }
+
+    /// The full 2n × 2n mass matrix M (row-major).
+    pub fn mass_matrix(&self) -> Vec<f64> {
+        self.ops.mass_matrix()
+    }
+
+    /// The exact cubic coefficients (c0, K1, T2, T3) of F_int, built now ((2n)⁴ numbers).
+    pub fn cubic_operators(&self) -> CubicOperators {
+        CubicOperators::new(&self.quad, self.modes.len(), self.ea)
+    }
+
+    /// The fastest structural angular frequency ω_max (rad/s).
+    pub fn max_angular_frequency(&self) -> f64 {
+        self.omega_max
+    }
+
+    /// The largest RK4 step this mode set accepts (s).
+    pub fn max_stable_step(&self) -> f64 {
+        RK4_STABILITY_LIMIT / self.omega_max
+    }
+
+    /// Linear structural modes with the aerodynamics off: the generalized symmetric
+    /// eigenproblem K1 φ = ω² M φ (nalgebra: Cholesky of M, then a symmetric eigensolver).
+    pub fn modal_analysis(&self) -> ModalAnalysis {
+        let d = 2 * self.modes.len();
+        let m = nalgebra::DMatrix::from_row_slice(d, d, &self.ops.mass_matrix());
+        let k = nalgebra::DMatrix::from_row_slice(d, d, &self.ops.stiffness);
+        let k = (&k + k.transpose()) * 0.5;
+        let chol = nalgebra::Cholesky::new(m).expect("M is positive definite (checked at build)");
+        let l = chol.l();
+        let linv = l
+            .clone()
+            .try_inverse()
+            .expect("a Cholesky factor is invertible");
+        let a = &linv * k * linv.transpose();
+        let a = (&a + a.transpose()) * 0.5;
+        let eig = nalgebra::SymmetricEigen::new(a);
+        let mut order: Vec<usize> = (0..d).collect();
+        order.sort_by(|&i, &j| eig.eigenvalues[i].total_cmp(&eig.eigenvalues[j]));
+        let two_pi = 2.0 * std::f64::consts::PI;
+        let lt = linv.transpose();
+        let frequencies_hz = order
+            .iter()
+            .map(|&i| {
+                let lam = eig.eigenvalues[i];
+                lam.abs().sqrt().copysign(lam) / two_pi
+            })
+            .collect();
+        let shapes = order
+            .iter()
+            .map(|&i| {
+                let phi = &lt * eig.eigenvectors.column(i);
+                phi.iter().copied().collect()
+            })
+            .collect();
+        ModalAnalysis {
+            frequencies_hz,
+            shapes,
+        }
+    }
+
+    /// The structural frequencies in Hz (drag off), ascending.
+    pub fn structural_frequencies(&self) -> Vec<f64> {
+        self.modal_analysis().frequencies_hz
+    }
+
+    /// Tip displacement (u1(l), u2(l)) of the modal vector `q` (2n).
+    fn tip_of(&self, q: &[f64]) -> (f64, f64) {
+        let n = self.modes.len();
+        let (mut a, mut b) = (0.0, 0.0);
+        for k in 0..n {
+            a += q[k] * self.ops.tip[k];
+            b += q[n + k] * self.ops.tip[k];
+        }
+        (a, b)
+    }
+
+    /// UAV loads at the state's tip velocity.
+    fn uav_at(&self, x: &[f64], wind: f64, rotor_speeds: &[f64; 4]) -> (UavLoads, [f64; 2]) {
+        let d = 2 * self.modes.len();
+        let (v1, v2) = self.tip_of(&x[d..2 * d]);
+        let vel = [
+            v1 * self.top_cos - v2 * self.top_sin,
+            v1 * self.top_sin + v2 * self.top_cos,
+        ];
+        (uav_loads(&self.params, wind, rotor_speeds, vel), vel)
+    }
+
+    /// Q = Q_g − F_int + Q_drag + Q_uav into `scratch.force`, in total wind `wind`. Allocates nothing.
+    fn accumulate(&mut self, x: &[f64], wind: f64, rotor_speeds: &[f64; 4]) -> UavLoads {
+        let n = self.modes.len();
+        let c = kernel::Constants {
+            ea: self.ea,
+            kn: self.kn,
+            kt: self.kt,
+            wind,
+        };
+        let law = match self.params.cable_drag_law {
+            CableDragLaw::Paper => kernel::LAW_PAPER,
+            CableDragLaw::Reference => kernel::LAW_REFERENCE,
+            CableDragLaw::Exact => kernel::LAW_EXACT,
+        };
+        kernel::run(
+            law,
+            self.avx2,
+            &self.blocks,
+            &mut self.scratch.kernel,
+            x,
+            &c,
+            &mut self.scratch.force,
+        );
+        // UAV loads at the tip (lift, drag; the weight is in Q_g)
+        let (loads, _) = self.uav_at(x, wind, rotor_speeds);
+        let mg = self.params.uav_weight();
+        let (fx, fy) = (loads.force[0], loads.force[1] + mg);
+        let f1 = fx * self.top_cos + fy * self.top_sin;
+        let f2 = -fx * self.top_sin + fy * self.top_cos;
+        let sc = &mut self.scratch;
+        for k in 0..n {
+            let t = self.ops.tip[k];
+            sc.force[k] += self.ops.gravity[k] + t * f1;
+            sc.force[n + k] += self.ops.gravity[n + k] + t * f2;
+        }
+        loads
+    }
+
+    /// The generalized force Q(q, q̇, t) = Q_g − F_int + Q_drag + Q_uav (2n), before M⁻¹.
+    pub fn generalized_force(&mut self, t: f64, x: &[f64], u: &Inputs) -> Vec<f64> {
+        let wind = total_wind(&self.params, u.wind_speed, t);
+        self.accumulate(x, wind, &u.rotor_speeds);
+        self.scratch.force.clone()
+    }
+
+    /// The generalized force at q = q̇ = 0 in the mean wind at the static rotor speeds (checks
+    /// item 4): analytically zero; what is left is the quadrature and integration error.
+    pub fn static_residual(&mut self) -> Vec<f64> {
+        let x = vec![0.0; 4 * self.modes.len()];
+        let (w, r) = (self.op.wind_speed, self.op.rotor_speeds);
+        self.accumulate(&x, w, &r);
+        self.scratch.force.clone()
+    }
+
+    /// The gravity force Q_g (2n).
+    pub fn gravity_force(&self) -> &[f64] {
+        &self.ops.gravity
+    }
+
+    /// e1, e2 at quadrature point `i` for the modal vector `q`.
+    fn strains_at(&self, pts: &PointData, i: usize, q: &[f64]) -> (f64, f64) {
+        let n = self.modes.len();
+        let nq = pts.len;
+        let (mut u1, mut u1s, mut u2, mut u2s) = (0.0, 0.0, 0.0, 0.0);
+        for k in 0..n {
+            let (u, us) = (pts.u[k * nq + i], pts.us[k * nq + i]);
+            u1 += q[k] * u;
+            u1s += q[k] * us;
+            u2 += q[n + k] * u;
+            u2s += q[n + k] * us;
+        }
+        let kk = pts.k[i];
+        (u1s - kk * u2, u2s + kk * u1)
+    }
+
+    /// F_int(q) = ∫ N [(1 + e1) L1 + e2 L2] ds by the model's quadrature (2n).
+    pub fn internal_force(&self, q: &[f64]) -> Vec<f64> {
+        let n = self.modes.len();
+        let quad = &*self.quad;
+        let mut f = vec![0.0; 2 * n];
+        for i in 0..quad.len {
+            let (e1, e2) = self.strains_at(quad, i, q);
+            let eps = e1 + 0.5 * (e1 * e1 + e2 * e2);
+            let nn = quad.p[i] + self.ea * eps;
+            let (l1, l2) = quad.l_vectors(n, i);
+            for a in 0..2 * n {
+                f[a] += quad.w[i] * nn * ((1.0 + e1) * l1[a] + e2 * l2[a]);
+            }
+        }
+        f
+    }
+
+    /// The strain energy W(q) = ∫ (P ε + ½ EA ε²) ds (J).
+    pub fn strain_energy(&self, q: &[f64]) -> f64 {
+        let quad = &*self.quad;
+        (0..quad.len)
+            .map(|i| {
+                let (e1, e2) = self.strains_at(quad, i, q);
+                let eps = e1 + 0.5 * (e1 * e1 + e2 * e2);
+                quad.w[i] * (quad.p[i] * eps + 0.5 * self.ea * eps * eps)
+            })
+            .sum()
+    }
+
+    /// H = ½ q̇ᵀ M q̇ + W(q) − (Q_g + Q_uav)·q (checks item 12), with Q_uav at the current loads.
+    /// Conserved when the cable and UAV drag are off and the wind is constant (the lift is then a
+    /// constant dead load).
+    pub fn energy(&mut self, t: f64, x: &[f64], u: &Inputs) -> f64 {
+        let n = self.modes.len();
+        let d = 2 * n;
+        let (q, qd) = (&x[..d], &x[d..2 * d]);
+        let mb = &self.ops.mass_block;
+        let mut ke = 0.0;
+        for j in 0..n {
+            for k in 0..n {
+                ke += 0.5 * mb[j * n + k] * (qd[j] * qd[k] + qd[n + j] * qd[n + k]);
+            }
+        }
+        let wind = total_wind(&self.params, u.wind_speed, t);
+        let (loads, _) = self.uav_at(x, wind, &u.rotor_speeds);
+        let (fx, fy) = (loads.force[0], loads.force[1] + self.params.uav_weight());
+        let f1 = fx * self.top_cos + fy * self.top_sin;
+        let f2 = -fx * self.top_sin + fy * self.top_cos;
+        let mut work = 0.0;
+        for k in 0..n {
+            let t = self.ops.tip[k];
+            work += (self.ops.gravity[k] + t * f1) * q[k]
+                + (self.ops.gravity[n + k] + t * f2) * q[n + k];
+        }
+        ke + self.strain_energy(q) - work
+    }
+
+    /// Kinetic energy ½ q̇ᵀ M q̇ (J).
+    pub fn kinetic_energy(&self, x: &[f64]) -> f64 {
+        let n = self.modes.len();
+        let d = 2 * n;
+        let qd = &x[d..2 * d];
+        let mb = &self.ops.mass_block;
+        let mut ke = 0.0;
+        for j in 0..n {
+            for k in 0..n {
+                ke += 0.5 * mb[j * n + k] * (qd[j] * qd[k] + qd[n + j] * qd[n + k]);
+            }
+        }
+        ke
+    }
+
+    /// The paper's tension P_T = P + EA ε at arc length `s` from the modal strain. **Not** a usable
+    /// tension output (spec §5.2: it does not converge with n); for comparison only.
+    pub fn strain_tension(&self, x: &[f64], s: f64) -> f64 {
+        let n = self.modes.len();
+        let pt = self.solution.at(s);
+        let (mut u1, mut u1s, mut u2, mut u2s) = (0.0, 0.0, 0.0, 0.0);
+        for k in 0..n {
+            let (u, us) = (self.modes.value(k, pt.s), self.modes.slope(k, pt.s));
+            u1 += x[k] * u;
+            u1s += x[k] * us;
+            u2 += x[n + k] * u;
+            u2s += x[n + k] * us;
+        }
+        let e1 = u1s - pt.curvature * u2;
+        let e2 = u2s + pt.curvature * u1;
+        pt.tension + self.ea * (e1 + 0.5 * (e1 * e1 + e2 * e2))
+    }
+
+    /// q̈ = M⁻¹ Q into `dx[2n..]` and q̇ into `dx[..2n]`, from `scratch.force`.
+    fn finish_derivative(&self, x: &[f64], dx: &mut [f64]) {
+        let n = self.modes.len();
+        let d = 2 * n;
+        dx[..d].copy_from_slice(&x[d..2 * d]);
+        let minv = &self.ops.mass_block_inv;
+        let f = &self.scratch.force;
+        for j in 0..n {
+            let row = &minv[j * n..(j + 1) * n];
+            let (mut a, mut b) = (0.0, 0.0);
+            for k in 0..n {
+                a += row[k] * f[k];
+                b += row[k] * f[n + k];
+            }
+            dx[d + j] = a;
+            dx[d + n + j] = b;
+        }
+    }
+}
+
+impl TetherSystem for GalerkinSystem {
+    fn state_len(&self) -> usize {
+        4 * self.modes.len()
+    }
+
+    fn initial_state(&self, x: &mut [f64]) {
+        x.iter_mut().for_each(|v| *v = 0.0);
+    }
+
+    fn derivative(&mut self, t: f64, x: &[f64], u: &Inputs, dx: &mut [f64]) {
+        let wind = total_wind(&self.params, u.wind_speed, t);
+        self.accumulate(x, wind, &u.rotor_speeds);
+        self.finish_derivative(x, dx);
+    }
+
+    fn outputs(&mut self, t: f64, x: &[f64], u: &Inputs) -> Outputs {
+        let n = self.modes.len();
+        let d = 2 * n;
+        let wind = total_wind(&self.params, u.wind_speed, t);
+        let loads = self.accumulate(x, wind, &u.rotor_speeds);
+        let mut dx = std::mem::take(&mut self.scratch.dx);
+        self.finish_derivative(x, &mut dx);
+        let (_, vel) = self.uav_at(x, wind, &u.rotor_speeds);
+        let (c, s) = (self.top_cos, self.top_sin);
+        let (u1l, u2l) = self.tip_of(&x[..d]);
+        let (a1, a2) = self.tip_of(&dx[d..2 * d]);
+        let m = self.params.uav_mass;
+        let acc_tip = [a1 * c - a2 * s, a1 * s + a2 * c];
+        // force method: the cable force on the UAV = (lift + drag + weight) − m ü(l)
+        let top = [
+            loads.force[0] - m * acc_tip[0],
+            loads.force[1] - m * acc_tip[1],
+        ];
+        // global momentum balance for the anchor force R
+        let quad = &*self.quad;
+        let nq = quad.len;
+        let (mut mom, mut ext) = ([0.0; 2], [0.0; 2]);
+        for i in 0..nq {
+            let (mut a1, mut a2) = (0.0, 0.0);
+            for k in 0..n {
+                let uk = quad.u[k * nq + i];
+                a1 += dx[d + k] * uk;
+                a2 += dx[d + n + k] * uk;
+            }
+            let (s0, c0, w) = (quad.sin0[i], quad.cos0[i], quad.w[i]);
+            mom[0] += w * self.rho * (a1 * c0 - a2 * s0);
+            mom[1] += w * self.rho * (a1 * s0 + a2 * c0);
+            let (f1, f2) = self.scratch.kernel.drag_at(i);
+            ext[0] += w * (f1 * c0 - f2 * s0);
+            ext[1] += w * (f1 * s0 + f2 * c0);
+        }
+        ext[1] -= self.params.cable_weight();
+        let r = [
+            mom[0] + m * acc_tip[0] - ext[0] - loads.force[0],
+            mom[1] + m * acc_tip[1] - ext[1] - loads.force[1],
+        ];
+        self.scratch.dx = dx;
+        // lowest point and minimum axial force on the output grid
+        let grid = &*self.grid;
+        let (mut lowest, mut min_n) = (f64::INFINITY, f64::INFINITY);
+        for i in 0..grid.len {
+            let (mut u1, mut u2) = (0.0, 0.0);
+            for k in 0..n {
+                let uk = grid.u[k * grid.len + i];
+                u1 += x[k] * uk;
+                u2 += x[n + k] * uk;
+            }
+            let y = grid.y0[i] + u1 * grid.sin0[i] + u2 * grid.cos0[i];
+            lowest = lowest.min(y);
+            let (e1, e2) = self.strains_at(grid, i, &x[..d]);
+            min_n = min_n.min(grid.p[i] + self.ea * (e1 + 0.5 * (e1 * e1 + e2 * e2)));
+        }
+        Outputs {
+            top_tension: top[0].hypot(top[1]),
+            bottom_tension: r[0].hypot(r[1]),
+            uav_tangential_displacement: u1l,
+            uav_normal_displacement: u2l,
+            uav_x: self.summary.uav_x + u1l * c - u2l * s,
+            uav_y: self.summary.uav_y + u1l * s + u2l * c,
+            uav_vx: vel[0],
+            uav_vy: vel[1],
+            lift: loads.lift,
+            uav_drag: loads.drag,
+            total_wind_speed: wind,
+            cable_on_ground_length: 0.0,
+            cable_lowest_height: lowest,
+            cable_slack: min_n < 0.0,
+            min_axial_force: min_n,
+        }
+    }
+
+    fn statics(&self) -> &StaticSummary {
+        &self.summary
+    }
+
+    fn parameters(&self) -> &Parameters {
+        &self.params
+    }
+
+    fn set_tunable(&mut self, p: &Parameters) {
+        self.params.gust_amplitude = p.gust_amplitude;
+        self.params.gust_period = p.gust_period;
+        self.params.gust_start = p.gust_start;
+        self.params.gust_mode = p.gust_mode;
+    }
+
+    fn check_state(&self, t: f64, x: &[f64]) -> Result<(), ModelError> {
+        if x.len() != self.state_len() {
+            return Err(ModelError::BadState(format!(
+                "expected {} state values, got {}",
+                self.state_len(),
+                x.len()
+            )));
+        }
+        if let Some(i) = x.iter().position(|v| !v.is_finite()) {
+            return Err(ModelError::OutOfDomain {
+                time: t,
+                reason: format!("state component {i} is not finite"),
+            });
+        }
+        let d = 2 * self.modes.len();
+        let quad = &*self.quad;
+        for i in 0..quad.len {
+            let (e1, e2) = self.strains_at(quad, i, &x[..d]);
+            let eps = e1 + 0.5 * (e1 * e1 + e2 * e2);
+            if eps.abs() > STRAIN_LIMIT || !eps.is_finite() {
+                return Err(ModelError::OutOfDomain {
+                    time: t,
+                    reason: format!(
+                        "the cable strain {eps:.3e} at s = {:.2} m exceeds the Galerkin model's \
+                         bound {STRAIN_LIMIT}: the integration has diverged or the loads are beyond \
+                         what the small-vibration model covers (reduce solver_step or the loads, or \
+                         use tether_model = lumped)",
+                        quad.s[i]
+                    ),
+                });
+            }
+        }
+        Ok(())
+    }
+
+    fn cable_position(&self, x: &[f64], s: f64) -> [f64; 2] {
+        let pt = self.solution.at(s);
+        let [u1, u2] = self.cable_displacement(x, s);
+        let (s0, c0) = pt.angle.sin_cos();
+        [pt.x + u1 * c0 - u2 * s0, pt.y + u1 * s0 + u2 * c0]
+    }
+
+    fn cable_displacement(&self, x: &[f64], s: f64) -> [f64; 2] {
+        let n = self.modes.len();
+        let s = s.clamp(0.0, self.params.cable_length);
+        let (mut u1, mut u2) = (0.0, 0.0);
+        for k in 0..n {
+            let uk = self.modes.value(k, s);
+            u1 += x[k] * uk;
+            u2 += x[n + k] * uk;
+        }
+        [u1, u2]
+    }
+}

@@ -1,0 +1,30 @@
+//! # tether-model
+//!
+//! The physics of the tethered UAV of *Vibration Response Analysis of a Tethered Unmanned Aerial
+//! Vehicle System under Transient Wind Field* (2024), independent of FMI and of the command line.
+//!
+//! - [`params`]: every physical constant and model choice, with the table that describes them;
+//! - [`loads`]: gust, rotor lift, UAV drag and cable drag, shared by every tether model;
+//! - [`statics`]: the static equilibrium of the continuous cable (spec §3) and the trim helper;
+//! - [`galerkin`]: the paper's Galerkin model (spec §4–5);
+//! - [`lumped`]: the lumped-mass model with ground contact;
+//! - [`system`], [`simulation`], [`tether`]: the one interface, the RK4 integrator and the model switch.
+
+#![deny(missing_docs)]
+
+pub mod galerkin;
+pub mod loads;
+pub mod lumped;
+pub mod params;
+pub mod simulation;
+pub mod statics;
+pub mod system;
+pub mod tether;
+
+pub use params::{
+    CableDragLaw, GustMode, OperatingPoint, ParamError, ParamKind, ParamSpec, Parameters, Preset,
+    TetherKind, UavDragProjection, PARAMETERS,
+};
+pub use simulation::{output_array, InputSignal, Simulation, OUTPUT_COUNT, OUTPUT_NAMES};
+pub use system::{Inputs, ModelError, Outputs, StaticSummary, TetherSystem};
+pub use tether::{build_simulation, AnyTether, TetherSimulation};

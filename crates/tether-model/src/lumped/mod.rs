@@ -1,0 +1,485 @@
+//! The lumped-mass tether with ground contact: N segments of unstretched length L0 = l/N between
+//! N + 1 nodes, the anchor fixed at the origin on the ground y = 0 and the UAV a point mass at the
+//! top node.
+//!
+//! * **Unstretched length.** `cable_length` is read as the *unstretched* cable length here (as in
+//!   MoorDyn), so every segment is l/N long when slack. The Galerkin model reads l as the arc length
+//!   of the pre-stressed static state; the two differ by the static stretch, ≈ l·T/EA (about
+//!   0.08 %, 16 cm, for Table 1), which is well inside every tolerance the two are compared to.
+//! * **Forces** ([`forces`]): tension-only axial elasticity EA (l − L0)/L0 with internal damping
+//!   c l̇/L0 (`lumped_axial_damping`, N·s, MoorDyn's BA), gravity, Morison drag on every node in the
+//!   wind relative to the node (the `exact` law of [`crate::loads::cable_drag_per_length`]),
+//!   a frictionless penalty ground (per unit length, as MoorDyn's seabed) and, at the top node, the
+//!   UAV's lift, drag and weight from [`crate::loads::uav_loads`].
+//! * **Initial state** ([`statics`]): the discrete static equilibrium at the mean wind and the
+//!   initial rotor speeds, grounded part included.
+//! * **State layout**: positions of nodes 1..=N as (x, y) pairs, then their velocities.
+//! * **Outputs**: the top tension is the cable force on the UAV by the force method of spec §5.2,
+//!   |m a_N − F_uav| (the UAV rides on the top node, whose mass is m + ρL0/2; at rest this is the
+//!   UAV's net load, i.e. P(l), for every N — the top segment's own force is the tension half a
+//!   segment lower, ρgL0/2 sin θ less); the bottom tension is the cable force on the anchor, the
+//!   anchor segment's force plus the weight and drag of the anchor node's half segment (the
+//!   ground carries that weight when the half segment rests on it); u1, u2 are the UAV displacement from its static
+//!   position along the static top tangent e1 and normal e2, where e1 is the direction of the UAV's
+//!   net static load (the continuous θ0(l) of spec §3, so the basis is the Galerkin model's).
+
+pub(crate) mod forces;
+#[cfg(test)]
+pub(crate) mod reference;
+pub(crate) mod statics;
+#[cfg(test)]
+mod tests;
+
+use super::galerkin::RK4_STABILITY_LIMIT;
+use super::loads::{cable_drag_per_length, gust, uav_loads};
+use super::params::{OperatingPoint, ParamError, Parameters};
+use super::system::{Inputs, ModelError, Outputs, StaticSummary, TetherSystem};
+use forces::{node_forces, CableConstants, ForceScratch};
+
+/// Largest segment strain the model accepts before [`TetherSystem::check_state`] reports the state
+/// as out of its validity domain (a real tether breaks long before).
+const MAX_STRAIN: f64 = 0.5;
+
+/// The lumped-mass tether–UAV system.
+#[derive(Debug, Clone)]
+pub struct LumpedSystem {
+    params: Parameters,
+    statics: StaticSummary,
+    /// The discrete cable, its static shape and scratch space (boxed: the model switch
+    /// [`crate::AnyTether`] stays small).
+    cable: Box<Cable>,
+}
+
+/// The discrete cable of a [`LumpedSystem`].
+#[derive(Debug, Clone)]
+struct Cable {
+    constants: CableConstants,
+    /// Static node positions 0..=N.
+    static_positions: Vec<[f64; 2]>,
+    /// Static unit tangents at the nodes 0..=N (top: the UAV's net-load direction e1).
+    static_tangents: Vec<[f64; 2]>,
+    /// Largest static force imbalance left by the solver (N).
+    static_residual: f64,
+    /// Scratch: node positions and velocities 0..=N, segment states and node forces.
+    scratch: ForceScratch,
+}
+
+fn normalized(v: [f64; 2]) -> [f64; 2] {
+    let n = v[0].hypot(v[1]);
+    if n > 0.0 {
+        [v[0] / n, v[1] / n]
+    } else {
+        [1.0, 0.0]
+    }
+}
+
+impl LumpedSystem {
+    /// Builds the cable of `params.lumped_segments` segments in its static equilibrium at the mean
+    /// wind `op.wind_speed` and the rotor speeds `op.rotor_speeds`.
+    ///
+    /// Errors: parameters out of range, no converged equilibrium, or (unless
+    /// `allow_unphysical_statics`) a static state with the UAV at or below the anchor or, without
+    /// ground contact, the cable hanging below it.
+    pub fn new(params: &Parameters, op: &OperatingPoint) -> Result<Self, ModelError> {
+        params.validate()?;
+        super::params::validate_operating_point(op)?;
+        let constants = CableConstants::new(params);
+        let n = constants.segments;
+        check_step(params, &constants)?;
+        let rest = uav_loads(params, op.wind_speed, &op.rotor_speeds, [0.0, 0.0]);
+        let shape = statics::solve_statics(&constants, params, op.wind_speed, rest.force)
+            .map_err(ModelError::NoEquilibrium)?;
+        let mut system = LumpedSystem {
+            params: params.clone(),
+            statics: StaticSummary::default(),
+            cable: Box::new(Cable {
+                static_tangents: vec![[1.0, 0.0]; n + 1],
+                static_positions: shape.positions,
+                static_residual: shape.residual,
+                scratch: ForceScratch::new(n),
+                constants,
+            }),
+        };
+        let sp = &system.cable.static_positions;
+        let mut tangents = vec![[1.0, 0.0]; n + 1];
+        tangents[0] = normalized([sp[1][0] - sp[0][0], sp[1][1] - sp[0][1]]);
+        for i in 1..n {
+            tangents[i] = normalized([sp[i + 1][0] - sp[i - 1][0], sp[i + 1][1] - sp[i - 1][1]]);
+        }
+        tangents[n] = normalized(rest.force);
+        system.cable.static_tangents = tangents;
+
+        let mut x0 = vec![0.0; system.state_len()];
+        system.initial_state(&mut x0);
+        let inputs = Inputs {
+            wind_speed: op.wind_speed,
+            rotor_speeds: op.rotor_speeds,
+        };
+        let out = system.evaluate_outputs(op.wind_speed, &x0, &inputs);
+        let sp = &system.cable.static_positions;
+        let (lowest_index, lowest) =
+            sp.iter().enumerate().fold(
+                (0, 0.0f64),
+                |(bi, b), (i, r)| if r[1] < b { (i, r[1]) } else { (bi, b) },
+            );
+        let bottom_dir = system.segments_direction_static(0);
+        let penetration_allowance = 1e-3 * system.params.cable_length;
+        let physical = out.uav_y > 0.0 && lowest > -penetration_allowance;
+        system.statics = StaticSummary {
+            top_tension: out.top_tension,
+            top_angle: rest.force[1].atan2(rest.force[0]),
+            bottom_tension: out.bottom_tension,
+            bottom_angle: bottom_dir[1].atan2(bottom_dir[0]),
+            uav_x: sp[n][0],
+            uav_y: sp[n][1],
+            lowest_height: lowest,
+            lowest_s: lowest_index as f64 * system.cable.constants.segment_length,
+            on_ground_length: out.cable_on_ground_length,
+            physical,
+        };
+        if !physical && !params.allow_unphysical_statics {
+            return Err(ModelError::Unphysical(format!(
+                "the lumped static state has the UAV at y = {:.3} m and the lowest cable point at \
+                 y = {:.3} m; switch ground_contact on, raise the rotor speeds, or set \
+                 allow_unphysical_statics",
+                sp[n][1], lowest
+            )));
+        }
+        Ok(system)
+    }
+
+    fn segments_direction_static(&self, j: usize) -> [f64; 2] {
+        let sp = &self.cable.static_positions;
+        normalized([sp[j + 1][0] - sp[j][0], sp[j + 1][1] - sp[j][1]])
+    }
+
+    /// Number of segments N.
+    pub fn segments(&self) -> usize {
+        self.cable.constants.segments
+    }
+
+    /// Unstretched segment length L0 = l/N (m).
+    pub fn segment_length(&self) -> f64 {
+        self.cable.constants.segment_length
+    }
+
+    /// Static node positions, anchor first (m).
+    pub fn static_positions(&self) -> &[[f64; 2]] {
+        &self.cable.static_positions
+    }
+
+    /// Largest force imbalance the static solver left on any node (N).
+    pub fn static_residual(&self) -> f64 {
+        self.cable.static_residual
+    }
+
+    /// Mass of node `i` (1..=N): ρ L0 inside, m + ρ L0/2 at the top (kg).
+    pub fn node_mass(&self, i: usize) -> f64 {
+        self.cable.constants.mass(i)
+    }
+
+    /// Evaluates every node force for state `x` in the total wind `wind`; returns the UAV loads.
+    fn evaluate(&mut self, wind: f64, x: &[f64], u: &Inputs) -> super::loads::UavLoads {
+        let cable = &mut *self.cable;
+        cable.scratch.load_state(x);
+        let n = cable.constants.segments;
+        let uav = uav_loads(
+            &self.params,
+            wind,
+            &u.rotor_speeds,
+            cable.scratch.velocity(n),
+        );
+        node_forces(
+            &cable.constants,
+            &self.params,
+            wind,
+            uav.force,
+            &mut cable.scratch,
+        );
+        uav
+    }
+
+    /// Net force on each node 1..=N at (t, x, u), for tests and diagnostics (allocates).
+    pub fn node_forces(&mut self, t: f64, x: &[f64], u: &Inputs) -> Vec<[f64; 2]> {
+        let wind = u.wind_speed + gust(&self.params, t);
+        self.evaluate(wind, x, u);
+        let scratch = &self.cable.scratch;
+        (1..=self.segments())
+            .map(|i| scratch.node_force(i))
+            .collect()
+    }
+
+    /// Axial force of every segment (anchor segment first) at state `x`, zero velocity effects
+    /// included (allocates; for tests and diagnostics).
+    pub fn segment_forces(&mut self, t: f64, x: &[f64], u: &Inputs) -> Vec<f64> {
+        let wind = u.wind_speed + gust(&self.params, t);
+        self.evaluate(wind, x, u);
+        self.cable.scratch.axial_forces().to_vec()
+    }
+
+    /// Length of cable resting on the ground: segments between grounded nodes count fully; in a
+    /// segment where the cable lifts off, the touch-down point is placed where the parabola
+    /// y ∝ (s − s_td)² through the next two lifted nodes meets the ground (the cable leaves a
+    /// frictionless ground tangentially).
+    fn ground_length(&self) -> f64 {
+        if !self.params.ground_contact {
+            return 0.0;
+        }
+        let n = self.cable.constants.segments;
+        let l0 = self.cable.constants.segment_length;
+        let grounded = |i: usize| i == 0 || self.cable.scratch.heights()[i] <= 0.0;
+        let mut total = 0.0;
+        for j in 0..n {
+            match (grounded(j), grounded(j + 1)) {
+                (true, true) => total += l0,
+                (false, false) => {}
+                (lo, _) => {
+                    // lift-off between j and j+1; the lifted side continues to `far`
+                    let (near, far) = if lo {
+                        (j + 1, (j + 2 <= n).then_some(j + 2))
+                    } else {
+                        (j, j.checked_sub(1))
+                    };
+                    let mut fraction = 0.5;
+                    if let Some(far) = far {
+                        let (y1, y2) = (
+                            self.cable.scratch.heights()[near],
+                            self.cable.scratch.heights()[far],
+                        );
+                        if y1 > 0.0 && y2 > y1 {
+                            // sqrt(y) linear in s: s_td = s1 - L0 sqrt(y1)/(sqrt(y2) - sqrt(y1))
+                            let back = l0 * y1.sqrt() / (y2.sqrt() - y1.sqrt());
+                            fraction = (1.0 - back / l0).clamp(0.0, 1.0);
+                        }
+                    }
+                    total += fraction * l0;
+                }
+            }
+        }
+        total
+    }
+
+    fn evaluate_outputs(&mut self, wind: f64, x: &[f64], u: &Inputs) -> Outputs {
+        let uav = self.evaluate(wind, x, u);
+        let n = self.cable.constants.segments;
+        let scratch = &self.cable.scratch;
+        let uav_position = scratch.position(n);
+        let st = self.cable.static_positions[n];
+        let e1 = self.cable.static_tangents[n];
+        let d = [uav_position[0] - st[0], uav_position[1] - st[1]];
+        let lowest = scratch
+            .heights()
+            .iter()
+            .fold(f64::INFINITY, |m, &y| m.min(y));
+        let min_force = scratch
+            .axial_forces()
+            .iter()
+            .fold(f64::INFINITY, |m, &f| m.min(f));
+        // Force method (spec §5.2): the UAV (mass m) rides on the top node (mass m + ρL0/2), so the
+        // cable force it feels is m·a_N − F_uav.
+        let m = self.params.uav_mass;
+        let a_top = [
+            scratch.node_force(n)[0] / self.cable.constants.top_mass,
+            scratch.node_force(n)[1] / self.cable.constants.top_mass,
+        ];
+        let uav_velocity = scratch.velocity(n);
+        let l0 = self.cable.constants.segment_length;
+        let slack = scratch.lengths().iter().any(|&len| len <= l0);
+        let top = [m * a_top[0] - uav.force[0], m * a_top[1] - uav.force[1]];
+        let bottom = self.anchor_force(wind);
+        Outputs {
+            top_tension: top[0].hypot(top[1]),
+            bottom_tension: bottom[0].hypot(bottom[1]),
+            uav_tangential_displacement: d[0] * e1[0] + d[1] * e1[1],
+            uav_normal_displacement: -d[0] * e1[1] + d[1] * e1[0],
+            uav_x: uav_position[0],
+            uav_y: uav_position[1],
+            uav_vx: uav_velocity[0],
+            uav_vy: uav_velocity[1],
+            lift: uav.lift,
+            uav_drag: uav.drag,
+            total_wind_speed: wind,
+            cable_on_ground_length: self.ground_length(),
+            cable_lowest_height: lowest,
+            cable_slack: slack,
+            min_axial_force: min_force,
+        }
+    }
+
+    /// Force of the cable on the anchor after [`Self::evaluate`]: the anchor segment's force plus
+    /// the weight and drag of the half segment the anchor node owns (MoorDyn's anchor force); when
+    /// that half segment rests on the ground (node 1 grounded) the ground carries its weight.
+    fn anchor_force(&self, wind: f64) -> [f64; 2] {
+        let scratch = &self.cable.scratch;
+        let (force, direction) = (scratch.axial_forces()[0], scratch.direction(0));
+        let half = 0.5 * self.cable.constants.segment_length;
+        let mut f = [force * direction[0], force * direction[1]];
+        let grounded = self.params.ground_contact && scratch.heights()[1] <= 0.0;
+        if !grounded {
+            f[1] -= self.cable.constants.weight_per_length * half;
+        }
+        let drag = cable_drag_per_length(&self.params, direction, [wind, 0.0]);
+        f[0] += drag[0] * half;
+        f[1] += drag[1] * half;
+        f
+    }
+
+    /// Fractional node index of reference arc length `s` (clamped to [0, l]).
+    fn locate(&self, s: f64) -> (usize, f64) {
+        let n = self.cable.constants.segments;
+        let u = (s / self.cable.constants.segment_length).clamp(0.0, n as f64);
+        let j = (u.floor() as usize).min(n - 1);
+        (j, u - j as f64)
+    }
+
+    fn node_position(&self, x: &[f64], i: usize) -> [f64; 2] {
+        if i == 0 {
+            [0.0, 0.0]
+        } else {
+            [x[2 * (i - 1)], x[2 * (i - 1) + 1]]
+        }
+    }
+}
+
+impl TetherSystem for LumpedSystem {
+    fn state_len(&self) -> usize {
+        4 * self.cable.constants.segments
+    }
+
+    fn initial_state(&self, x: &mut [f64]) {
+        let n = self.cable.constants.segments;
+        for i in 1..=n {
+            let k = 2 * (i - 1);
+            x[k] = self.cable.static_positions[i][0];
+            x[k + 1] = self.cable.static_positions[i][1];
+            x[2 * n + k] = 0.0;
+            x[2 * n + k + 1] = 0.0;
+        }
+    }
+
+    fn derivative(&mut self, t: f64, x: &[f64], u: &Inputs, dx: &mut [f64]) {
+        let wind = u.wind_speed + gust(&self.params, t);
+        let n = self.cable.constants.segments;
+        let top_velocity = [x[4 * n - 2], x[4 * n - 1]];
+        let uav = uav_loads(&self.params, wind, &u.rotor_speeds, top_velocity);
+        let cable = &mut *self.cable;
+        let (c, s) = (&cable.constants, &mut cable.scratch);
+        forces::state_derivative(c, &self.params, wind, uav.force, x, dx, s);
+    }
+
+    fn outputs(&mut self, t: f64, x: &[f64], u: &Inputs) -> Outputs {
+        let wind = u.wind_speed + gust(&self.params, t);
+        self.evaluate_outputs(wind, x, u)
+    }
+
+    fn statics(&self) -> &StaticSummary {
+        &self.statics
+    }
+
+    fn parameters(&self) -> &Parameters {
+        &self.params
+    }
+
+    fn set_tunable(&mut self, p: &Parameters) {
+        self.params.gust_amplitude = p.gust_amplitude;
+        self.params.gust_period = p.gust_period;
+        self.params.gust_start = p.gust_start;
+        self.params.gust_mode = p.gust_mode;
+    }
+
+    fn check_state(&self, t: f64, x: &[f64]) -> Result<(), ModelError> {
+        let out = |reason: String| Err(ModelError::OutOfDomain { time: t, reason });
+        if x.len() != self.state_len() {
+            return out(format!(
+                "state has {} values, expected {}",
+                x.len(),
+                self.state_len()
+            ));
+        }
+        if let Some(k) = x.iter().position(|v| !v.is_finite()) {
+            return out(format!("state value {k} is not finite"));
+        }
+        let n = self.cable.constants.segments;
+        let l = self.params.cable_length;
+        let l0 = self.cable.constants.segment_length;
+        let mut previous = [0.0, 0.0];
+        for i in 1..=n {
+            let r = self.node_position(x, i);
+            let len = (r[0] - previous[0]).hypot(r[1] - previous[1]);
+            if len > l0 * (1.0 + MAX_STRAIN) {
+                return out(format!(
+                    "segment {i} is stretched by {:.1} % (more than {:.0} %)",
+                    100.0 * (len / l0 - 1.0),
+                    100.0 * MAX_STRAIN
+                ));
+            }
+            if self.params.ground_contact && r[1] < -0.05 * l {
+                return out(format!("node {i} is {:.3} m below the ground", -r[1]));
+            }
+            previous = r;
+        }
+        Ok(())
+    }
+
+    fn cable_position(&self, x: &[f64], s: f64) -> [f64; 2] {
+        let (j, f) = self.locate(s);
+        let a = self.node_position(x, j);
+        let b = self.node_position(x, j + 1);
+        [a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1])]
+    }
+
+    fn cable_displacement(&self, x: &[f64], s: f64) -> [f64; 2] {
+        let (j, f) = self.locate(s);
+        let r = self.cable_position(x, s);
+        let (a, b) = (
+            self.cable.static_positions[j],
+            self.cable.static_positions[j + 1],
+        );
+        let r0 = [a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1])];
+        let (ta, tb) = (
+            self.cable.static_tangents[j],
+            self.cable.static_tangents[j + 1],
+        );
+        let e1 = normalized([ta[0] + f * (tb[0] - ta[0]), ta[1] + f * (tb[1] - ta[1])]);
+        let d = [r[0] - r0[0], r[1] - r0[1]];
+        [d[0] * e1[0] + d[1] * e1[1], -d[0] * e1[1] + d[1] * e1[0]]
+    }
+}
+
+/// The fastest rate of the discrete cable (1/s): the highest axial chain mode
+/// ω = 2 √(EA / (L0 · ρ L0)), the highest mode of the internal damping 4 c / (L0 · ρ L0), and the
+/// ground contact √(k_g / ρ) and c_g / ρ, whichever is largest.
+pub(crate) fn fastest_rate(p: &Parameters, c: &CableConstants) -> f64 {
+    let l0 = c.segment_length;
+    let axial = 2.0 * (c.axial_stiffness / (l0 * c.node_mass)).sqrt();
+    let damping = 4.0 * c.axial_damping / (l0 * c.node_mass);
+    let (ground_k, ground_c) = match c.ground {
+        Some((k, d)) => (
+            (k / p.cable_linear_density).sqrt(),
+            d / p.cable_linear_density,
+        ),
+        None => (0.0, 0.0),
+    };
+    axial.max(damping).max(ground_k).max(ground_c)
+}
+
+/// Refuses a `solver_step` beyond the RK4 stability limit of the discrete cable, naming the
+/// largest step that works, so that an unstable configuration fails at initialization with advice
+/// instead of diverging in the first steps.
+fn check_step(p: &Parameters, c: &CableConstants) -> Result<(), ModelError> {
+    let rate = fastest_rate(p, c);
+    let dt_max = RK4_STABILITY_LIMIT / rate;
+    if p.solver_step > dt_max {
+        return Err(ModelError::Parameter(ParamError {
+            name: "solver_step",
+            value: p.solver_step,
+            allowed: format!(
+                "> 0 and <= {dt_max:.3e} for lumped_segments = {} on this cable (RK4 stability: \
+                 segments of {:.3} m have a fastest rate of {rate:.1} 1/s; reduce solver_step or \
+                 lumped_segments)",
+                c.segments, c.segment_length
+            ),
+        }));
+    }
+    Ok(())
+}

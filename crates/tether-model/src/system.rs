@@ -1,0 +1,174 @@
+//! The one small interface every tether model implements, and the values it exchanges.
+//!
+//! A tether model is a first-order system ẋ = f(t, x, u) with a static-equilibrium initial state;
+//! [`crate::Simulation`] integrates any of them with the same fixed-step RK4.
+
+use super::params::{ParamError, Parameters};
+use std::fmt;
+
+/// The instantaneous inputs: the horizontal wind before the gust and the four rotor speeds.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Inputs {
+    /// Horizontal wind V̄(t) before the built-in gust is added (m/s).
+    pub wind_speed: f64,
+    /// Rotor speeds Ω_1..Ω_4 (rad/s).
+    pub rotor_speeds: [f64; 4],
+}
+
+impl Inputs {
+    /// The inputs as an array [wind_speed, Ω1, Ω2, Ω3, Ω4].
+    pub fn to_array(&self) -> [f64; 5] {
+        let [a, b, c, d] = self.rotor_speeds;
+        [self.wind_speed, a, b, c, d]
+    }
+
+    /// Inverse of [`Inputs::to_array`].
+    pub fn from_array(v: [f64; 5]) -> Self {
+        Inputs {
+            wind_speed: v[0],
+            rotor_speeds: [v[1], v[2], v[3], v[4]],
+        }
+    }
+}
+
+/// Everything a user reads off the model at one instant. All forces in N, lengths in m, speeds in m/s.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Outputs {
+    /// Cable force on the UAV, |T(l)| by the force method (spec §5.2).
+    pub top_tension: f64,
+    /// Cable force on the anchor, |T(0)| (global momentum balance for Galerkin, anchor segment for lumped).
+    pub bottom_tension: f64,
+    /// UAV displacement from its static position along the static top tangent e1(l): the paper's u1(l).
+    pub uav_tangential_displacement: f64,
+    /// UAV displacement from its static position along the static top normal e2(l): the paper's u2(l).
+    pub uav_normal_displacement: f64,
+    /// UAV horizontal position relative to the anchor (downwind positive).
+    pub uav_x: f64,
+    /// UAV height relative to the anchor.
+    pub uav_y: f64,
+    /// UAV horizontal velocity.
+    pub uav_vx: f64,
+    /// UAV vertical velocity.
+    pub uav_vy: f64,
+    /// Total rotor lift F_L (eq 16).
+    pub lift: f64,
+    /// Signed UAV drag F_D along the body axis (eq 14).
+    pub uav_drag: f64,
+    /// Total horizontal wind V(t) = wind_speed + gust.
+    pub total_wind_speed: f64,
+    /// Length of cable resting on the ground (0 for the Galerkin model, which has no ground).
+    pub cable_on_ground_length: f64,
+    /// Height of the lowest point of the cable relative to the anchor.
+    pub cable_lowest_height: f64,
+    /// Whether any part of the cable carries no tension (lumped: a slack segment; Galerkin: N < 0 somewhere).
+    pub cable_slack: bool,
+    /// Smallest axial force along the cable.
+    pub min_axial_force: f64,
+}
+
+/// The static equilibrium at the mean wind and the initial rotor speeds (spec §3).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StaticSummary {
+    /// Top tension P(l) (N).
+    pub top_tension: f64,
+    /// Top angle θ0(l) above +x (rad).
+    pub top_angle: f64,
+    /// Bottom tension P(0) (N).
+    pub bottom_tension: f64,
+    /// Anchor angle θ0(0) above +x (rad).
+    pub bottom_angle: f64,
+    /// UAV static position x_l (m).
+    pub uav_x: f64,
+    /// UAV static height y_l (m).
+    pub uav_y: f64,
+    /// Height of the lowest cable point (m).
+    pub lowest_height: f64,
+    /// Arc length of the lowest cable point (m).
+    pub lowest_s: f64,
+    /// Cable length resting on the ground (m); 0 without ground contact.
+    pub on_ground_length: f64,
+    /// Whether the state is physical for a ground anchor: cable nowhere below the anchor (beyond
+    /// what rests on the ground) and UAV above it.
+    pub physical: bool,
+}
+
+/// Why a model could not be built or advanced.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ModelError {
+    /// A parameter or input out of range.
+    Parameter(ParamError),
+    /// The static state exists but the selected model cannot represent it (e.g. the Galerkin cable
+    /// hanging below the anchor); the message says what to change.
+    Unphysical(String),
+    /// No static equilibrium could be computed.
+    NoEquilibrium(String),
+    /// The integration produced a non-finite state.
+    NonFinite {
+        /// Time of the failing step (s).
+        time: f64,
+    },
+    /// The state left the model's validity domain.
+    OutOfDomain {
+        /// Time of the failing step (s).
+        time: f64,
+        /// What went wrong.
+        reason: String,
+    },
+    /// A state vector of the wrong length or content was given.
+    BadState(String),
+}
+
+impl fmt::Display for ModelError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ModelError::Parameter(e) => write!(f, "{e}"),
+            ModelError::Unphysical(m) => write!(f, "unphysical static state: {m}"),
+            ModelError::NoEquilibrium(m) => write!(f, "no static equilibrium: {m}"),
+            ModelError::NonFinite { time } => {
+                write!(f, "the state became non-finite at t = {time} s")
+            }
+            ModelError::OutOfDomain { time, reason } => {
+                write!(
+                    f,
+                    "the state left the model's validity domain at t = {time} s: {reason}"
+                )
+            }
+            ModelError::BadState(m) => write!(f, "bad state: {m}"),
+        }
+    }
+}
+
+impl std::error::Error for ModelError {}
+
+impl From<ParamError> for ModelError {
+    fn from(e: ParamError) -> Self {
+        ModelError::Parameter(e)
+    }
+}
+
+/// A tether model: ẋ = f(t, x, u) with its static-equilibrium initial state.
+///
+/// Implementations keep their scratch buffers inside, so `derivative` allocates nothing.
+pub trait TetherSystem: Clone + Send {
+    /// Number of state variables.
+    fn state_len(&self) -> usize;
+    /// The static-equilibrium state (velocities zero), written into `x` (length `state_len`).
+    fn initial_state(&self, x: &mut [f64]);
+    /// ẋ = f(t, x, u). Must not allocate.
+    fn derivative(&mut self, t: f64, x: &[f64], u: &Inputs, dx: &mut [f64]);
+    /// The outputs at (t, x, u).
+    fn outputs(&mut self, t: f64, x: &[f64], u: &Inputs) -> Outputs;
+    /// The static equilibrium the model started from.
+    fn statics(&self) -> &StaticSummary;
+    /// The parameters the model was built with (tunable ones as currently set).
+    fn parameters(&self) -> &Parameters;
+    /// Changes the tunable parameters (the gust). Non-tunable fields of `p` must equal the current ones.
+    fn set_tunable(&mut self, p: &Parameters);
+    /// Checks that `x` is inside the model's validity domain (finite, strains sane, ...).
+    fn check_state(&self, t: f64, x: &[f64]) -> Result<(), ModelError>;
+    /// Position (x, y) of the cable point at reference arc length `s` ∈ [0, l] in state `x`.
+    fn cable_position(&self, x: &[f64], s: f64) -> [f64; 2];
+    /// Displacement (u1, u2) of the cable point at `s` from its static position, in the static
+    /// tangent/normal basis e1(s), e2(s) (the paper's u1, u2).
+    fn cable_displacement(&self, x: &[f64], s: f64) -> [f64; 2];
+}

@@ -1,0 +1,47 @@
+//! Checks item 11: with V_A = 0 the static state is exact, so nothing moves for 20 s.
+
+use tether_model::galerkin::GalerkinSystem;
+use tether_model::{build_simulation, InputSignal, Inputs, Preset, Simulation, TetherKind};
+
+#[test]
+fn item_11_rest_for_20_s() {
+    for (name, preset, modes) in [
+        ("base", Preset::PaperBase, 2),
+        ("base", Preset::PaperBase, 8),
+        ("tunnel", Preset::PaperTunnel, 2),
+        ("tunnel", Preset::PaperTunnel, 8),
+    ] {
+        let (mut p, op) = preset.build();
+        p.allow_unphysical_statics = true;
+        p.gust_amplitude = 0.0;
+        p.galerkin_modes = modes;
+        let mut sim = Simulation::new(GalerkinSystem::new(&p, &op).unwrap(), 0.0);
+        let u = InputSignal::constant(Inputs {
+            wind_speed: op.wind_speed,
+            rotor_speeds: op.rotor_speeds,
+        });
+        let mut max_q: f64 = 0.0;
+        for i in 1..=200 {
+            sim.advance(0.1 * i as f64, &u).unwrap();
+            max_q = sim.state().iter().fold(max_q, |a, v| a.max(v.abs()));
+        }
+        assert!(
+            max_q < 1e-7,
+            "{name}, N = {modes}: max |q|, |q̇| = {max_q:e}"
+        );
+    }
+}
+
+#[test]
+fn the_model_switch_builds_galerkin() {
+    let (mut p, op) = Preset::PaperTunnel.build();
+    p.tether_model = TetherKind::Galerkin;
+    let mut sim = build_simulation(&p, &op, 0.0).unwrap();
+    let u = InputSignal::constant(Inputs {
+        wind_speed: op.wind_speed,
+        rotor_speeds: op.rotor_speeds,
+    });
+    sim.advance(0.5, &u).unwrap();
+    let o = sim.outputs(&u);
+    assert!(o.top_tension.is_finite() && o.uav_y > 0.0);
+}

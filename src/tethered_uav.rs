@@ -1,0 +1,454 @@
+//! The tethered UAV as an FMU: [`TetheredUav`] implements [`FmuModel`] over
+//! [`tether_model::build_simulation`] / [`TetherSimulation`].
+//!
+//! - The static equilibrium is computed from the parameters and the inputs set by
+//!   `fmi2ExitInitializationMode` (or earlier, on demand, when an output or calculated parameter is
+//!   read in initialization mode; any later change of a parameter or input recomputes it).
+//! - Inputs are interpolated linearly within a step with the derivatives of
+//!   `fmi2SetRealInputDerivatives`: u(t) = u(t0) + u'(t0)(t − t0). After the step the inputs hold
+//!   u(t0 + h) and the derivatives stay until the master sets new ones.
+//! - Output derivatives come from the model's own state derivative
+//!   ([`tether_model::Simulation::output_derivatives`]).
+//! - Directional derivatives ∂outputs/∂inputs at the current state are a Richardson-extrapolated
+//!   central difference of the output map with the state held fixed (error O(h⁴), h = 10⁻³·max(1, |u|)).
+
+use crate::variables::{build_table, variable_table, UavKey, INPUTS, STATICS};
+use fmi2_shell::model_description::guid_of;
+use fmi2_shell::model_interface::{FmuModel, ModelInfo, StepFailure};
+use fmi2_shell::serialization::{ByteReader, ByteWriter};
+use fmi2_shell::variables::Variable;
+use std::path::PathBuf;
+use std::sync::OnceLock;
+use tether_model::{
+    build_simulation, output_array, InputSignal, Inputs, ModelError, OperatingPoint, Parameters,
+    TetherSimulation, TetherSystem, OUTPUT_COUNT, PARAMETERS,
+};
+
+/// The facts of the tethered-UAV FMU for its model description.
+pub static INFO: ModelInfo = ModelInfo {
+    model_name: "TetheredUAV",
+    model_identifier: "TetheredUAV",
+    description:
+        "Tethered quadrotor UAV in transient wind: lumped-mass or Galerkin tether, 1-cos gust",
+    version: env!("CARGO_PKG_VERSION"),
+    default_start_time: 0.0,
+    default_stop_time: 120.0,
+    default_step_size: 0.01,
+    can_interpolate_inputs: true,
+    max_output_derivative_order: 1,
+    provides_directional_derivative: true,
+};
+
+/// The most internal RK4 steps one `fmi2DoStep` may take (seconds to minutes of CPU time), so that a
+/// huge communication step is refused instead of hanging the master.
+pub const MAX_SOLVER_STEPS_PER_CALL: f64 = 1e7;
+
+/// One tethered-UAV model instance: parameters, inputs and (once built) the simulation.
+#[derive(Debug, Clone)]
+pub struct TetheredUav {
+    params: Parameters,
+    inputs: Inputs,
+    input_rates: Inputs,
+    start_time: f64,
+    initialized: bool,
+    /// The simulation with the operating point its static equilibrium was computed at.
+    simulation: Option<(TetherSimulation, OperatingPoint)>,
+    outputs: Option<[f64; OUTPUT_COUNT]>,
+}
+
+fn operating_point(u: &Inputs) -> OperatingPoint {
+    OperatingPoint {
+        wind_speed: u.wind_speed,
+        rotor_speeds: u.rotor_speeds,
+    }
+}
+
+fn start_inputs() -> Inputs {
+    Inputs::from_array(std::array::from_fn(|i| INPUTS[i].2))
+}
+
+impl TetheredUav {
+    /// The parameters as currently set.
+    pub fn parameters(&self) -> &Parameters {
+        &self.params
+    }
+
+    /// The simulation, if built.
+    pub fn simulation(&self) -> Option<&TetherSimulation> {
+        self.simulation.as_ref().map(|(s, _)| s)
+    }
+
+    fn signal(&self, t0: f64) -> InputSignal {
+        InputSignal {
+            t0,
+            value: self.inputs,
+            rate: self.input_rates,
+        }
+    }
+
+    /// Builds the simulation from the parameters and current inputs if it is not built yet.
+    fn ensure_built(&mut self) -> Result<&mut TetherSimulation, String> {
+        if self.simulation.is_none() {
+            let op = operating_point(&self.inputs);
+            let sim =
+                build_simulation(&self.params, &op, self.start_time).map_err(|e| explain(&e))?;
+            self.simulation = Some((sim, op));
+        }
+        Ok(&mut self.simulation.as_mut().expect("just built").0)
+    }
+
+    fn invalidate(&mut self) {
+        self.outputs = None;
+        if !self.initialized {
+            self.simulation = None;
+        }
+    }
+
+    fn output_values(&mut self) -> Result<[f64; OUTPUT_COUNT], String> {
+        if let Some(o) = self.outputs {
+            return Ok(o);
+        }
+        let (inputs, rates) = (self.inputs, self.input_rates);
+        let sim = self.ensure_built()?;
+        let signal = InputSignal {
+            t0: sim.time(),
+            value: inputs,
+            rate: rates,
+        };
+        let o = output_array(&sim.outputs(&signal));
+        self.outputs = Some(o);
+        Ok(o)
+    }
+
+    fn static_value(&mut self, index: usize) -> Result<f64, String> {
+        let sim = self.ensure_built()?;
+        Ok((STATICS[index].get)(sim.system().statics()))
+    }
+
+    fn set_parameter(&mut self, index: usize, value: f64) -> Result<(), String> {
+        PARAMETERS[index]
+            .apply(&mut self.params, value)
+            .map_err(|e| e.to_string())?;
+        if let Some((sim, _)) = self.simulation.as_mut().filter(|_| self.initialized) {
+            sim.system_mut().set_tunable(&self.params);
+        }
+        self.invalidate();
+        Ok(())
+    }
+
+    /// The outputs at the current state for inputs `u` (state and time held fixed).
+    fn outputs_at(&mut self, u: &Inputs) -> Result<[f64; OUTPUT_COUNT], String> {
+        let sim = self.ensure_built()?;
+        let (t, x) = (sim.time(), sim.state().to_vec());
+        Ok(output_array(&sim.system_mut().outputs(t, &x, u)))
+    }
+}
+
+/// The GUID of the tethered-UAV model description (cached for library users such as tests and the
+/// command line; the FMU entry points compute their own per instance).
+pub fn guid() -> &'static str {
+    static GUID: OnceLock<String> = OnceLock::new();
+    GUID.get_or_init(|| guid_of(&INFO, variable_table()))
+}
+
+/// The message for a model error at initialization, with what to change (the model's own advice
+/// when it gives some).
+fn explain(e: &ModelError) -> String {
+    match e {
+        ModelError::Unphysical(m) if !m.contains("tether_model") => format!(
+            "{e} (set tether_model = lumped, raise the rotor speeds, or set allow_unphysical_statics = true for paper-fidelity studies)"
+        ),
+        _ => e.to_string(),
+    }
+}
+
+/// Checks every input against its declared range ([`INPUTS`]).
+fn check_inputs(inputs: &Inputs) -> Result<(), String> {
+    for (&(name, unit, _, min, max, _), v) in INPUTS.iter().zip(inputs.to_array()) {
+        if !(min..=max).contains(&v) {
+            return Err(format!("{name} = {v} {unit} is outside [{min}, {max}]"));
+        }
+    }
+    Ok(())
+}
+
+fn key_error(key: UavKey, what: &str) -> String {
+    format!("internal: {key:?} is not a {what} variable")
+}
+
+impl FmuModel for TetheredUav {
+    type Key = UavKey;
+
+    fn info() -> &'static ModelInfo {
+        &INFO
+    }
+
+    fn variables() -> Vec<Variable<UavKey>> {
+        build_table()
+    }
+
+    fn instantiate(_resources: Option<PathBuf>) -> Result<Self, String> {
+        Ok(TetheredUav {
+            params: Parameters::default(),
+            inputs: start_inputs(),
+            input_rates: Inputs::default(),
+            start_time: 0.0,
+            initialized: false,
+            simulation: None,
+            outputs: None,
+        })
+    }
+
+    fn enter_initialization(&mut self, start_time: f64) {
+        self.start_time = start_time;
+        self.simulation = None;
+        self.outputs = None;
+    }
+
+    fn exit_initialization(&mut self) -> Result<(), String> {
+        self.ensure_built()?;
+        self.initialized = true;
+        Ok(())
+    }
+
+    fn do_step(&mut self, t_end: f64) -> Result<(), StepFailure> {
+        let (inputs, rates) = (self.inputs, self.input_rates);
+        let Some((sim, _)) = self.simulation.as_mut() else {
+            return Err(StepFailure::Error("the model is not initialized".into()));
+        };
+        let solver_step = sim.system().parameters().solver_step;
+        let solver_steps = (t_end - sim.time()) / solver_step;
+        if solver_steps.is_nan() || solver_steps > MAX_SOLVER_STEPS_PER_CALL {
+            return Err(StepFailure::Error(format!(
+                "a step to t = {t_end} s would take {solver_steps:e} solver steps of {solver_step} s; at most {MAX_SOLVER_STEPS_PER_CALL:e} per fmi2DoStep (split it into several communication steps)"
+            )));
+        }
+        let signal = InputSignal {
+            t0: sim.time(),
+            value: inputs,
+            rate: rates,
+        };
+        // Input interpolation must not carry an input outside its declared range during the step:
+        // the step is refused (a shorter one may be fine), the state untouched.
+        if let Err(e) = check_inputs(&signal.at(t_end)) {
+            return Err(StepFailure::Discard(format!(
+                "the input derivatives would take the inputs out of range by t = {t_end} s: {e}"
+            )));
+        }
+        self.outputs = None;
+        match sim.advance(t_end, &signal) {
+            Ok(()) => {
+                self.inputs = signal.at(t_end);
+                Ok(())
+            }
+            Err(e @ (ModelError::NonFinite { .. } | ModelError::OutOfDomain { .. })) => {
+                Err(StepFailure::Discard(e.to_string()))
+            }
+            Err(e) => Err(StepFailure::Error(e.to_string())),
+        }
+    }
+
+    fn get_real(&mut self, key: UavKey) -> Result<f64, String> {
+        match key {
+            UavKey::Input(i) => Ok(self.inputs.to_array()[i]),
+            UavKey::Output(i) => Ok(self.output_values()?[i]),
+            UavKey::Parameter(i) => Ok((PARAMETERS[i].get)(&self.params)),
+            UavKey::Static(i) => self.static_value(i),
+        }
+    }
+
+    fn set_real(&mut self, key: UavKey, value: f64) -> Result<(), String> {
+        match key {
+            UavKey::Input(i) => {
+                let mut u = self.inputs.to_array();
+                u[i] = value;
+                self.inputs = Inputs::from_array(u);
+                self.invalidate();
+                Ok(())
+            }
+            UavKey::Parameter(i) => self.set_parameter(i, value),
+            _ => Err(key_error(key, "settable Real")),
+        }
+    }
+
+    fn get_integer(&mut self, key: UavKey) -> Result<i32, String> {
+        match key {
+            UavKey::Parameter(i) => Ok((PARAMETERS[i].get)(&self.params) as i32),
+            _ => Err(key_error(key, "Integer")),
+        }
+    }
+
+    fn set_integer(&mut self, key: UavKey, value: i32) -> Result<(), String> {
+        match key {
+            UavKey::Parameter(i) => self.set_parameter(i, value as f64),
+            _ => Err(key_error(key, "Integer")),
+        }
+    }
+
+    fn get_boolean(&mut self, key: UavKey) -> Result<bool, String> {
+        match key {
+            UavKey::Output(i) => Ok(self.output_values()?[i] != 0.0),
+            UavKey::Parameter(i) => Ok((PARAMETERS[i].get)(&self.params) != 0.0),
+            UavKey::Static(i) => Ok(self.static_value(i)? != 0.0),
+            _ => Err(key_error(key, "Boolean")),
+        }
+    }
+
+    fn set_boolean(&mut self, key: UavKey, value: bool) -> Result<(), String> {
+        match key {
+            UavKey::Parameter(i) => self.set_parameter(i, if value { 1.0 } else { 0.0 }),
+            _ => Err(key_error(key, "Boolean")),
+        }
+    }
+
+    fn set_input_derivative(&mut self, key: UavKey, value: f64) -> Result<(), String> {
+        let UavKey::Input(i) = key else {
+            return Err(key_error(key, "input"));
+        };
+        let mut r = self.input_rates.to_array();
+        r[i] = value;
+        self.input_rates = Inputs::from_array(r);
+        self.outputs = None;
+        Ok(())
+    }
+
+    fn output_derivative(&mut self, key: UavKey) -> Result<f64, String> {
+        let UavKey::Output(i) = key else {
+            return Err(key_error(key, "output"));
+        };
+        let (inputs, rates) = (self.inputs, self.input_rates);
+        let sim = self.ensure_built()?;
+        let signal = InputSignal {
+            t0: sim.time(),
+            value: inputs,
+            rate: rates,
+        };
+        Ok(sim.output_derivatives(&signal)[i])
+    }
+
+    fn directional_derivative(
+        &mut self,
+        unknowns: &[UavKey],
+        knowns: &[UavKey],
+        seed: &[f64],
+        result: &mut [f64],
+    ) -> Result<(), String> {
+        let t0 = self.ensure_built()?.time();
+        let u0 = self.signal(t0).at(t0).to_array();
+        let mut columns = Vec::with_capacity(knowns.len());
+        for known in knowns {
+            let UavKey::Input(j) = *known else {
+                return Err(key_error(*known, "input"));
+            };
+            let h = 1e-3 * u0[j].abs().max(1.0);
+            let mut central = |h: f64| -> Result<[f64; OUTPUT_COUNT], String> {
+                let (mut up, mut um) = (u0, u0);
+                up[j] += h;
+                um[j] -= h;
+                let yp = self.outputs_at(&Inputs::from_array(up))?;
+                let ym = self.outputs_at(&Inputs::from_array(um))?;
+                Ok(std::array::from_fn(|i| (yp[i] - ym[i]) / (2.0 * h)))
+            };
+            let coarse = central(h)?;
+            let fine = central(0.5 * h)?;
+            let column: [f64; OUTPUT_COUNT] =
+                std::array::from_fn(|i| (4.0 * fine[i] - coarse[i]) / 3.0);
+            columns.push(column);
+        }
+        for (out, unknown) in result.iter_mut().zip(unknowns) {
+            let UavKey::Output(i) = *unknown else {
+                return Err(key_error(*unknown, "output"));
+            };
+            *out = columns.iter().zip(seed).map(|(c, s)| c[i] * s).sum::<f64>();
+        }
+        Ok(())
+    }
+
+    /// Layout (little-endian, after the shell's header and fields): u32 parameter count, one f64 per
+    /// [`PARAMETERS`] entry; 5 f64 inputs; 5 f64 input derivatives; f64 start time; bool initialized;
+    /// bool has-simulation, and if so: 5 f64 operating point of the static equilibrium, f64 time,
+    /// u64 state length and the f64 state. Deserialization recomputes the static equilibrium from
+    /// the parameters and operating point and then sets the state, checking every value.
+    fn serialize(&self, out: &mut ByteWriter) {
+        out.u32(PARAMETERS.len() as u32);
+        for spec in PARAMETERS {
+            out.f64((spec.get)(&self.params));
+        }
+        for v in self.inputs.to_array() {
+            out.f64(v);
+        }
+        for v in self.input_rates.to_array() {
+            out.f64(v);
+        }
+        out.f64(self.start_time);
+        out.bool(self.initialized);
+        out.bool(self.simulation.is_some());
+        if let Some((sim, op)) = &self.simulation {
+            out.f64(op.wind_speed);
+            for v in op.rotor_speeds {
+                out.f64(v);
+            }
+            out.f64(sim.time());
+            out.f64_slice(sim.state());
+        }
+    }
+
+    fn deserialize(input: &mut ByteReader<'_>) -> Result<Self, String> {
+        let count = input.u32()? as usize;
+        if count != PARAMETERS.len() {
+            return Err(format!(
+                "serialized FMU state has {count} parameters, this FMU has {}",
+                PARAMETERS.len()
+            ));
+        }
+        let mut params = Parameters::default();
+        for spec in PARAMETERS {
+            let v = input.f64()?;
+            spec.apply(&mut params, v)
+                .map_err(|e| format!("serialized FMU state corrupted: {e}"))?;
+        }
+        let mut read5 = |what: &str| -> Result<[f64; 5], String> {
+            let mut a = [0.0; 5];
+            for x in &mut a {
+                *x = input.finite_f64(what)?;
+            }
+            Ok(a)
+        };
+        let inputs = Inputs::from_array(read5("input")?);
+        check_inputs(&inputs).map_err(|e| format!("serialized FMU state corrupted: {e}"))?;
+        let input_rates = Inputs::from_array(read5("input derivative")?);
+        let start_time = input.finite_f64("start time")?;
+        let initialized = input.bool()?;
+        let simulation = if input.bool()? {
+            let mut op = [0.0; 5];
+            for x in &mut op {
+                *x = input.finite_f64("operating point")?;
+            }
+            let op = OperatingPoint {
+                wind_speed: op[0],
+                rotor_speeds: [op[1], op[2], op[3], op[4]],
+            };
+            let time = input.finite_f64("time")?;
+            let state = input.f64_vec()?;
+            let mut sim = build_simulation(&params, &op, start_time)
+                .map_err(|e| format!("serialized FMU state: {e}"))?;
+            sim.set_state(time, &state)
+                .map_err(|e| format!("serialized FMU state: {e}"))?;
+            Some((sim, op))
+        } else {
+            None
+        };
+        if initialized && simulation.is_none() {
+            return Err("serialized FMU state corrupted: initialized without a simulation".into());
+        }
+        Ok(TetheredUav {
+            params,
+            inputs,
+            input_rates,
+            start_time,
+            initialized,
+            simulation,
+            outputs: None,
+        })
+    }
+}

@@ -1,0 +1,410 @@
+//! The tethered UAV's variable table: the single source of truth for every FMU variable.
+//!
+//! Value references: inputs 1–5, outputs 101–115 (in [`tether_model::output_array`] order),
+//! parameters 201… (in [`tether_model::PARAMETERS`] order), calculated parameters (the static
+//! equilibrium) 301…. Parameters are read from `PARAMETERS` (name, unit, range, tunable) with start
+//! values from `Parameters::default()`, so nothing about a parameter is written twice.
+
+pub use fmi2_shell::variables::describe;
+use fmi2_shell::variables::{
+    markdown_table, Causality, Dependency, Initial, Variability, Variable, VariableType,
+};
+use std::sync::OnceLock;
+use tether_model::{ParamKind, Parameters, StaticSummary, PARAMETERS};
+
+/// How the model reads and writes a variable of the table.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum UavKey {
+    /// Input `i` of [`tether_model::Inputs::to_array`].
+    Input(usize),
+    /// Output `i` of [`tether_model::output_array`].
+    Output(usize),
+    /// Parameter `i` of [`PARAMETERS`].
+    Parameter(usize),
+    /// Field `i` of [`STATICS`].
+    Static(usize),
+}
+
+/// Name, unit, start, min, max and description of each input, in `Inputs::to_array` order.
+pub const INPUTS: [(&str, &str, f64, f64, f64, &str); 5] = [
+    (
+        "wind_speed",
+        "m/s",
+        5.0,
+        -200.0,
+        200.0,
+        "Horizontal wind before the built-in gust is added (V bar)",
+    ),
+    (
+        "rotor_speed_1",
+        "rad/s",
+        482.0,
+        0.0,
+        1e5,
+        "Speed of rotor 1 (Omega_1, eq 16)",
+    ),
+    (
+        "rotor_speed_2",
+        "rad/s",
+        482.0,
+        0.0,
+        1e5,
+        "Speed of rotor 2 (Omega_2, eq 16)",
+    ),
+    (
+        "rotor_speed_3",
+        "rad/s",
+        482.0,
+        0.0,
+        1e5,
+        "Speed of rotor 3 (Omega_3, eq 16)",
+    ),
+    (
+        "rotor_speed_4",
+        "rad/s",
+        482.0,
+        0.0,
+        1e5,
+        "Speed of rotor 4 (Omega_4, eq 16)",
+    ),
+];
+
+const ALL_INPUTS: &[&str] = &[
+    "wind_speed",
+    "rotor_speed_1",
+    "rotor_speed_2",
+    "rotor_speed_3",
+    "rotor_speed_4",
+];
+const WIND: &[&str] = &["wind_speed"];
+const NONE: &[&str] = &[];
+
+/// One output: name, unit (None for Booleans), description, the inputs it depends on directly at a
+/// communication point (the state held fixed).
+pub struct OutputSpec {
+    /// Variable name (the field of [`tether_model::Outputs`]).
+    pub name: &'static str,
+    /// Unit; `None` for the Boolean `cable_slack`.
+    pub unit: Option<&'static str>,
+    /// Description.
+    pub description: &'static str,
+    /// Direct feed-through: the inputs this output depends on with the state fixed.
+    pub feedthrough: &'static [&'static str],
+}
+
+macro_rules! output {
+    ($name:literal, $unit:expr, $deps:expr, $desc:literal) => {
+        OutputSpec {
+            name: $name,
+            unit: $unit,
+            description: $desc,
+            feedthrough: $deps,
+        }
+    };
+}
+
+/// The outputs, in [`tether_model::output_array`] order.
+#[rustfmt::skip]
+pub const OUTPUTS: [OutputSpec; 15] = [
+    output!("top_tension", Some("N"), ALL_INPUTS, "Cable force on the UAV |T(l)| (force method)"),
+    output!("bottom_tension", Some("N"), ALL_INPUTS, "Cable force on the anchor |T(0)|"),
+    output!("uav_tangential_displacement", Some("m"), NONE, "UAV displacement along the static top tangent, u1(l)"),
+    output!("uav_normal_displacement", Some("m"), NONE, "UAV displacement along the static top normal, u2(l)"),
+    output!("uav_x", Some("m"), NONE, "UAV horizontal position relative to the anchor (downwind positive)"),
+    output!("uav_y", Some("m"), NONE, "UAV height relative to the anchor"),
+    output!("uav_vx", Some("m/s"), NONE, "UAV horizontal velocity"),
+    output!("uav_vy", Some("m/s"), NONE, "UAV vertical velocity"),
+    output!("lift", Some("N"), ALL_INPUTS, "Total rotor lift F_L (eq 16)"),
+    output!("uav_drag", Some("N"), WIND, "Signed UAV drag F_D along the body axis (eq 14)"),
+    output!("total_wind_speed", Some("m/s"), WIND, "Total horizontal wind V(t) = wind_speed + gust (eq 26)"),
+    output!("cable_on_ground_length", Some("m"), NONE, "Length of cable resting on the ground (0 for Galerkin)"),
+    output!("cable_lowest_height", Some("m"), NONE, "Height of the lowest cable point relative to the anchor"),
+    output!("cable_slack", None, NONE, "Whether some part of the cable carries no tension"),
+    output!("min_axial_force", Some("N"), NONE, "Smallest axial force along the cable"),
+];
+
+/// Index of the Boolean output `cable_slack` in [`OUTPUTS`].
+pub const CABLE_SLACK: usize = 13;
+
+/// A field of the static equilibrium exposed as a calculated parameter.
+pub struct StaticSpec {
+    /// Variable name.
+    pub name: &'static str,
+    /// Unit (`None` for the Boolean `static_physical`).
+    pub unit: Option<&'static str>,
+    /// Description.
+    pub description: &'static str,
+    /// Reads the field (Booleans as 0/1).
+    pub get: fn(&StaticSummary) -> f64,
+}
+
+macro_rules! statik {
+    ($name:literal, $field:ident, $unit:expr, $desc:literal) => {
+        StaticSpec {
+            name: $name,
+            unit: $unit,
+            description: $desc,
+            get: |s| s.$field,
+        }
+    };
+}
+
+/// The static equilibrium (at the start inputs) as calculated parameters.
+#[rustfmt::skip]
+pub const STATICS: [StaticSpec; 10] = [
+    statik!("static_top_tension", top_tension, Some("N"), "Static top tension P(l)"),
+    statik!("static_top_angle", top_angle, Some("rad"), "Static top angle theta0(l) above +x"),
+    statik!("static_bottom_tension", bottom_tension, Some("N"), "Static bottom tension P(0)"),
+    statik!("static_bottom_angle", bottom_angle, Some("rad"), "Static anchor angle theta0(0) above +x"),
+    statik!("static_uav_x", uav_x, Some("m"), "Static UAV position x_l"),
+    statik!("static_uav_y", uav_y, Some("m"), "Static UAV height y_l"),
+    statik!("static_lowest_height", lowest_height, Some("m"), "Static height of the lowest cable point"),
+    statik!("static_lowest_s", lowest_s, Some("m"), "Arc length of the static lowest cable point"),
+    statik!("static_on_ground_length", on_ground_length, Some("m"), "Static cable length resting on the ground"),
+    StaticSpec { name: "static_physical", unit: None, description: "Whether the static state is physical (cable and UAV not below the anchor)", get: |s| if s.physical { 1.0 } else { 0.0 } },
+];
+
+/// Parameters the static equilibrium cannot depend on beyond [`NOT_AT_REST`]: the time-dependent
+/// gust (the outputs at the start time do, through the total wind).
+const NOT_IN_STATICS: &[&str] = &["gust_amplitude", "gust_period", "gust_start", "gust_mode"];
+
+/// Parameters that act only on motion or on whether initialization is allowed, never on the values
+/// at the static equilibrium: the step, the gate for unphysical statics, and the damping terms
+/// (every velocity is zero at rest). Neither the initial outputs nor the statics depend on them.
+pub(crate) const NOT_AT_REST: &[&str] = &[
+    "solver_step",
+    "allow_unphysical_statics",
+    "lumped_axial_damping",
+    "ground_damping",
+];
+
+fn dependent(names: impl IntoIterator<Item = &'static str>) -> Vec<Dependency> {
+    names
+        .into_iter()
+        .map(|name| Dependency {
+            name,
+            kind: "dependent",
+        })
+        .collect()
+}
+
+fn parameter_variable(index: usize, defaults: &Parameters) -> Variable<UavKey> {
+    let spec = &PARAMETERS[index];
+    let start = (spec.get)(defaults);
+    let kind = match spec.kind {
+        ParamKind::Real { unit } => VariableType::Real {
+            unit: (unit != "1" && !unit.is_empty()).then_some(unit),
+            min: spec.min,
+            max: spec.max,
+            min_exclusive: spec.min_exclusive,
+            start: Some(start),
+        },
+        ParamKind::Integer => VariableType::Integer {
+            min: spec.min as i32,
+            max: spec.max as i32,
+            start: Some(start as i32),
+        },
+        ParamKind::Boolean => VariableType::Boolean {
+            start: Some(start != 0.0),
+        },
+        ParamKind::Enumeration { type_name, items } => VariableType::Enumeration {
+            type_name,
+            items,
+            start: Some(start as i32),
+        },
+    };
+    let description = if spec.symbol.is_empty() {
+        spec.description.to_string()
+    } else {
+        format!("{} [{}]", spec.description, spec.symbol)
+    };
+    Variable {
+        value_reference: 201 + index as u32,
+        name: spec.name,
+        description,
+        causality: Causality::Parameter,
+        variability: if spec.tunable {
+            Variability::Tunable
+        } else {
+            Variability::Fixed
+        },
+        initial: None,
+        kind,
+        output_dependencies: Vec::new(),
+        initial_dependencies: Vec::new(),
+        key: UavKey::Parameter(index),
+    }
+}
+
+/// Builds the variable table (the FMU builds it once per instance; see [`variable_table`]).
+pub fn build_table() -> Vec<Variable<UavKey>> {
+    let defaults = Parameters::default();
+    let every_known: Vec<&'static str> = ALL_INPUTS
+        .iter()
+        .copied()
+        .chain(PARAMETERS.iter().map(|p| p.name))
+        .filter(|n| !NOT_AT_REST.contains(n))
+        .collect();
+    let static_knowns: Vec<&'static str> = every_known
+        .iter()
+        .copied()
+        .filter(|n| !NOT_IN_STATICS.contains(n))
+        .collect();
+    let mut table = Vec::new();
+    for (i, (name, unit, start, min, max, desc)) in INPUTS.iter().enumerate() {
+        table.push(Variable {
+            value_reference: 1 + i as u32,
+            name,
+            description: desc.to_string(),
+            causality: Causality::Input,
+            variability: Variability::Continuous,
+            initial: None,
+            kind: VariableType::Real {
+                unit: Some(unit),
+                min: *min,
+                max: *max,
+                min_exclusive: false,
+                start: Some(*start),
+            },
+            output_dependencies: Vec::new(),
+            initial_dependencies: Vec::new(),
+            key: UavKey::Input(i),
+        });
+    }
+    for (i, out) in OUTPUTS.iter().enumerate() {
+        let boolean = i == CABLE_SLACK;
+        table.push(Variable {
+            value_reference: 101 + i as u32,
+            name: out.name,
+            description: out.description.to_string(),
+            causality: Causality::Output,
+            variability: if boolean {
+                Variability::Discrete
+            } else {
+                Variability::Continuous
+            },
+            initial: Some(Initial::Calculated),
+            kind: if boolean {
+                VariableType::Boolean { start: None }
+            } else {
+                VariableType::Real {
+                    unit: out.unit,
+                    min: f64::NEG_INFINITY,
+                    max: f64::INFINITY,
+                    min_exclusive: false,
+                    start: None,
+                }
+            },
+            output_dependencies: dependent(out.feedthrough.iter().copied()),
+            initial_dependencies: dependent(every_known.iter().copied()),
+            key: UavKey::Output(i),
+        });
+    }
+    for i in 0..PARAMETERS.len() {
+        table.push(parameter_variable(i, &defaults));
+    }
+    for (i, s) in STATICS.iter().enumerate() {
+        table.push(Variable {
+            value_reference: 301 + i as u32,
+            name: s.name,
+            description: s.description.to_string(),
+            causality: Causality::CalculatedParameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Calculated),
+            kind: match s.unit {
+                None => VariableType::Boolean { start: None },
+                Some(unit) => VariableType::Real {
+                    unit: Some(unit),
+                    min: f64::NEG_INFINITY,
+                    max: f64::INFINITY,
+                    min_exclusive: false,
+                    start: None,
+                },
+            },
+            output_dependencies: Vec::new(),
+            initial_dependencies: dependent(static_knowns.iter().copied()),
+            key: UavKey::Static(i),
+        });
+    }
+    table
+}
+
+/// The variable table, in `ModelVariables` order, built once and cached for library users (tests,
+/// the command line). The FMU entry points never touch this cache: they use [`build_table`] per
+/// instance, so that unloading the shared library leaks nothing.
+pub fn variable_table() -> &'static [Variable<UavKey>] {
+    static TABLE: OnceLock<Vec<Variable<UavKey>>> = OnceLock::new();
+    TABLE.get_or_init(build_table)
+}
+
+/// The variable list as a Markdown table (for the README and the FMU's documentation).
+pub fn variables_markdown() -> String {
+    markdown_table(variable_table())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The FMU's outputs are read by index from `output_array`: their names must follow the
+    /// library's order exactly.
+    #[test]
+    fn outputs_follow_the_library_order() {
+        let names: Vec<&str> = OUTPUTS.iter().map(|o| o.name).collect();
+        assert_eq!(names, tether_model::OUTPUT_NAMES);
+        assert_eq!(OUTPUTS[CABLE_SLACK].name, "cable_slack");
+    }
+
+    /// The initial unknowns leave out [`NOT_AT_REST`]: changing any of those parameters must leave
+    /// the initial outputs and the static state unchanged to the last bit, in both tether models.
+    #[test]
+    fn initial_unknowns_do_not_depend_on_what_they_leave_out() {
+        use tether_model::{
+            build_simulation, output_array, InputSignal, Inputs, OperatingPoint, Parameters,
+            TetherKind, TetherSystem,
+        };
+        let galerkin = Parameters {
+            tether_model: TetherKind::Galerkin,
+            ..Parameters::default()
+        };
+        let cases = [
+            (Parameters::default(), OperatingPoint::default()),
+            (
+                galerkin,
+                OperatingPoint {
+                    wind_speed: 5.0,
+                    rotor_speeds: [555.0; 4],
+                },
+            ),
+        ];
+        let at_rest = |p: &Parameters, op: &OperatingPoint| {
+            let mut sim = build_simulation(p, op, 0.0).unwrap();
+            let u = InputSignal::constant(Inputs {
+                wind_speed: op.wind_speed,
+                rotor_speeds: op.rotor_speeds,
+            });
+            (
+                output_array(&sim.outputs(&u)).map(f64::to_bits),
+                *sim.system().statics(),
+            )
+        };
+        for (params, op) in &cases {
+            let reference = at_rest(params, op);
+            for name in NOT_AT_REST {
+                let spec = tether_model::params::param_spec(name).unwrap();
+                let mut changed = params.clone();
+                let v = (spec.get)(params);
+                let new = match spec.kind {
+                    tether_model::ParamKind::Boolean => 1.0 - v,
+                    _ => 0.5 * v,
+                };
+                spec.apply(&mut changed, new).unwrap();
+                assert_eq!(
+                    at_rest(&changed, op),
+                    reference,
+                    "{name} changed the state at rest"
+                );
+            }
+        }
+    }
+}
