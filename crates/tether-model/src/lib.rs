@@ -5,8 +5,9 @@
 //!
 //! - [`params`]: every physical constant and model choice, with the table that describes them;
 //! - [`loads`]: gust, rotor lift, UAV drag and cable drag, shared by every tether model;
-//! - [`statics`]: the static equilibrium of the continuous cable (spec §3) and the trim helper;
-//! - [`galerkin`]: the paper's Galerkin model (spec §4–5);
+//! - [`statics`]: the static equilibrium of the continuous cable (docs/model.md §3) and the trim
+//!   helper;
+//! - [`galerkin`]: the paper's Galerkin model (docs/model.md §4–5);
 //! - [`lumped`]: the lumped-mass model with ground contact;
 //! - [`system`], [`simulation`], [`tether`]: the one interface, the RK4 integrator and the model switch.
 

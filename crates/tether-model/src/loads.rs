@@ -1,12 +1,13 @@
 //! Aerodynamic loads shared by every tether model: the gust (eq 26), rotor lift (eq 16), UAV drag
 //! (eqs 14–15) and the Morison normal drag of a cable element (eq 7, `exact` law).
 //!
-//! Frames (spec §1): x horizontal downwind, y up. Lift acts along n_L = (sin φ, cos φ), UAV drag along
-//! the body axis n_D = (cos φ, −sin φ), weight along −y.
+//! Frames (docs/model.md §1): x horizontal downwind, y up. Lift acts along n_L = (sin φ, cos φ),
+//! UAV drag along the body axis n_D = (cos φ, −sin φ), weight along −y.
 
 use super::params::{GustMode, Parameters, UavDragProjection};
 
-/// Total horizontal wind V(t) = V̄(t) + gust(t) (spec §6): `mean_wind` is the FMU input `wind_speed`.
+/// Total horizontal wind V(t) = V̄(t) + gust(t) (docs/model.md §2.4): `mean_wind` is the FMU input
+/// `wind_speed`.
 pub fn total_wind(p: &Parameters, mean_wind: f64, t: f64) -> f64 {
     mean_wind + gust(p, t)
 }
@@ -48,7 +49,7 @@ pub fn induced_velocity(p: &Parameters, rotor_speed: f64) -> f64 {
 }
 
 /// Lift of one rotor in wind V, eq (16): 2 ρ_f A v_h sqrt(V² + v_h² − 2 V v_h sin φ), with the
-/// induced velocity frozen at its hover value v_h (spec §2).
+/// induced velocity frozen at its hover value v_h (docs/model.md §2.1).
 pub fn rotor_lift(p: &Parameters, wind: f64, rotor_speed: f64) -> f64 {
     let vh = induced_velocity(p, rotor_speed);
     let radicand = wind * wind + vh * vh - 2.0 * wind * vh * p.pitch_angle.sin();
@@ -92,9 +93,10 @@ pub fn uav_loads(
 }
 
 /// Morison drag per unit length on a cable element with unit tangent `tangent`, in the relative
-/// flow `relative_velocity` = wind − element velocity (the `exact` law of spec §2): the normal part
-/// w_n of the relative velocity gives ½ ρ_f C_dn d |w_n| w_n, and (if C_dt > 0) the tangential part
-/// gives ½ ρ_f C_dt d |w_t| w_t along the tangent (eq 6). Returns the force per unit length (N/m).
+/// flow `relative_velocity` = wind − element velocity (the `exact` law of docs/model.md §2.3): the
+/// normal part w_n of the relative velocity gives ½ ρ_f C_dn d |w_n| w_n, and (if C_dt > 0) the
+/// tangential part gives ½ ρ_f C_dt d |w_t| w_t along the tangent (eq 6). Returns the force per
+/// unit length (N/m).
 pub fn cable_drag_per_length(
     p: &Parameters,
     tangent: [f64; 2],
@@ -123,7 +125,7 @@ mod tests {
     fn lift_matches_spec_values() {
         let p = Parameters::default();
         let om = [482.0; 4];
-        // spec §2: v_h = 6.5436 m/s, hover thrust 14.2508 N per rotor.
+        // docs/model.md §2.1: v_h = 6.5436 m/s, hover thrust 14.2508 N per rotor.
         assert!(close(induced_velocity(&p, 482.0), 6.5436, 5e-5));
         assert!(close(p.lift_coefficient * 482.0 * 482.0, 14.2508, 5e-5));
         for (v, expect) in [
@@ -162,7 +164,7 @@ mod tests {
         let p = Parameters::default();
         let l = uav_loads(&p, 5.0, &[482.0; 4], [0.0, 0.0]);
         assert!(close(l.drag, 1.0242, 1e-4), "{}", l.drag);
-        // vertical surplus F_L cos φ − F_D sin φ − mg = 11.41 N (spec §3)
+        // vertical surplus F_L cos φ − F_D sin φ − mg = 11.41 N (docs/model.md §2.2)
         assert!(close(l.force[1], 11.41, 0.01), "{}", l.force[1]);
     }
 

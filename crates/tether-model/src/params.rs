@@ -1,7 +1,7 @@
 //! Physical constants and model choices, with their allowed ranges.
 //!
 //! Every field is in SI units. The defaults are the paper's Table 1 (base case) with the choices of
-//! `shared/model/spec.md`. [`PARAMETERS`] is the one table that describes each parameter (name, paper
+//! `docs/model.md`. [`PARAMETERS`] is the one table that describes each parameter (name, paper
 //! symbol, unit, range, default, description); the FMU's variable table, the command line and the
 //! validation all read it, so nothing about a parameter is written twice.
 
@@ -16,7 +16,7 @@ pub enum TetherKind {
     Galerkin = 2,
 }
 
-/// The cable normal-drag law (spec §2, ambiguity 5).
+/// The cable normal-drag law (docs/model.md §2.3, §10.5).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum CableDragLaw {
     /// Eq (7) as printed: w = −V sin θ − u̇2 with the deformed angle θ, force along the reference e2.
@@ -27,7 +27,7 @@ pub enum CableDragLaw {
     Exact = 3,
 }
 
-/// How the UAV drag velocity is projected (spec §2, ambiguity 3).
+/// How the UAV drag velocity is projected (docs/model.md §2.2, §10.3).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum UavDragProjection {
     /// V_D = (V − v_x) cos φ + v_y sin φ: the body axis n_D = (cos φ, −sin φ) of eqs (12)–(13).
@@ -36,7 +36,7 @@ pub enum UavDragProjection {
     Paper = 2,
 }
 
-/// Shape of the gust in time (spec §6).
+/// Shape of the gust in time (docs/model.md §2.4).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum GustMode {
     /// One 1 − cos pulse of duration T starting at `gust_start` (default).
@@ -69,7 +69,7 @@ pub struct Parameters {
     pub lift_coefficient: f64,
     /// Projected area A of one propeller (m²) (eq 16). Table 1: 0.129 m².
     pub propeller_area: f64,
-    /// UAV drag area C_D (m²), eq (14) read as C_D·S (spec ambiguity 4). Table 1: 0.064.
+    /// UAV drag area C_D (m²), eq (14) read as C_D·S (docs/model.md §10.4). Table 1: 0.064.
     pub uav_drag_area: f64,
     /// UAV pitch angle φ (rad); lift acts along (sin φ, cos φ). Table 1: 5°.
     pub pitch_angle: f64,
@@ -89,9 +89,9 @@ pub struct Parameters {
     pub cable_drag_law: CableDragLaw,
     /// Projection of the UAV drag velocity.
     pub uav_drag_projection: UavDragProjection,
-    /// Galerkin modes per direction n (the paper: 2; converged: ≥ 8, spec §5.4).
+    /// Galerkin modes per direction n (the paper: 2; converged: ≥ 8, docs/model.md §5.6).
     pub galerkin_modes: usize,
-    /// Gauss–Legendre points for the Galerkin integrals along the cable (spec §5: 96).
+    /// Gauss–Legendre points for the Galerkin integrals along the cable (docs/model.md §5.2: 96).
     pub galerkin_quadrature_points: usize,
     /// Number of lumped-mass segments.
     pub lumped_segments: usize,
@@ -120,7 +120,7 @@ pub struct Parameters {
 }
 
 impl Default for Parameters {
-    /// The paper's Table 1 with the spec's defaults.
+    /// The paper's Table 1 with the choices of docs/model.md.
     fn default() -> Self {
         Parameters {
             cable_length: 200.0,

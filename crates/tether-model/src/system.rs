@@ -34,7 +34,7 @@ impl Inputs {
 /// Everything a user reads off the model at one instant. All forces in N, lengths in m, speeds in m/s.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Outputs {
-    /// Cable force on the UAV, |T(l)| by the force method (spec §5.2).
+    /// Cable force on the UAV, |T(l)| by the force method (docs/model.md §8.1).
     pub top_tension: f64,
     /// Cable force on the anchor, |T(0)| (global momentum balance for Galerkin, anchor segment for lumped).
     pub bottom_tension: f64,
@@ -66,7 +66,7 @@ pub struct Outputs {
     pub min_axial_force: f64,
 }
 
-/// The static equilibrium at the mean wind and the initial rotor speeds (spec §3).
+/// The static equilibrium at the mean wind and the initial rotor speeds (docs/model.md §3, §6.3).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct StaticSummary {
     /// Top tension P(l) (N).

@@ -1,4 +1,4 @@
-//! Checks items 12–18, 20, 21 and 23 of `shared/model/checks.md` for the Galerkin model.
+//! Checks C12–C18, C20, C21 and C23 of `docs/model.md` (Appendix A) for the Galerkin model.
 
 use tether_model::galerkin::GalerkinSystem;
 use tether_model::loads::total_wind;
@@ -370,7 +370,8 @@ fn item_23_locking_signature() {
 
 #[test]
 fn galerkin_2_plus_2_gust_kinematics() {
-    // spec §5.4: 2+2 gives UAV y −41..+6 m for the Table 1 gust (the converged answer is −51..+41 m)
+    // docs/model.md §5.6: 2+2 gives UAV y −41..+6 m for the Table 1 gust (the converged answer is
+    // −51..+41 m)
     let (p, op) = case(Preset::PaperBase, 2);
     let outs = history(&p, &op, 100.0, 0.1);
     let (lo, hi) = outs.iter().fold((f64::MAX, f64::MIN), |a, o| {

@@ -1,4 +1,4 @@
-//! Checks item 11: with V_A = 0 the static state is exact, so nothing moves for 20 s.
+//! Check C11 of docs/model.md: with V_A = 0 the static state is exact, so nothing moves for 20 s.
 
 use tether_model::galerkin::GalerkinSystem;
 use tether_model::{build_simulation, InputSignal, Inputs, Preset, Simulation, TetherKind};

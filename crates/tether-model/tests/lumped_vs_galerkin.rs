@@ -1,5 +1,5 @@
 //! The lumped-mass tether against the paper's Galerkin model at N = 16 modes with the `exact` drag
-//! law (spec checks item 22): both discretise the same equations, so converged they must agree.
+//! law (docs/model.md check C22): both discretise the same equations, so converged they must agree.
 
 use tether_model::{
     build_simulation, CableDragLaw, InputSignal, Inputs, OperatingPoint, Parameters, Preset,

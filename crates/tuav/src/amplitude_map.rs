@@ -1,6 +1,6 @@
 //! `tuav amplitude-map`: the largest tangential and normal cable amplitude along s over one
 //! parameter (the paper's Figures 4–5: gust amplitude or gust period). The amplitude at s is
-//! max over the samples of |u_i(s, t)| (spec §7, item 14). Writes into `--out`:
+//! max over the samples of |u_i(s, t)| (docs/model.md §10.14). Writes into `--out`:
 //! - `amplitude_map.csv`: one row per (value, s);
 //! - `amplitude_max.csv`: per value, the largest amplitude of each direction and its position s/l;
 //! - `amplitude_map.png`: both maps with iso-lines and the position of the maximum.

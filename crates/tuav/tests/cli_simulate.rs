@@ -121,13 +121,14 @@ fn galerkin_paper_base_is_refused_unless_flagged() {
     )
     .success();
     let ts = Csv::read(&dir.path().join("timeseries.csv"));
-    // The paper-fidelity static state: the UAV 20.74 m below the anchor (spec §3).
+    // The paper-fidelity static state: the UAV 20.74 m below the anchor (docs/model.md §3.3).
     assert!((ts.column("uav_y")[0] + 20.74).abs() < 0.01);
 }
 
 #[test]
 fn both_models_start_from_the_same_static_top_tension() {
-    // The top tension at rest is fixed by the UAV balance alone (13.387 N for Table 1, spec §3).
+    // The top tension at rest is fixed by the UAV balance alone (13.387 N for Table 1,
+    // docs/model.md §3.3).
     let mut tops = Vec::new();
     for model in ["lumped", "galerkin"] {
         let dir = tempfile::tempdir().unwrap();

@@ -1,4 +1,5 @@
-//! The paper's Galerkin tether–UAV model (spec §4–5), for any number n of modes per direction.
+//! The paper's Galerkin tether–UAV model (docs/model.md §4–5), for any number n of modes per
+//! direction.
 //!
 //! * Modes: U_k(s) = sin(β_k s/l) in both directions with β tan β = ρl/m ([`modes`]).
 //! * Unknowns: q = [q11..q1n, q21..q2n], u1 = Σ q1k U_k along e1(s), u2 = Σ q2k U_k along e2(s);
@@ -8,8 +9,8 @@
 //!   pass over the points, no trigonometric functions: the deformed angle enters through
 //!   sin θ = (sin θ0 (1 + e1) + cos θ0 e2)/|r,s|), and Q_uav from the tip values and
 //!   [`crate::loads::uav_loads`].
-//! * Outputs: the force-method tensions (spec §5.2), the UAV motion, the loads and the validity
-//!   flags (lowest point, minimum axial force).
+//! * Outputs: the force-method tensions (docs/model.md §8.1–8.2), the UAV motion, the loads and
+//!   the validity flags (lowest point, minimum axial force).
 
 mod kernel;
 pub mod modes;
@@ -342,8 +343,9 @@ impl GalerkinSystem {
         self.scratch.force.clone()
     }
 
-    /// The generalized force at q = q̇ = 0 in the mean wind at the static rotor speeds (checks
-    /// item 4): analytically zero; what is left is the quadrature and integration error.
+    /// The generalized force at q = q̇ = 0 in the mean wind at the static rotor speeds
+    /// (docs/model.md check C4): analytically zero; what is left is the quadrature and
+    /// integration error.
     pub fn static_residual(&mut self) -> Vec<f64> {
         let x = vec![0.0; 4 * self.modes.len()];
         let (w, r) = (self.op.wind_speed, self.op.rotor_speeds);
@@ -401,9 +403,9 @@ impl GalerkinSystem {
             .sum()
     }
 
-    /// H = ½ q̇ᵀ M q̇ + W(q) − (Q_g + Q_uav)·q (checks item 12), with Q_uav at the current loads.
-    /// Conserved when the cable and UAV drag are off and the wind is constant (the lift is then a
-    /// constant dead load).
+    /// H = ½ q̇ᵀ M q̇ + W(q) − (Q_g + Q_uav)·q (docs/model.md check C12), with Q_uav at the current
+    /// loads. Conserved when the cable and UAV drag are off and the wind is constant (the lift is
+    /// then a constant dead load).
     pub fn energy(&mut self, t: f64, x: &[f64], u: &Inputs) -> f64 {
         let n = self.modes.len();
         let d = 2 * n;
@@ -445,7 +447,7 @@ impl GalerkinSystem {
     }
 
     /// The paper's tension P_T = P + EA ε at arc length `s` from the modal strain. **Not** a usable
-    /// tension output (spec §5.2: it does not converge with n); for comparison only.
+    /// tension output (docs/model.md §8.5: it does not converge with n); for comparison only.
     pub fn strain_tension(&self, x: &[f64], s: f64) -> f64 {
         let n = self.modes.len();
         let pt = self.solution.at(s);

@@ -1,6 +1,6 @@
-//! The mode shapes of spec §4: U_k(s) = sin(β_k s/l) with β tan β = ρl/m.
+//! The mode shapes of docs/model.md §4: U_k(s) = sin(β_k s/l) with β tan β = ρl/m.
 //!
-//! Eq (25) of the paper, with its dimensions corrected (spec §4, ambiguity 7), reads
+//! Eq (25) of the paper, with its dimensions corrected (docs/model.md §4.1 and §10.7), reads
 //! m p² sin(pl/a) = G (p/a) cos(pl/a), i.e. β tan β = μ = ρl/m with β = pl/a. The wave speed a
 //! cancels, so both directions share the same β and the same shapes.
 

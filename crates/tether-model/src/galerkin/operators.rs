@@ -1,4 +1,4 @@
-//! The constant parts of the Galerkin equations (spec §5), precomputed once.
+//! The constant parts of the Galerkin equations (docs/model.md §5.2), precomputed once.
 //!
 //! With L1(s) = [U'_k, −K U_k] and L2(s) = [K U_k, U'_k] (2n-vectors), e1 = L1·q, e2 = L2·q,
 //! ε = e1 + ½(e1² + e2²) and N = P + EA ε, the weak form is
@@ -214,7 +214,7 @@ fn invert_spd(a: &[f64], n: usize) -> Result<Vec<f64>, String> {
     Ok(out)
 }
 
-/// The exact cubic-polynomial coefficients of F_int (spec §5):
+/// The exact cubic-polynomial coefficients of F_int (docs/model.md §5.2):
 ///
 /// * c0 = ∫ P L1 ds,
 /// * K1 = ∫[(P + EA) L1L1ᵀ + P L2L2ᵀ] ds,

@@ -1,4 +1,5 @@
-//! Checks items 4, 6–10 and 19 (spec §4–5) and the Table 1 numbers of the modes and frequencies.
+//! Checks C4, C6–C10 and C19 of docs/model.md (Appendix A; §4–5) and the Table 1 numbers of the
+//! modes and frequencies (§4.2, §5.6).
 
 use super::*;
 use crate::loads::{cable_drag_per_length, total_wind};

@@ -14,14 +14,15 @@
 //! * **Initial state** ([`statics`]): the discrete static equilibrium at the mean wind and the
 //!   initial rotor speeds, grounded part included.
 //! * **State layout**: positions of nodes 1..=N as (x, y) pairs, then their velocities.
-//! * **Outputs**: the top tension is the cable force on the UAV by the force method of spec §5.2,
-//!   |m a_N − F_uav| (the UAV rides on the top node, whose mass is m + ρL0/2; at rest this is the
-//!   UAV's net load, i.e. P(l), for every N — the top segment's own force is the tension half a
-//!   segment lower, ρgL0/2 sin θ less); the bottom tension is the cable force on the anchor, the
-//!   anchor segment's force plus the weight and drag of the anchor node's half segment (the
-//!   ground carries that weight when the half segment rests on it); u1, u2 are the UAV displacement from its static
-//!   position along the static top tangent e1 and normal e2, where e1 is the direction of the UAV's
-//!   net static load (the continuous θ0(l) of spec §3, so the basis is the Galerkin model's).
+//! * **Outputs**: the top tension is the cable force on the UAV by the force method of
+//!   docs/model.md §8.1, |m a_N − F_uav| (the UAV rides on the top node, whose mass is m + ρL0/2;
+//!   at rest this is the UAV's net load, i.e. P(l), for every N — the top segment's own force is
+//!   the tension half a segment lower, ρgL0/2 sin θ less); the bottom tension is the cable force on
+//!   the anchor, the anchor segment's force plus the weight and drag of the anchor node's half
+//!   segment (the ground carries that weight when the half segment rests on it); u1, u2 are the UAV
+//!   displacement from its static position along the static top tangent e1 and normal e2, where e1
+//!   is the direction of the UAV's net static load (the continuous θ0(l) of docs/model.md §3, so
+//!   the basis is the Galerkin model's).
 
 pub(crate) mod forces;
 #[cfg(test)]
@@ -275,8 +276,8 @@ impl LumpedSystem {
             .axial_forces()
             .iter()
             .fold(f64::INFINITY, |m, &f| m.min(f));
-        // Force method (spec §5.2): the UAV (mass m) rides on the top node (mass m + ρL0/2), so the
-        // cable force it feels is m·a_N − F_uav.
+        // Force method (docs/model.md §8.1): the UAV (mass m) rides on the top node (mass
+        // m + ρL0/2), so the cable force it feels is m·a_N − F_uav.
         let m = self.params.uav_mass;
         let a_top = [
             scratch.node_force(n)[0] / self.cable.constants.top_mass,

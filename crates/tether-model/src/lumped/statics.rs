@@ -116,7 +116,7 @@ pub(crate) fn catenary_guess(c: &CableConstants, uav_force: [f64; 2]) -> Vec<[f6
     out
 }
 
-/// The continuous static cable (spec §3) as a start: the ODEs dP/ds = ρg sin θ,
+/// The continuous static cable (docs/model.md §3) as a start: the ODEs dP/ds = ρg sin θ,
 /// dθ/ds = [ρg cos θ + ½ρ_f C_dn d V|V| sin θ |sin θ|]/P, (x, y)' = (1 + P/EA)(cos θ, sin θ) are
 /// integrated by RK4 from the UAV's force balance at s = l down to the anchor, or, with the ground
 /// on, down to the touch-down point where sin θ reaches 0 (the rest of the cable is laid flat); then

@@ -118,7 +118,7 @@ fn ground_off_is_unphysical_unless_allowed() {
     assert!(!build(&p, &OperatingPoint::default()).statics().physical);
 }
 
-/// With 80 segments the discrete statics approach the continuous solution of spec §3 (an
+/// With 80 segments the discrete statics approach the continuous solution of docs/model.md §3 (an
 /// independent implementation, `crate::statics`): the cable hanging 63 m below the anchor
 /// when the ground is off (Table 1 as printed), and the suspended 555 rad/s case. The tolerance
 /// covers the discretisation and the 0.08 % static stretch (l is unstretched here, the arc length
@@ -306,7 +306,7 @@ fn outputs_at_rest_are_the_statics() {
         assert_eq!(o.uav_tangential_displacement, 0.0);
         assert_eq!(o.uav_normal_displacement, 0.0);
         assert!(!o.cable_slack && o.min_axial_force > 0.0);
-        // at rest the cable holds the UAV against its net load (spec §3: P(l))
+        // at rest the cable holds the UAV against its net load (docs/model.md §3: P(l))
         let rest = loads::uav_loads(&p, op.wind_speed, &op.rotor_speeds, [0.0, 0.0]);
         let expect = rest.force[0].hypot(rest.force[1]);
         assert!(
@@ -411,8 +411,8 @@ fn gust_response_is_finite_and_moves_the_uav() {
     assert!(hi - lo > 5.0, "the gust lifts the UAV: y in {lo}..{hi}");
 }
 
-/// Spec checks item 16: flipping the wind, the gust and the pitch mirrors the motion (x → −x) and
-/// leaves heights and tensions unchanged — catches sign errors in the drag and UAV loads.
+/// docs/model.md check C16: flipping the wind, the gust and the pitch mirrors the motion (x → −x)
+/// and leaves heights and tensions unchanged — catches sign errors in the drag and UAV loads.
 #[test]
 fn mirrored_wind_mirrors_the_motion() {
     for preset in [Preset::Suspended, Preset::PaperBase] {

@@ -1,4 +1,4 @@
-//! The static equilibrium of the continuous cable (spec §3) and the rotor-speed trim.
+//! The static equilibrium of the continuous cable (docs/model.md §3) and the rotor-speed trim.
 //!
 //! With u ≡ 0, eqs (9)–(10) at the mean wind V̄ are four first-order ODEs in the arc length s:
 //!
@@ -101,7 +101,7 @@ pub struct StaticPoint {
     pub y: f64,
 }
 
-/// The closure of the forward integration from the anchor (checks item 2).
+/// The closure of the forward integration from the anchor (docs/model.md check C2).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ForwardResidual {
     /// P(l)(cos θ0(l), sin θ0(l)) reached from the anchor minus the UAV force balance (N).
@@ -193,7 +193,7 @@ fn tolerance(p: &Parameters, tension: f64) -> Tolerance {
 }
 
 impl StaticSolution {
-    /// Solves the static equilibrium of spec §3 at `op.wind_speed` and `op.rotor_speeds`.
+    /// Solves the static equilibrium of docs/model.md §3 at `op.wind_speed` and `op.rotor_speeds`.
     ///
     /// Errors with [`ModelError::NoEquilibrium`] when the cable tension vanishes somewhere (the UAV
     /// cannot hold the cable) or the loads balance exactly at the UAV. An unphysical state (cable or
@@ -387,7 +387,7 @@ impl StaticSolution {
     }
 
     /// Integrates forward from the anchor with this solution's (P(0), θ0(0)) and compares the top with
-    /// the UAV force balance and the UAV position (checks item 2).
+    /// the UAV force balance and the UAV position (docs/model.md check C2).
     pub fn forward_residual(&self) -> Result<ForwardResidual, ModelError> {
         let y = integrate_forward_raw(
             &self.rhs,
@@ -468,7 +468,7 @@ pub struct ShootingResult {
 }
 
 /// The equivalent forward shooting: guess (P(0), θ0(0)), integrate from the anchor, and Newton on
-/// the two top equations P(l) cos θ0(l) = F_x, P(l) sin θ0(l) = F_y (spec §3).
+/// the two top equations P(l) cos θ0(l) = F_x, P(l) sin θ0(l) = F_y (docs/model.md §3.2).
 pub fn shoot_forward(
     p: &Parameters,
     op: &OperatingPoint,

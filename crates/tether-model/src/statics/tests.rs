@@ -1,4 +1,5 @@
-//! Checks items 1–3 and 5 (spec §3) and the Table 1 numbers of issue 2.
+//! Checks C1–C3 and C5 of docs/model.md (Appendix A; §3) and the Table 1 numbers of issue 2
+//! (§3.3–§3.5).
 
 use super::*;
 use crate::params::Preset;
@@ -42,7 +43,7 @@ fn table_1_equilibrium_matches_the_spec() {
     );
     assert!(close(s.uav_x, 161.29, 5e-3), "x_l = {}", s.uav_x);
     assert!(close(s.uav_y, -20.74, 5e-3), "y_l = {}", s.uav_y);
-    // item 5: the validity flags
+    // C5: the validity flags
     assert!(
         close(s.lowest_height, -62.93, 5e-3),
         "y_min = {}",
@@ -84,7 +85,7 @@ fn tunnel_equilibrium_is_physical() {
         close(s.uav_x, 6.64, 5e-3) && close(s.uav_y, 12.22, 5e-3),
         "{s:?}"
     );
-    assert!(s.physical, "item 5: no flag for the tunnel at V̄ = 5");
+    assert!(s.physical, "C5: no flag for the tunnel at V̄ = 5");
     assert_eq!(s.lowest_height, 0.0);
     assert!(sol.unphysical_reason().is_none());
 }
@@ -273,7 +274,8 @@ fn trim_rejects_impossible_angles() {
 
 #[test]
 fn paper_l_trend_of_bottom_tension() {
-    // spec §3: P(0) = 9.36, 12.29, 15.93, 19.87 N for l = 120, 160, 200, 240 m; P(l) does not change
+    // docs/model.md §3.5: P(0) = 9.36, 12.29, 15.93, 19.87 N for l = 120, 160, 200, 240 m; P(l)
+    // does not change
     for (l, expect) in [
         (120.0, 9.36),
         (160.0, 12.29),
