@@ -1,5 +1,5 @@
 """The closed-loop scenario shared by the Python masters (examples/closed_loop_ecospy.py,
-examples/closed_loop_fmpy.py) and examples/closed_loop.rs:
+examples/closed_loop_fmpy.py) and examples/closed_loop/:
 
 * TetheredUAV at its defaults (lumped tether, 5 m/s wind, the 6 m/s, 6 s gust) with the gust
   starting at `gust_start` (5 s by default);

@@ -4,7 +4,7 @@ the tolerance (relative, point by point).
 
 Usage: compare_closed_loop.py [--rtol 1e-6] [--also NAME=run.csv] NAME=run.csv NAME=run.csv [...]
 (`--also`: a run whose figures are printed but which is not compared, e.g. the open loop.)
-The CSVs are those of examples/closed_loop.rs, closed_loop_ecospy.py and closed_loop_fmpy.py.
+The CSVs are those of examples/closed_loop/, closed_loop_ecospy.py and closed_loop_fmpy.py.
 """
 
 from __future__ import annotations

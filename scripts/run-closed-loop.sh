@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The closed loop under three masters: builds both FMUs and the Rust master, sets up the venv, then
 # runs TetheredUAV.fmu + TetherController.fmu through the paper's gust (gust at 5 s, 60 s, step 0.01 s)
-#   1. with the Rust master (examples/closed_loop.rs), closed and open loop,
+#   1. with the Rust master (examples/closed_loop/), closed and open loop,
 #   2. with the Ecos engine (ecospy, examples/closed_loop_ecospy.py),
 #   3. with fmpy and the control law as a Python function (examples/closed_loop_fmpy.py),
 # compares the three (uav_y within 1e-6 relative, else exit 1) and plots open vs closed loop.

@@ -3,7 +3,7 @@
 
 * Ecos (examples/closed_loop_ecospy.py, both FMUs),
 * fmpy (examples/closed_loop_fmpy.py, the UAV FMU and the law re-implemented in Python),
-* the Rust master examples/closed_loop.rs (its release binary),
+* the Rust master examples/closed_loop/ (its release binary),
 
 which must agree on uav_y to 1e-6 relative. Also the controller FMU alone: its description
 validates, and a height held below then above the setpoint drives its rotor speeds within their
@@ -246,7 +246,7 @@ def test_ecos_and_fmpy_with_python_controller_agree(ecos_run, fmpy_run, open_loo
 
 
 # ---------------------------------------------------------------------------------------------
-# (d) The Rust master, examples/closed_loop.rs.
+# (d) The Rust master, examples/closed_loop/.
 
 
 def test_rust_master_agrees_with_ecos(ecos_run, fmu_path, controller_path, closed_loop_bin, tmp_path):

@@ -1,6 +1,6 @@
 """The lumped-mass tether against MoorDyn-C on the issue's two cases (N = 20, default dt, 120 s).
 
-Runs `cargo run --release --example lumped_case` and MoorDyn through validation/moordyn/compare.py
+Runs `cargo run --release -p tether-model --example lumped_case` and MoorDyn through validation/moordyn/compare.py
 (about 10-20 s per case) and checks the issue's targets: static top-segment tension within 0.1 %,
 static UAV position within 0.05 m, top-tension extremes and UAV peak displacements within 1 %.
 """
