@@ -1,23 +1,24 @@
 //! The tethered UAV's variable table: the single source of truth for every FMU variable.
 //!
-//! Value references: inputs 1–5, outputs 101–115 (in [`tether_model::output_array`] order),
-//! parameters 201… (in [`tether_model::PARAMETERS`] order), calculated parameters (the static
-//! equilibrium) 301…. Parameters are read from `PARAMETERS` (name, unit, range, tunable) with start
-//! values from `Parameters::default()`, so nothing about a parameter is written twice.
+//! Value references: inputs 1…, outputs 101… (in [`tether_model::OUTPUTS`] order), parameters 201…
+//! (in [`tether_model::PARAMETERS`] order), calculated parameters (the static equilibrium) 301….
+//! Outputs are read from `OUTPUTS` (name, unit or Boolean, description, feed-through) and
+//! parameters from `PARAMETERS` (name, unit, range, tunable) with start values from
+//! `Parameters::default()`, so nothing about an output or a parameter is written twice.
 
 pub use fmi2_shell::variables::describe;
 use fmi2_shell::variables::{
     markdown_table, Causality, Dependency, Initial, Variability, Variable, VariableType,
 };
 use std::sync::OnceLock;
-use tether_model::{ParamKind, Parameters, StaticSummary, PARAMETERS};
+use tether_model::{OutputKind, ParamKind, Parameters, StaticSummary, OUTPUTS, PARAMETERS};
 
 /// How the model reads and writes a variable of the table.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum UavKey {
     /// Input `i` of [`tether_model::Inputs::to_array`].
     Input(usize),
-    /// Output `i` of [`tether_model::output_array`].
+    /// Output `i` of [`tether_model::OUTPUTS`] (and of [`tether_model::output_array`]).
     Output(usize),
     /// Parameter `i` of [`PARAMETERS`].
     Parameter(usize),
@@ -68,63 +69,6 @@ pub const INPUTS: [(&str, &str, f64, f64, f64, &str); 5] = [
         "Speed of rotor 4 (Omega_4, eq 16)",
     ),
 ];
-
-const ALL_INPUTS: &[&str] = &[
-    "wind_speed",
-    "rotor_speed_1",
-    "rotor_speed_2",
-    "rotor_speed_3",
-    "rotor_speed_4",
-];
-const WIND: &[&str] = &["wind_speed"];
-const NONE: &[&str] = &[];
-
-/// One output: name, unit (None for Booleans), description, the inputs it depends on directly at a
-/// communication point (the state held fixed).
-pub struct OutputSpec {
-    /// Variable name (the field of [`tether_model::Outputs`]).
-    pub name: &'static str,
-    /// Unit; `None` for the Boolean `cable_slack`.
-    pub unit: Option<&'static str>,
-    /// Description.
-    pub description: &'static str,
-    /// Direct feed-through: the inputs this output depends on with the state fixed.
-    pub feedthrough: &'static [&'static str],
-}
-
-macro_rules! output {
-    ($name:literal, $unit:expr, $deps:expr, $desc:literal) => {
-        OutputSpec {
-            name: $name,
-            unit: $unit,
-            description: $desc,
-            feedthrough: $deps,
-        }
-    };
-}
-
-/// The outputs, in [`tether_model::output_array`] order.
-#[rustfmt::skip]
-pub const OUTPUTS: [OutputSpec; 15] = [
-    output!("top_tension", Some("N"), ALL_INPUTS, "Cable force on the UAV |T(l)| (force method)"),
-    output!("bottom_tension", Some("N"), ALL_INPUTS, "Cable force on the anchor |T(0)|"),
-    output!("uav_tangential_displacement", Some("m"), NONE, "UAV displacement along the static top tangent, u1(l)"),
-    output!("uav_normal_displacement", Some("m"), NONE, "UAV displacement along the static top normal, u2(l)"),
-    output!("uav_x", Some("m"), NONE, "UAV horizontal position relative to the anchor (downwind positive)"),
-    output!("uav_y", Some("m"), NONE, "UAV height relative to the anchor"),
-    output!("uav_vx", Some("m/s"), NONE, "UAV horizontal velocity"),
-    output!("uav_vy", Some("m/s"), NONE, "UAV vertical velocity"),
-    output!("lift", Some("N"), ALL_INPUTS, "Total rotor lift F_L (eq 16)"),
-    output!("uav_drag", Some("N"), WIND, "Signed UAV drag F_D along the body axis (eq 14)"),
-    output!("total_wind_speed", Some("m/s"), WIND, "Total horizontal wind V(t) = wind_speed + gust (eq 26)"),
-    output!("cable_on_ground_length", Some("m"), NONE, "Length of cable resting on the ground (0 for Galerkin)"),
-    output!("cable_lowest_height", Some("m"), NONE, "Height of the lowest cable point relative to the anchor"),
-    output!("cable_slack", None, NONE, "Whether some part of the cable carries no tension"),
-    output!("min_axial_force", Some("N"), NONE, "Smallest axial force along the cable"),
-];
-
-/// Index of the Boolean output `cable_slack` in [`OUTPUTS`].
-pub const CABLE_SLACK: usize = 13;
 
 /// A field of the static equilibrium exposed as a calculated parameter.
 pub struct StaticSpec {
@@ -239,9 +183,9 @@ fn parameter_variable(index: usize, defaults: &Parameters) -> Variable<UavKey> {
 /// Builds the variable table (the FMU builds it once per instance; see [`variable_table`]).
 pub fn build_table() -> Vec<Variable<UavKey>> {
     let defaults = Parameters::default();
-    let every_known: Vec<&'static str> = ALL_INPUTS
+    let every_known: Vec<&'static str> = INPUTS
         .iter()
-        .copied()
+        .map(|input| input.0)
         .chain(PARAMETERS.iter().map(|p| p.name))
         .filter(|n| !NOT_AT_REST.contains(n))
         .collect();
@@ -272,29 +216,27 @@ pub fn build_table() -> Vec<Variable<UavKey>> {
         });
     }
     for (i, out) in OUTPUTS.iter().enumerate() {
-        let boolean = i == CABLE_SLACK;
+        let (variability, kind) = match out.kind {
+            OutputKind::Boolean => (Variability::Discrete, VariableType::Boolean { start: None }),
+            OutputKind::Real { unit } => (
+                Variability::Continuous,
+                VariableType::Real {
+                    unit: Some(unit),
+                    min: f64::NEG_INFINITY,
+                    max: f64::INFINITY,
+                    min_exclusive: false,
+                    start: None,
+                },
+            ),
+        };
         table.push(Variable {
             value_reference: 101 + i as u32,
             name: out.name,
             description: out.description.to_string(),
             causality: Causality::Output,
-            variability: if boolean {
-                Variability::Discrete
-            } else {
-                Variability::Continuous
-            },
+            variability,
             initial: Some(Initial::Calculated),
-            kind: if boolean {
-                VariableType::Boolean { start: None }
-            } else {
-                VariableType::Real {
-                    unit: out.unit,
-                    min: f64::NEG_INFINITY,
-                    max: f64::INFINITY,
-                    min_exclusive: false,
-                    start: None,
-                }
-            },
+            kind,
             output_dependencies: dependent(out.feedthrough.iter().copied()),
             initial_dependencies: dependent(every_known.iter().copied()),
             key: UavKey::Output(i),
@@ -345,15 +287,6 @@ pub fn variables_markdown() -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// The FMU's outputs are read by index from `output_array`: their names must follow the
-    /// library's order exactly.
-    #[test]
-    fn outputs_follow_the_library_order() {
-        let names: Vec<&str> = OUTPUTS.iter().map(|o| o.name).collect();
-        assert_eq!(names, tether_model::OUTPUT_NAMES);
-        assert_eq!(OUTPUTS[CABLE_SLACK].name, "cable_slack");
-    }
 
     /// The initial unknowns leave out [`NOT_AT_REST`]: changing any of those parameters must leave
     /// the initial outputs and the static state unchanged to the last bit, in both tether models.

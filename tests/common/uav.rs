@@ -174,7 +174,7 @@ pub fn outputs_of(inst: &Instance) -> Vec<f64> {
 pub fn library_outputs(o: &tether_model::Outputs) -> Vec<f64> {
     let all = tether_model::output_array(o);
     let names: Vec<&str> = real_outputs().iter().map(|(_, n)| *n).collect();
-    tethered_uav_fmu::variables::OUTPUTS
+    tether_model::OUTPUTS
         .iter()
         .zip(all)
         .filter(|(spec, _)| names.contains(&spec.name))

@@ -37,19 +37,9 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use tether_model::{
-    build_simulation, output_array, InputSignal, Inputs, OperatingPoint, Parameters, OUTPUT_COUNT,
+    build_simulation, output_array, InputSignal, Inputs, OperatingPoint, Parameters, OUTPUTS,
+    OUTPUT_COUNT,
 };
-
-use tether_model::OUTPUT_NAMES;
-
-/// Names of the inputs, in the order of [`Inputs::to_array`].
-const INPUT_NAMES: [&str; 5] = [
-    "wind_speed",
-    "rotor_speed_1",
-    "rotor_speed_2",
-    "rotor_speed_3",
-    "rotor_speed_4",
-];
 
 /// Python's `math.isclose(a, b)` with its defaults (rel_tol = 1e-9, abs_tol = 0), as fmpy uses it.
 fn isclose(a: f64, b: f64) -> bool {
@@ -88,7 +78,7 @@ impl InputTable {
         }
         let mut columns = Vec::new();
         for name in &header[1..] {
-            let i = INPUT_NAMES
+            let i = Inputs::NAMES
                 .iter()
                 .position(|n| n == name)
                 .ok_or_else(|| format!("{path}: unknown input column `{name}`"))?;
@@ -276,8 +266,8 @@ fn run(o: &Options) -> Result<(), Box<dyn Error>> {
     let mut sim = build_simulation(&o.params, &op, o.start)?;
 
     let mut csv = String::from("time");
-    for name in OUTPUT_NAMES {
-        write!(csv, ",{name}").unwrap();
+    for spec in OUTPUTS {
+        write!(csv, ",{}", spec.name).unwrap();
     }
     csv.push('\n');
 

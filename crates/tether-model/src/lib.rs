@@ -8,6 +8,7 @@
 //! - [`statics`]: the static equilibrium of the continuous cable (spec §3) and the trim helper;
 //! - [`galerkin`]: the paper's Galerkin model (spec §4–5);
 //! - [`lumped`]: the lumped-mass model with ground contact;
+//! - [`outputs`]: the table that describes every output;
 //! - [`system`], [`simulation`], [`tether`]: the one interface, the RK4 integrator and the model switch.
 
 #![deny(missing_docs)]
@@ -15,16 +16,18 @@
 pub mod galerkin;
 pub mod loads;
 pub mod lumped;
+pub mod outputs;
 pub mod params;
 pub mod simulation;
 pub mod statics;
 pub mod system;
 pub mod tether;
 
+pub use outputs::{output_array, output_index, OutputKind, OutputSpec, OUTPUTS, OUTPUT_COUNT};
 pub use params::{
     CableDragLaw, GustMode, OperatingPoint, ParamError, ParamKind, ParamSpec, Parameters, Preset,
     TetherKind, UavDragProjection, PARAMETERS,
 };
-pub use simulation::{output_array, InputSignal, Simulation, OUTPUT_COUNT, OUTPUT_NAMES};
+pub use simulation::{InputSignal, Simulation};
 pub use system::{Inputs, ModelError, Outputs, StaticSummary, TetherSystem};
 pub use tether::{build_simulation, AnyTether, TetherSimulation};

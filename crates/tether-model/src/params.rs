@@ -5,6 +5,7 @@
 //! symbol, unit, range, default, description); the FMU's variable table, the command line and the
 //! validation all read it, so nothing about a parameter is written twice.
 
+use super::system::Inputs;
 use std::fmt;
 
 /// Which tether model integrates the cable.
@@ -560,20 +561,15 @@ impl Parameters {
 
 /// Checks an operating point: finite wind, rotor speeds finite and ≥ 0.
 pub fn validate_operating_point(op: &OperatingPoint) -> Result<(), ParamError> {
+    let [wind_name, rotor_names @ ..] = Inputs::NAMES;
     if !op.wind_speed.is_finite() || op.wind_speed.abs() > 200.0 {
         return Err(ParamError {
-            name: "wind_speed",
+            name: wind_name,
             value: op.wind_speed,
             allowed: ">= -200 and <= 200".into(),
         });
     }
-    const NAMES: [&str; 4] = [
-        "rotor_speed_1",
-        "rotor_speed_2",
-        "rotor_speed_3",
-        "rotor_speed_4",
-    ];
-    for (name, &omega) in NAMES.iter().zip(&op.rotor_speeds) {
+    for (name, &omega) in rotor_names.iter().zip(&op.rotor_speeds) {
         if !omega.is_finite() || !(0.0..=1e5).contains(&omega) {
             return Err(ParamError {
                 name,

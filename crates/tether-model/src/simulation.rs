@@ -1,5 +1,6 @@
 //! Fixed-step RK4 integration of any [`TetherSystem`], landing exactly on any requested time.
 
+use super::outputs::{output_array, OUTPUTS, OUTPUT_COUNT};
 use super::system::{Inputs, ModelError, Outputs, TetherSystem};
 
 /// The longest stretch of simulated time (s) [`Simulation::advance`] integrates without checking
@@ -217,49 +218,12 @@ impl<S: TetherSystem> Simulation<S> {
         let minus: Vec<f64> = (0..n).map(|i| self.state[i] - h * f[i]).collect();
         let yp = output_array(&self.system.outputs(t + h, &plus, &inputs.at(t + h)));
         let ym = output_array(&self.system.outputs(t - h, &minus, &inputs.at(t - h)));
-        std::array::from_fn(|i| (yp[i] - ym[i]) / (2.0 * h))
+        std::array::from_fn(|i| {
+            if OUTPUTS[i].is_boolean() {
+                0.0
+            } else {
+                (yp[i] - ym[i]) / (2.0 * h)
+            }
+        })
     }
-}
-
-/// Number of real outputs in [`output_array`].
-pub const OUTPUT_COUNT: usize = 15;
-
-/// The names of the outputs in [`output_array`] order: the FMU's output variables, the CSV columns.
-pub const OUTPUT_NAMES: [&str; OUTPUT_COUNT] = [
-    "top_tension",
-    "bottom_tension",
-    "uav_tangential_displacement",
-    "uav_normal_displacement",
-    "uav_x",
-    "uav_y",
-    "uav_vx",
-    "uav_vy",
-    "lift",
-    "uav_drag",
-    "total_wind_speed",
-    "cable_on_ground_length",
-    "cable_lowest_height",
-    "cable_slack",
-    "min_axial_force",
-];
-
-/// The outputs as an array in declaration order, Booleans as 0/1.
-pub fn output_array(o: &Outputs) -> [f64; OUTPUT_COUNT] {
-    [
-        o.top_tension,
-        o.bottom_tension,
-        o.uav_tangential_displacement,
-        o.uav_normal_displacement,
-        o.uav_x,
-        o.uav_y,
-        o.uav_vx,
-        o.uav_vy,
-        o.lift,
-        o.uav_drag,
-        o.total_wind_speed,
-        o.cable_on_ground_length,
-        o.cable_lowest_height,
-        if o.cable_slack { 1.0 } else { 0.0 },
-        o.min_axial_force,
-    ]
 }

@@ -16,6 +16,16 @@ pub struct Inputs {
 }
 
 impl Inputs {
+    /// The names of the inputs in [`Inputs::to_array`] order, as range errors and the feed-through
+    /// of [`crate::OUTPUTS`] name them (the FMU's input variables carry the same names).
+    pub const NAMES: [&'static str; 5] = [
+        "wind_speed",
+        "rotor_speed_1",
+        "rotor_speed_2",
+        "rotor_speed_3",
+        "rotor_speed_4",
+    ];
+
     /// The inputs as an array [wind_speed, Ω1, Ω2, Ω3, Ω4].
     pub fn to_array(&self) -> [f64; 5] {
         let [a, b, c, d] = self.rotor_speeds;

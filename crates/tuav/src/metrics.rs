@@ -3,7 +3,7 @@
 //! `simulate`'s `metrics.csv`.
 
 use crate::error::CliError;
-use crate::record::{output_index, Record, OUTPUT_NAMES};
+use crate::record::{output_index, Record, OUTPUTS};
 use crate::spectrum::dominant_frequency;
 use tether_model::StaticSummary;
 
@@ -53,7 +53,7 @@ pub const DEFAULT_METRICS: [&str; 19] = [
 /// A metric: a statistic of one output, or a static field.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Metric {
-    /// `stat` of output `output` (indices into [`OUTPUT_NAMES`] and `STATS`).
+    /// `stat` of output `output` (indices into [`OUTPUTS`] and `STATS`).
     Output {
         /// Output index.
         output: usize,
@@ -82,7 +82,7 @@ impl Metric {
         Err(CliError::Usage(format!(
             "unknown metric '{name}': allowed <output>_<{}> with <output> one of {}, or one of {}, or 'all'",
             STATS.join("|"),
-            OUTPUT_NAMES.join(", "),
+            OUTPUTS.iter().map(|o| o.name).collect::<Vec<_>>().join(", "),
             STATIC_FIELDS.map(|(n, _)| n).join(", ")
         )))
     }
@@ -90,7 +90,7 @@ impl Metric {
     /// The metric's name (its CSV column).
     pub fn name(&self) -> String {
         match *self {
-            Metric::Output { output, stat } => format!("{}_{}", OUTPUT_NAMES[output], STATS[stat]),
+            Metric::Output { output, stat } => format!("{}_{}", OUTPUTS[output].name, STATS[stat]),
             Metric::Static(i) => STATIC_FIELDS[i].0.to_string(),
         }
     }
@@ -120,7 +120,7 @@ impl Metric {
 pub fn parse_list(names: &[String]) -> Result<Vec<Metric>, CliError> {
     if names.iter().any(|n| n == "all") {
         let statics = (0..STATIC_FIELDS.len()).map(Metric::Static);
-        let outputs = (0..OUTPUT_NAMES.len())
+        let outputs = (0..OUTPUTS.len())
             .flat_map(|output| (0..STATS.len()).map(move |stat| Metric::Output { output, stat }));
         return Ok(statics.chain(outputs).collect());
     }

@@ -10,16 +10,12 @@ use tether_model::{
     TetherSimulation, TetherSystem, OUTPUT_COUNT,
 };
 
-pub use tether_model::OUTPUT_NAMES;
+pub use tether_model::{output_index, OUTPUTS};
 
-/// Units of [`OUTPUT_NAMES`] ("" for the Boolean).
-pub const OUTPUT_UNITS: [&str; OUTPUT_COUNT] = [
-    "N", "N", "m", "m", "m", "m", "m/s", "m/s", "N", "N", "m/s", "m", "m", "", "N",
-];
-
-/// Index of an output by name.
-pub fn output_index(name: &str) -> Option<usize> {
-    OUTPUT_NAMES.iter().position(|n| *n == name)
+/// The unit of output `i` of [`OUTPUTS`] as the summary and the plot axes print it ("" for the
+/// Boolean).
+pub fn output_unit(i: usize) -> &'static str {
+    OUTPUTS[i].unit().unwrap_or("")
 }
 
 /// Most samples one run may record (15 outputs each: 600 MB).
@@ -76,7 +72,7 @@ impl TimeArgs {
 pub struct Record {
     /// Sample times (s), uniformly spaced by the output step.
     pub times: Vec<f64>,
-    /// One column per output, in [`OUTPUT_NAMES`] order.
+    /// One column per output, in [`OUTPUTS`] order.
     pub columns: Vec<Vec<f64>>,
     /// The static equilibrium the run started from.
     pub statics: StaticSummary,
@@ -167,12 +163,5 @@ mod tests {
         for (t_end, output_step) in [(0.0, 0.1), (10.0, 0.0), (10.0, 20.0), (f64::NAN, 0.1)] {
             assert!(TimeArgs { t_end, output_step }.validate().is_err());
         }
-    }
-
-    #[test]
-    fn output_names_match_the_output_count() {
-        assert_eq!(output_index("top_tension"), Some(0));
-        assert_eq!(output_index("min_axial_force"), Some(OUTPUT_COUNT - 1));
-        assert_eq!(output_index("nothing"), None);
     }
 }

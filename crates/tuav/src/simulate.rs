@@ -12,7 +12,7 @@ use crate::csv::{CsvWriter, Field};
 use crate::error::CliError;
 use crate::metrics::{parse_list, Metric};
 use crate::plot;
-use crate::record::{self, Record, TimeArgs, OUTPUT_NAMES, OUTPUT_UNITS};
+use crate::record::{self, output_unit, Record, TimeArgs, OUTPUTS};
 use crate::spectrum::amplitude_spectrum;
 use crate::summary::{signal_peaks, summary, STUDIED};
 use clap::Args;
@@ -56,7 +56,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
 
 fn write_timeseries(path: &Path, record: &Record) -> Result<(), CliError> {
     let header: Vec<String> = std::iter::once("time".to_string())
-        .chain(OUTPUT_NAMES.iter().map(|s| s.to_string()))
+        .chain(OUTPUTS.iter().map(|o| o.name.to_string()))
         .collect();
     let mut w = CsvWriter::create(path, &header)?;
     let mut row = vec![0.0; header.len()];
@@ -109,7 +109,7 @@ fn write_plots(dir: &Path, record: &Record) -> Result<(), CliError> {
         plot::time_and_spectrum(
             &dir.join(format!("{name}.png")),
             name,
-            &plot::axis_label(name, OUTPUT_UNITS[i]),
+            &plot::axis_label(name, output_unit(i)),
             &record.times,
             x,
             &spectrum,

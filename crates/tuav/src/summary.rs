@@ -2,7 +2,7 @@
 //! estimate.
 
 use crate::case::Case;
-use crate::record::{output_index, Record, OUTPUT_NAMES, OUTPUT_UNITS};
+use crate::record::{output_index, output_unit, Record, OUTPUTS};
 use crate::spectrum::{amplitude_spectrum, peaks, Peak};
 use std::fmt::Write;
 use tether_model::{GustMode, StaticSummary, TetherKind};
@@ -141,10 +141,10 @@ pub fn summary(case: &Case, record: &Record) -> String {
             "  {:<28} min {:>11.4} {} at t = {:>7.2} s, max {:>11.4} {} at t = {:>7.2} s",
             name,
             x[i_min],
-            OUTPUT_UNITS[i],
+            output_unit(i),
             record.times[i_min],
             x[i_max],
-            OUTPUT_UNITS[i],
+            output_unit(i),
             record.times[i_max]
         );
     }
@@ -198,7 +198,7 @@ pub fn summary(case: &Case, record: &Record) -> String {
             "note: part of the cable went slack during the run (cable_slack = 1)"
         );
     }
-    debug_assert_eq!(OUTPUT_NAMES.len(), record.columns.len());
+    debug_assert_eq!(OUTPUTS.len(), record.columns.len());
     out
 }
 

@@ -39,14 +39,14 @@ fn writes_time_series_metrics_spectrum_and_plots() {
 
     let ts = Csv::read(&dir.path().join("timeseries.csv"));
     let mut expected = vec!["time".to_string()];
-    expected.extend(OUTPUTS.iter().map(|s| s.to_string()));
+    expected.extend(OUTPUTS.iter().map(|o| o.name.to_string()));
     assert_eq!(ts.header, expected);
     let time = ts.column("time");
     assert_eq!(time.len(), 81, "samples at 0, 0.05, ..., 4 s");
     assert_eq!(time[0], 0.0);
     assert!((time[80] - 4.0).abs() < 1e-12);
     assert!(time.windows(2).all(|w| (w[1] - w[0] - 0.05).abs() < 1e-9));
-    for name in OUTPUTS {
+    for name in OUTPUTS.iter().map(|o| o.name) {
         assert!(ts.column(name).iter().all(|v| v.is_finite()), "{name}");
     }
     // The gust (V_A = 6 m/s over 2 s from t = 0) blows the wind up and back to the mean.

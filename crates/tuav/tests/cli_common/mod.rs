@@ -86,6 +86,6 @@ pub fn assert_png(path: &Path) {
     );
 }
 
-/// The output names of the FMU in order: the columns after `time` in timeseries.csv.
+/// The model's outputs in order: their names are the columns after `time` in timeseries.csv.
 #[allow(unused_imports)] // not every test binary that includes this module reads it
-pub use tether_model::OUTPUT_NAMES as OUTPUTS;
+pub use tether_model::OUTPUTS;
