@@ -363,6 +363,18 @@ impl ParamSpec {
     }
 }
 
+#[cfg(test)]
+impl ParamSpec {
+    /// A value in range that differs from the parameter's value in `params`.
+    pub(crate) fn another_valid_value(&self, params: &Parameters) -> f64 {
+        let v = (self.get)(params);
+        [v + 1.0, v - 1.0, 0.5 * v, self.max]
+            .into_iter()
+            .find(|&c| c != v && self.check(c).is_ok())
+            .unwrap_or_else(|| panic!("{}: no other valid value near {v}", self.name))
+    }
+}
+
 const TETHER_ITEMS: &[(&str, &str)] = &[
     ("lumped", "lumped-mass segments with ground contact"),
     (
@@ -532,6 +544,14 @@ impl Parameters {
         Ok(())
     }
 
+    /// Copies every parameter the table flags `tunable` from `from`, leaving the others as they are:
+    /// what a model takes over when a tunable parameter changes during the simulation.
+    pub fn copy_tunable_from(&mut self, from: &Parameters) {
+        for spec in PARAMETERS.iter().filter(|s| s.tunable) {
+            (spec.set)(self, (spec.get)(from));
+        }
+    }
+
     /// Sets a parameter by its name, checking the value.
     pub fn set_by_name(&mut self, name: &str, value: f64) -> Result<(), String> {
         let spec = param_spec(name).ok_or_else(|| format!("unknown parameter '{name}'"))?;
@@ -655,6 +675,21 @@ mod tests {
             let v = (spec.get)(&p);
             spec.apply(&mut q, v).unwrap();
             assert_eq!(q, p, "{}", spec.name);
+        }
+    }
+
+    #[test]
+    fn copy_tunable_from_copies_exactly_the_tunable_parameters() {
+        let defaults = Parameters::default();
+        for spec in PARAMETERS {
+            let mut changed = defaults.clone();
+            spec.apply(&mut changed, spec.another_valid_value(&defaults))
+                .unwrap();
+            assert_ne!(changed, defaults, "{}", spec.name);
+            let mut target = defaults.clone();
+            target.copy_tunable_from(&changed);
+            let expected = if spec.tunable { &changed } else { &defaults };
+            assert_eq!(&target, expected, "{}", spec.name);
         }
     }
 

@@ -172,7 +172,9 @@ pub trait TetherSystem: Clone + Send {
     fn statics(&self) -> &StaticSummary;
     /// The parameters the model was built with (tunable ones as currently set).
     fn parameters(&self) -> &Parameters;
-    /// Changes the tunable parameters (the gust). Non-tunable fields of `p` must equal the current ones.
+    /// Takes over the parameters of `p` that [`crate::PARAMETERS`] flags tunable (with
+    /// [`Parameters::copy_tunable_from`]) and ignores the others. A model must read the tunable ones
+    /// from its parameters at every evaluation, never from a value derived at construction.
     fn set_tunable(&mut self, p: &Parameters);
     /// Checks that `x` is inside the model's validity domain (finite, strains sane, ...).
     fn check_state(&self, t: f64, x: &[f64]) -> Result<(), ModelError>;

@@ -81,3 +81,81 @@ pub fn build_simulation(
 ) -> Result<TetherSimulation, ModelError> {
     Ok(Simulation::new(AnyTether::new(params, op)?, start_time))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::outputs::output_array;
+    use crate::PARAMETERS;
+
+    /// Every parameter the table flags tunable reaches the running model: after `set_tunable` the
+    /// model reports the new value and computes differently with it, in both tether models.
+    #[test]
+    fn every_tunable_parameter_is_applied() {
+        let op = OperatingPoint {
+            wind_speed: 5.0,
+            rotor_speeds: [555.0; 4],
+        };
+        let u = Inputs {
+            wind_speed: op.wind_speed,
+            rotor_speeds: op.rotor_speeds,
+        };
+        let times: Vec<f64> = (0..30).map(|k| 0.5 + k as f64).collect();
+        for tether_model in [TetherKind::Lumped, TetherKind::Galerkin] {
+            let p = Parameters {
+                tether_model,
+                ..Parameters::default()
+            };
+            let built = AnyTether::new(&p, &op).unwrap();
+            let mut x = vec![0.0; built.state_len()];
+            built.initial_state(&mut x);
+            let behaviour = |model: &mut AnyTether| -> Vec<u64> {
+                let mut dx = vec![0.0; x.len()];
+                let mut bits = Vec::new();
+                for &t in &times {
+                    model.derivative(t, &x, &u, &mut dx);
+                    bits.extend(dx.iter().map(|v| v.to_bits()));
+                    bits.extend(output_array(&model.outputs(t, &x, &u)).map(f64::to_bits));
+                }
+                bits
+            };
+            let before = behaviour(&mut built.clone());
+            for spec in PARAMETERS.iter().filter(|s| s.tunable) {
+                let mut changed = p.clone();
+                spec.apply(&mut changed, spec.another_valid_value(&p))
+                    .unwrap();
+                let mut model = built.clone();
+                model.set_tunable(&changed);
+                assert_eq!(
+                    model.parameters(),
+                    &changed,
+                    "{tether_model:?}: {} not taken over",
+                    spec.name
+                );
+                assert_ne!(
+                    behaviour(&mut model),
+                    before,
+                    "{tether_model:?}: {} changed but the model computes as before",
+                    spec.name
+                );
+            }
+        }
+    }
+
+    /// `set_tunable` leaves the parameters that are not tunable as the model was built with.
+    #[test]
+    fn set_tunable_ignores_fixed_parameters() {
+        for tether_model in [TetherKind::Lumped, TetherKind::Galerkin] {
+            let (mut p, op) = crate::Preset::PaperTunnel.build();
+            p.tether_model = tether_model;
+            let mut model = AnyTether::new(&p, &op).unwrap();
+            for spec in PARAMETERS.iter().filter(|s| !s.tunable) {
+                let mut changed = p.clone();
+                spec.apply(&mut changed, spec.another_valid_value(&p))
+                    .unwrap();
+                model.set_tunable(&changed);
+                assert_eq!(model.parameters(), &p, "{tether_model:?}: {}", spec.name);
+            }
+        }
+    }
+}

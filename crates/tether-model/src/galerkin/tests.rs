@@ -542,17 +542,3 @@ fn check_state_flags_non_finite_and_huge_strain() {
         Err(ModelError::BadState(_))
     ));
 }
-
-#[test]
-fn set_tunable_changes_only_the_gust() {
-    let (p, op) = tunnel();
-    let mut g = GalerkinSystem::new(&p, &op).unwrap();
-    let mut q = p.clone();
-    q.gust_amplitude = 2.0;
-    q.gust_start = 4.0;
-    q.cable_length = 99.0;
-    g.set_tunable(&q);
-    assert_eq!(g.parameters().gust_amplitude, 2.0);
-    assert_eq!(g.parameters().gust_start, 4.0);
-    assert_eq!(g.parameters().cable_length, 14.0);
-}

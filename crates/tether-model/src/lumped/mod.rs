@@ -381,10 +381,7 @@ impl TetherSystem for LumpedSystem {
     }
 
     fn set_tunable(&mut self, p: &Parameters) {
-        self.params.gust_amplitude = p.gust_amplitude;
-        self.params.gust_period = p.gust_period;
-        self.params.gust_start = p.gust_start;
-        self.params.gust_mode = p.gust_mode;
+        self.params.copy_tunable_from(p);
     }
 
     fn check_state(&self, t: f64, x: &[f64]) -> Result<(), ModelError> {
