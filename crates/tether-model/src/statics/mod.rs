@@ -13,7 +13,7 @@
 //! explicitly: P(l) (cos θ0(l), sin θ0(l)) = F_L n_L + F_D n_D − m g e_y. So the equilibrium is an
 //! initial-value problem integrated from s = l down to the anchor (adaptive Dormand–Prince 5(4),
 //! rtol 1e-12), followed by the translation that puts the anchor at the origin. No shooting is
-//! needed; [`shoot_forward`] solves the same problem the other way round as a check.
+//! needed; the tests solve the same problem the other way round as a check (forward shooting).
 
 pub mod ode;
 
@@ -439,20 +439,8 @@ fn integrate_forward_raw(
     .map_err(|e| ode_error(e, length))
 }
 
-/// Integrates the static ODEs forward from the anchor at (0, 0) with (P(0), θ0(0)) = (`p0`,
-/// `theta0`) at the operating point's mean wind, returning [P(l), θ0(l), x(l), y(l)].
-pub fn integrate_forward(
-    p: &Parameters,
-    op: &OperatingPoint,
-    p0: f64,
-    theta0: f64,
-) -> Result<[f64; 4], ModelError> {
-    let rhs = Rhs::new(p, op.wind_speed, p0 + p.cable_weight());
-    let tol = tolerance(p, p0);
-    integrate_forward_raw(&rhs, &tol, p.cable_length, p0, theta0)
-}
-
 /// The result of [`shoot_forward`].
+#[cfg(test)]
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ShootingResult {
     /// Anchor tension P(0) (N).
@@ -469,6 +457,7 @@ pub struct ShootingResult {
 
 /// The equivalent forward shooting: guess (P(0), θ0(0)), integrate from the anchor, and Newton on
 /// the two top equations P(l) cos θ0(l) = F_x, P(l) sin θ0(l) = F_y (spec §3).
+#[cfg(test)]
 pub fn shoot_forward(
     p: &Parameters,
     op: &OperatingPoint,
