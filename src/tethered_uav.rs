@@ -16,7 +16,7 @@ use crate::variables::{build_table, variable_table, UavKey, INPUTS, STATICS};
 use fmi2_shell::model_description::guid_of;
 use fmi2_shell::model_interface::{FmuModel, ModelInfo, StepFailure};
 use fmi2_shell::serialization::{ByteReader, ByteWriter};
-use fmi2_shell::variables::Variable;
+use fmi2_shell::variables::{key_error, Variable};
 use std::path::PathBuf;
 use std::sync::OnceLock;
 use tether_model::{
@@ -68,33 +68,22 @@ fn start_inputs() -> Inputs {
 }
 
 impl TetheredUav {
-    /// The parameters as currently set.
-    pub fn parameters(&self) -> &Parameters {
-        &self.params
-    }
-
-    /// The simulation, if built.
-    pub fn simulation(&self) -> Option<&TetherSimulation> {
-        self.simulation.as_ref().map(|(s, _)| s)
-    }
-
-    fn signal(&self, t0: f64) -> InputSignal {
-        InputSignal {
-            t0,
-            value: self.inputs,
-            rate: self.input_rates,
-        }
-    }
-
-    /// Builds the simulation from the parameters and current inputs if it is not built yet.
-    fn ensure_built(&mut self) -> Result<&mut TetherSimulation, String> {
+    /// Builds the simulation from the parameters and current inputs if it is not built yet, and
+    /// returns it with the inputs from its current time t0 on: u(t) = u(t0) + u'(t0)(t − t0).
+    fn ensure_built(&mut self) -> Result<(&mut TetherSimulation, InputSignal), String> {
         if self.simulation.is_none() {
             let op = operating_point(&self.inputs);
             let sim =
                 build_simulation(&self.params, &op, self.start_time).map_err(|e| explain(&e))?;
             self.simulation = Some((sim, op));
         }
-        Ok(&mut self.simulation.as_mut().expect("just built").0)
+        let sim = &mut self.simulation.as_mut().expect("just built").0;
+        let signal = InputSignal {
+            t0: sim.time(),
+            value: self.inputs,
+            rate: self.input_rates,
+        };
+        Ok((sim, signal))
     }
 
     fn invalidate(&mut self) {
@@ -108,20 +97,14 @@ impl TetheredUav {
         if let Some(o) = self.outputs {
             return Ok(o);
         }
-        let (inputs, rates) = (self.inputs, self.input_rates);
-        let sim = self.ensure_built()?;
-        let signal = InputSignal {
-            t0: sim.time(),
-            value: inputs,
-            rate: rates,
-        };
+        let (sim, signal) = self.ensure_built()?;
         let o = output_array(&sim.outputs(&signal));
         self.outputs = Some(o);
         Ok(o)
     }
 
     fn static_value(&mut self, index: usize) -> Result<f64, String> {
-        let sim = self.ensure_built()?;
+        let (sim, _) = self.ensure_built()?;
         Ok((STATICS[index].get)(sim.system().statics()))
     }
 
@@ -138,7 +121,7 @@ impl TetheredUav {
 
     /// The outputs at the current state for inputs `u` (state and time held fixed).
     fn outputs_at(&mut self, u: &Inputs) -> Result<[f64; OUTPUT_COUNT], String> {
-        let sim = self.ensure_built()?;
+        let (sim, _) = self.ensure_built()?;
         let (t, x) = (sim.time(), sim.state().to_vec());
         Ok(output_array(&sim.system_mut().outputs(t, &x, u)))
     }
@@ -170,10 +153,6 @@ fn check_inputs(inputs: &Inputs) -> Result<(), String> {
         }
     }
     Ok(())
-}
-
-fn key_error(key: UavKey, what: &str) -> String {
-    format!("internal: {key:?} is not a {what} variable")
 }
 
 impl FmuModel for TetheredUav {
@@ -212,10 +191,11 @@ impl FmuModel for TetheredUav {
     }
 
     fn do_step(&mut self, t_end: f64) -> Result<(), StepFailure> {
-        let (inputs, rates) = (self.inputs, self.input_rates);
-        let Some((sim, _)) = self.simulation.as_mut() else {
+        if self.simulation.is_none() {
             return Err(StepFailure::Error("the model is not initialized".into()));
-        };
+        }
+        // Built by exit_initialization: this only pairs it with the inputs over the step.
+        let (sim, signal) = self.ensure_built().map_err(StepFailure::Error)?;
         let solver_step = sim.system().parameters().solver_step;
         let solver_steps = (t_end - sim.time()) / solver_step;
         if solver_steps.is_nan() || solver_steps > MAX_SOLVER_STEPS_PER_CALL {
@@ -223,11 +203,6 @@ impl FmuModel for TetheredUav {
                 "a step to t = {t_end} s would take {solver_steps:e} solver steps of {solver_step} s; at most {MAX_SOLVER_STEPS_PER_CALL:e} per fmi2DoStep (split it into several communication steps)"
             )));
         }
-        let signal = InputSignal {
-            t0: sim.time(),
-            value: inputs,
-            rate: rates,
-        };
         // Input interpolation must not carry an input outside its declared range during the step:
         // the step is refused (a shorter one may be fine), the state untouched.
         if let Err(e) = check_inputs(&signal.at(t_end)) {
@@ -235,8 +210,9 @@ impl FmuModel for TetheredUav {
                 "the input derivatives would take the inputs out of range by t = {t_end} s: {e}"
             )));
         }
+        let advanced = sim.advance(t_end, &signal);
         self.outputs = None;
-        match sim.advance(t_end, &signal) {
+        match advanced {
             Ok(()) => {
                 self.inputs = signal.at(t_end);
                 Ok(())
@@ -316,13 +292,7 @@ impl FmuModel for TetheredUav {
         let UavKey::Output(i) = key else {
             return Err(key_error(key, "output"));
         };
-        let (inputs, rates) = (self.inputs, self.input_rates);
-        let sim = self.ensure_built()?;
-        let signal = InputSignal {
-            t0: sim.time(),
-            value: inputs,
-            rate: rates,
-        };
+        let (sim, signal) = self.ensure_built()?;
         Ok(sim.output_derivatives(&signal)[i])
     }
 
@@ -333,8 +303,8 @@ impl FmuModel for TetheredUav {
         seed: &[f64],
         result: &mut [f64],
     ) -> Result<(), String> {
-        let t0 = self.ensure_built()?.time();
-        let u0 = self.signal(t0).at(t0).to_array();
+        let (_, signal) = self.ensure_built()?;
+        let u0 = signal.at(signal.t0).to_array();
         let mut columns = Vec::with_capacity(knowns.len());
         for known in knowns {
             let UavKey::Input(j) = *known else {

@@ -258,6 +258,13 @@ impl<K> Variable<K> {
     }
 }
 
+/// The error of a model operation handed a key of the wrong kind of variable (`what`: "Integer",
+/// "input", ...). The shell checks types and causalities against the table before it calls the
+/// model, so this names an internal inconsistency between a table and its model.
+pub fn key_error(key: impl std::fmt::Debug, what: &str) -> String {
+    format!("internal: {key:?} is not a {what} variable")
+}
+
 /// A variable table as Markdown (for READMEs and FMU documentation).
 pub fn markdown_table<K>(table: &[Variable<K>]) -> String {
     let mut s = String::from(

@@ -15,7 +15,7 @@ use crate::variables::{
 use fmi2_shell::model_description::guid_of;
 use fmi2_shell::model_interface::{FmuModel, ModelInfo, StepFailure};
 use fmi2_shell::serialization::{ByteReader, ByteWriter};
-use fmi2_shell::variables::Variable;
+use fmi2_shell::variables::{key_error, Variable};
 use std::path::PathBuf;
 use std::sync::OnceLock;
 
@@ -57,10 +57,6 @@ impl TetherControllerFmu {
             None => Command::initial(&self.settings),
         }
     }
-}
-
-fn key_error(key: ControllerKey, what: &str) -> String {
-    format!("internal: {key:?} is not a {what} variable")
 }
 
 impl FmuModel for TetherControllerFmu {
