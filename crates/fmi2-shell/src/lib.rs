@@ -17,8 +17,9 @@
 //!   the cbindgen C header of the exports.
 //!
 //! The crate exports no C symbol itself. The 34 `#[no_mangle]` functions are templates in
-//! `exports/` that each FMU crate includes once with its own `Model` type (see [`export_fmi2!`]),
-//! so two FMUs built from the workspace never clash and share every line of the shell.
+//! `exports/` that each FMU crate includes once, as a `#[path]` module next to its own
+//! `type Model = …` (the recipe is in `exports/mod.rs`), so two FMUs built from the workspace never
+//! clash and share every line of the shell.
 //!
 //! There is no global mutable state: everything lives in the instance, so instances are independent
 //! and can run on different threads at once (the variable table and GUID are immutable, built once).

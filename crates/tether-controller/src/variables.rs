@@ -1,8 +1,9 @@
 //! The controller's variable table: the single source of truth for every FMU variable.
 //!
-//! Value references: inputs 1–4, outputs 101–108, parameters 201–213. Each Real parameter is one row
-//! of [`PARAMETERS`] (name, unit, range, variability, description, how it reads and writes
-//! [`Settings`]), with its start value from `Settings::default()`.
+//! Value references: inputs from 1 ([`INPUTS`] order), outputs from 101 ([`REAL_OUTPUTS`] order,
+//! then `saturated`), parameters from 201 (`controlled_variable`, then [`PARAMETERS`] order). Each
+//! Real parameter is one row of [`PARAMETERS`] (name, unit, range, variability, description, how it
+//! reads and writes [`Settings`]), with its start value from `Settings::default()`.
 
 use crate::law::{Command, ControlledVariable, Measurements, Settings};
 use fmi2_shell::variables::{
@@ -106,7 +107,7 @@ pub struct ParameterSpec {
     pub min_exclusive: bool,
     /// Largest allowed value.
     pub max: f64,
-    /// Whether it may change between communication points (the gains).
+    /// Whether it may change between communication points.
     pub tunable: bool,
     /// Description (with the symbol of [`crate::law`]).
     pub description: &'static str,
@@ -135,12 +136,12 @@ pub const PARAMETERS: [ParameterSpec; 14] = [
     ParameterSpec { name: "rotor_speed_offset_4", unit: "rad/s", min: -1e5, min_exclusive: false, max: 1e5, tunable: false, description: "Added to the common command for rotor 4", field: |s| &mut s.rotor_speed_offsets[3] },
 ];
 
-/// Every Real parameter in value-reference order (202, 203, …).
+/// Every Real parameter in value-reference order.
 pub fn real_parameters() -> impl Iterator<Item = &'static ParameterSpec> {
     PARAMETERS.iter()
 }
 
-/// Items of the `ControlledVariable` enumeration, values 1 and 2.
+/// Items of the `ControlledVariable` enumeration, numbered from 1.
 pub const CONTROLLED_VARIABLE_ITEMS: &[(&str, &str)] = &[
     ("height", "Hold uav_height at height_setpoint"),
     ("tension", "Hold top_tension at tension_setpoint"),
@@ -154,7 +155,7 @@ pub fn controlled_variable_value(c: ControlledVariable) -> i32 {
     }
 }
 
-/// The [`ControlledVariable`] of an enumeration value (checked by the shell to be 1 or 2).
+/// The [`ControlledVariable`] of an enumeration value (checked by the shell against the items).
 pub fn controlled_variable_of(value: i32) -> Option<ControlledVariable> {
     match value {
         1 => Some(ControlledVariable::Height),
