@@ -1,21 +1,15 @@
 //! CPU time per RK4 step of the lumped-mass tether (Table 1 cases, the paper's gust, default dt).
 //!
 //! `cargo bench -p tether-model --bench lumped` prints one line per case: the CPU time of the integrating thread
-//! (from /proc/thread-self/schedstat on Linux; wall-clock time elsewhere) divided by the number of
+//! ([`common::time_of`]; wall-clock time where the OS does not give it) divided by the number of
 //! RK4 steps. Each step is four evaluations of the right-hand side. The checksum (the sum of node
 //! 1's x at the 2400 communication points, printed to all 17 digits) identifies the trajectory: a
 //! change that is meant to leave the physics bit for bit unchanged must leave it unchanged.
 
-use std::time::Instant;
+mod common;
+
 use tether_model::lumped::LumpedSystem;
 use tether_model::{InputSignal, Inputs, Parameters, Preset, Simulation};
-
-/// CPU time of this thread in seconds, if the OS tells it.
-fn thread_cpu_seconds() -> Option<f64> {
-    let text = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
-    let ns: f64 = text.split_whitespace().next()?.parse().ok()?;
-    Some(ns * 1e-9)
-}
 
 fn main() {
     let t_end = 120.0;
@@ -42,25 +36,22 @@ fn main() {
             };
             let mut sim = Simulation::new(system, 0.0);
             let steps = (t_end / p.solver_step).round();
-            let (cpu0, wall0) = (thread_cpu_seconds(), Instant::now());
             let mut checksum = 0.0;
-            for k in 1..=2400 {
-                if let Err(e) = sim.advance(k as f64 * t_end / 2400.0, &input) {
-                    println!("lumped {label} N={segments}: failed: {e}");
-                    break;
+            let timing = common::time_of(|| {
+                for k in 1..=2400 {
+                    if let Err(e) = sim.advance(k as f64 * t_end / 2400.0, &input) {
+                        println!("lumped {label} N={segments}: failed: {e}");
+                        break;
+                    }
+                    checksum += sim.state()[0];
                 }
-                checksum += sim.state()[0];
-            }
-            let wall = wall0.elapsed().as_secs_f64();
-            let (seconds, clock) = match (cpu0, thread_cpu_seconds()) {
-                (Some(a), Some(b)) => (b - a, "CPU"),
-                _ => (wall, "wall"),
-            };
+            });
             println!(
-                "lumped {label} N={segments} dt={}: {:.3} us/step {clock} ({:.3} us wall), {} steps, checksum {checksum:.16e}",
+                "lumped {label} N={segments} dt={}: {:.3} us/step {} ({:.3} us wall), {} steps, checksum {checksum:.16e}",
                 p.solver_step,
-                1e6 * seconds / steps,
-                1e6 * wall / steps,
+                1e6 * timing.seconds / steps,
+                timing.clock,
+                1e6 * timing.wall / steps,
                 steps
             );
         }
