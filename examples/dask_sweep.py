@@ -30,18 +30,7 @@ from pathlib import Path
 
 import numpy as np
 
-#: The FMU's outputs, in the order of ``tether_model::output_array``.
-OUTPUTS = [
-    "top_tension", "bottom_tension", "uav_tangential_displacement", "uav_normal_displacement",
-    "uav_x", "uav_y", "uav_vx", "uav_vy", "lift", "uav_drag", "total_wind_speed",
-    "cable_on_ground_length", "cable_lowest_height", "cable_slack", "min_axial_force",
-]
 STATS = ["min", "max", "mean", "range", "freq"]
-STATICS = [
-    "static_top_tension", "static_top_angle", "static_bottom_tension", "static_bottom_angle",
-    "static_uav_x", "static_uav_y", "static_lowest_height", "static_lowest_s",
-    "static_on_ground_length", "static_physical",
-]
 #: ``tuav sweep``'s default metric columns (crates/tuav/src/metrics.rs, DEFAULT_METRICS).
 DEFAULT_METRICS = [
     "static_top_tension", "static_bottom_tension", "static_uav_x", "static_uav_y",
@@ -169,11 +158,20 @@ def metric_value(name: str, series: dict[str, np.ndarray], statics: dict[str, fl
     return dominant_frequency(x, dt)
 
 
-def check_metric(name: str) -> None:
-    if name in STATICS:
+def fmu_variables(md) -> tuple[list, list]:
+    """The output variables and the calculated parameters (the static state ``static_*``) of a
+    model description read by fmpy, in modelDescription.xml order: the metrics' names come from
+    the FMU, not from a copy here."""
+    outputs = [v for v in md.modelVariables if v.causality == "output"]
+    statics = [v for v in md.modelVariables if v.causality == "calculatedParameter"]
+    return outputs, statics
+
+
+def check_metric(name: str, outputs: list[str], statics: list[str]) -> None:
+    if name in statics:
         return
     output, _, stat = name.rpartition("_")
-    if output not in OUTPUTS or stat not in STATS:
+    if output not in outputs or stat not in STATS:
         raise SystemExit(f"unknown metric '{name}'")
 
 
@@ -194,6 +192,9 @@ def simulate_point(fmu_path: str, settings: dict[str, float], t_end: float, outp
         _EXTRACTED[fmu_path] = extract(fmu_path)
     md = read_model_description(fmu_path)
     variables = {v.name: v for v in md.modelVariables}
+    outputs, static_variables = fmu_variables(md)
+    real_outputs = [v for v in outputs if v.type == "Real"]
+    boolean_outputs = [v for v in outputs if v.type == "Boolean"]
     fmu = FMU2Slave(guid=md.guid, unzipDirectory=_EXTRACTED[fmu_path],
                     modelIdentifier=md.coSimulation.modelIdentifier, instanceName="sweep")
     nan_row = [math.nan] * len(metrics)
@@ -214,12 +215,11 @@ def simulate_point(fmu_path: str, settings: dict[str, float], t_end: float, outp
         except Exception as e:  # the model refused the case (statics, range)
             return f"refused by the FMU: {e}", nan_row
         statics = {}
-        for name in STATICS:
-            v = variables[name]
-            statics[name] = (float(fmu.getBoolean([v.valueReference])[0])
-                             if v.type == "Boolean" else fmu.getReal([v.valueReference])[0])
-        reals = [variables[n].valueReference for n in OUTPUTS if n != "cable_slack"]
-        slack = [variables["cable_slack"].valueReference]
+        for v in static_variables:
+            statics[v.name] = (float(fmu.getBoolean([v.valueReference])[0])
+                               if v.type == "Boolean" else fmu.getReal([v.valueReference])[0])
+        reals = [v.valueReference for v in real_outputs]
+        booleans = [v.valueReference for v in boolean_outputs]
         intervals = max(1, math.ceil(t_end / output_step - 1e-9))
         rows = []
         t_prev = 0.0
@@ -230,15 +230,14 @@ def simulate_point(fmu_path: str, settings: dict[str, float], t_end: float, outp
                     fmu.doStep(currentCommunicationPoint=t_prev, communicationStepSize=t - t_prev)
                 except Exception as e:
                     return f"simulation failed at t = {t_prev} s: {e}", nan_row
-            values = list(fmu.getReal(reals))
-            values.insert(OUTPUTS.index("cable_slack"), float(fmu.getBoolean(slack)[0]))
+            values = list(fmu.getReal(reals)) + [float(b) for b in fmu.getBoolean(booleans)]
             rows.append(values)
             t_prev = t
         fmu.terminate()
     finally:
         fmu.freeInstance()
     table = np.array(rows)
-    series = {name: table[:, i] for i, name in enumerate(OUTPUTS)}
+    series = {v.name: table[:, i] for i, v in enumerate(real_outputs + boolean_outputs)}
     return "ok", [metric_value(m, series, statics, output_step) for m in metrics]
 
 
@@ -309,8 +308,11 @@ def main(argv: list[str] | None = None) -> int:
     if not os.path.exists(args.fmu):
         raise SystemExit(f"{args.fmu} not found: build it with scripts/build-fmu.sh")
     metrics = args.metric or DEFAULT_METRICS
+    from fmpy import read_model_description
+
+    outputs, statics = fmu_variables(read_model_description(args.fmu))
     for m in metrics:
-        check_metric(m)
+        check_metric(m, [v.name for v in outputs], [v.name for v in statics])
     axes = [parse_axis(p) for p in args.param]
     base = base_settings(args.preset, args.set, args.model)
     fmu = str(Path(args.fmu).resolve())

@@ -156,11 +156,11 @@ def main(argv: list[str]) -> int:
             else:
                 print(f"  {name:34s} {float(value):12.5g} {unit}")
     print("Extremes over the run:")
-    for name, unit in [("top_tension", "N"), ("bottom_tension", "N"),
-                       ("uav_tangential_displacement", "m"), ("uav_normal_displacement", "m"),
-                       ("uav_x", "m"), ("uav_y", "m"), ("cable_on_ground_length", "m"),
-                       ("cable_lowest_height", "m")]:
+    for name in ["top_tension", "bottom_tension", "uav_tangential_displacement",
+                 "uav_normal_displacement", "uav_x", "uav_y", "cable_on_ground_length",
+                 "cable_lowest_height"]:
         if name in result.dtype.names:
+            unit = variables[name].unit or ""
             y = np.asarray(result[name], dtype=float)
             i, j = int(np.argmin(y)), int(np.argmax(y))
             print(f"  {name:34s} min {y[i]:10.4g} {unit:2s} at {t[i]:7.2f} s   "

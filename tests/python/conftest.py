@@ -8,10 +8,13 @@ input sampling, built here once per session with cargo.
 from __future__ import annotations
 
 import ctypes
+import functools
 import os
 import subprocess
 import sys
+import zipfile
 from pathlib import Path
+from xml.etree import ElementTree
 
 import numpy as np
 import pytest
@@ -22,23 +25,22 @@ CONTROLLER_FMU = REPO / "target" / "fmu" / "TetherController.fmu"
 
 INPUT_NAMES = ["wind_speed", "rotor_speed_1", "rotor_speed_2", "rotor_speed_3", "rotor_speed_4"]
 
-# The outputs every comparison must cover (a comparison on fewer names would prove little).
-CORE_OUTPUTS = [
-    "top_tension",
-    "bottom_tension",
-    "uav_tangential_displacement",
-    "uav_normal_displacement",
-    "uav_x",
-    "uav_y",
-    "uav_vx",
-    "uav_vy",
-    "lift",
-    "uav_drag",
-    "total_wind_speed",
-    "cable_on_ground_length",
-    "cable_lowest_height",
-    "cable_slack",
-]
+
+@functools.cache
+def fmu_outputs() -> dict[str, str]:
+    """The FMU's output variables in modelDescription.xml order, name -> type ("Real" or
+    "Boolean"), parsed from the built FMU: the tests cover every output without repeating the
+    model's table (tether_model::OUTPUTS)."""
+    if not FMU.is_file():
+        pytest.fail(f"{FMU} does not exist: build it with ./scripts/build-fmu.sh", pytrace=False)
+    with zipfile.ZipFile(FMU) as z:
+        root = ElementTree.fromstring(z.read("modelDescription.xml"))
+    return {
+        v.get("name"): v[0].tag
+        for v in root.iter("ScalarVariable")
+        if v.get("causality") == "output"
+    }
+
 
 # The case the tests run: the FMU's defaults (Table 1, the lumped tether, the paper's gust and
 # inputs). Parameters that are not inputs go here as FMU start values, e.g. {"tether_model": 2}.
@@ -161,17 +163,19 @@ def reference(reference_bin: Path, tmp_path: Path):
 
 
 def compare(result: np.ndarray, ref: np.ndarray, rtol: float = 0.0) -> dict[str, float]:
-    """Asserts that an FMU result and a reference agree on the time grid and on every common
-    output, to `rtol` relative to each column's largest magnitude (at least 1); by default bit for
+    """Asserts that an FMU result and a reference agree on the time grid and on every output (the
+    library's and the FMU's must be the same, in the same order), to `rtol` relative to each column's largest magnitude (at least 1); by default bit for
     bit, which is what the FMU achieves against crates/tether-model/examples/reference_run.rs (same arithmetic, same
     steps). Returns the largest relative deviation per column."""
     assert len(result) == len(ref), f"{len(result)} result rows, {len(ref)} reference rows"
     np.testing.assert_allclose(result["time"], ref["time"], rtol=1e-15, atol=1e-12)
-    common = [n for n in ref.dtype.names if n != "time" and n in result.dtype.names]
-    missing = [n for n in CORE_OUTPUTS if n not in common]
-    assert not missing, f"outputs missing from the comparison: {missing}"
+    outputs = list(fmu_outputs())
+    library = [n for n in ref.dtype.names if n != "time"]
+    assert library == outputs, f"the library writes {library}, the FMU declares {outputs}"
+    missing = [n for n in outputs if n not in result.dtype.names]
+    assert not missing, f"outputs missing from the FMU result: {missing}"
     deviations = {}
-    for name in common:
+    for name in outputs:
         a = np.asarray(result[name], dtype=np.float64)
         b = np.asarray(ref[name], dtype=np.float64)
         assert np.all(np.isfinite(a)), f"{name}: non-finite FMU result"

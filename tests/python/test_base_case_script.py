@@ -9,7 +9,7 @@ import sys
 import numpy as np
 from fmpy import simulate_fmu
 
-from conftest import CORE_OUTPUTS, REPO, case_start_values
+from conftest import REPO, case_start_values, fmu_outputs
 
 
 def test_base_case_script_writes_csv_png_and_summary(fmu_path, tmp_path):
@@ -26,11 +26,11 @@ def test_base_case_script_writes_csv_png_and_summary(fmu_path, tmp_path):
 
     csv = np.genfromtxt(tmp_path / "base_case.csv", delimiter=",", names=True)
     assert len(csv) == 81
-    for name in CORE_OUTPUTS:
+    for name in fmu_outputs():
         assert name in csv.dtype.names, name
         assert np.all(np.isfinite(csv[name])), name
     ref = simulate_fmu(fmu_path, start_values=case_start_values(), stop_time=8.0, output_interval=0.1)
-    for name in CORE_OUTPUTS:
+    for name in fmu_outputs():
         np.testing.assert_array_equal(csv[name], np.asarray(ref[name], dtype=float), err_msg=name)
 
     png = (tmp_path / "base_case.png").read_bytes()

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from fmpy import simulate_fmu
 
-from conftest import CASE_PARAMETERS, CORE_OUTPUTS, INPUT_NAMES, case_start_values
+from conftest import CASE_PARAMETERS, INPUT_NAMES, case_start_values, fmu_outputs
 
 # Ecos reports the FMU's log messages (with their status) at its debug level, and carries on after
 # an fmi2Error: the tests read that log and fail on any FMU error or warning.
@@ -35,7 +35,7 @@ def _import_ecospy():
 def run_ecos(fmu_path: str, step: float, stop: float, values: dict, changes: dict | None = None):
     """Runs the FMU in Ecos with a fixed step; `values` are start values (parameters and inputs),
     `changes` maps a step index to {input: value} set before that step. Returns a structured array
-    of time and the core outputs at every communication point."""
+    of time and every output at every communication point."""
     EcosLib, EcosSimulation, EcosSimulationStructure = _import_ecospy()
     EcosLib.set_log_level(ECOS_LOG_LEVEL)
     changes = changes or {}
@@ -53,8 +53,8 @@ def run_ecos(fmu_path: str, step: float, stop: float, values: dict, changes: dic
 
             def record():
                 row = [sim.get_time()]
-                for name in CORE_OUTPUTS:
-                    if name == "cable_slack":
+                for name, kind in fmu_outputs().items():
+                    if kind == "Boolean":
                         row.append(float(sim.get_bool(f"uav::{name}")))
                     else:
                         row.append(sim.get_real(f"uav::{name}"))
@@ -69,7 +69,7 @@ def run_ecos(fmu_path: str, step: float, stop: float, values: dict, changes: dic
                 assert t == pytest.approx((k + 1) * step, rel=1e-12), (t, k)
                 record()
             sim.terminate()
-    dtype = [("time", np.float64)] + [(n, np.float64) for n in CORE_OUTPUTS]
+    dtype = [("time", np.float64)] + [(n, np.float64) for n in fmu_outputs()]
     return np.array(rows, dtype=dtype)
 
 
@@ -82,7 +82,7 @@ MASTER_RTOL = 1e-9
 def agree(ecos: np.ndarray, fmpy_result: np.ndarray, rtol: float = MASTER_RTOL) -> None:
     assert len(ecos) == len(fmpy_result)
     np.testing.assert_allclose(ecos["time"], fmpy_result["time"], rtol=1e-12, atol=1e-12)
-    for name in CORE_OUTPUTS:
+    for name in fmu_outputs():
         a = ecos[name]
         b = np.asarray(fmpy_result[name], dtype=np.float64)
         assert np.all(np.isfinite(a)), name

@@ -16,11 +16,11 @@ from fmpy.validation import validate_fmu
 
 from conftest import (
     CASE_PARAMETERS,
-    CORE_OUTPUTS,
     INPUT_NAMES,
     FmiCallLog,
     case_start_values,
     compare,
+    fmu_outputs,
     write_input_csv,
 )
 
@@ -34,8 +34,8 @@ def test_validate_fmu_reports_no_problem(fmu_path):
     names = {v.name: v for v in md.modelVariables}
     for name in INPUT_NAMES:
         assert names[name].causality == "input", name
-    for name in CORE_OUTPUTS:
-        assert names[name].causality == "output", name
+    # ModelStructure/Outputs lists exactly the variables of causality "output", in their order.
+    assert [u.variable.name for u in md.outputs] == list(fmu_outputs())
     assert float(md.defaultExperiment.startTime or 0.0) == 0.0
     assert float(md.defaultExperiment.stopTime) == 120.0
 
@@ -226,7 +226,7 @@ def test_results_are_reproducible_across_instances(fmu_path, quiet):
                          output_interval=0.05)
         b = simulate_fmu(fmu_path, start_values=case_start_values(), stop_time=2.0,
                          output_interval=0.05)
-    for name in CORE_OUTPUTS:
+    for name in fmu_outputs():
         assert np.array_equal(a[name], b[name]), name
 
 
