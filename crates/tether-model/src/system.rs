@@ -16,6 +16,16 @@ pub struct Inputs {
 }
 
 impl Inputs {
+    /// The names of the inputs in [`Inputs::to_array`] order, as range errors and the feed-through
+    /// of [`crate::OUTPUTS`] name them (the FMU's input variables carry the same names).
+    pub const NAMES: [&'static str; 5] = [
+        "wind_speed",
+        "rotor_speed_1",
+        "rotor_speed_2",
+        "rotor_speed_3",
+        "rotor_speed_4",
+    ];
+
     /// The inputs as an array [wind_speed, Ω1, Ω2, Ω3, Ω4].
     pub fn to_array(&self) -> [f64; 5] {
         let [a, b, c, d] = self.rotor_speeds;
@@ -162,7 +172,9 @@ pub trait TetherSystem: Clone + Send {
     fn statics(&self) -> &StaticSummary;
     /// The parameters the model was built with (tunable ones as currently set).
     fn parameters(&self) -> &Parameters;
-    /// Changes the tunable parameters (the gust). Non-tunable fields of `p` must equal the current ones.
+    /// Takes over the parameters of `p` that [`crate::PARAMETERS`] flags tunable (with
+    /// [`Parameters::copy_tunable_from`]) and ignores the others. A model must read the tunable ones
+    /// from its parameters at every evaluation, never from a value derived at construction.
     fn set_tunable(&mut self, p: &Parameters);
     /// Checks that `x` is inside the model's validity domain (finite, strains sane, ...).
     fn check_state(&self, t: f64, x: &[f64]) -> Result<(), ModelError>;
