@@ -246,15 +246,21 @@ impl<M: FmuModel> Instance<M> {
         Ok(fmi2Status::fmi2OK)
     }
 
-    /// `fmi2GetRealOutputDerivatives`: order 1 for Real outputs.
+    /// `fmi2GetRealOutputDerivatives`: orders 1 ..= `maxOutputDerivativeOrder` for Real outputs.
     pub fn get_output_derivatives(
         &mut self,
         vrs: &[fmi2ValueReference],
         orders: &[i32],
         values: &mut [f64],
     ) -> CallResult {
-        let table = self.table();
         let max = M::info().max_output_derivative_order as i32;
+        if max == 0 {
+            return Err(CallError::error(format!(
+                "{} provides no output derivatives (maxOutputDerivativeOrder = 0)",
+                M::info().model_identifier
+            )));
+        }
+        let table = self.table();
         for ((vr, order), out) in vrs.iter().zip(orders).zip(values.iter_mut()) {
             let v = lookup(&table.variables, *vr, Access::Real)?;
             if v.causality != Causality::Output {

@@ -1,6 +1,7 @@
 //! The generic shell with a tiny probe model: a panic inside a model call becomes `fmi2Fatal` for
 //! that instance only, is logged with its message, never unwinds into the caller, and the instance
-//! can still be freed while another instance goes on.
+//! can still be freed while another instance goes on. The probe declares no optional capability
+//! and keeps every default method of [`FmuModel`], so the shell must refuse those calls itself.
 
 use crate::boundary::{call, free_instance, instantiate};
 use crate::instance::CallError;
@@ -13,7 +14,8 @@ use crate::variables::{Causality, Variability, Variable, VariableType};
 use std::ffi::{c_char, c_void, CStr};
 use std::sync::Mutex;
 
-/// Input 1 is integrated; a step with input 13 panics; the output (vr 2) is the integral.
+/// Input 1 is integrated; a step with input 13 panics; the output (vr 2) is the integral. Real
+/// variables only, no derivatives: only the required methods of [`FmuModel`].
 #[derive(Debug, Clone)]
 struct Probe {
     input: f64,
@@ -93,33 +95,6 @@ impl FmuModel for Probe {
     fn set_real(&mut self, _: u32, value: f64) -> Result<(), String> {
         self.input = value;
         Ok(())
-    }
-    fn get_integer(&mut self, _: u32) -> Result<i32, String> {
-        Err("none".into())
-    }
-    fn set_integer(&mut self, _: u32, _: i32) -> Result<(), String> {
-        Err("none".into())
-    }
-    fn get_boolean(&mut self, _: u32) -> Result<bool, String> {
-        Err("none".into())
-    }
-    fn set_boolean(&mut self, _: u32, _: bool) -> Result<(), String> {
-        Err("none".into())
-    }
-    fn set_input_derivative(&mut self, _: u32, _: f64) -> Result<(), String> {
-        Err("none".into())
-    }
-    fn output_derivative(&mut self, _: u32) -> Result<f64, String> {
-        Err("none".into())
-    }
-    fn directional_derivative(
-        &mut self,
-        _: &[u32],
-        _: &[u32],
-        _: &[f64],
-        _: &mut [f64],
-    ) -> Result<(), String> {
-        Err("none".into())
     }
     fn serialize(&self, out: &mut ByteWriter) {
         out.f64(self.input);
@@ -301,4 +276,107 @@ fn an_error_from_the_body_is_logged_and_changes_no_state() {
     );
     // SAFETY: c live, freed once.
     unsafe { free_instance::<Probe>(c) };
+}
+
+/// The shell refuses what the probe does not declare before the model is asked: each call is
+/// fmi2Error with the shell's reason, never the "internal" refusal of a default method (which the
+/// call would log had it reached the model), and the instance steps on.
+#[test]
+fn undeclared_capabilities_and_absent_types_are_refused_before_the_model() {
+    let sink = Sink::default();
+    let c = new_probe(&sink);
+    initialize(c);
+    type Body = fn(&mut crate::instance::Instance<Probe>) -> crate::instance::CallResult;
+    let calls: [(&str, &str, Body); 10] = [
+        (
+            "fmi2SetRealInputDerivatives",
+            "canInterpolateInputs = false",
+            |i| i.set_input_derivatives(&[1], &[1], &[0.5]),
+        ),
+        (
+            "fmi2SetRealInputDerivatives",
+            "canInterpolateInputs = false",
+            |i| i.set_input_derivatives(&[], &[], &[]),
+        ),
+        (
+            "fmi2GetRealOutputDerivatives",
+            "maxOutputDerivativeOrder = 0",
+            |i| i.get_output_derivatives(&[2], &[1], &mut [0.0]),
+        ),
+        (
+            "fmi2GetRealOutputDerivatives",
+            "maxOutputDerivativeOrder = 0",
+            |i| i.get_output_derivatives(&[], &[], &mut []),
+        ),
+        (
+            "fmi2GetDirectionalDerivative",
+            "providesDirectionalDerivative = false",
+            |i| i.directional_derivative(&[2], &[1], &[1.0], &mut [0.0]),
+        ),
+        (
+            "fmi2GetDirectionalDerivative",
+            "providesDirectionalDerivative = false",
+            |i| i.directional_derivative(&[], &[], &[], &mut []),
+        ),
+        ("fmi2GetInteger", "Integer variable of this FMU", |i| {
+            i.get_integer(&[1], &mut [0])
+        }),
+        ("fmi2SetInteger", "Integer variable of this FMU", |i| {
+            i.set_integer(&[1], &[0])
+        }),
+        ("fmi2GetBoolean", "Boolean variable of this FMU", |i| {
+            i.get_boolean(&[2], &mut [0])
+        }),
+        ("fmi2SetBoolean", "Boolean variable of this FMU", |i| {
+            i.set_boolean(&[1], &[1])
+        }),
+    ];
+    for (function, reason, body) in calls {
+        let allowed = if function.starts_with("fmi2Set") {
+            allowed::SET
+        } else {
+            allowed::GET
+        };
+        // SAFETY: c is a live Probe instance.
+        let status = unsafe { call::<Probe>(c, function, allowed, body) };
+        let log = std::mem::take(&mut *sink.lock().unwrap());
+        assert_eq!(status, fmi2Status::fmi2Error, "{function}: {log:?}");
+        assert!(
+            log.iter().any(|(s, m)| *s == fmi2Status::fmi2Error
+                && m.starts_with(function)
+                && m.contains(reason)),
+            "{function}: expected the shell's reason '{reason}' in {log:?}"
+        );
+        assert!(
+            !log.iter().any(|(_, m)| m.contains("internal")),
+            "{function} reached the model: {log:?}"
+        );
+    }
+    assert_eq!(
+        step(c, 0.0),
+        fmi2Status::fmi2OK,
+        "the refusals changed nothing"
+    );
+    // SAFETY: c live, freed once.
+    unsafe { free_instance::<Probe>(c) };
+}
+
+/// A default method refuses with an error naming the function, never a panic or a made-up value:
+/// a model that declares a capability without implementing it fails its calls safely.
+#[test]
+fn default_methods_refuse_with_an_internal_error() {
+    let mut probe = Probe::instantiate(None).unwrap();
+    let refusals = [
+        probe.get_integer(1).map(drop),
+        probe.set_integer(1, 0),
+        probe.get_boolean(1).map(drop),
+        probe.set_boolean(1, true),
+        probe.set_input_derivative(1, 0.5),
+        probe.output_derivative(2).map(drop),
+        probe.directional_derivative(&[2], &[1], &[1.0], &mut [0.0]),
+    ];
+    for refusal in refusals {
+        let message = refusal.expect_err("a default method refuses");
+        assert!(message.starts_with("internal: fmi2"), "{message}");
+    }
 }

@@ -47,6 +47,13 @@ pub enum StepFailure {
 ///
 /// Snapshots for `fmi2GetFMUstate` are owned clones of the model (`Clone`), so they hold no pointer
 /// into the instance and stay valid after any restore.
+///
+/// Ten methods are required. The other seven serve Integer and Boolean variables and the optional
+/// capabilities of [`ModelInfo`]; their defaults refuse with an "internal" error. The shell never
+/// lets a call reach them unless the model declares what they serve: access goes only to variables
+/// of the table with the right base type and causality, and the derivative functions are refused
+/// before the model when `canInterpolateInputs`, `maxOutputDerivativeOrder` or
+/// `providesDirectionalDerivative` does not declare them. A model overrides exactly what it declares.
 pub trait FmuModel: Clone + Send + Sized + 'static {
     /// The model's dispatch key stored in each variable-table row.
     type Key: Copy + std::fmt::Debug + Send + Sync + 'static;
@@ -72,30 +79,55 @@ pub trait FmuModel: Clone + Send + Sized + 'static {
     fn get_real(&mut self, key: Self::Key) -> Result<f64, String>;
     /// Writes a Real variable. The shell has checked causality, state and range already.
     fn set_real(&mut self, key: Self::Key, value: f64) -> Result<(), String>;
-    /// Reads an Integer or Enumeration variable.
-    fn get_integer(&mut self, key: Self::Key) -> Result<i32, String>;
-    /// Writes an Integer or Enumeration variable (range checked by the shell).
-    fn set_integer(&mut self, key: Self::Key, value: i32) -> Result<(), String>;
-    /// Reads a Boolean variable.
-    fn get_boolean(&mut self, key: Self::Key) -> Result<bool, String>;
-    /// Writes a Boolean variable.
-    fn set_boolean(&mut self, key: Self::Key, value: bool) -> Result<(), String>;
 
-    /// Sets the first time derivative of a Real input for the next step.
-    fn set_input_derivative(&mut self, key: Self::Key, value: f64) -> Result<(), String>;
-    /// The first time derivative of a Real output at the current communication point.
-    fn output_derivative(&mut self, key: Self::Key) -> Result<f64, String>;
-    /// Directional derivative Σ_j ∂unknown_i/∂known_j · seed_j for each unknown, at the current point.
+    /// Reads an Integer or Enumeration variable (only called for such rows of the table).
+    fn get_integer(&mut self, key: Self::Key) -> Result<i32, String> {
+        Err(unreachable_call("fmi2GetInteger", key))
+    }
+    /// Writes an Integer or Enumeration variable (range checked by the shell; only called for
+    /// settable such rows).
+    fn set_integer(&mut self, key: Self::Key, _value: i32) -> Result<(), String> {
+        Err(unreachable_call("fmi2SetInteger", key))
+    }
+    /// Reads a Boolean variable (only called for Boolean rows).
+    fn get_boolean(&mut self, key: Self::Key) -> Result<bool, String> {
+        Err(unreachable_call("fmi2GetBoolean", key))
+    }
+    /// Writes a Boolean variable (only called for settable Boolean rows).
+    fn set_boolean(&mut self, key: Self::Key, _value: bool) -> Result<(), String> {
+        Err(unreachable_call("fmi2SetBoolean", key))
+    }
+
+    /// Sets the first time derivative of a Real input for the next step (only called when
+    /// [`ModelInfo::can_interpolate_inputs`]).
+    fn set_input_derivative(&mut self, key: Self::Key, _value: f64) -> Result<(), String> {
+        Err(unreachable_call("fmi2SetRealInputDerivatives", key))
+    }
+    /// The first time derivative of a Real output at the current communication point (only called
+    /// when [`ModelInfo::max_output_derivative_order`] is at least 1).
+    fn output_derivative(&mut self, key: Self::Key) -> Result<f64, String> {
+        Err(unreachable_call("fmi2GetRealOutputDerivatives", key))
+    }
+    /// Directional derivative Σ_j ∂unknown_i/∂known_j · seed_j for each unknown, at the current point
+    /// (only called when [`ModelInfo::provides_directional_derivative`]).
     fn directional_derivative(
         &mut self,
         unknowns: &[Self::Key],
-        knowns: &[Self::Key],
-        seed: &[f64],
-        result: &mut [f64],
-    ) -> Result<(), String>;
+        _knowns: &[Self::Key],
+        _seed: &[f64],
+        _result: &mut [f64],
+    ) -> Result<(), String> {
+        Err(unreachable_call("fmi2GetDirectionalDerivative", unknowns))
+    }
 
     /// Writes the model's part of a serialized FMU state (explicit little-endian values).
     fn serialize(&self, out: &mut ByteWriter);
     /// Rebuilds a model from [`FmuModel::serialize`]'s bytes; must reject any inconsistent content.
     fn deserialize(input: &mut ByteReader<'_>) -> Result<Self, String>;
+}
+
+/// The message of a default method: reaching it means the shell let through a call the model
+/// does not serve, a bug of the shell or of the model's declarations, reported instead of panicking.
+fn unreachable_call(function: &str, key: impl std::fmt::Debug) -> String {
+    format!("internal: {function} reached the model for {key:?}, which does not implement it")
 }

@@ -6,6 +6,8 @@
 //! - Inputs are held between communication points (no interpolation: a sampled controller reads
 //!   its inputs at the sample instants); the outputs change only inside `fmi2DoStep`.
 //! - The gains are tunable: a new value applies from the next sample on.
+//! - No input, output or directional derivatives (the model description declares none) and no
+//!   settable Boolean: those methods keep the trait's defaults, which the shell never calls.
 
 use crate::law::{Command, Controller, Measurements, Settings};
 use crate::variables::{
@@ -155,32 +157,6 @@ impl FmuModel for TetherControllerFmu {
             ControllerKey::Saturated => Ok(self.command().saturated),
             _ => Err(key_error(key, "Boolean")),
         }
-    }
-
-    fn set_boolean(&mut self, key: ControllerKey, _value: bool) -> Result<(), String> {
-        Err(key_error(key, "settable Boolean"))
-    }
-
-    fn set_input_derivative(&mut self, key: ControllerKey, _value: f64) -> Result<(), String> {
-        Err(format!(
-            "{key:?}: TetherController holds its inputs between communication points (canInterpolateInputs = false)"
-        ))
-    }
-
-    fn output_derivative(&mut self, key: ControllerKey) -> Result<f64, String> {
-        Err(format!(
-            "{key:?}: TetherController provides no output derivatives (maxOutputDerivativeOrder = 0)"
-        ))
-    }
-
-    fn directional_derivative(
-        &mut self,
-        _unknowns: &[ControllerKey],
-        _knowns: &[ControllerKey],
-        _seed: &[f64],
-        _result: &mut [f64],
-    ) -> Result<(), String> {
-        Err("TetherController provides no directional derivatives".into())
     }
 
     /// Layout (little-endian, after the shell's header): the settings (i32 controlled variable,
