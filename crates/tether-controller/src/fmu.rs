@@ -35,6 +35,10 @@ pub static INFO: ModelInfo = ModelInfo {
     provides_directional_derivative: false,
 };
 
+/// The most samples one `fmi2DoStep` may take (about a second of CPU time), so that a huge
+/// communication step or a tiny sample period is refused instead of hanging the master.
+pub const MAX_SAMPLES_PER_CALL: f64 = 1e7;
+
 /// The GUID of the controller's model description.
 pub fn guid() -> &'static str {
     static GUID: OnceLock<String> = OnceLock::new();
@@ -103,6 +107,13 @@ impl FmuModel for TetherControllerFmu {
                 "the controller is not initialized".into(),
             ));
         };
+        let period = controller.settings.sample_period;
+        let samples = (t_end - controller.sample_time(controller.next_sample)) / period;
+        if samples.is_nan() || samples > MAX_SAMPLES_PER_CALL {
+            return Err(StepFailure::Error(format!(
+                "a step to t = {t_end} s would take {samples:e} samples of {period} s; at most {MAX_SAMPLES_PER_CALL:e} per fmi2DoStep (split it into several communication steps)"
+            )));
+        }
         controller.advance(t_end, &measurements);
         Ok(())
     }
@@ -210,7 +221,7 @@ impl FmuModel for TetherControllerFmu {
             let k = input.u64()?;
             let pending = read_command(input, &settings).map_err(corrupted)?;
             let output = read_command(input, &settings).map_err(corrupted)?;
-            if has_pending && k + 1 != next_sample {
+            if has_pending && k.checked_add(1) != Some(next_sample) {
                 return Err(corrupted(format!(
                     "pending sample {k} does not precede the next sample {next_sample}"
                 )));
@@ -298,4 +309,30 @@ fn read_command(input: &mut ByteReader<'_>, settings: &Settings) -> Result<Comma
         integral_action: input.finite_f64("integral action")?,
         saturated: input.bool()?,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn initialized() -> TetherControllerFmu {
+        let mut fmu = TetherControllerFmu::instantiate(None).unwrap();
+        fmu.enter_initialization(0.0);
+        fmu.exit_initialization().unwrap();
+        fmu
+    }
+
+    /// 10¹² s at the default 0.01 s sample period would loop 10¹⁴ times: refused at once, and the
+    /// controller steps on from where it was.
+    #[test]
+    fn a_step_of_too_many_samples_is_refused_and_changes_nothing() {
+        let mut fmu = initialized();
+        let Err(StepFailure::Error(message)) = fmu.do_step(1e12) else {
+            panic!("a step of 1e14 samples must be refused");
+        };
+        assert!(message.contains("1e14 samples"), "{message}");
+        assert_eq!(fmu.controller.as_ref().unwrap().next_sample, 0);
+        assert_eq!(fmu.do_step(0.05), Ok(()));
+        assert_eq!(fmu.controller.as_ref().unwrap().next_sample, 5);
+    }
 }
