@@ -1,12 +1,17 @@
-//! The model-independent whole-FMU checks of `fmi2_host::checks` (the same ones every FMU of the
-//! workspace passes), for TetheredUAV. Its model-specific behaviour (physics, its Discard and
+//! The model-independent whole-FMU checks and fuzzing of `fmi2_host` (the same ones every FMU of
+//! the workspace passes), for TetheredUAV. Its model-specific behaviour (physics, its Discard and
 //! initialization-failure paths in detail, input and output derivatives) is tested in the other
 //! `tests/fmu_*.rs` files.
 
 mod common;
 
 use common::uav::vr;
-use common::{checks, Instance, OK};
+use common::{checks, fuzz, Instance, OK};
+use fuzz::{Configuration, Preset, StepOutcome};
+use std::collections::HashMap;
+use std::sync::{Mutex, OnceLock};
+use tether_model::{build_simulation, OperatingPoint, Parameters, PARAMETERS};
+use tethered_uav_fmu::MAX_SOLVER_STEPS_PER_CALL;
 
 /// [`common::uav::diverging_case`]: the Galerkin model in a 95 m/s headwind gust leaves its validity
 /// domain about 5.5 s in, so the step to 8 s is discarded.
@@ -20,7 +25,76 @@ fn galerkin_at_table_1(inst: &Instance) {
     assert_eq!(inst.set_integer(&[vr("tether_model")], &[2]), OK);
 }
 
+/// Whether the static equilibrium can be computed for these settings: the physics decides
+/// (`build_simulation`, cached, as sequences repeat settings).
+fn initializes(c: &Configuration) -> bool {
+    let mut params = Parameters::default();
+    let mut key = Vec::new();
+    for spec in PARAMETERS {
+        let v = c.value(spec.name);
+        (spec.set)(&mut params, v);
+        key.push(v.to_bits());
+    }
+    let op = OperatingPoint {
+        wind_speed: c.value("wind_speed"),
+        rotor_speeds: std::array::from_fn(|i| c.value(&format!("rotor_speed_{}", i + 1))),
+    };
+    key.push(op.wind_speed.to_bits());
+    key.extend(op.rotor_speeds.map(f64::to_bits));
+    key.push(c.start_time.to_bits());
+    static CACHE: OnceLock<Mutex<HashMap<Vec<u64>, bool>>> = OnceLock::new();
+    let cache = CACHE.get_or_init(Default::default);
+    if let Some(ok) = cache.lock().unwrap().get(&key) {
+        return *ok;
+    }
+    let ok = build_simulation(&params, &op, c.start_time).is_ok();
+    cache.lock().unwrap().insert(key, ok);
+    ok
+}
+
+/// A step of more than [`MAX_SOLVER_STEPS_PER_CALL`] solver steps is refused; one may be
+/// discarded after an extreme setting, with input derivatives that take an input out of range,
+/// or with fast input ramps.
+fn step(c: &Configuration, t_end: f64) -> StepOutcome {
+    let solver_steps = (t_end - c.time) / c.value("solver_step");
+    if solver_steps.is_nan() || solver_steps > MAX_SOLVER_STEPS_PER_CALL {
+        StepOutcome::Refused
+    } else if c.extreme
+        || c.inputs_may_leave_their_range_by(t_end)
+        || c.rates().any(|(_, rate)| rate.abs() > 0.4)
+    {
+        StepOutcome::OkOrDiscard
+    } else {
+        StepOutcome::Ok
+    }
+}
+
+/// Legal values that keep a sequence fast: few segments and modes, a moderate wind, rotor speeds
+/// near hover (or 555 rad/s, where the Galerkin model lifts its cable), a stable solver step or one
+/// so small that every step is refused, or one that the models refuse at initialization.
+fn tame_value(v: &checks::VariableInfo, u: f64) -> Option<f64> {
+    let pick = |list: &[f64]| list[((u * list.len() as f64) as usize).min(list.len() - 1)];
+    Some(match v.name.as_str() {
+        "solver_step" => pick(&[0.0025, 0.005, 10.0, 1e-12]),
+        "lumped_segments" => pick(&[2.0, 4.0, 20.0]),
+        "galerkin_modes" => pick(&[1.0, 2.0, 3.0]),
+        "galerkin_quadrature_points" => pick(&[8.0, 16.0, 96.0]),
+        "wind_speed" => 4.0 + 2.0 * u,
+        n if n.starts_with("rotor_speed") && u < 0.3 => 555.0,
+        n if n.starts_with("rotor_speed") => 472.0 + 20.0 * u,
+        _ => return None,
+    })
+}
+
 fn tethered_uav() -> checks::FmuUnderTest {
+    let rotors_at_555 = [
+        "rotor_speed_1",
+        "rotor_speed_2",
+        "rotor_speed_3",
+        "rotor_speed_4",
+    ]
+    .map(|name| (name, 555.0))
+    .to_vec();
     checks::FmuUnderTest {
         library: common::library_path(),
         guid: common::uav::guid().to_string(),
@@ -32,7 +106,26 @@ fn tethered_uav() -> checks::FmuUnderTest {
             step: common::uav::DIVERGING_STEP,
         }),
         init_error: Some(galerkin_at_table_1),
+        fuzzing: fuzz::Fuzzing {
+            outputs_need_initial_state: true,
+            step,
+            tame_value,
+            presets: vec![
+                // Refused at initialization (RK4 stability).
+                Preset::Values(vec![("solver_step", 10.0)]),
+                // Unphysical at 482 rad/s, fine at 555 rad/s.
+                Preset::Values(vec![("tether_model", 2.0)]),
+                Preset::Values(rotors_at_555),
+                Preset::InputDerivative("wind_speed", 0.3),
+                // A tunable parameter.
+                Preset::Values(vec![("gust_amplitude", 3.0)]),
+            ],
+            // 8 000 here and 6 000 for the controller cost what 10 000 here alone did.
+            cases: 8_000,
+            ..fuzz::Fuzzing::new(initializes)
+        },
     }
 }
 
 fmi2_host::whole_fmu_checks!(tethered_uav);
+fmi2_host::whole_fmu_fuzzing!(tethered_uav);

@@ -2,8 +2,9 @@
 //!
 //! A minimal FMI 2.0 Co-Simulation host: loads any FMU shared library with `libloading` (all 34
 //! functions must be present) and drives it as a master does, collecting every log message per
-//! instance. The whole-FMU test harness of every FMU of the workspace and the Rust co-simulation
-//! master (`examples/closed_loop`) are built on it.
+//! instance. The whole-FMU test harness of every FMU of the workspace ([`checks`] and the
+//! property-based attack [`fuzz`]) and the Rust co-simulation master (`examples/closed_loop`) are
+//! built on it. Test infrastructure only: no FMU depends on it but for its tests.
 //!
 //! `unsafe` here is confined to loading the library and calling its C functions; each call passes
 //! arrays and strings that live for the call, as the FMI contract demands.
@@ -22,6 +23,7 @@ use std::sync::Arc;
 use std::sync::Mutex;
 
 pub mod checks;
+pub mod fuzz;
 
 pub type Component = *mut c_void;
 pub type Status = c_int;

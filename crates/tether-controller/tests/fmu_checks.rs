@@ -1,8 +1,9 @@
-//! The model-independent whole-FMU checks of `fmi2_host::checks` (the same ones TetheredUAV
+//! The model-independent whole-FMU checks and fuzzing of `fmi2_host` (the same ones TetheredUAV
 //! passes), for TetherController.
 
-use fmi2_host::checks;
-use fmi2_host::{Instance, OK};
+use fmi2_host::fuzz::{Configuration, Fuzzing, Preset, StepOutcome};
+use fmi2_host::{checks, Instance, OK};
+use tether_controller::fmu::MAX_SAMPLES_PER_CALL;
 
 /// The value reference of the controller variable `name`.
 fn vr(name: &str) -> u32 {
@@ -25,6 +26,23 @@ fn minimum_above_maximum(inst: &Instance) {
     assert_eq!(inst.set_real(&[vr("rotor_speed_min")], &[1e5]), OK);
 }
 
+/// The controller's initialization rule: the rotor limits in order, the hover speed within them.
+fn initializes(c: &Configuration) -> bool {
+    let (min, max) = (c.value("rotor_speed_min"), c.value("rotor_speed_max"));
+    min <= max && (min..=max).contains(&c.value("hover_rotor_speed"))
+}
+
+/// A step of more than [`MAX_SAMPLES_PER_CALL`] samples is refused; the controller never fails a
+/// step numerically.
+fn step(c: &Configuration, t_end: f64) -> StepOutcome {
+    let samples = (t_end - c.time) / c.value("sample_period");
+    if samples <= MAX_SAMPLES_PER_CALL {
+        StepOutcome::Ok
+    } else {
+        StepOutcome::Refused
+    }
+}
+
 fn tether_controller() -> checks::FmuUnderTest {
     checks::FmuUnderTest {
         library: fmi2_host::cdylib_beside_executable("tether_controller"),
@@ -35,10 +53,29 @@ fn tether_controller() -> checks::FmuUnderTest {
         // The controller never fails a step numerically: no fmi2Discard path.
         discard: None,
         init_error: Some(hover_above_maximum),
+        fuzzing: Fuzzing {
+            step,
+            presets: vec![
+                // Each refused at fmi2ExitInitializationMode.
+                Preset::Values(vec![("rotor_speed_min", 2000.0)]),
+                Preset::Values(vec![("hover_rotor_speed", 1e5)]),
+                // Tension mode.
+                Preset::Values(vec![("controlled_variable", 2.0)]),
+                // Saturates the rotors from the first command on (anti-windup).
+                Preset::Values(vec![("height_proportional_gain", 1e9)]),
+                // Every step of the fuzzer's grid takes too many samples.
+                Preset::Values(vec![("sample_period", 1e-9)]),
+            ],
+            // A sequence costs a fifth of TetheredUAV's: together the two take what TetheredUAV
+            // alone took at 10 000 sequences.
+            cases: 6_000,
+            ..Fuzzing::new(initializes)
+        },
     }
 }
 
 fmi2_host::whole_fmu_checks!(tether_controller);
+fmi2_host::whole_fmu_fuzzing!(tether_controller);
 
 /// The same state-table and get/set checks with the other way into state error: rotor limits the
 /// wrong way round. (`Command::initial` once clamped with min > max, which panicked in

@@ -6,10 +6,13 @@
 //! ```ignore
 //! fn fmu_under_test() -> fmi2_host::checks::FmuUnderTest { /* library, GUID, table, ... */ }
 //! fmi2_host::whole_fmu_checks!(fmu_under_test);
+//! fmi2_host::whole_fmu_fuzzing!(fmu_under_test);
 //! ```
 //!
 //! [`whole_fmu_checks!`](crate::whole_fmu_checks) expands to one `#[test]` per check (the heap
-//! check runs in a child process of the test binary, alone). The checks
+//! check runs in a child process of the test binary, alone), [`crate::whole_fmu_fuzzing!`] to the
+//! three tests of the property-based attack [`crate::fuzz`], which also needs the model's rules
+//! ([`FmuUnderTest::fuzzing`]). The checks
 //! read the FMU's capabilities and variables from the descriptor and assume nothing else about the
 //! model, except that its default start values initialize and that any positive multiple of
 //! [`FmuUnderTest::step`] is a step that works.
@@ -93,6 +96,29 @@ impl VariableInfo {
             Kind::Integer { start, .. } | Kind::Enumeration { start, .. } => start.map(f64::from),
             Kind::Boolean { start } => start.map(|b| f64::from(u8::from(b))),
         }
+    }
+    /// The declared range as f64: Booleans 0 ..= 1, enumerations 1 ..= the number of items.
+    pub fn range(&self) -> (f64, f64) {
+        match &self.kind {
+            Kind::Real { min, max, .. } => (*min, *max),
+            Kind::Integer { min, max, .. } => (f64::from(*min), f64::from(*max)),
+            Kind::Enumeration { items, .. } => (1.0, items.len() as f64),
+            Kind::Boolean { .. } => (0.0, 1.0),
+        }
+    }
+    /// Whether `value` is legal for the variable's type and range (a whole number for the
+    /// Integer-based types, 0 or 1 for Booleans).
+    pub fn accepts(&self, value: f64) -> bool {
+        let (min, max) = self.range();
+        let above_min = match self.kind {
+            Kind::Real {
+                min_exclusive: true,
+                ..
+            } => value > min,
+            _ => value >= min,
+        };
+        let whole = self.is_real() || value.fract() == 0.0;
+        value.is_finite() && whole && above_min && value <= max
     }
     /// A legal value other than the start value (None when the type has only one).
     pub fn other_value(&self) -> Option<f64> {
@@ -220,6 +246,8 @@ pub struct FmuUnderTest {
     /// Settings that make `fmi2ExitInitializationMode` fail (state `error`); `None` if nothing
     /// does.
     pub init_error: Option<Prepare>,
+    /// The model's rules for the fuzzer ([`crate::fuzz`]).
+    pub fuzzing: crate::fuzz::Fuzzing,
 }
 
 impl FmuUnderTest {

@@ -29,27 +29,45 @@ pub const ALL_STATES: [State; 6] = [
     Error,
 ];
 
-/// Where the standard allows each function.
+/// Where the standard allows each function (all but fmi2Instantiate, fmi2FreeInstance and the two
+/// that take no instance).
 pub fn allowed(function: &str) -> &'static [State] {
     match function {
-        "fmi2SetDebugLogging" | "fmi2Reset" | "fmi2GetFMUstate" => &ALL_STATES,
+        "fmi2SetDebugLogging"
+        | "fmi2Reset"
+        | "fmi2GetFMUstate"
+        | "fmi2SetFMUstate"
+        | "fmi2FreeFMUstate"
+        | "fmi2SerializedFMUstateSize"
+        | "fmi2SerializeFMUstate"
+        | "fmi2DeSerializeFMUstate" => &ALL_STATES,
         "fmi2SetupExperiment" | "fmi2EnterInitializationMode" => &[Instantiated],
         "fmi2ExitInitializationMode" => &[InitializationMode],
         "fmi2Terminate" => &[StepComplete, StepFailed],
-        "fmi2GetReal" | "fmi2GetInteger" | "fmi2GetBoolean" | "fmi2GetDirectionalDerivative" => &[
+        "fmi2GetReal"
+        | "fmi2GetInteger"
+        | "fmi2GetBoolean"
+        | "fmi2GetString"
+        | "fmi2GetDirectionalDerivative" => &[
             InitializationMode,
             StepComplete,
             StepFailed,
             Terminated,
             Error,
         ],
-        "fmi2SetReal" | "fmi2SetInteger" | "fmi2SetBoolean" | "fmi2SetRealInputDerivatives" => {
-            &[Instantiated, InitializationMode, StepComplete]
-        }
+        "fmi2SetReal"
+        | "fmi2SetInteger"
+        | "fmi2SetBoolean"
+        | "fmi2SetString"
+        | "fmi2SetRealInputDerivatives" => &[Instantiated, InitializationMode, StepComplete],
         "fmi2GetRealOutputDerivatives" => &[StepComplete, StepFailed, Terminated, Error],
         "fmi2DoStep" => &[StepComplete],
         "fmi2CancelStep" => &[],
-        "fmi2GetRealStatus" | "fmi2GetBooleanStatus" => &[StepComplete, StepFailed, Terminated],
+        "fmi2GetStatus"
+        | "fmi2GetRealStatus"
+        | "fmi2GetIntegerStatus"
+        | "fmi2GetBooleanStatus"
+        | "fmi2GetStringStatus" => &[StepComplete, StepFailed, Terminated],
         other => panic!("no row for {other}"),
     }
 }
