@@ -49,6 +49,32 @@ def add_scenario_arguments(parser) -> None:
     parser.add_argument("--gust-start", type=float, default=GUST_START)
 
 
+def typed_settings(parser, pairs: list[str], uav_fmu: str | Path, controller_fmu: str | Path) -> dict:
+    """`--set INSTANCE::NAME=VALUE` pairs as {"uav::NAME" or "ctrl::NAME": value}, typed from the
+    model descriptions: a float for Reals, a bool for Booleans, an int for Integers (a selector by
+    its name or number; the masters pick the setter from the Python type). Errors go to `parser`."""
+    from fmpy import read_model_description
+
+    from fmu_selectors import selector_value
+
+    variables = {instance: {v.name: v for v in read_model_description(str(path)).modelVariables}
+                 for instance, path in (("uav", uav_fmu), ("ctrl", controller_fmu))}
+    settings: dict[str, float | int | bool] = {}
+    for pair in pairs:
+        name, sep, text = pair.partition("=")
+        instance, _, variable = name.partition("::")
+        v = variables.get(instance, {}).get(variable)
+        if not sep or v is None:
+            parser.error(f"--set {pair}: expected INSTANCE::NAME=VALUE with INSTANCE uav or ctrl and "
+                         "NAME one of its variables")
+        try:
+            settings[name] = (selector_value(v, text) if v.type == "Integer"
+                              else text.lower() in ("1", "true") if v.type == "Boolean" else float(text))
+        except ValueError:
+            parser.error(f"--set {pair}: {text!r} is not a valid {v.type} value")
+    return settings
+
+
 def n_steps(step: float, stop: float) -> int:
     n = int(round(stop / step))
     if abs(n * step - stop) > 1e-9 * max(1.0, stop):

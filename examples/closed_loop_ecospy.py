@@ -33,6 +33,7 @@ from closed_loop_case import (  # noqa: E402
     as_result,
     n_steps,
     static_height,
+    typed_settings,
     write_csv,
 )
 
@@ -52,7 +53,7 @@ def run_ecospy(uav_fmu: str | Path = UAV_FMU, controller_fmu: str | Path = CONTR
                log_level: str = "warn", parameters: dict[str, float | int | bool] | None = None) -> dict[str, np.ndarray]:
     """The scenario in Ecos; returns the columns of closed_loop_case.COLUMNS on t_k = k·h.
     `parameters` adds start values to the scenario's, by Ecos name ("uav::NAME", "ctrl::NAME";
-    ints for enumerations)."""
+    ints for Integer parameters and selectors)."""
     _preload_tbb()
     from ecospy import EcosLib, EcosSimulation, EcosSimulationStructure
 
@@ -102,33 +103,12 @@ def main(argv: list[str] | None = None) -> int:
     add_scenario_arguments(p)
     p.add_argument("--log-level", default="warn", help="Ecos log level (debug shows FMU messages)")
     p.add_argument("--set", action="append", default=[], metavar="INSTANCE::NAME=VALUE",
-                   help="extra start value, e.g. --set ctrl::height_rate_gain=30 (typed from the model "
-                   "descriptions; Ecos cannot set Enumeration variables)")
+                   help="extra start value, e.g. --set ctrl::height_rate_gain=30 or "
+                   "--set ctrl::controlled_variable=tension (typed from the model descriptions; "
+                   "a selector by its name or number)")
     p.add_argument("--out", required=True, help="CSV file to write")
     a = p.parse_args(argv)
-    from fmpy import read_model_description
-
-    kinds = {instance: {v.name: v.type for v in read_model_description(path).modelVariables}
-             for instance, path in (("uav", a.uav), ("ctrl", a.controller))}
-    extra: dict[str, float | int | bool] = {}
-    for pair in a.set:
-        name, sep, text = pair.partition("=")
-        instance, _, variable = name.partition("::")
-        kind = kinds.get(instance, {}).get(variable)
-        if not sep or kind is None:
-            p.error(f"--set {pair}: expected INSTANCE::NAME=VALUE with INSTANCE uav or ctrl and NAME "
-                    "one of its variables")
-        if kind == "Enumeration":
-            # Measured with ecospy 0.7.2: Ecos registers no Enumeration variable, logs a warning
-            # ("No variable named ... of type int") and goes on with the start value.
-            p.error(f"--set {pair}: Ecos cannot set Enumeration variables (it ignores them with a "
-                    "warning); use examples/closed_loop_fmpy.py or the Rust master for this setting")
-        # Ecos picks the setter from the Python type: int for Integer variables.
-        try:
-            extra[name] = (int(text) if kind == "Integer"
-                           else text.lower() in ("1", "true") if kind == "Boolean" else float(text))
-        except ValueError:
-            p.error(f"--set {pair}: {text!r} is not a valid {kind} value")
+    extra = typed_settings(p, a.set, a.uav, a.controller)
     t0 = _time.perf_counter()
     result = run_ecospy(a.uav, a.controller, a.step, a.stop, a.gust_start, a.log_level, extra)
     write_csv(a.out, result)

@@ -39,6 +39,7 @@ from closed_loop_case import (  # noqa: E402
     static_height,
     write_csv,
 )
+from fmu_selectors import selector_name  # noqa: E402
 
 
 @dataclass
@@ -66,8 +67,7 @@ class LawSettings:
         def start(name: str) -> float:
             return float(v[name].start)
 
-        items = [item.name for item in v["controlled_variable"].declaredType.items]
-        controlled = items[int(v["controlled_variable"].start) - 1]
+        controlled = selector_name(v["controlled_variable"], v["controlled_variable"].start)
         prefix = {"height": "height", "tension": "tension"}[controlled]
         return cls(
             controlled=controlled,

@@ -16,7 +16,7 @@ against rustfft) and the ``status`` text of a failed run (the FMU reports its ow
 The metrics repeat ``crates/tuav/src/metrics.rs`` and ``spectrum.rs``: min, max, mean, range and the
 dominant frequency (Hann window, one-sided amplitude spectrum, parabolic peak refinement) of the
 outputs sampled every ``--output-step`` seconds from t = 0 to ``--t-end``, and the static state
-``static_*`` the FMU reports as calculated parameters. Values are given as numbers (enumerations
+``static_*`` the FMU reports as calculated parameters. Values are given as numbers (selectors
 by their number, Booleans as 0/1).
 """
 
@@ -207,7 +207,7 @@ def simulate_point(fmu_path: str, settings: dict[str, float], t_end: float, outp
                 fmu.setReal([v.valueReference], [float(value)])
             elif v.type == "Boolean":
                 fmu.setBoolean([v.valueReference], [bool(value)])
-            else:  # Integer, Enumeration
+            else:  # Integer (selectors too)
                 fmu.setInteger([v.valueReference], [int(value)])
         try:
             fmu.enterInitializationMode()

@@ -22,6 +22,8 @@ from pathlib import Path
 import numpy as np
 
 REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from fmu_selectors import selector_name, selector_value  # noqa: E402
 
 
 def parse_args(argv: list[str]) -> argparse.Namespace:
@@ -31,7 +33,8 @@ def parse_args(argv: list[str]) -> argparse.Namespace:
     p.add_argument("--stop", type=float, default=None, help="stop time (default: the DefaultExperiment's)")
     p.add_argument("--interval", type=float, default=0.05, help="output interval = communication step (s)")
     p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
-                   help="FMU start value (parameter or input), e.g. --set tether_model=2")
+                   help="FMU start value (parameter or input), e.g. --set tether_model=galerkin "
+                   "(a selector by its name or number)")
     return p.parse_args(argv)
 
 
@@ -44,11 +47,8 @@ def start_values(pairs: list[str], variables: dict) -> dict:
         v = variables[name]
         if v.type == "Boolean":
             values[name] = text.strip().lower() in ("1", "true", "yes")
-        elif v.type == "Enumeration":
-            items = [item.name for item in v.declaredType.items] if v.declaredType else []
-            values[name] = items.index(text) + 1 if text in items else int(text)
         elif v.type == "Integer":
-            values[name] = int(text)
+            values[name] = selector_value(v, text)
         else:
             values[name] = float(text)
     return values
@@ -123,11 +123,8 @@ def main(argv: list[str]) -> int:
 
     tether = param("tether_model", "?")
     v = variables.get("tether_model")
-    if v is not None and v.declaredType is not None:
-        try:
-            tether = v.declaredType.items[int(tether) - 1].name
-        except (ValueError, IndexError):
-            pass
+    if v is not None:
+        tether = selector_name(v, tether) or tether
     detail = ""
     if tether == "lumped":
         detail = f", {param('lumped_segments', '?')} segments"

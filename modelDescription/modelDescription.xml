@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TetheredUAV" guid="{be048457-62a9-48eb-5be3-9585a553c9af}" description="Tethered quadrotor UAV in transient wind: lumped-mass or Galerkin tether, 1-cos gust" version="0.1.0" generationTool="tethered-uav-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TetheredUAV" guid="{573619ca-b631-b825-7311-63d0941dae70}" description="Tethered quadrotor UAV in transient wind: lumped-mass or Galerkin tether, 1-cos gust" version="0.1.0" generationTool="tethered-uav-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TetheredUAV" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -51,33 +51,6 @@
       <BaseUnit s="1"/>
     </Unit>
   </UnitDefinitions>
-  <TypeDefinitions>
-    <SimpleType name="GustMode">
-      <Enumeration>
-        <Item name="single" value="1" description="one 1-cos pulse"/>
-        <Item name="periodic" value="2" description="the pulse repeated with period T"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="TetherModel">
-      <Enumeration>
-        <Item name="lumped" value="1" description="lumped-mass segments with ground contact"/>
-        <Item name="galerkin" value="2" description="the paper&apos;s Galerkin model (no ground, no slack)"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="CableDragLaw">
-      <Enumeration>
-        <Item name="paper" value="1" description="eq (7) as printed: deformed angle, force along e2"/>
-        <Item name="reference" value="2" description="eq (7) with the reference angle theta0"/>
-        <Item name="exact" value="3" description="Morison drag normal to the deformed cable"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="UavDragProjection">
-      <Enumeration>
-        <Item name="consistent" value="1" description="body axis of eqs (12)-(13)"/>
-        <Item name="paper" value="2" description="eq (15) as printed"/>
-      </Enumeration>
-    </SimpleType>
-  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Calls that return fmi2Error or fmi2Fatal"/>
     <Category name="logStatusWarning" description="Calls that return fmi2Warning or fmi2Discard"/>
@@ -232,20 +205,20 @@
       <Real unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="gust_mode" valueReference="217" description="Single pulse or periodic gust" causality="parameter" variability="tunable">
-      <Enumeration declaredType="GustMode" start="1"/>
+    <ScalarVariable name="gust_mode" valueReference="217" description="Single pulse or periodic gust. 1 = single: one 1-cos pulse; 2 = periodic: the pulse repeated with period T" causality="parameter" variability="tunable">
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="tether_model" valueReference="218" description="Tether model" causality="parameter" variability="fixed">
-      <Enumeration declaredType="TetherModel" start="1"/>
+    <ScalarVariable name="tether_model" valueReference="218" description="Tether model. 1 = lumped: lumped-mass segments with ground contact; 2 = galerkin: the paper&apos;s Galerkin model (no ground, no slack)" causality="parameter" variability="fixed">
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="cable_drag_law" valueReference="219" description="Cable normal-drag law of the Galerkin model" causality="parameter" variability="fixed">
-      <Enumeration declaredType="CableDragLaw" start="1"/>
+    <ScalarVariable name="cable_drag_law" valueReference="219" description="Cable normal-drag law of the Galerkin model. 1 = paper: eq (7) as printed: deformed angle, force along e2; 2 = reference: eq (7) with the reference angle theta0; 3 = exact: Morison drag normal to the deformed cable" causality="parameter" variability="fixed">
+      <Integer min="1" max="3" start="1"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="uav_drag_projection" valueReference="220" description="Projection of the UAV drag velocity" causality="parameter" variability="fixed">
-      <Enumeration declaredType="UavDragProjection" start="1"/>
+    <ScalarVariable name="uav_drag_projection" valueReference="220" description="Projection of the UAV drag velocity. 1 = consistent: body axis of eqs (12)-(13); 2 = paper: eq (15) as printed" causality="parameter" variability="fixed">
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <!-- index 41 -->
     <ScalarVariable name="galerkin_modes" valueReference="221" description="Galerkin modes per direction (paper: 2; converged: &gt;= 8)" causality="parameter" variability="fixed">

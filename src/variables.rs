@@ -151,7 +151,7 @@ fn parameter_variable(index: usize, defaults: &Parameters) -> Variable<UavKey> {
         ParamKind::Boolean => VariableType::Boolean {
             start: Some(start != 0.0),
         },
-        ParamKind::Enumeration { type_name, items } => VariableType::Enumeration {
+        ParamKind::Enumeration { type_name, items } => VariableType::Selector {
             type_name,
             items,
             start: Some(start as i32),

@@ -393,7 +393,7 @@ pub fn run(
             for (name, value) in parameters {
                 c.set(&[d.vr(name)?], &[*value], &format!("fmi2SetReal({name})"))?;
             }
-            // The enumeration ControlledVariable: 1 = height, 2 = tension.
+            // The selector controlled_variable: 1 = height, 2 = tension.
             let controlled = match scenario.hold {
                 Hold::Height => 1,
                 Hold::Tension => 2,

@@ -45,6 +45,11 @@ def fmu_outputs() -> dict[str, str]:
 # The case the tests run: the FMU's defaults (Table 1, the lumped tether, the paper's gust and
 # inputs). Parameters that are not inputs go here as FMU start values, e.g. {"tether_model": 2}.
 CASE_PARAMETERS: dict[str, float] = {}
+# Every selector of the UAV off its default (Integer parameters, docs/model.md §12), with the
+# Galerkin model in a case it accepts at the input start values (a 4 kg UAV lifts the cable at
+# 482 rad/s): what the tests of every master set to show the selectors reach the model.
+SELECTORS = {"tether_model": 2, "gust_mode": 2, "cable_drag_law": 3, "uav_drag_projection": 2}
+GALERKIN_CASE = {**SELECTORS, "uav_mass": 4.0, "galerkin_modes": 4}
 # The constant inputs of the case (the FMU's input start values are the paper's: 5 m/s, 482 rad/s).
 CASE_WIND = 5.0
 CASE_ROTOR = 482.0

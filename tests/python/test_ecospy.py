@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from fmpy import simulate_fmu
 
-from conftest import CASE_PARAMETERS, INPUT_NAMES, case_start_values, fmu_outputs
+from conftest import CASE_PARAMETERS, GALERKIN_CASE, INPUT_NAMES, case_start_values, fmu_outputs
 
 # Ecos reports the FMU's log messages (with their status) at its debug level, and carries on after
 # an fmi2Error: the tests read that log and fail on any FMU error or warning.
@@ -44,7 +44,7 @@ def run_ecos(fmu_path: str, step: float, stop: float, values: dict, changes: dic
         ss.add_model("uav", fmu_path)
         params = {}
         for name, value in values.items():
-            # Ecos picks the FMI setter by the Python type: enumerations and integers as int.
+            # Ecos picks the FMI setter by the Python type: integers (selectors too) as int.
             params[f"uav::{name}"] = value if isinstance(value, (int, bool)) else float(value)
         ss.add_parameter_set("case", params)
         with EcosSimulation(structure=ss, step_size=step) as sim:
@@ -99,6 +99,18 @@ def test_ecospy_runs_the_fmu_and_agrees_with_fmpy(fmu_path, capfd):
     ref = simulate_fmu(fmu_path, start_values=values, stop_time=stop, output_interval=step)
     agree(ecos, ref)
     assert np.ptp(ecos["top_tension"]) > 0.5, "the gust must move the tension"
+
+
+def test_ecospy_sets_every_selector(fmu_path, capfd):
+    """Ecos registers the selectors (Integers; it drops Enumerations) and sets them: the Galerkin
+    model with every selector off its default agrees with fmpy, and differs from the lumped model."""
+    step, stop = 0.05, 10.0
+    ecos = run_ecos(fmu_path, step, stop, GALERKIN_CASE)
+    assert_no_fmu_problem(capfd)
+    agree(ecos, simulate_fmu(fmu_path, start_values=GALERKIN_CASE, stop_time=stop, output_interval=step))
+    assert np.all(ecos["cable_on_ground_length"] == 0.0), "the Galerkin model has no ground"
+    lumped = run_ecos(fmu_path, step, stop, {k: v for k, v in GALERKIN_CASE.items() if k != "tether_model"})
+    assert np.max(np.abs(lumped["uav_y"] - ecos["uav_y"])) > 0.1
 
 
 def test_ecospy_input_changes_agree_with_fmpy_input_table(fmu_path, capfd):

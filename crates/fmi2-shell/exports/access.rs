@@ -28,7 +28,7 @@ pub unsafe extern "C" fn fmi2GetReal(
     unsafe { call::<Model>(c, "fmi2GetReal", allowed::GET, body) }
 }
 
-/// Reads Integer and Enumeration variables.
+/// Reads Integer variables, selectors included.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetInteger(
     c: fmi2Component,
@@ -116,7 +116,7 @@ pub unsafe extern "C" fn fmi2SetReal(
     unsafe { call::<Model>(c, "fmi2SetReal", allowed::SET, body) }
 }
 
-/// Writes Integer and Enumeration parameters (all or nothing).
+/// Writes Integer parameters, selectors included (all or nothing).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetInteger(
     c: fmi2Component,

@@ -16,7 +16,7 @@ use std::sync::Arc;
 pub enum Access {
     /// `fmi2*Real`.
     Real,
-    /// `fmi2*Integer` (also enumerations).
+    /// `fmi2*Integer` (also selectors).
     Integer,
     /// `fmi2*Boolean`.
     Boolean,
@@ -98,7 +98,7 @@ impl<M: FmuModel> Instance<M> {
         Ok(fmi2Status::fmi2OK)
     }
 
-    /// `fmi2GetInteger` (also enumerations).
+    /// `fmi2GetInteger` (also selectors).
     pub fn get_integer(&mut self, vrs: &[fmi2ValueReference], values: &mut [i32]) -> CallResult {
         let table = self.table();
         for (vr, out) in vrs.iter().zip(values.iter_mut()) {
@@ -145,7 +145,7 @@ impl<M: FmuModel> Instance<M> {
         Ok(fmi2Status::fmi2OK)
     }
 
-    /// `fmi2SetInteger` (also enumerations).
+    /// `fmi2SetInteger` (also selectors).
     pub fn set_integer(&mut self, vrs: &[fmi2ValueReference], values: &[i32]) -> CallResult {
         let table = self.table();
         let mut checked = Vec::with_capacity(vrs.len());

@@ -76,7 +76,7 @@ fn scalar_variable<K>(v: &Variable<K>) -> String {
         "    <ScalarVariable name=\"{}\" valueReference=\"{}\" description=\"{}\" causality=\"{}\" variability=\"{}\"",
         xml_escape(v.name),
         v.value_reference,
-        xml_escape(&v.description),
+        xml_escape(&v.declared_description()),
         v.causality.as_str(),
         v.variability.as_str()
     );
@@ -106,11 +106,9 @@ fn scalar_variable<K>(v: &Variable<K>) -> String {
                 let _ = write!(s, " start=\"{}\"", xml_real(*x));
             }
         }
-        VariableType::Integer { min, max, start } => {
-            let _ = write!(s, "<Integer min=\"{min}\" max=\"{max}\"");
-            if let Some(x) = start {
-                let _ = write!(s, " start=\"{x}\"");
-            }
+        VariableType::Integer { min, max, start } => integer_element(&mut s, *min, *max, *start),
+        VariableType::Selector { items, start, .. } => {
+            integer_element(&mut s, 1, items.len() as i32, *start)
         }
         VariableType::Boolean { start } => {
             s.push_str("<Boolean");
@@ -118,17 +116,16 @@ fn scalar_variable<K>(v: &Variable<K>) -> String {
                 let _ = write!(s, " start=\"{x}\"");
             }
         }
-        VariableType::Enumeration {
-            type_name, start, ..
-        } => {
-            let _ = write!(s, "<Enumeration declaredType=\"{type_name}\"");
-            if let Some(x) = start {
-                let _ = write!(s, " start=\"{x}\"");
-            }
-        }
     }
     s.push_str("/>\n    </ScalarVariable>\n");
     s
+}
+
+fn integer_element(s: &mut String, min: i32, max: i32, start: Option<i32>) {
+    let _ = write!(s, "<Integer min=\"{min}\" max=\"{max}\"");
+    if let Some(x) = start {
+        let _ = write!(s, " start=\"{x}\"");
+    }
 }
 
 fn description_with_guid<K>(info: &ModelInfo, variables: &[Variable<K>], guid: &str) -> String {
@@ -162,34 +159,6 @@ fn description_with_guid<K>(info: &ModelInfo, variables: &[Variable<K>], guid: &
         );
     }
     x.push_str("  </UnitDefinitions>\n");
-    let mut enums: Vec<(&str, &[(&str, &str)])> = Vec::new();
-    for v in variables {
-        if let VariableType::Enumeration {
-            type_name, items, ..
-        } = &v.kind
-        {
-            if !enums.iter().any(|(n, _)| n == type_name) {
-                enums.push((type_name, items));
-            }
-        }
-    }
-    if !enums.is_empty() {
-        x.push_str("  <TypeDefinitions>\n");
-        for (name, items) in enums {
-            let _ = writeln!(x, "    <SimpleType name=\"{name}\">\n      <Enumeration>");
-            for (i, (item, desc)) in items.iter().enumerate() {
-                let _ = writeln!(
-                    x,
-                    "        <Item name=\"{}\" value=\"{}\" description=\"{}\"/>",
-                    xml_escape(item),
-                    i + 1,
-                    xml_escape(desc)
-                );
-            }
-            x.push_str("      </Enumeration>\n    </SimpleType>\n");
-        }
-        x.push_str("  </TypeDefinitions>\n");
-    }
     x.push_str("  <LogCategories>\n");
     for (name, desc) in LOG_CATEGORIES {
         let _ = writeln!(
@@ -246,4 +215,50 @@ pub fn model_description<M: FmuModel>() -> String {
     let variables = M::variables();
     let guid = guid_of(M::info(), &variables);
     description_with_guid(M::info(), &variables, &guid)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::variables::Variability;
+
+    fn selector(start: i32) -> Variable<()> {
+        Variable {
+            value_reference: 7,
+            name: "tether_model",
+            description: "Tether model".to_string(),
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: None,
+            kind: VariableType::Selector {
+                type_name: "TetherModel",
+                items: &[("lumped", "segments & ground"), ("galerkin", "modes")],
+                start: Some(start),
+            },
+            output_dependencies: Vec::new(),
+            initial_dependencies: Vec::new(),
+            key: (),
+        }
+    }
+
+    /// A selector is an Integer every FMI 2.0 master reads (libcosim and Ecos drop Enumerations):
+    /// its range is 1..=items, and only the description, escaped, tells what each value means.
+    #[test]
+    fn a_selector_is_declared_as_an_integer_with_its_values_in_the_description() {
+        let xml = scalar_variable(&selector(2));
+        assert!(
+            xml.contains("<Integer min=\"1\" max=\"2\" start=\"2\"/>"),
+            "{xml}"
+        );
+        assert!(
+            xml.contains(
+                "description=\"Tether model. 1 = lumped: segments &amp; ground; 2 = galerkin: modes\""
+            ),
+            "{xml}"
+        );
+        assert!(
+            !xml.contains("Enumeration") && !xml.contains("declaredType"),
+            "{xml}"
+        );
+    }
 }

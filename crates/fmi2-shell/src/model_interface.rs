@@ -80,11 +80,11 @@ pub trait FmuModel: Clone + Send + Sized + 'static {
     /// Writes a Real variable. The shell has checked causality, state and range already.
     fn set_real(&mut self, key: Self::Key, value: f64) -> Result<(), String>;
 
-    /// Reads an Integer or Enumeration variable (only called for such rows of the table).
+    /// Reads an Integer variable (selectors included) (only called for such rows of the table).
     fn get_integer(&mut self, key: Self::Key) -> Result<i32, String> {
         Err(unreachable_call("fmi2GetInteger", key))
     }
-    /// Writes an Integer or Enumeration variable (range checked by the shell; only called for
+    /// Writes an Integer variable (selectors included) (range checked by the shell; only called for
     /// settable such rows).
     fn set_integer(&mut self, key: Self::Key, _value: i32) -> Result<(), String> {
         Err(unreachable_call("fmi2SetInteger", key))

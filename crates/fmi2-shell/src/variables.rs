@@ -105,9 +105,12 @@ pub enum VariableType {
         /// Start value.
         start: Option<bool>,
     },
-    /// An enumeration, accessed with `fmi2GetInteger`/`fmi2SetInteger` (items numbered from 1).
-    Enumeration {
-        /// The `SimpleType` name in `TypeDefinitions`.
+    /// A choice among named items, values 1, 2, …: declared in `modelDescription.xml` as an
+    /// `fmi2Integer` with `min="1"`, `max` the number of items and each value's meaning in the
+    /// description ([`Variable::declared_description`]), not as an FMI 2.0 Enumeration, which
+    /// libcosim and Ecos drop at load (docs/model.md §12).
+    Selector {
+        /// The name of the choice as a type (`TetherModel`), for the documentation.
         type_name: &'static str,
         /// Item names and descriptions, values 1, 2, ...
         items: &'static [(&'static str, &'static str)],
@@ -125,7 +128,7 @@ impl VariableType {
     pub fn is_integer(&self) -> bool {
         matches!(
             self,
-            VariableType::Integer { .. } | VariableType::Enumeration { .. }
+            VariableType::Integer { .. } | VariableType::Selector { .. }
         )
     }
     /// Whether the variable is read and written with the `fmi2*Boolean` functions.
@@ -197,7 +200,7 @@ impl<K> Variable<K> {
                 }
             }
             VariableType::Integer { min, max, .. } => format!(">= {min} and <= {max}"),
-            VariableType::Enumeration { items, .. } => items
+            VariableType::Selector { items, .. } => items
                 .iter()
                 .enumerate()
                 .map(|(i, (n, _))| format!("{} ({n})", i + 1))
@@ -233,13 +236,28 @@ impl<K> Variable<K> {
         }
     }
 
-    /// Checks an Integer or Enumeration value against the range.
+    /// The description as `modelDescription.xml` and the documentation give it: for a selector,
+    /// followed by the meaning of each value (`Tether model. 1 = lumped: lumped-mass segments …;
+    /// 2 = galerkin: …`), the only place an Integer declaration can carry it.
+    pub fn declared_description(&self) -> String {
+        match &self.kind {
+            VariableType::Selector { items, .. } => {
+                let values: Vec<String> = items
+                    .iter()
+                    .enumerate()
+                    .map(|(i, (name, meaning))| format!("{} = {name}: {meaning}", i + 1))
+                    .collect();
+                format!("{}. {}", self.description, values.join("; "))
+            }
+            _ => self.description.clone(),
+        }
+    }
+
+    /// Checks an Integer or selector value against the range.
     pub fn check_integer(&self, value: i32) -> Result<(), String> {
         let ok = match &self.kind {
             VariableType::Integer { min, max, .. } => (*min..=*max).contains(&value),
-            VariableType::Enumeration { items, .. } => {
-                value >= 1 && (value as usize) <= items.len()
-            }
+            VariableType::Selector { items, .. } => value >= 1 && (value as usize) <= items.len(),
             _ => false,
         };
         if ok {
@@ -283,7 +301,7 @@ pub fn markdown_table<K>(table: &[Variable<K>]) -> String {
             v.causality.as_str(),
             v.variability.as_str(),
             range.replace('|', "\\|"),
-            v.description.replace('|', "\\|")
+            v.declared_description().replace('|', "\\|")
         ));
     }
     s
@@ -307,12 +325,12 @@ pub fn describe(kind: &VariableType) -> (String, String, String) {
             String::new(),
             start.map(|x| x.to_string()).unwrap_or_default(),
         ),
-        VariableType::Enumeration {
+        VariableType::Selector {
             type_name,
             items,
             start,
         } => (
-            format!("Enumeration `{type_name}`"),
+            format!("Integer (selector `{type_name}`)"),
             String::new(),
             start
                 .and_then(|x| items.get(x as usize - 1).map(|(n, _)| format!("{x} ({n})")))
@@ -341,7 +359,7 @@ pub fn html_table_rows<K>(table: &[Variable<K>]) -> String {
             xml_escape(&unit),
             xml_escape(&start),
             xml_escape(&range),
-            xml_escape(&v.description),
+            xml_escape(&v.declared_description()),
         ] {
             rows.push_str(&format!("<td>{cell}</td>"));
         }

@@ -263,7 +263,7 @@ fmi2Status fmi2Reset(fmi2Component c);
 fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference *vr, size_t nvr, fmi2Real *value);
 
 /*
- Reads Integer and Enumeration variables.
+ Reads Integer variables, selectors included.
  */
 fmi2Status fmi2GetInteger(fmi2Component c,
                           const fmi2ValueReference *vr,
@@ -295,7 +295,7 @@ fmi2Status fmi2SetReal(fmi2Component c,
                        const fmi2Real *value);
 
 /*
- Writes Integer and Enumeration parameters (all or nothing).
+ Writes Integer parameters, selectors included (all or nothing).
  */
 fmi2Status fmi2SetInteger(fmi2Component c,
                           const fmi2ValueReference *vr,

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TetherController" guid="{c3ee0c53-23f8-bd28-0a05-012617d94353}" description="Sampled PI height or top-tension controller with rate damping and anti-windup for the tethered UAV: four rotor speeds" version="0.1.0" generationTool="tethered-uav-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TetherController" guid="{5475b298-4fb4-e642-6fa4-2f3f1eb8f6ac}" description="Sampled PI height or top-tension controller with rate damping and anti-windup for the tethered UAV: four rotor speeds" version="0.1.0" generationTool="tethered-uav-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TetherController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -33,14 +33,6 @@
       <BaseUnit s="1"/>
     </Unit>
   </UnitDefinitions>
-  <TypeDefinitions>
-    <SimpleType name="ControlledVariable">
-      <Enumeration>
-        <Item name="height" value="1" description="Hold uav_height at height_setpoint"/>
-        <Item name="tension" value="2" description="Hold top_tension at tension_setpoint"/>
-      </Enumeration>
-    </SimpleType>
-  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Calls that return fmi2Error or fmi2Fatal"/>
     <Category name="logStatusWarning" description="Calls that return fmi2Warning or fmi2Discard"/>
@@ -99,8 +91,8 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 13 -->
-    <ScalarVariable name="controlled_variable" valueReference="201" description="Which measurement is held at its setpoint" causality="parameter" variability="fixed">
-      <Enumeration declaredType="ControlledVariable" start="1"/>
+    <ScalarVariable name="controlled_variable" valueReference="201" description="Which measurement is held at its setpoint. 1 = height: hold uav_height at height_setpoint; 2 = tension: hold top_tension at tension_setpoint" causality="parameter" variability="fixed">
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable name="height_proportional_gain" valueReference="202" description="Rotor speed per metre of height error [K_p]" causality="parameter" variability="tunable">

@@ -20,7 +20,7 @@ pub enum ControllerKey {
     Output(usize),
     /// The Boolean output `saturated`.
     Saturated,
-    /// The enumeration parameter `controlled_variable`.
+    /// The selector parameter `controlled_variable`.
     ControlledVariable,
     /// Real parameter `i` of [`PARAMETERS`].
     Parameter(usize),
@@ -141,13 +141,13 @@ pub fn real_parameters() -> impl Iterator<Item = &'static ParameterSpec> {
     PARAMETERS.iter()
 }
 
-/// Items of the `ControlledVariable` enumeration, numbered from 1.
+/// Items of the `ControlledVariable` selector, numbered from 1.
 pub const CONTROLLED_VARIABLE_ITEMS: &[(&str, &str)] = &[
-    ("height", "Hold uav_height at height_setpoint"),
-    ("tension", "Hold top_tension at tension_setpoint"),
+    ("height", "hold uav_height at height_setpoint"),
+    ("tension", "hold top_tension at tension_setpoint"),
 ];
 
-/// The enumeration value of a [`ControlledVariable`].
+/// The selector value of a [`ControlledVariable`].
 pub fn controlled_variable_value(c: ControlledVariable) -> i32 {
     match c {
         ControlledVariable::Height => 1,
@@ -155,7 +155,7 @@ pub fn controlled_variable_value(c: ControlledVariable) -> i32 {
     }
 }
 
-/// The [`ControlledVariable`] of an enumeration value (checked by the shell against the items).
+/// The [`ControlledVariable`] of a selector value (checked by the shell against the items).
 pub fn controlled_variable_of(value: i32) -> Option<ControlledVariable> {
     match value {
         1 => Some(ControlledVariable::Height),
@@ -263,7 +263,7 @@ pub fn build_table() -> Vec<Variable<ControllerKey>> {
         causality: Causality::Parameter,
         variability: Variability::Fixed,
         initial: None,
-        kind: VariableType::Enumeration {
+        kind: VariableType::Selector {
             type_name: "ControlledVariable",
             items: CONTROLLED_VARIABLE_ITEMS,
             start: Some(controlled_variable_value(defaults.controlled)),

@@ -53,8 +53,8 @@ pub enum Kind {
     },
     /// `fmi2Boolean`.
     Boolean { start: Option<bool> },
-    /// An enumeration (accessed as Integer) with items 1..=`items.len()`.
-    Enumeration {
+    /// A selector: an `fmi2Integer` whose values 1..=`items.len()` name the items.
+    Selector {
         start: Option<i32>,
         items: Vec<&'static str>,
     },
@@ -75,7 +75,7 @@ impl VariableInfo {
         matches!(self.kind, Kind::Real { .. })
     }
     pub fn is_integer(&self) -> bool {
-        matches!(self.kind, Kind::Integer { .. } | Kind::Enumeration { .. })
+        matches!(self.kind, Kind::Integer { .. } | Kind::Selector { .. })
     }
     pub fn is_boolean(&self) -> bool {
         matches!(self.kind, Kind::Boolean { .. })
@@ -93,16 +93,16 @@ impl VariableInfo {
     pub fn start(&self) -> Option<f64> {
         match &self.kind {
             Kind::Real { start, .. } => *start,
-            Kind::Integer { start, .. } | Kind::Enumeration { start, .. } => start.map(f64::from),
+            Kind::Integer { start, .. } | Kind::Selector { start, .. } => start.map(f64::from),
             Kind::Boolean { start } => start.map(|b| f64::from(u8::from(b))),
         }
     }
-    /// The declared range as f64: Booleans 0 ..= 1, enumerations 1 ..= the number of items.
+    /// The declared range as f64: Booleans 0 ..= 1, selectors 1 ..= the number of items.
     pub fn range(&self) -> (f64, f64) {
         match &self.kind {
             Kind::Real { min, max, .. } => (*min, *max),
             Kind::Integer { min, max, .. } => (f64::from(*min), f64::from(*max)),
-            Kind::Enumeration { items, .. } => (1.0, items.len() as f64),
+            Kind::Selector { items, .. } => (1.0, items.len() as f64),
             Kind::Boolean { .. } => (0.0, 1.0),
         }
     }
@@ -144,7 +144,7 @@ impl VariableInfo {
                     None
                 }
             }
-            Kind::Enumeration { items, .. } => {
+            Kind::Selector { items, .. } => {
                 (items.len() >= 2).then_some(if start == 1.0 { 2.0 } else { 1.0 })
             }
             Kind::Boolean { .. } => Some(1.0 - start),
@@ -190,7 +190,7 @@ pub fn variables_of<K>(table: &[Variable<K>]) -> Vec<VariableInfo> {
                     max: *max,
                 },
                 VariableType::Boolean { start } => Kind::Boolean { start: *start },
-                VariableType::Enumeration { items, start, .. } => Kind::Enumeration {
+                VariableType::Selector { items, start, .. } => Kind::Selector {
                     start: *start,
                     items: items.iter().map(|(n, _)| *n).collect(),
                 },

@@ -12,7 +12,7 @@ pub fn set_value(inst: &Instance, v: &VariableInfo, value: f64) -> Status {
     let vr = [v.value_reference];
     match v.kind {
         Kind::Real { .. } => inst.set_real(&vr, &[value]),
-        Kind::Integer { .. } | Kind::Enumeration { .. } => inst.set_integer(&vr, &[value as i32]),
+        Kind::Integer { .. } | Kind::Selector { .. } => inst.set_integer(&vr, &[value as i32]),
         Kind::Boolean { .. } => inst.set_boolean(&vr, &[value as i32]),
     }
 }
@@ -25,7 +25,7 @@ pub fn get_value(inst: &Instance, v: &VariableInfo) -> (Status, f64) {
             let (s, x) = inst.get_real(&vr);
             (s, x[0])
         }
-        Kind::Integer { .. } | Kind::Enumeration { .. } => {
+        Kind::Integer { .. } | Kind::Selector { .. } => {
             let (s, x) = inst.get_integer(&vr);
             (s, f64::from(x[0]))
         }
@@ -56,7 +56,7 @@ pub fn set_and_get_follow_causality_and_variability_in_every_state(fut: &FmuUnde
         for v in &fut.variables {
             let value = v.start().unwrap_or(match &v.kind {
                 Kind::Real { min, .. } if min.is_finite() => *min + 1.0,
-                Kind::Enumeration { .. } => 1.0,
+                Kind::Selector { .. } => 1.0,
                 _ => 0.0,
             });
             let status = set_value(&inst, v, value);
@@ -166,7 +166,7 @@ fn bad_values(v: &VariableInfo) -> Vec<(f64, Vec<String>)> {
             }
             bad
         }
-        Kind::Enumeration { items, .. } => {
+        Kind::Selector { items, .. } => {
             let range: Vec<String> = items
                 .iter()
                 .enumerate()

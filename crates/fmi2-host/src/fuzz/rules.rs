@@ -86,7 +86,7 @@ impl Configuration<'_> {
             .unwrap_or_else(|| panic!("no variable {name}"))
     }
 
-    /// The value of the input or parameter `name` as last set (Booleans 0/1, enumerations by item
+    /// The value of the input or parameter `name` as last set (Booleans 0/1, selectors by item
     /// number). Panics for an input that an input derivative has moved during a step (the
     /// reference does not integrate): ask for inputs only in initialization mode.
     pub fn value(&self, name: &str) -> f64 {

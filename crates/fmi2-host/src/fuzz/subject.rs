@@ -96,7 +96,7 @@ impl<'a> Subject<'a> {
     fn tame(&self, v: &VariableInfo, u: f64) -> f64 {
         let near_start = || match &v.kind {
             Kind::Boolean { .. } => f64::from(u8::from(u >= 0.5)),
-            Kind::Enumeration { items, .. } => {
+            Kind::Selector { items, .. } => {
                 let n = items.len();
                 1.0 + ((u * n as f64) as usize).min(n - 1) as f64
             }

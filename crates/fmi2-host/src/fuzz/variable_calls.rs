@@ -11,7 +11,7 @@ use crate::checks::VariableInfo;
 use fmi2_shell::variables::Causality;
 use std::ffi::{c_char, CString};
 
-/// The three base types of the set and get functions (enumerations are Integers).
+/// The three base types of the set and get functions (selectors are Integers).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Base {
     Real,
