@@ -24,6 +24,7 @@ use std::sync::Mutex;
 
 pub mod checks;
 pub mod fuzz;
+pub mod standard_headers;
 
 pub type Component = *mut c_void;
 pub type Status = c_int;

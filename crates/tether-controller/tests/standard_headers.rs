@@ -1,0 +1,19 @@
+//! TetherController's 34 exports against the FMI 2.0 standard's own headers, by the check
+//! TetheredUAV runs too (`fmi2_host::standard_headers`; `tests/fmu_standard_headers.rs` at the
+//! repository's root also shows that it catches a drift).
+
+use std::path::Path;
+
+#[test]
+fn exports_match_the_standard_fmi2_headers() {
+    let printed = fmi2_host::standard_headers::check_exports_against_the_standard(
+        &fmi2_host::cdylib_beside_executable("tether_controller"),
+        &Path::new(env!("OUT_DIR")).join("TetherController.h"),
+        Path::new(env!("OUT_DIR")),
+        Path::new(env!("CARGO_TARGET_TMPDIR")),
+    );
+    assert!(
+        printed.starts_with("34 exports match fmi2Functions.h; 23 layout facts match; version 2.0"),
+        "{printed}"
+    );
+}
