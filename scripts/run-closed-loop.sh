@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
-# The closed loop under three masters: builds both FMUs and the Rust master, sets up the venv, then
+# The closed loop under four masters: builds both FMUs and the Rust master, sets up the venv, then
 # runs TetheredUAV.fmu + TetherController.fmu through the paper's gust (gust at 5 s, 60 s, step 0.01 s)
 #   1. with the Rust master (examples/closed_loop/), closed and open loop,
 #   2. with the Ecos engine (ecospy, examples/closed_loop_ecospy.py),
-#   3. with fmpy and the control law as a Python function (examples/closed_loop_fmpy.py),
-# compares the three (uav_y within 1e-6 relative, else exit 1) and plots open vs closed loop.
-# Writes out/closed_loop_{rust,ecospy,fmpy}.csv, out/open_loop_{rust,fmpy}.csv, out/closed_loop.png.
+#   3. with DNV's libcosim (libcosimpy, examples/closed_loop_libcosim.py),
+#   4. with fmpy and the control law as a Python function (examples/closed_loop_fmpy.py),
+# compares them (uav_y within 1e-6 relative, else exit 1) and plots open vs closed loop.
+# Writes out/closed_loop_{rust,ecospy,libcosim,fmpy}.csv, out/open_loop_{rust,fmpy}.csv,
+# out/closed_loop.png.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 target_dir="${CARGO_TARGET_DIR:-target}"
@@ -25,12 +27,15 @@ echo "==> Rust master"
 echo "==> Ecos (ecospy)"
 LD_LIBRARY_PATH="$PWD/.venv/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" \
   "$python" examples/closed_loop_ecospy.py --uav "$uav" --controller "$controller" --out out/closed_loop_ecospy.csv
+echo "==> libcosim (libcosimpy)"
+"$python" examples/closed_loop_libcosim.py --uav "$uav" --controller "$controller" --out out/closed_loop_libcosim.csv
 echo "==> fmpy with the law in Python"
 "$python" examples/closed_loop_fmpy.py --uav "$uav" --controller "$controller" --out out/closed_loop_fmpy.csv
 "$python" examples/closed_loop_fmpy.py --uav "$uav" --controller "$controller" --open-loop --out out/open_loop_fmpy.csv
 echo "==> comparing the masters"
 "$python" examples/compare_closed_loop.py --also open-loop=out/open_loop_fmpy.csv \
-  rust=out/closed_loop_rust.csv ecospy=out/closed_loop_ecospy.csv fmpy=out/closed_loop_fmpy.csv
+  rust=out/closed_loop_rust.csv ecospy=out/closed_loop_ecospy.csv libcosim=out/closed_loop_libcosim.csv \
+  fmpy=out/closed_loop_fmpy.csv
 echo "==> plotting"
 "$python" examples/plot_closed_loop.py --uav "$uav" --controller "$controller" \
   --closed-csv out/closed_loop_ecospy.csv --out out/closed_loop.png

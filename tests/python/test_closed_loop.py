@@ -10,7 +10,8 @@ validates, and a height held below then above the setpoint drives its rotor spee
 limits, equal to the Python law's.
 
 The Ecos run is a subprocess (the example's CLI at Ecos' debug level) so that its log, where Ecos
-reports FMU errors it otherwise ignores, can be checked once for the module.
+reports FMU errors it otherwise ignores, can be checked once for the module; the libcosim run too,
+because libcosim aborts the process on an FMU error.
 """
 
 from __future__ import annotations
@@ -69,6 +70,20 @@ def run_ecos_cli(fmu_path, controller_path, out: Path, stop: float = case.STOP, 
     return case.read_csv(out), log
 
 
+def run_libcosim_cli(fmu_path, controller_path, out: Path, stop: float = case.STOP, extra=()):
+    """The result of examples/closed_loop_libcosim.py."""
+    proc = subprocess.run(
+        [sys.executable, str(REPO / "examples" / "closed_loop_libcosim.py"), "--uav", fmu_path,
+         "--controller", controller_path, "--step", repr(case.STEP), "--stop", repr(stop),
+         "--gust-start", repr(case.GUST_START), "--out", str(out), *extra],
+        capture_output=True, text=True, timeout=900,
+    )
+    if proc.returncode != 0:
+        pytest.fail(f"closed_loop_libcosim.py failed (exit {proc.returncode}):\n"
+                    f"{(proc.stdout + proc.stderr)[-4000:]}", pytrace=False)
+    return case.read_csv(out)
+
+
 def fmu_problems(log: str) -> list[str]:
     return [line for line in log.splitlines() if any(p in line for p in FMU_PROBLEMS)]
 
@@ -77,6 +92,28 @@ def fmu_problems(log: str) -> list[str]:
 def ecos_run(fmu_path, controller_path, tmp_path_factory):
     out = tmp_path_factory.mktemp("ecos") / "closed_loop_ecospy.csv"
     return run_ecos_cli(fmu_path, controller_path, out)
+
+
+@pytest.fixture(scope="module")
+def libcosim_run(fmu_path, controller_path, tmp_path_factory):
+    out = tmp_path_factory.mktemp("libcosim") / "closed_loop_libcosim.csv"
+    return run_libcosim_cli(fmu_path, controller_path, out)
+
+
+@pytest.fixture(scope="module")
+def rust_run(fmu_path, controller_path, closed_loop_bin, tmp_path_factory):
+    out = tmp_path_factory.mktemp("rust") / "closed_loop_rust.csv"
+    proc = subprocess.run(
+        [str(closed_loop_bin), "--uav", fmu_path, "--controller", controller_path,
+         "--step", repr(case.STEP), "--stop", repr(case.STOP), "--gust-start", repr(case.GUST_START),
+         "--out", str(out)],
+        capture_output=True, text=True, timeout=900,
+    )
+    if proc.returncode != 0:
+        pytest.fail(f"closed_loop failed (exit {proc.returncode}):\n{proc.stderr[-4000:]}", pytrace=False)
+    header = out.read_text().splitlines()[0].split(",")
+    assert header == RUST_HEADER, header
+    return case.read_csv(out)
 
 
 @pytest.fixture(scope="module")
@@ -249,19 +286,8 @@ def test_ecos_and_fmpy_with_python_controller_agree(ecos_run, fmpy_run, open_loo
 # (d) The Rust master, examples/closed_loop/.
 
 
-def test_rust_master_agrees_with_ecos(ecos_run, fmu_path, controller_path, closed_loop_bin, tmp_path):
-    out = tmp_path / "closed_loop_rust.csv"
-    proc = subprocess.run(
-        [str(closed_loop_bin), "--uav", fmu_path, "--controller", controller_path,
-         "--step", repr(case.STEP), "--stop", repr(case.STOP), "--gust-start", repr(case.GUST_START),
-         "--out", str(out)],
-        capture_output=True, text=True, timeout=900,
-    )
-    if proc.returncode != 0:
-        pytest.fail(f"closed_loop failed (exit {proc.returncode}):\n{proc.stderr[-4000:]}", pytrace=False)
-    header = out.read_text().splitlines()[0].split(",")
-    assert header == RUST_HEADER, header
-    rust = case.read_csv(out)
+def test_rust_master_agrees_with_ecos(ecos_run, rust_run):
+    rust = rust_run
     assert_scenario_grid(rust)
     ecos, _ = ecos_run
     diff, rel = relative_deviation(rust["uav_y"], ecos["uav_y"])
@@ -271,6 +297,40 @@ def test_rust_master_agrees_with_ecos(ecos_run, fmu_path, controller_path, close
     # exchange; the contract fixes only their names).
     _, rel = relative_deviation(rust["top_tension"], ecos["top_tension"])
     assert rel <= MASTER_RTOL, f"top_tension: the Rust master and Ecos differ by {rel:.3e} relative"
+
+
+# ---------------------------------------------------------------------------------------------
+# (e) libcosim, with its own connections, against the Rust master.
+
+
+def test_libcosim_agrees_with_the_rust_master(libcosim_run, rust_run):
+    """On uav_y and the controller's outputs. Not on top_tension: it depends directly on the rotor
+    speeds, and libcosim's observer samples it right after the step, before the exchange sets the
+    new rotor speeds, where the other masters record it after the exchange (measured: 7e-5
+    relative apart, one sample's lift change)."""
+    assert_scenario_grid(libcosim_run)
+    for name in ("uav_y", "rotor_speed_1", "height_error"):
+        diff, rel = relative_deviation(libcosim_run[name], rust_run[name])
+        print(f"\nmax |{name} libcosim - Rust| = {diff:.3e} ({rel:.3e} relative)")
+        assert rel <= MASTER_RTOL, f"{name}: libcosim and the Rust master differ by {rel:.3e} relative"
+    assert np.ptp(libcosim_run["rotor_speed_1"]) > 1.0, "the controller acted"
+
+
+@pytest.mark.parametrize("master", ["ecos", "libcosim"])
+def test_controlled_variable_is_set_by_name_in_ecos_and_libcosim(master, fmu_path, controller_path,
+                                                                  tmp_path):
+    """At t_0 the height error is 0 (the setpoint is the static height) and the tension error is
+    not: in height mode the first command is the hover speed, in tension mode it is not."""
+    def run(name: str, extra=()):
+        if master == "ecos":
+            return run_ecos_cli(fmu_path, controller_path, tmp_path / name, 0.05, extra)[0]
+        return run_libcosim_cli(fmu_path, controller_path, tmp_path / name, 0.05, extra)
+
+    height = run("height.csv")
+    tension = run("tension.csv", ["--set", "ctrl::controlled_variable=tension"])
+    hover = LawSettings.from_fmu(controller_path).hover
+    assert height["rotor_speed_1"][1] == hover
+    assert abs(tension["rotor_speed_1"][1] - hover) > 1.0, tension["rotor_speed_1"][:3]
 
 
 # ---------------------------------------------------------------------------------------------
