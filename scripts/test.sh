@@ -71,6 +71,14 @@ setup_venv() {
 }
 run_step "python venv" setup_venv && venv_ok=1
 
+# fmi-sim (rust-fmi's simulator), installed once into ./.tools (compiled the first time) and passed
+# to every pytest that runs it as FMI_SIM (tests/python/test_fmi_sim.py, the FMI 3.0 tests).
+# Without it (a failed install) that pytest runs the script itself and fails with its message.
+setup_fmi_sim() {
+  FMI_SIM=$(./scripts/setup-fmi-sim.sh | tail -n 1) && [ -x "$FMI_SIM" ] && export FMI_SIM
+}
+run_step "fmi-sim" setup_fmi_sim
+
 # pytest exits 5 when it collected no test: that is a failure here, like any non-zero exit.
 run_pytest() {
   local rc
