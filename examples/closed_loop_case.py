@@ -75,6 +75,32 @@ def typed_settings(parser, pairs: list[str], uav_fmu: str | Path, controller_fmu
     return settings
 
 
+def master_main(argv: list[str] | None, doc: str, run, log_level: str, log_level_help: str) -> int:
+    """The command line of a closed-loop script whose master runs both FMUs: the scenario's options,
+    `--log-level`, `--set INSTANCE::NAME=VALUE` (repeatable) and `--out CSV`; `run(uav, controller,
+    h, stop, gust_start, log_level, settings)` returns the COLUMNS, written to the CSV."""
+    import argparse
+    import time
+
+    p = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
+    add_scenario_arguments(p)
+    p.add_argument("--log-level", default=log_level, help=log_level_help)
+    p.add_argument("--set", action="append", default=[], metavar="INSTANCE::NAME=VALUE",
+                   help="extra start value, e.g. --set ctrl::height_rate_gain=30 or "
+                   "--set ctrl::controlled_variable=tension (typed from the model descriptions; "
+                   "a selector by its name or number)")
+    p.add_argument("--out", required=True, help="CSV file to write")
+    a = p.parse_args(argv)
+    settings = typed_settings(p, a.set, a.uav, a.controller)
+    t0 = time.perf_counter()
+    result = run(a.uav, a.controller, a.step, a.stop, a.gust_start, a.log_level, settings)
+    write_csv(a.out, result)
+    err = np.max(np.abs(result["uav_y"][0] - result["uav_y"]))
+    print(f"{a.out}: {len(result['time'])} rows in {time.perf_counter() - t0:.2f} s; "
+          f"max |uav_y - uav_y(0)| = {err:.6g} m")
+    return 0
+
+
 def n_steps(step: float, stop: float) -> int:
     n = int(round(stop / step))
     if abs(n * step - stop) > 1e-9 * max(1.0, stop):

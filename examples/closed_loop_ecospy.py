@@ -14,16 +14,13 @@ that must know pass `log_level="debug"` and read the log (tests/python/test_clos
 
 from __future__ import annotations
 
-import argparse
 import sys
-import time as _time
 from pathlib import Path
 
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from closed_loop_case import (  # noqa: E402
-    add_scenario_arguments,
     CONTROLLER_FMU,
     GUST_START,
     ROTORS,
@@ -32,9 +29,8 @@ from closed_loop_case import (  # noqa: E402
     UAV_FMU,
     as_result,
     n_steps,
+    master_main,
     static_height,
-    typed_settings,
-    write_csv,
 )
 
 
@@ -99,23 +95,7 @@ def run_ecospy(uav_fmu: str | Path = UAV_FMU, controller_fmu: str | Path = CONTR
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    add_scenario_arguments(p)
-    p.add_argument("--log-level", default="warn", help="Ecos log level (debug shows FMU messages)")
-    p.add_argument("--set", action="append", default=[], metavar="INSTANCE::NAME=VALUE",
-                   help="extra start value, e.g. --set ctrl::height_rate_gain=30 or "
-                   "--set ctrl::controlled_variable=tension (typed from the model descriptions; "
-                   "a selector by its name or number)")
-    p.add_argument("--out", required=True, help="CSV file to write")
-    a = p.parse_args(argv)
-    extra = typed_settings(p, a.set, a.uav, a.controller)
-    t0 = _time.perf_counter()
-    result = run_ecospy(a.uav, a.controller, a.step, a.stop, a.gust_start, a.log_level, extra)
-    write_csv(a.out, result)
-    err = np.max(np.abs(result["uav_y"][0] - result["uav_y"]))
-    print(f"{a.out}: {len(result['time'])} rows in {_time.perf_counter() - t0:.2f} s; "
-          f"max |uav_y - uav_y(0)| = {err:.6g} m")
-    return 0
+    return master_main(argv, __doc__, run_ecospy, "warn", "Ecos log level (debug shows FMU messages)")
 
 
 if __name__ == "__main__":

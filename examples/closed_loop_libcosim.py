@@ -26,28 +26,13 @@ What to know about libcosim (libcosimpy 0.0.6), measured here:
 
 from __future__ import annotations
 
-import argparse
 import sys
-import time as _time
 from pathlib import Path
 
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from closed_loop_case import (  # noqa: E402
-    add_scenario_arguments,
-    CONTROLLER_FMU,
-    GUST_START,
-    ROTORS,
-    STEP,
-    STOP,
-    UAV_FMU,
-    as_result,
-    n_steps,
-    static_height,
-    typed_settings,
-    write_csv,
-)
+import closed_loop_case as case  # noqa: E402
 
 NANOSECONDS = 1_000_000_000
 
@@ -75,7 +60,7 @@ def run_libcosim(fmus: dict[str, str | Path], h: float, stop: float,
     from libcosimpy.CosimSlave import CosimLocalSlave
 
     log_output_level(CosimLogLevel[log_level.upper()])
-    n = n_steps(h, stop)
+    n = case.n_steps(h, stop)
     execution = CosimExecution.from_step_size(_nanoseconds(h))
     slaves, variables = {}, {}
     for instance, path in fmus.items():
@@ -132,8 +117,9 @@ def run_libcosim(fmus: dict[str, str | Path], h: float, stop: float,
     return result
 
 
-def run_closed_loop(uav_fmu: str | Path = UAV_FMU, controller_fmu: str | Path = CONTROLLER_FMU,
-                    h: float = STEP, stop: float = STOP, gust_start: float = GUST_START,
+def run_closed_loop(uav_fmu: str | Path = case.UAV_FMU,
+                    controller_fmu: str | Path = case.CONTROLLER_FMU, h: float = case.STEP,
+                    stop: float = case.STOP, gust_start: float = case.GUST_START,
                     log_level: str = "warning",
                     parameters: dict[str, float | int | bool] | None = None) -> dict[str, np.ndarray]:
     """The scenario in libcosim; returns the columns of closed_loop_case.COLUMNS on t_k = k·h.
@@ -143,34 +129,22 @@ def run_closed_loop(uav_fmu: str | Path = UAV_FMU, controller_fmu: str | Path = 
     md = read_model_description(str(controller_fmu))
     hover = float(next(v.start for v in md.modelVariables if v.name == "hover_rotor_speed"))
     values = {"uav::gust_start": float(gust_start),
-              "ctrl::height_setpoint": static_height(uav_fmu, gust_start, hover)}
+              "ctrl::height_setpoint": case.static_height(uav_fmu, gust_start, hover)}
     values.update(parameters or {})
     connections = [("uav::uav_y", "ctrl::uav_height"), ("uav::top_tension", "ctrl::top_tension")]
-    connections += [(f"ctrl::{name}", f"uav::{name}") for name in ROTORS]
+    connections += [(f"ctrl::{name}", f"uav::{name}") for name in case.ROTORS]
     r = run_libcosim({"uav": uav_fmu, "ctrl": controller_fmu}, h, stop, values, connections,
                      ["uav::uav_y", "uav::top_tension", "ctrl::rotor_speed_1", "ctrl::height_error"],
                      log_level)
-    return as_result({"time": r["time"], "uav_y": r["uav::uav_y"], "top_tension": r["uav::top_tension"],
-                      "rotor_speed_1": r["ctrl::rotor_speed_1"], "height_error": r["ctrl::height_error"]})
+    return case.as_result({"time": r["time"], "uav_y": r["uav::uav_y"],
+                           "top_tension": r["uav::top_tension"],
+                           "rotor_speed_1": r["ctrl::rotor_speed_1"],
+                           "height_error": r["ctrl::height_error"]})
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    add_scenario_arguments(p)
-    p.add_argument("--log-level", default="warning", help="libcosim log level (debug, info, ...)")
-    p.add_argument("--set", action="append", default=[], metavar="INSTANCE::NAME=VALUE",
-                   help="extra initial value, e.g. --set ctrl::controlled_variable=tension "
-                   "(typed from the model descriptions; a selector by its name or number)")
-    p.add_argument("--out", required=True, help="CSV file to write")
-    a = p.parse_args(argv)
-    extra = typed_settings(p, a.set, a.uav, a.controller)
-    t0 = _time.perf_counter()
-    result = run_closed_loop(a.uav, a.controller, a.step, a.stop, a.gust_start, a.log_level, extra)
-    write_csv(a.out, result)
-    err = np.max(np.abs(result["uav_y"][0] - result["uav_y"]))
-    print(f"{a.out}: {len(result['time'])} rows in {_time.perf_counter() - t0:.2f} s; "
-          f"max |uav_y - uav_y(0)| = {err:.6g} m")
-    return 0
+    return case.master_main(argv, __doc__, run_closed_loop, "warning",
+                            "libcosim log level (debug, info, ...)")
 
 
 if __name__ == "__main__":
