@@ -9,7 +9,9 @@ version=0.7.0
 root=.tools/fmi-sim-$version
 bin="$root/bin/fmi-sim"
 if [ ! -x "$bin" ]; then
-  if ! ls /usr/lib/llvm-*/lib/libclang*.so* >/dev/null 2>&1 && ! ls /usr/lib/x86_64-linux-gnu/libclang*.so* >/dev/null 2>&1; then
+  # bindgen loads libclang itself (libclang.so / libclang-N.so); libclang-cpp, which a fresh machine
+  # may already have, is not it.
+  if ! ls /usr/lib/llvm-*/lib/libclang.so* /usr/lib/x86_64-linux-gnu/libclang-[0-9]*.so* >/dev/null 2>&1; then
     sudo=""
     [ "$(id -u)" -ne 0 ] && sudo="sudo -n"
     $sudo apt-get install -y -q libclang-dev >&2 ||
