@@ -335,10 +335,13 @@ impl FmuModel for TetheredUav {
     }
 
     /// Layout (little-endian, after the shell's header and fields): u32 parameter count, one f64 per
-    /// [`PARAMETERS`] entry; 5 f64 inputs; 5 f64 input derivatives; f64 start time; bool initialized;
-    /// bool has-simulation, and if so: 5 f64 operating point of the static equilibrium, f64 time,
-    /// u64 state length and the f64 state. Deserialization recomputes the static equilibrium from
-    /// the parameters and operating point and then sets the state, checking every value.
+    /// [`PARAMETERS`] entry; the f64 inputs ([`Inputs::COUNT`]); their f64 derivatives; f64 start
+    /// time; bool initialized; bool has-simulation, and if so: 5 f64 operating point of the static
+    /// equilibrium, f64 time, u64 state length and the f64 state. Deserialization recomputes the
+    /// static equilibrium from the parameters and operating point and then sets the state, checking
+    /// every value. The turbulence (docs/model.md §14.3) is a pure function of its seed, the
+    /// parameters and the time, all of which are here: the restored instance regenerates the same
+    /// wind from them.
     fn serialize(&self, out: &mut ByteWriter) {
         out.u32(PARAMETERS.len() as u32);
         for spec in PARAMETERS {
@@ -377,16 +380,16 @@ impl FmuModel for TetheredUav {
             spec.apply(&mut params, v)
                 .map_err(|e| format!("serialized FMU state corrupted: {e}"))?;
         }
-        let mut read5 = |what: &str| -> Result<[f64; 5], String> {
-            let mut a = [0.0; 5];
+        let mut read_inputs = |what: &str| -> Result<[f64; Inputs::COUNT], String> {
+            let mut a = [0.0; Inputs::COUNT];
             for x in &mut a {
                 *x = input.finite_f64(what)?;
             }
             Ok(a)
         };
-        let inputs = Inputs::from_array(read5("input")?);
+        let inputs = Inputs::from_array(read_inputs("input")?);
         check_inputs(&inputs).map_err(|e| format!("serialized FMU state corrupted: {e}"))?;
-        let input_rates = Inputs::from_array(read5("input derivative")?);
+        let input_rates = Inputs::from_array(read_inputs("input derivative")?);
         let start_time = input.finite_f64("start time")?;
         let initialized = input.bool()?;
         let simulation = if input.bool()? {

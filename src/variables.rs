@@ -27,14 +27,14 @@ pub enum UavKey {
 }
 
 /// Name, unit, start, min, max and description of each input, in `Inputs::to_array` order.
-pub const INPUTS: [(&str, &str, f64, f64, f64, &str); 5] = [
+pub const INPUTS: [(&str, &str, f64, f64, f64, &str); tether_model::Inputs::COUNT] = [
     (
         "wind_speed",
         "m/s",
         5.0,
         -200.0,
         200.0,
-        "Horizontal wind before the built-in gust is added (V bar)",
+        "Mean horizontal wind at wind_reference_height, before the gust and the turbulence are added (V bar)",
     ),
     (
         "rotor_speed_1",
@@ -67,6 +67,14 @@ pub const INPUTS: [(&str, &str, f64, f64, f64, &str); 5] = [
         0.0,
         1e5,
         "Speed of rotor 4 (Omega_4, eq 16)",
+    ),
+    (
+        "vertical_wind_speed",
+        "m/s",
+        0.0,
+        -100.0,
+        100.0,
+        "Vertical wind added to the field at every height (up positive; docs/model.md section 14.4)",
     ),
 ];
 
@@ -315,6 +323,7 @@ mod tests {
             let u = InputSignal::constant(Inputs {
                 wind_speed: op.wind_speed,
                 rotor_speeds: op.rotor_speeds,
+                ..Default::default()
             });
             (
                 output_array(&sim.outputs(&u)).map(f64::to_bits),

@@ -44,6 +44,7 @@ fn c_program_simulates_10_s_of_the_default_case() {
         value: Inputs {
             wind_speed: op.wind_speed,
             rotor_speeds: op.rotor_speeds,
+            ..Default::default()
         },
         rate: Inputs::default(),
     };

@@ -22,6 +22,7 @@ fn measure(modes: usize, simulated: f64, outputs_every: Option<f64>) -> (f64, f6
     let inputs = InputSignal::constant(Inputs {
         wind_speed: op.wind_speed,
         rotor_speeds: op.rotor_speeds,
+        ..Default::default()
     });
     let timing = common::time_of(|| match outputs_every {
         None => sim.advance(simulated, &inputs).expect("finite"),

@@ -26,6 +26,7 @@ fn main() {
             let input = InputSignal::constant(Inputs {
                 wind_speed: op.wind_speed,
                 rotor_speeds: op.rotor_speeds,
+                ..Default::default()
             });
             let system = match LumpedSystem::new(&p, &op) {
                 Ok(s) => s,

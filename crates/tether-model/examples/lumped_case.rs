@@ -79,6 +79,7 @@ fn run() -> Result<(), String> {
     let input = InputSignal::constant(Inputs {
         wind_speed: op.wind_speed,
         rotor_speeds: op.rotor_speeds,
+        ..Default::default()
     });
     let mut sim = Simulation::new(system, 0.0);
     let mut csv = String::from(

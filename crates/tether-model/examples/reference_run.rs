@@ -50,13 +50,13 @@ fn isclose(a: f64, b: f64) -> bool {
 struct InputTable {
     /// Sample times (non-decreasing; a repeated time is a discontinuity).
     t: Vec<f64>,
-    /// One row per sample: the five inputs.
-    rows: Vec<[f64; 5]>,
+    /// One row per sample: the inputs.
+    rows: Vec<[f64; Inputs::COUNT]>,
 }
 
 impl InputTable {
     /// A table that holds `value` forever (fmpy without an input signal: the start values stay).
-    fn constant(value: [f64; 5]) -> Self {
+    fn constant(value: [f64; Inputs::COUNT]) -> Self {
         InputTable {
             t: vec![0.0],
             rows: vec![value],
@@ -64,7 +64,7 @@ impl InputTable {
     }
 
     /// Reads a CSV with a header row; `defaults` fill the inputs it has no column for.
-    fn read(path: &str, defaults: [f64; 5]) -> Result<Self, Box<dyn Error>> {
+    fn read(path: &str, defaults: [f64; Inputs::COUNT]) -> Result<Self, Box<dyn Error>> {
         let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
         let mut lines = text.lines().filter(|l| !l.trim().is_empty());
         let header: Vec<&str> = lines
@@ -130,24 +130,28 @@ impl InputTable {
     }
 
     /// `Input.interpolate` for continuous inputs: the value and the slope at `time`.
-    fn interpolate(&self, time: f64, after_event: bool) -> ([f64; 5], [f64; 5]) {
+    fn interpolate(
+        &self,
+        time: f64,
+        after_event: bool,
+    ) -> ([f64; Inputs::COUNT], [f64; Inputs::COUNT]) {
         let (t, table) = (&self.t, &self.rows);
         if t.len() < 2 {
-            return (table[0], [0.0; 5]);
+            return (table[0], [0.0; Inputs::COUNT]);
         }
         // numpy.searchsorted(t, time), side "left".
         let mut i0 = t.partition_point(|&ti| ti < time);
         if i0 == 0 {
-            return (table[0], [0.0; 5]);
+            return (table[0], [0.0; Inputs::COUNT]);
         }
         if i0 == t.len() {
-            return (table[t.len() - 1], [0.0; 5]);
+            return (table[t.len() - 1], [0.0; Inputs::COUNT]);
         }
-        let slope = |a: usize, b: usize| -> [f64; 5] {
+        let slope = |a: usize, b: usize| -> [f64; Inputs::COUNT] {
             std::array::from_fn(|k| (table[b][k] - table[a][k]) / (t[b] - t[a]))
         };
         if isclose(time, t[i0]) && i0 < t.len() - 1 && isclose(t[i0], t[i0 + 1]) {
-            let mut der = [0.0; 5];
+            let mut der = [0.0; Inputs::COUNT];
             if after_event {
                 while i0 < t.len() - 1 && isclose(t[i0], t[i0 + 1]) {
                     i0 += 1;
@@ -220,7 +224,7 @@ fn parse_args() -> Result<Options, Box<dyn Error>> {
             other => return Err(format!("unknown argument {other}").into()),
         }
     }
-    let defaults = [wind, rotor, rotor, rotor, rotor];
+    let defaults = [wind, rotor, rotor, rotor, rotor, 0.0];
     let inputs = match input_file {
         Some(path) => InputTable::read(&path, defaults)?,
         None => InputTable::constant(defaults),
@@ -240,11 +244,19 @@ fn parse_args() -> Result<Options, Box<dyn Error>> {
     })
 }
 
-fn signal(t0: f64, (value, rate): ([f64; 5], [f64; 5]), derivatives: bool) -> InputSignal {
+fn signal(
+    t0: f64,
+    (value, rate): ([f64; Inputs::COUNT], [f64; Inputs::COUNT]),
+    derivatives: bool,
+) -> InputSignal {
     InputSignal {
         t0,
         value: Inputs::from_array(value),
-        rate: Inputs::from_array(if derivatives { rate } else { [0.0; 5] }),
+        rate: Inputs::from_array(if derivatives {
+            rate
+        } else {
+            [0.0; Inputs::COUNT]
+        }),
     }
 }
 

@@ -10,6 +10,7 @@
 //! - [`galerkin`]: the paper's Galerkin model (docs/model.md §4–5);
 //! - [`lumped`]: the lumped-mass model with ground contact;
 //! - [`outputs`]: the table that describes every output;
+//! - [`wind`]: the wind field over the height: shear, seeded turbulence, vertical wind;
 //! - [`system`], [`simulation`], [`tether`]: the one interface, the RK4 integrator and the model switch.
 
 #![deny(missing_docs)]
@@ -23,11 +24,12 @@ pub mod simulation;
 pub mod statics;
 pub mod system;
 pub mod tether;
+pub mod wind;
 
 pub use outputs::{output_array, output_index, OutputKind, OutputSpec, OUTPUTS, OUTPUT_COUNT};
 pub use params::{
     CableDragLaw, GustMode, OperatingPoint, ParamError, ParamKind, ParamSpec, Parameters, Preset,
-    TetherKind, UavDragProjection, PARAMETERS,
+    TetherKind, UavDragProjection, WindProfile, PARAMETERS,
 };
 pub use simulation::{InputSignal, Simulation};
 pub use system::{Inputs, ModelError, Outputs, StaticSummary, TetherSystem};

@@ -61,6 +61,20 @@ pub fn total_lift(p: &Parameters, wind: f64, rotor_speeds: &[f64; 4]) -> f64 {
     rotor_speeds.iter().map(|&w| rotor_lift(p, wind, w)).sum()
 }
 
+/// Lift of one rotor in the air velocity (V, w) (docs/model.md §14.4): eq (16)'s
+/// |(V, 0) − v_h n_L|² = V² + v_h² − 2 V v_h sin φ becomes |(V, w) − v_h n_L|²
+/// = V² + w² + v_h² − 2 v_h (V sin φ + w cos φ). Exactly [`rotor_lift`] when w = 0.
+pub fn rotor_lift_in(p: &Parameters, wind: [f64; 2], rotor_speed: f64) -> f64 {
+    let [v, w] = wind;
+    if w == 0.0 {
+        return rotor_lift(p, v, rotor_speed);
+    }
+    let vh = induced_velocity(p, rotor_speed);
+    let (s, c) = p.pitch_angle.sin_cos();
+    let radicand = v * v + w * w + vh * vh - 2.0 * vh * (v * s + w * c);
+    2.0 * p.air_density * p.propeller_area * vh * radicand.max(0.0).sqrt()
+}
+
 /// The loads on the UAV in the global frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct UavLoads {
@@ -80,9 +94,30 @@ pub fn uav_loads(
     rotor_speeds: &[f64; 4],
     velocity: [f64; 2],
 ) -> UavLoads {
+    uav_loads_in(p, [wind, 0.0], rotor_speeds, velocity)
+}
+
+/// [`uav_loads`] in the wind (horizontal, vertical) `wind` (docs/model.md §14.4): the drag sees the
+/// velocity relative to the air, v_y − w in place of v_y, and the lift [`rotor_lift_in`]. The
+/// same bits as [`uav_loads`] when the vertical wind is 0.
+pub fn uav_loads_in(
+    p: &Parameters,
+    wind: [f64; 2],
+    rotor_speeds: &[f64; 4],
+    velocity: [f64; 2],
+) -> UavLoads {
     let (s, c) = p.pitch_angle.sin_cos();
-    let lift = total_lift(p, wind, rotor_speeds);
+    let [wind, vertical] = wind;
+    let lift: f64 = if vertical == 0.0 {
+        total_lift(p, wind, rotor_speeds)
+    } else {
+        rotor_speeds
+            .iter()
+            .map(|&w| rotor_lift_in(p, [wind, vertical], w))
+            .sum()
+    };
     let [vx, vy] = velocity;
+    let vy = vy - vertical;
     let drag_speed = match p.uav_drag_projection {
         UavDragProjection::Consistent => (wind - vx) * c + vy * s,
         UavDragProjection::Paper => (wind - vx) * c - vy * s,
@@ -166,6 +201,33 @@ mod tests {
         assert!(close(l.drag, 1.0242, 1e-4), "{}", l.drag);
         // vertical surplus F_L cos φ − F_D sin φ − mg = 11.41 N (docs/model.md §2.2)
         assert!(close(l.force[1], 11.41, 0.01), "{}", l.force[1]);
+    }
+
+    /// Vertical wind: an updraft w acts on the UAV as the UAV sinking at w would (drag), and the
+    /// generalized eq (16) is the paper's when w = 0 and symmetric in the air velocity's direction
+    /// relative to n_L.
+    #[test]
+    fn vertical_wind_is_relative_velocity() {
+        let p = Parameters::default();
+        let om = [482.0; 4];
+        let updraft = uav_loads_in(&p, [5.0, 1.5], &om, [0.0, 0.0]);
+        let sinking = uav_loads_in(&p, [5.0, 0.0], &om, [0.0, -1.5]);
+        assert_eq!(updraft.drag, sinking.drag);
+        assert_eq!(
+            uav_loads_in(&p, [5.0, 0.0], &om, [0.3, 0.2]),
+            uav_loads(&p, 5.0, &om, [0.3, 0.2])
+        );
+        // air velocity along n_L with the speed v_h: the radicand vanishes, no lift
+        let vh = induced_velocity(&p, 482.0);
+        let (s, c) = p.pitch_angle.sin_cos();
+        assert!(rotor_lift_in(&p, [vh * s, vh * c], 482.0).abs() < 1e-9);
+        // the generalized radicand is |air − v_h n_L|²: a pure updraft of 2 m/s
+        let expect = 2.0
+            * p.air_density
+            * p.propeller_area
+            * vh
+            * ((vh * s).powi(2) + (2.0 - vh * c).powi(2)).sqrt();
+        assert!(close(rotor_lift_in(&p, [0.0, 2.0], 482.0), expect, 1e-12));
     }
 
     #[test]

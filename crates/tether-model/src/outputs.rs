@@ -61,8 +61,12 @@ impl OutputSpec {
 
 /// Every input: the outputs that go through the rotor lift F_L (eq 16) and the wind.
 const ALL_INPUTS: &[&str] = &Inputs::NAMES;
-/// The wind only: the outputs that go through the total wind V(t) = V̄ + gust (eq 26).
+/// The horizontal wind only: the outputs that go through the total wind V(t) = V̄ + gust (eq 26).
 const WIND: &[&str] = &["wind_speed"];
+/// Both wind inputs: the outputs that go through the air's velocity relative to the UAV.
+const BOTH_WINDS: &[&str] = &["wind_speed", "vertical_wind_speed"];
+/// The vertical wind only.
+const VERTICAL_WIND: &[&str] = &["vertical_wind_speed"];
 /// No input: functions of the state alone.
 const NONE: &[&str] = &[];
 
@@ -103,12 +107,13 @@ pub const OUTPUTS: &[OutputSpec] = &[
     real!(uav_vx, "m/s", NONE, "UAV horizontal velocity"),
     real!(uav_vy, "m/s", NONE, "UAV vertical velocity"),
     real!(lift, "N", ALL_INPUTS, "Total rotor lift F_L (eq 16)"),
-    real!(uav_drag, "N", WIND, "Signed UAV drag F_D along the body axis (eq 14)"),
-    real!(total_wind_speed, "m/s", WIND, "Total horizontal wind V(t) = wind_speed + gust (eq 26)"),
+    real!(uav_drag, "N", BOTH_WINDS, "Signed UAV drag F_D along the body axis (eq 14)"),
+    real!(total_wind_speed, "m/s", WIND, "Horizontal wind at the UAV: wind_speed times the shear profile at its height, plus the gust (eq 26) and the turbulence (docs/model.md section 14)"),
     real!(cable_on_ground_length, "m", NONE, "Length of cable resting on the ground (0 for Galerkin)"),
     real!(cable_lowest_height, "m", NONE, "Height of the lowest cable point relative to the anchor"),
     boolean!(cable_slack, NONE, "Whether some part of the cable carries no tension"),
     real!(min_axial_force, "N", NONE, "Smallest axial force along the cable"),
+    real!(uav_vertical_wind, "m/s", VERTICAL_WIND, "Vertical wind at the UAV: vertical_wind_speed plus the vertical turbulence (up positive)"),
 ];
 
 /// Number of outputs in [`OUTPUTS`] and [`output_array`].
@@ -168,6 +173,7 @@ mod tests {
                 let u = Inputs {
                     wind_speed: suspended.wind_speed,
                     rotor_speeds: suspended.rotor_speeds,
+                    ..Default::default()
                 };
                 let mut sim = build_simulation(&p, &suspended, 0.0).unwrap();
                 sim.advance(0.5, &InputSignal::constant(u)).unwrap();
@@ -181,7 +187,7 @@ mod tests {
     /// feed-through is real in at least one tether model.
     #[test]
     fn feedthrough_is_what_the_models_do() {
-        let mut seen = vec![[false; 5]; OUTPUT_COUNT];
+        let mut seen = vec![[false; Inputs::COUNT]; OUTPUT_COUNT];
         for (mut sim, u) in moving_models() {
             let (t, x) = (sim.time(), sim.state().to_vec());
             let base = output_array(&sim.system_mut().outputs(t, &x, &u));

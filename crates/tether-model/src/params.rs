@@ -46,6 +46,15 @@ pub enum GustMode {
     Periodic = 2,
 }
 
+/// The law of the mean wind over the height (docs/model.md §14.1).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum WindProfile {
+    /// Power law V̄(z) = V̄_ref (z / z_ref)^α (default; α = 0 is the paper's uniform wind).
+    Power = 1,
+    /// Log law V̄(z) = V̄_ref ln(z / z0) / ln(z_ref / z0).
+    Log = 2,
+}
+
 /// All parameters of the tethered-UAV system. Construct with [`Parameters::default`] (Table 1) or a
 /// [`Preset`], change fields, then call [`Parameters::validate`].
 #[derive(Debug, Clone, PartialEq)]
@@ -118,6 +127,24 @@ pub struct Parameters {
     pub solver_step: f64,
     /// Accept a static state with the cable or UAV below the anchor (paper-fidelity studies).
     pub allow_unphysical_statics: bool,
+    /// Law of the mean wind over the height (docs/model.md §14.1).
+    pub wind_profile: WindProfile,
+    /// Power-law shear exponent α (docs/model.md §14.1): 0 (default) is the paper's uniform wind.
+    pub wind_shear_exponent: f64,
+    /// Height z_ref above the anchor at which `wind_speed` is the mean wind (m). Default 10 m.
+    pub wind_reference_height: f64,
+    /// Roughness length z0 of the log law (m). Default 0.03 m (open flat terrain).
+    pub wind_roughness_length: f64,
+    /// Turbulence intensity I = σ_u / |V̄_ref| (docs/model.md §14.3). Default 0: no turbulence.
+    pub turbulence_intensity: f64,
+    /// Longitudinal turbulence length scale L_u (m); the vertical one is L_u / 2. Default 150 m.
+    pub turbulence_length_scale: f64,
+    /// Seed of the turbulence's random numbers.
+    pub turbulence_seed: u64,
+    /// σ_w / σ_u. Default 0.5.
+    pub turbulence_vertical_ratio: f64,
+    /// Period Δ of the turbulence's time grid (s). Default 0.05 s.
+    pub turbulence_sample_period: f64,
 }
 
 impl Default for Parameters {
@@ -153,6 +180,15 @@ impl Default for Parameters {
             ground_damping: 10.0,
             solver_step: 0.0025,
             allow_unphysical_statics: false,
+            wind_profile: WindProfile::Power,
+            wind_shear_exponent: 0.0,
+            wind_reference_height: 10.0,
+            wind_roughness_length: 0.03,
+            turbulence_intensity: 0.0,
+            turbulence_length_scale: 150.0,
+            turbulence_seed: 1,
+            turbulence_vertical_ratio: 0.5,
+            turbulence_sample_period: 0.05,
         }
     }
 }
@@ -396,6 +432,19 @@ const GUST_ITEMS: &[(&str, &str)] = &[
     ("periodic", "the pulse repeated with period T"),
 ];
 
+const WIND_PROFILE_ITEMS: &[(&str, &str)] = &[
+    ("power", "power law (z/z_ref)^alpha"),
+    ("log", "log law ln(z/z0)/ln(z_ref/z0)"),
+];
+
+fn wind_profile_from(v: f64) -> WindProfile {
+    if v == 2.0 {
+        WindProfile::Log
+    } else {
+        WindProfile::Power
+    }
+}
+
 fn tether_from(v: f64) -> TetherKind {
     if v == 2.0 {
         TetherKind::Galerkin
@@ -528,6 +577,26 @@ pub static PARAMETERS: &[ParamSpec] = &[
     real!(ground_damping, "", "N.s/m2", 0.0, false, 1e9, false, "Ground penalty damping per unit cable length (the lumped model refuses c/rho*solver_step > 2.8)"),
     real!(solver_step, "dt", "s", 0.0, true, 10.0, false, "Fixed internal integration step; both tether models refuse a step beyond the RK4 stability limit of their fastest rate, naming the largest allowed"),
     boolean!(allow_unphysical_statics, "Accept a static state with the cable or UAV below the anchor"),
+    enumeration!(wind_profile, "WindProfile", WIND_PROFILE_ITEMS, false, wind_profile_from, "Law of the mean wind over the height (docs/model.md section 14.1)"),
+    real!(wind_shear_exponent, "alpha", "1", 0.0, false, 1.0, false, "Power-law shear exponent: wind at height z is wind_speed*(z/wind_reference_height)^alpha; 0 = uniform"),
+    real!(wind_reference_height, "z_ref", "m", 0.0, true, 1e4, false, "Height above the anchor at which wind_speed is the mean wind"),
+    real!(wind_roughness_length, "z_0", "m", 0.0, true, 10.0, false, "Roughness length of the log law (must be below wind_reference_height)"),
+    real!(turbulence_intensity, "I", "1", 0.0, false, 2.0, false, "Turbulence intensity sigma_u/|wind_speed| at the start; 0 = no turbulence"),
+    real!(turbulence_length_scale, "L_u", "m", 0.0, true, 1e5, false, "Dryden longitudinal length scale; vertical L_w = L_u/2; also the coherence decay length between heights"),
+    ParamSpec {
+        name: "turbulence_seed",
+        symbol: "",
+        kind: ParamKind::Integer,
+        min: 0.0,
+        max: 2147483647.0,
+        min_exclusive: false,
+        tunable: false,
+        description: "Seed of the turbulence's random numbers (the same seed gives the same wind on every platform)",
+        get: |p| p.turbulence_seed as f64,
+        set: |p, v| p.turbulence_seed = v as u64,
+    },
+    real!(turbulence_vertical_ratio, "sigma_w/sigma_u", "1", 0.0, false, 2.0, false, "Standard deviation of the vertical turbulence relative to the longitudinal one"),
+    real!(turbulence_sample_period, "Delta", "s", 0.0, true, 10.0, false, "Period of the turbulence's own time grid (independent of the communication step); must be below L_u/(10*|wind_speed|)"),
 ];
 
 /// Looks a parameter's description up by name.
@@ -540,6 +609,18 @@ impl Parameters {
     pub fn validate(&self) -> Result<(), ParamError> {
         for spec in PARAMETERS {
             spec.check((spec.get)(self))?;
+        }
+        if self.wind_profile == WindProfile::Log
+            && self.wind_roughness_length >= self.wind_reference_height
+        {
+            return Err(ParamError {
+                name: "wind_roughness_length",
+                value: self.wind_roughness_length,
+                allowed: format!(
+                    "< wind_reference_height = {} with the log law",
+                    self.wind_reference_height
+                ),
+            });
         }
         Ok(())
     }

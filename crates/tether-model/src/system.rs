@@ -6,37 +6,45 @@
 use super::params::{ParamError, Parameters};
 use std::fmt;
 
-/// The instantaneous inputs: the horizontal wind before the gust and the four rotor speeds.
+/// The instantaneous inputs: the horizontal wind before the gust, the four rotor speeds and the
+/// vertical wind.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Inputs {
     /// Horizontal wind V̄(t) before the built-in gust is added (m/s).
     pub wind_speed: f64,
     /// Rotor speeds Ω_1..Ω_4 (rad/s).
     pub rotor_speeds: [f64; 4],
+    /// Vertical wind w_in added to the field at every height (m/s, up positive; docs/model.md §14.4).
+    pub vertical_wind_speed: f64,
 }
 
 impl Inputs {
     /// The names of the inputs in [`Inputs::to_array`] order, as range errors and the feed-through
     /// of [`crate::OUTPUTS`] name them (the FMU's input variables carry the same names).
-    pub const NAMES: [&'static str; 5] = [
+    pub const NAMES: [&'static str; Inputs::COUNT] = [
         "wind_speed",
         "rotor_speed_1",
         "rotor_speed_2",
         "rotor_speed_3",
         "rotor_speed_4",
+        "vertical_wind_speed",
     ];
 
-    /// The inputs as an array [wind_speed, Ω1, Ω2, Ω3, Ω4].
-    pub fn to_array(&self) -> [f64; 5] {
+    /// The number of inputs.
+    pub const COUNT: usize = 6;
+
+    /// The inputs as an array [wind_speed, Ω1, Ω2, Ω3, Ω4, vertical_wind_speed].
+    pub fn to_array(&self) -> [f64; Inputs::COUNT] {
         let [a, b, c, d] = self.rotor_speeds;
-        [self.wind_speed, a, b, c, d]
+        [self.wind_speed, a, b, c, d, self.vertical_wind_speed]
     }
 
     /// Inverse of [`Inputs::to_array`].
-    pub fn from_array(v: [f64; 5]) -> Self {
+    pub fn from_array(v: [f64; Inputs::COUNT]) -> Self {
         Inputs {
             wind_speed: v[0],
             rotor_speeds: [v[1], v[2], v[3], v[4]],
+            vertical_wind_speed: v[5],
         }
     }
 }
@@ -64,7 +72,8 @@ pub struct Outputs {
     pub lift: f64,
     /// Signed UAV drag F_D along the body axis (eq 14).
     pub uav_drag: f64,
-    /// Total horizontal wind V(t) = wind_speed + gust.
+    /// Horizontal wind at the UAV: the profile at its height + gust + turbulence (docs/model.md
+    /// §14.4); with the defaults V(t) = wind_speed + gust.
     pub total_wind_speed: f64,
     /// Length of cable resting on the ground (0 for the Galerkin model, which has no ground).
     pub cable_on_ground_length: f64,
@@ -74,6 +83,8 @@ pub struct Outputs {
     pub cable_slack: bool,
     /// Smallest axial force along the cable.
     pub min_axial_force: f64,
+    /// Vertical wind at the UAV: the input plus the vertical turbulence (m/s, up positive).
+    pub uav_vertical_wind: f64,
 }
 
 /// The static equilibrium at the mean wind and the initial rotor speeds (docs/model.md §3, §6.3).

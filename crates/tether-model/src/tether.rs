@@ -99,6 +99,7 @@ mod tests {
         let u = Inputs {
             wind_speed: op.wind_speed,
             rotor_speeds: op.rotor_speeds,
+            ..Default::default()
         };
         let times: Vec<f64> = (0..30).map(|k| 0.5 + k as f64).collect();
         for tether_model in [TetherKind::Lumped, TetherKind::Galerkin] {

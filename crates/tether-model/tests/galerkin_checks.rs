@@ -18,6 +18,7 @@ fn inputs(op: &OperatingPoint) -> InputSignal {
     InputSignal::constant(Inputs {
         wind_speed: op.wind_speed,
         rotor_speeds: op.rotor_speeds,
+        ..Default::default()
     })
 }
 

@@ -19,6 +19,7 @@ fn item_11_rest_for_20_s() {
         let u = InputSignal::constant(Inputs {
             wind_speed: op.wind_speed,
             rotor_speeds: op.rotor_speeds,
+            ..Default::default()
         });
         let mut max_q: f64 = 0.0;
         for i in 1..=200 {
@@ -40,6 +41,7 @@ fn the_model_switch_builds_galerkin() {
     let u = InputSignal::constant(Inputs {
         wind_speed: op.wind_speed,
         rotor_speeds: op.rotor_speeds,
+        ..Default::default()
     });
     sim.advance(0.5, &u).unwrap();
     let o = sim.outputs(&u);

@@ -14,6 +14,11 @@ use tether_model::{
 
 const GOLDEN: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/golden/trajectories.txt");
 
+/// The outputs the cases of the paper's uniform wind hash: the first 15 of `OUTPUTS`, the table
+/// the file was first written with, so that an output appended later (`uav_vertical_wind`, 0 in
+/// those cases) leaves their lines as they were. The wind cases hash every output.
+const FIRST_OUTPUTS: usize = 15;
+
 /// FNV-1a over the bits of `v`.
 fn hash_into(h: &mut u64, v: f64) {
     for b in v.to_bits().to_le_bytes() {
@@ -46,6 +51,9 @@ const CASES: &[Case] = &[
     Case { name: "galerkin2_unphysical_table1", preset: Preset::PaperBase, changes: "tether_model=2,allow_unphysical_statics=1", rotor_speed: None, t_end: 30.0, step: 0.01 },
     Case { name: "galerkin4_tunnel", preset: Preset::PaperTunnel, changes: "tether_model=2,galerkin_modes=4", rotor_speed: None, t_end: 10.0, step: 0.01 },
     Case { name: "lumped_600rad_cdt", preset: Preset::PaperBase, changes: "cable_tangential_drag_coefficient=0.1,lumped_segments=30", rotor_speed: Some(600.0), t_end: 15.0, step: 0.01 },
+    Case { name: "wind_lumped_power_shear", preset: Preset::Suspended, changes: "wind_shear_exponent=0.14", rotor_speed: None, t_end: 20.0, step: 0.01 },
+    Case { name: "wind_lumped_log_shear_turbulent", preset: Preset::Suspended, changes: "wind_profile=2,turbulence_intensity=0.15,turbulence_seed=7,gust_amplitude=0", rotor_speed: None, t_end: 20.0, step: 0.02 },
+    Case { name: "wind_galerkin4_shear_turbulent", preset: Preset::Suspended, changes: "tether_model=2,galerkin_modes=4,wind_shear_exponent=0.2,turbulence_intensity=0.1,turbulence_length_scale=80", rotor_speed: None, t_end: 20.0, step: 0.01 },
 ];
 
 /// Runs a case: constant inputs over the first half, then wind and rotor 2 ramping with their
@@ -63,6 +71,7 @@ fn run(case: &Case) -> String {
     let at_rest = Inputs {
         wind_speed: op.wind_speed,
         rotor_speeds: op.rotor_speeds,
+        ..Default::default()
     };
     let steps = (case.t_end / case.step).round() as usize;
     let t_ramp = case.t_end / 2.0;
@@ -74,6 +83,7 @@ fn run(case: &Case) -> String {
             let rate = Inputs {
                 wind_speed: 0.1,
                 rotor_speeds: [0.0, 0.5, 0.0, 0.0],
+                ..Default::default()
             };
             let mut value = at_rest;
             value.wind_speed += 0.1 * (t - t_ramp);
@@ -85,7 +95,12 @@ fn run(case: &Case) -> String {
         sim.advance((k + 1) as f64 * case.step, &signal)
             .unwrap_or_else(|e| panic!("{}: {e}", case.name));
         let outputs = output_array(&sim.outputs(&signal));
-        outputs
+        let hashed = if case.name.starts_with("wind_") {
+            &outputs[..]
+        } else {
+            &outputs[..FIRST_OUTPUTS]
+        };
+        hashed
             .iter()
             .chain(sim.state())
             .for_each(|&v| hash_into(&mut hash, v));

@@ -31,6 +31,7 @@ fn ranges(p: &Parameters, op: &OperatingPoint, t_end: f64) -> [Range; 3] {
     let input = InputSignal::constant(Inputs {
         wind_speed: op.wind_speed,
         rotor_speeds: op.rotor_speeds,
+        ..Default::default()
     });
     let mut r = [Range::new(); 3];
     let samples = (t_end / 0.05).round() as usize;

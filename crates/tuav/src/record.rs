@@ -109,6 +109,7 @@ pub fn run(
     let inputs = InputSignal::constant(Inputs {
         wind_speed: case.op.wind_speed,
         rotor_speeds: case.op.rotor_speeds,
+        ..Default::default()
     });
     let n = time.intervals();
     let mut times = Vec::with_capacity(n + 1);

@@ -28,6 +28,8 @@ pub struct Blocks {
     k: Vec<f64>,
     s0: Vec<f64>,
     c0: Vec<f64>,
+    /// Static height y0 of each point (m), where the wind field is evaluated (docs/model.md §14.2).
+    pub y0: Vec<f64>,
     /// U_k at point i: `u[k * np + i]`.
     u: Vec<f64>,
     us: Vec<f64>,
@@ -59,6 +61,7 @@ impl Blocks {
             k: padded(&pd.k, np),
             s0: padded(&pd.sin0, np),
             c0: padded(&pd.cos0, np),
+            y0: padded(&pd.y0, np),
             u,
             us,
         }
@@ -76,6 +79,10 @@ pub struct KernelScratch {
     pub drag_t: Vec<f64>,
     /// Normal drag per unit length at each point (N/m).
     pub drag_n: Vec<f64>,
+    /// The wind (horizontal, vertical) at each point (m/s), set before [`run`].
+    pub wind_x: Vec<f64>,
+    /// See `wind_x`.
+    pub wind_y: Vec<f64>,
 }
 
 impl KernelScratch {
@@ -86,6 +93,8 @@ impl KernelScratch {
             coef: std::array::from_fn(|_| vec![0.0; np]),
             drag_t: vec![0.0; np],
             drag_n: vec![0.0; np],
+            wind_x: vec![0.0; np],
+            wind_y: vec![0.0; np],
         }
     }
 
@@ -104,8 +113,6 @@ pub struct Constants {
     pub kn: f64,
     /// ½ ρ_f C_dt d.
     pub kt: f64,
-    /// Total wind V(t) (m/s).
-    pub wind: f64,
 }
 
 /// One point: (coefficient of U' in Q1, of U in Q1, of U' in Q2, of U in Q2, drag_t, drag_n).
@@ -113,6 +120,7 @@ pub struct Constants {
 #[allow(clippy::too_many_arguments)]
 fn point<const LAW: u8, const TANGENTIAL: bool>(
     c: &Constants,
+    wind: [f64; 2],
     w: f64,
     p: f64,
     kk: f64,
@@ -133,17 +141,18 @@ fn point<const LAW: u8, const TANGENTIAL: bool>(
     let nn = p + c.ea * eps;
     let f1 = nn * a;
     let f2 = nn * b;
-    let wind = c.wind;
+    // the air velocity (V, W) in the global frame; W = 0 leaves the paper's expressions' values
+    let [wind, vertical] = wind;
     let (d1, d2) = match LAW {
         LAW_PAPER => {
             // θ = θ0 + atan2(b, a), so sin θ = (sin θ0 a + cos θ0 b)/r
             let inv_r = 1.0 / (a * a + b * b).sqrt();
             let sin_t = (s0 * a + c0 * b) * inv_r;
-            let wn = -wind * sin_t - v2;
+            let cos_t = (c0 * a - s0 * b) * inv_r;
+            let wn = -wind * sin_t + vertical * cos_t - v2;
             let fnn = c.kn * wn * wn.abs();
             let ft = if TANGENTIAL {
-                let cos_t = (c0 * a - s0 * b) * inv_r;
-                let wt = wind * cos_t - v1;
+                let wt = wind * cos_t + vertical * sin_t - v1;
                 c.kt * wt * wt.abs()
             } else {
                 0.0
@@ -151,10 +160,10 @@ fn point<const LAW: u8, const TANGENTIAL: bool>(
             (ft, fnn)
         }
         LAW_REFERENCE => {
-            let wn = -wind * s0 - v2;
+            let wn = -wind * s0 + vertical * c0 - v2;
             let fnn = c.kn * wn * wn.abs();
             let ft = if TANGENTIAL {
-                let wt = wind * c0 - v1;
+                let wt = wind * c0 + vertical * s0 - v1;
                 c.kt * wt * wt.abs()
             } else {
                 0.0
@@ -165,8 +174,8 @@ fn point<const LAW: u8, const TANGENTIAL: bool>(
             // tangent (a, b)/r and normal (−b, a)/r in the reference basis; relative velocity
             // (V cos θ0 − u̇1, −V sin θ0 − u̇2)
             let inv_r = 1.0 / (a * a + b * b).sqrt();
-            let w1 = wind * c0 - v1;
-            let w2 = -wind * s0 - v2;
+            let w1 = wind * c0 + vertical * s0 - v1;
+            let w2 = -wind * s0 + vertical * c0 - v2;
             let wn = (-b * w1 + a * w2) * inv_r;
             let fnn = c.kn * wn * wn.abs() * inv_r;
             let (mut d1, mut d2) = (-fnn * b, fnn * a);
@@ -283,9 +292,22 @@ fn run_impl<const LAW: u8, const TANGENTIAL: bool>(
     let [ca, cb, cc, cd] = &mut sc.coef;
     let (ca, cb, cc, cd) = (&mut ca[..np], &mut cb[..np], &mut cc[..np], &mut cd[..np]);
     let (dt, dn) = (&mut sc.drag_t[..np], &mut sc.drag_n[..np]);
+    let (wx, wy) = (&sc.wind_x[..np], &sc.wind_y[..np]);
     for i in 0..np {
         let r = point::<LAW, TANGENTIAL>(
-            c, w[i], p[i], kv[i], s0[i], c0[i], s1[i], s1s[i], s2[i], s2s[i], t1[i], t2[i],
+            c,
+            [wx[i], wy[i]],
+            w[i],
+            p[i],
+            kv[i],
+            s0[i],
+            c0[i],
+            s1[i],
+            s1s[i],
+            s2[i],
+            s2s[i],
+            t1[i],
+            t2[i],
         );
         ca[i] = r[0];
         cb[i] = r[1];

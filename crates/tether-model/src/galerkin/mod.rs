@@ -24,10 +24,11 @@ use std::sync::Arc;
 pub use modes::{beta_root, beta_roots, Modes};
 pub use operators::{CubicOperators, Operators, PointData};
 
-use super::loads::{total_wind, uav_loads, UavLoads};
+use super::loads::{total_wind, uav_loads_in, UavLoads};
 use super::params::{CableDragLaw, OperatingPoint, ParamError, Parameters};
 use super::statics::{unphysical_message, StaticSolution};
 use super::system::{Inputs, ModelError, Outputs, StaticSummary, TetherSystem};
+use super::wind::WindField;
 
 /// [`TetherSystem::check_state`] rejects a state whose Green–Lagrange strain exceeds this in
 /// magnitude at any quadrature point. Real tethers break below 5 % strain; the static strain of
@@ -83,6 +84,9 @@ pub struct GalerkinSystem {
     /// Whether the AVX2 build of the kernel runs on this CPU.
     avx2: bool,
     scratch: Box<Scratch>,
+    /// The wind over the height (docs/model.md §14); boxed so that [`crate::AnyTether`]'s
+    /// variants stay of similar size.
+    wind: Box<WindField>,
 }
 
 impl GalerkinSystem {
@@ -158,6 +162,7 @@ impl GalerkinSystem {
                 dx: vec![0.0; 4 * n],
             }),
             blocks: Arc::new(blocks),
+            wind: Box::new(WindField::new(params, op.wind_speed)),
         };
         let modal = sys.modal_analysis();
         let f_max = modal
@@ -288,24 +293,64 @@ impl GalerkinSystem {
     }
 
     /// UAV loads at the state's tip velocity.
-    fn uav_at(&self, x: &[f64], wind: f64, rotor_speeds: &[f64; 4]) -> (UavLoads, [f64; 2]) {
+    fn uav_at(&self, x: &[f64], wind: [f64; 2], rotor_speeds: &[f64; 4]) -> (UavLoads, [f64; 2]) {
         let d = 2 * self.modes.len();
         let (v1, v2) = self.tip_of(&x[d..2 * d]);
         let vel = [
             v1 * self.top_cos - v2 * self.top_sin,
             v1 * self.top_sin + v2 * self.top_cos,
         ];
-        (uav_loads(&self.params, wind, rotor_speeds, vel), vel)
+        (uav_loads_in(&self.params, wind, rotor_speeds, vel), vel)
     }
 
-    /// Q = Q_g − F_int + Q_drag + Q_uav into `scratch.force`, in total wind `wind`. Allocates nothing.
-    fn accumulate(&mut self, x: &[f64], wind: f64, rotor_speeds: &[f64; 4]) -> UavLoads {
+    /// The UAV's height above the anchor in state `x` (m).
+    fn uav_height(&self, x: &[f64]) -> f64 {
+        let (u1, u2) = self.tip_of(&x[..2 * self.modes.len()]);
+        self.summary.uav_y + u1 * self.top_sin + u2 * self.top_cos
+    }
+
+    /// Writes the wind at every quadrature point (at its static height: the Galerkin model's
+    /// small-displacement frame, docs/model.md §14.2) into the kernel's scratch and returns the wind
+    /// at the UAV (at its current height). `with_gust` false: the mean field of the statics.
+    fn load_wind(&mut self, t: f64, x: &[f64], u: &Inputs, with_gust: bool) -> [f64; 2] {
+        let sc = &mut self.scratch.kernel;
+        if self.wind.is_uniform() {
+            let horizontal = if with_gust {
+                total_wind(&self.params, u.wind_speed, t)
+            } else {
+                u.wind_speed
+            };
+            sc.wind_x.iter_mut().for_each(|v| *v = horizontal);
+            sc.wind_y
+                .iter_mut()
+                .for_each(|v| *v = u.vertical_wind_speed);
+            return [horizontal, u.vertical_wind_speed];
+        }
+        let heights = &self.blocks.y0;
+        for ((wx, wy), &z) in sc.wind_x.iter_mut().zip(sc.wind_y.iter_mut()).zip(heights) {
+            let w = if with_gust {
+                self.wind.at(&self.params, u, t, z)
+            } else {
+                self.wind.mean_at(u, z)
+            };
+            (*wx, *wy) = (w[0], w[1]);
+        }
+        let z = self.uav_height(x);
+        if with_gust {
+            self.wind.at(&self.params, u, t, z)
+        } else {
+            self.wind.mean_at(u, z)
+        }
+    }
+
+    /// Q = Q_g − F_int + Q_drag + Q_uav into `scratch.force`, in the wind already loaded
+    /// ([`Self::load_wind`]) with `uav_wind` at the UAV. Allocates nothing.
+    fn accumulate(&mut self, x: &[f64], uav_wind: [f64; 2], rotor_speeds: &[f64; 4]) -> UavLoads {
         let n = self.modes.len();
         let c = kernel::Constants {
             ea: self.ea,
             kn: self.kn,
             kt: self.kt,
-            wind,
         };
         let law = match self.params.cable_drag_law {
             CableDragLaw::Paper => kernel::LAW_PAPER,
@@ -322,7 +367,7 @@ impl GalerkinSystem {
             &mut self.scratch.force,
         );
         // UAV loads at the tip (lift, drag; the weight is in Q_g)
-        let (loads, _) = self.uav_at(x, wind, rotor_speeds);
+        let (loads, _) = self.uav_at(x, uav_wind, rotor_speeds);
         let mg = self.params.uav_weight();
         let (fx, fy) = (loads.force[0], loads.force[1] + mg);
         let f1 = fx * self.top_cos + fy * self.top_sin;
@@ -338,7 +383,7 @@ impl GalerkinSystem {
 
     /// The generalized force Q(q, q̇, t) = Q_g − F_int + Q_drag + Q_uav (2n), before M⁻¹.
     pub fn generalized_force(&mut self, t: f64, x: &[f64], u: &Inputs) -> Vec<f64> {
-        let wind = total_wind(&self.params, u.wind_speed, t);
+        let wind = self.load_wind(t, x, u, true);
         self.accumulate(x, wind, &u.rotor_speeds);
         self.scratch.force.clone()
     }
@@ -348,8 +393,13 @@ impl GalerkinSystem {
     /// integration error.
     pub fn static_residual(&mut self) -> Vec<f64> {
         let x = vec![0.0; 4 * self.modes.len()];
-        let (w, r) = (self.op.wind_speed, self.op.rotor_speeds);
-        self.accumulate(&x, w, &r);
+        let u = Inputs {
+            wind_speed: self.op.wind_speed,
+            rotor_speeds: self.op.rotor_speeds,
+            vertical_wind_speed: 0.0,
+        };
+        let w = self.load_wind(0.0, &x, &u, false);
+        self.accumulate(&x, w, &u.rotor_speeds);
         self.scratch.force.clone()
     }
 
@@ -417,7 +467,7 @@ impl GalerkinSystem {
                 ke += 0.5 * mb[j * n + k] * (qd[j] * qd[k] + qd[n + j] * qd[n + k]);
             }
         }
-        let wind = total_wind(&self.params, u.wind_speed, t);
+        let wind = self.load_wind(t, x, u, true);
         let (loads, _) = self.uav_at(x, wind, &u.rotor_speeds);
         let (fx, fy) = (loads.force[0], loads.force[1] + self.params.uav_weight());
         let f1 = fx * self.top_cos + fy * self.top_sin;
@@ -494,7 +544,7 @@ impl TetherSystem for GalerkinSystem {
     }
 
     fn derivative(&mut self, t: f64, x: &[f64], u: &Inputs, dx: &mut [f64]) {
-        let wind = total_wind(&self.params, u.wind_speed, t);
+        let wind = self.load_wind(t, x, u, true);
         self.accumulate(x, wind, &u.rotor_speeds);
         self.finish_derivative(x, dx);
     }
@@ -502,7 +552,7 @@ impl TetherSystem for GalerkinSystem {
     fn outputs(&mut self, t: f64, x: &[f64], u: &Inputs) -> Outputs {
         let n = self.modes.len();
         let d = 2 * n;
-        let wind = total_wind(&self.params, u.wind_speed, t);
+        let wind = self.load_wind(t, x, u, true);
         let loads = self.accumulate(x, wind, &u.rotor_speeds);
         let mut dx = std::mem::take(&mut self.scratch.dx);
         self.finish_derivative(x, &mut dx);
@@ -567,7 +617,8 @@ impl TetherSystem for GalerkinSystem {
             uav_vy: vel[1],
             lift: loads.lift,
             uav_drag: loads.drag,
-            total_wind_speed: wind,
+            total_wind_speed: wind[0],
+            uav_vertical_wind: wind[1],
             cable_on_ground_length: 0.0,
             cable_lowest_height: lowest,
             cable_slack: min_n < 0.0,

@@ -2,7 +2,7 @@
 //! modes and frequencies (§4.2, §5.6).
 
 use super::*;
-use crate::loads::{cable_drag_per_length, total_wind};
+use crate::loads::{cable_drag_per_length, total_wind, uav_loads};
 use crate::params::{CableDragLaw, Preset};
 
 fn base() -> (Parameters, OperatingPoint) {
@@ -334,6 +334,7 @@ fn item_10_fast_path_equals_m_inverse_q() {
                     let u = Inputs {
                         wind_speed: op.wind_speed,
                         rotor_speeds: [op.rotor_speeds[0], 470.0, 500.0, op.rotor_speeds[3]],
+                        ..Default::default()
                     };
                     let t = 1.3;
                     let fast = g.generalized_force(t, &x, &u);
@@ -374,6 +375,7 @@ fn portable_and_avx2_kernels_agree_bit_for_bit() {
     let u = Inputs {
         wind_speed: 5.0,
         rotor_speeds: [482.0; 4],
+        ..Default::default()
     };
     let a = g.generalized_force(0.7, &x, &u);
     let avx2 = g.avx2;
@@ -408,6 +410,7 @@ fn item_19_tension_recovery_at_rest() {
         let u = Inputs {
             wind_speed: op.wind_speed,
             rotor_speeds: op.rotor_speeds,
+            ..Default::default()
         };
         let t = p.gust_start - 1.0;
         let o = g.outputs(t, &x, &u);
@@ -475,6 +478,7 @@ fn cable_position_follows_the_modes() {
     let u = Inputs {
         wind_speed: 5.0,
         rotor_speeds: [482.0; 4],
+        ..Default::default()
     };
     let out = o.outputs(0.0, &x, &u);
     let [u1l, u2l] = g.cable_displacement(&x, p.cable_length);

@@ -99,6 +99,10 @@ pub(crate) struct ForceScratch {
     y: Vec<f64>,
     vx: Vec<f64>,
     vy: Vec<f64>,
+    /// The wind (horizontal, vertical) at nodes 0..=N (m/s), set by the caller before
+    /// [`node_forces`] ([`ForceScratch::set_uniform_wind`], [`ForceScratch::wind_mut`]).
+    wx: Vec<f64>,
+    wy: Vec<f64>,
     /// Unit vector (ux, uy) of segments 0..N from the lower to the upper node (segment j joins
     /// nodes j and j+1; zero for a zero-length segment).
     ux: Vec<f64>,
@@ -137,6 +141,8 @@ impl ForceScratch {
             y: nodes.clone(),
             vx: nodes.clone(),
             vy: nodes.clone(),
+            wx: nodes.clone(),
+            wy: nodes.clone(),
             ux: segs.clone(),
             uy: segs.clone(),
             length: segs.clone(),
@@ -171,6 +177,23 @@ impl ForceScratch {
             *vx = v[0];
             *vy = v[1];
         }
+    }
+
+    /// The same wind `wind` (horizontal, vertical) at every node (m/s).
+    pub fn set_uniform_wind(&mut self, wind: [f64; 2]) {
+        self.wx.iter_mut().for_each(|v| *v = wind[0]);
+        self.wy.iter_mut().for_each(|v| *v = wind[1]);
+    }
+
+    /// The wind (horizontal, vertical) at nodes 0..=N, to be written (m/s).
+    pub fn wind_mut(&mut self) -> (&mut [f64], &mut [f64]) {
+        let n = self.n;
+        (&mut self.wx[..=n], &mut self.wy[..=n])
+    }
+
+    /// The wind (horizontal, vertical) at node `i` (0..=N) (m/s).
+    pub fn wind(&self, i: usize) -> [f64; 2] {
+        [self.wx[..=self.n][i], self.wy[..=self.n][i]]
     }
 
     /// Chooses the AVX2 build (`true`, if the CPU has AVX2) or the portable one (`false`).
@@ -237,7 +260,8 @@ pub(crate) fn avx2_available() -> bool {
 /// Computes the segment states and the net force on every free node 1..=N from the node positions
 /// and velocities loaded into `s` (see [`ForceScratch::load_state`]).
 ///
-/// `wind` is the total horizontal wind, `uav_force` the lift + drag + weight of the UAV (eqs 14–16,
+/// The wind at every node is the scratch's (set before the call), `uav_force` the lift + drag +
+/// weight of the UAV (eqs 14–16,
 /// from [`crate::loads::uav_loads`]). [`ForceScratch::node_force`] then gives the force on
 /// node i.
 /// Allocates nothing. The AVX2 build (`s.avx2`) performs the same operations in the same order as
@@ -245,7 +269,6 @@ pub(crate) fn avx2_available() -> bool {
 pub(crate) fn node_forces(
     c: &CableConstants,
     p: &Parameters,
-    wind: f64,
     uav_force: [f64; 2],
     s: &mut ForceScratch,
 ) {
@@ -253,10 +276,10 @@ pub(crate) fn node_forces(
     if s.avx2 {
         // SAFETY: `s.avx2` (private) is only true when `avx2_available` is, i.e. the CPU has AVX2,
         // the one requirement of `node_forces_avx2`.
-        unsafe { node_forces_avx2(c, p, wind, uav_force, s) };
+        unsafe { node_forces_avx2(c, p, uav_force, s) };
         return;
     }
-    node_forces_impl(c, p, wind, uav_force, s)
+    node_forces_impl(c, p, uav_force, s)
 }
 
 /// The state derivative of the cable for the state vector `state` (the model's layout, see
@@ -266,7 +289,6 @@ pub(crate) fn node_forces(
 pub(crate) fn state_derivative(
     c: &CableConstants,
     p: &Parameters,
-    wind: f64,
     uav_force: [f64; 2],
     state: &[f64],
     dx: &mut [f64],
@@ -276,10 +298,10 @@ pub(crate) fn state_derivative(
     if s.avx2 {
         // SAFETY: `s.avx2` (private) is only true when `avx2_available` is, i.e. the CPU has AVX2,
         // the one requirement of `state_derivative_avx2`.
-        unsafe { state_derivative_avx2(c, p, wind, uav_force, state, dx, s) };
+        unsafe { state_derivative_avx2(c, p, uav_force, state, dx, s) };
         return;
     }
-    state_derivative_impl(c, p, wind, uav_force, state, dx, s)
+    state_derivative_impl(c, p, uav_force, state, dx, s)
 }
 
 /// [`state_derivative_impl`] compiled for AVX2.
@@ -291,20 +313,18 @@ pub(crate) fn state_derivative(
 unsafe fn state_derivative_avx2(
     c: &CableConstants,
     p: &Parameters,
-    wind: f64,
     uav_force: [f64; 2],
     state: &[f64],
     dx: &mut [f64],
     s: &mut ForceScratch,
 ) {
-    state_derivative_impl(c, p, wind, uav_force, state, dx, s)
+    state_derivative_impl(c, p, uav_force, state, dx, s)
 }
 
 #[inline(always)]
 fn state_derivative_impl(
     c: &CableConstants,
     p: &Parameters,
-    wind: f64,
     uav_force: [f64; 2],
     state: &[f64],
     dx: &mut [f64],
@@ -312,7 +332,7 @@ fn state_derivative_impl(
 ) {
     let n = c.segments;
     s.load_state(state);
-    node_forces_impl(c, p, wind, uav_force, s);
+    node_forces_impl(c, p, uav_force, s);
     let (rates, accelerations) = dx[..4 * n].split_at_mut(2 * n);
     rates.copy_from_slice(&state[2 * n..4 * n]);
     let (inner, top) = (1.0 / c.node_mass, 1.0 / c.top_mass);
@@ -334,11 +354,10 @@ fn state_derivative_impl(
 unsafe fn node_forces_avx2(
     c: &CableConstants,
     p: &Parameters,
-    wind: f64,
     uav_force: [f64; 2],
     s: &mut ForceScratch,
 ) {
-    node_forces_impl(c, p, wind, uav_force, s)
+    node_forces_impl(c, p, uav_force, s)
 }
 
 /// The force assembly. Every segment's vector, length (one square root), unit vector and axial
@@ -349,13 +368,7 @@ unsafe fn node_forces_avx2(
 /// is computed and discarded; the top node's force is overwritten last), and the conditions (zero
 /// length, slack, ground) are selects, not branches, so both loops vectorise without remainder.
 #[inline(always)]
-fn node_forces_impl(
-    c: &CableConstants,
-    p: &Parameters,
-    wind: f64,
-    uav_force: [f64; 2],
-    s: &mut ForceScratch,
-) {
+fn node_forces_impl(c: &CableConstants, p: &Parameters, uav_force: [f64; 2], s: &mut ForceScratch) {
     let n = c.segments;
     debug_assert_eq!(n, s.n);
     let (m_seg, m_node) = padded_counts(n);
@@ -365,6 +378,8 @@ fn node_forces_impl(
         y: &s.y[..m_seg.max(m_node + 1) + 1],
         vx: &s.vx[..m_seg.max(m_node + 1) + 1],
         vy: &s.vy[..m_seg.max(m_node + 1) + 1],
+        wx: &s.wx[..m_seg.max(m_node + 1) + 1],
+        wy: &s.wy[..m_seg.max(m_node + 1) + 1],
     };
     segment_loop(
         c,
@@ -378,7 +393,6 @@ fn node_forces_impl(
     node_loop(
         c,
         p,
-        wind,
         &nodes,
         segments,
         &mut s.fx[..=m_node],
@@ -397,7 +411,8 @@ fn node_forces_impl(
     let (ex, ey, t) = (ux[n - 1], uy[n - 1], force[n - 1]);
     let mut f = [uav_force[0] - t * ex, uav_force[1] - t * ey];
     f[1] -= c.weight_per_length * half;
-    let drag = cable_drag_per_length(p, [ex, ey], [wind - vx[n], -vy[n]]);
+    let (wx, wy) = (&s.wx[..=n], &s.wy[..=n]);
+    let drag = cable_drag_per_length(p, [ex, ey], [wx[n] - vx[n], -(vy[n] - wy[n])]);
     f[0] += drag[0] * half;
     f[1] += drag[1] * half;
     if ground && y[n] < 0.0 {
@@ -413,6 +428,8 @@ struct Nodes<'a> {
     y: &'a [f64],
     vx: &'a [f64],
     vy: &'a [f64],
+    wx: &'a [f64],
+    wy: &'a [f64],
 }
 
 /// Segments 0..S (S = `ux.len()`): unit vector, length and axial force. The outputs are separate
@@ -460,7 +477,6 @@ fn segment_loop(
 fn node_loop(
     c: &CableConstants,
     p: &Parameters,
-    wind: f64,
     nodes: &Nodes,
     segments: [&[f64]; 3],
     fx: &mut [f64],
@@ -469,6 +485,7 @@ fn node_loop(
     let m = fx.len() - 1;
     let (x, y) = (&nodes.x[..m + 2], &nodes.y[..m + 2]);
     let (vx, vy) = (&nodes.vx[..m + 2], &nodes.vy[..m + 2]);
+    let (wx, wy) = (&nodes.wx[..m + 2], &nodes.wy[..m + 2]);
     let [ux, uy, force] = segments.map(|a| &a[..=m]);
     let fy = &mut fy[..=m];
     let (stiffness, damping) = c.ground.unwrap_or((0.0, 0.0));
@@ -489,7 +506,8 @@ fn node_loop(
             [0.0, 0.0]
         };
         f[1] -= weight;
-        let drag = cable_drag_per_length(p, tangent, [wind - vx[i], -vy[i]]);
+        // −(v_y − w_y) rather than w_y − v_y: the same bits as −v_y when w_y = 0, whatever v_y
+        let drag = cable_drag_per_length(p, tangent, [wx[i] - vx[i], -(vy[i] - wy[i])]);
         f[0] += drag[0] * l0;
         f[1] += drag[1] * l0;
         let contact = f[1] + (-stiffness * y[i] - damping * vy[i]) * l0;

@@ -32,9 +32,10 @@ pub(crate) mod statics;
 mod tests;
 
 use super::galerkin::RK4_STABILITY_LIMIT;
-use super::loads::{cable_drag_per_length, gust, uav_loads};
+use super::loads::{cable_drag_per_length, gust, uav_loads_in};
 use super::params::{OperatingPoint, ParamError, Parameters};
 use super::system::{Inputs, ModelError, Outputs, StaticSummary, TetherSystem};
+use super::wind::WindField;
 use forces::{node_forces, CableConstants, ForceScratch};
 
 /// Largest segment strain the model accepts before [`TetherSystem::check_state`] reports the state
@@ -63,6 +64,8 @@ struct Cable {
     static_residual: f64,
     /// Scratch: node positions and velocities 0..=N, segment states and node forces.
     scratch: ForceScratch,
+    /// The wind over the height (docs/model.md §14).
+    wind: WindField,
 }
 
 fn normalized(v: [f64; 2]) -> [f64; 2] {
@@ -87,9 +90,21 @@ impl LumpedSystem {
         let constants = CableConstants::new(params);
         let n = constants.segments;
         check_step(params, &constants)?;
-        let rest = uav_loads(params, op.wind_speed, &op.rotor_speeds, [0.0, 0.0]);
-        let shape = statics::solve_statics(&constants, params, op.wind_speed, rest.force)
+        let wind = WindField::new(params, op.wind_speed);
+        let static_wind = statics::StaticWind {
+            mean: op.wind_speed,
+            profile: *wind.profile(),
+            rotor_speeds: op.rotor_speeds,
+        };
+        let shape = statics::solve_statics(&constants, params, &static_wind)
             .map_err(ModelError::NoEquilibrium)?;
+        let uav_height = shape.positions[n][1];
+        let rest = uav_loads_in(
+            params,
+            [static_wind.at(uav_height), 0.0],
+            &op.rotor_speeds,
+            [0.0, 0.0],
+        );
         let mut system = LumpedSystem {
             params: params.clone(),
             statics: StaticSummary::default(),
@@ -99,6 +114,7 @@ impl LumpedSystem {
                 static_residual: shape.residual,
                 scratch: ForceScratch::new(n),
                 constants,
+                wind,
             }),
         };
         let sp = &system.cable.static_positions;
@@ -115,8 +131,9 @@ impl LumpedSystem {
         let inputs = Inputs {
             wind_speed: op.wind_speed,
             rotor_speeds: op.rotor_speeds,
+            ..Default::default()
         };
-        let out = system.evaluate_outputs(op.wind_speed, &x0, &inputs);
+        let out = system.evaluate_outputs(0.0, &x0, &inputs, false);
         let sp = &system.cable.static_positions;
         let (lowest_index, lowest) =
             sp.iter().enumerate().fold(
@@ -179,21 +196,49 @@ impl LumpedSystem {
         self.cable.constants.mass(i)
     }
 
-    /// Evaluates every node force for state `x` in the total wind `wind`; returns the UAV loads.
-    fn evaluate(&mut self, wind: f64, x: &[f64], u: &Inputs) -> super::loads::UavLoads {
+    /// Writes the wind at every node 0..=N of state `x` at time `t` into the scratch
+    /// (docs/model.md §14): the field at each node's height, or with the paper's uniform field the
+    /// one value V̄ + gust(t) everywhere (`with_gust` false: the mean field of the statics).
+    fn load_wind(&mut self, t: f64, x: &[f64], u: &Inputs, with_gust: bool) {
+        let cable = &mut *self.cable;
+        let gust_now = if with_gust {
+            gust(&self.params, t)
+        } else {
+            0.0
+        };
+        if cable.wind.is_uniform() {
+            cable
+                .scratch
+                .set_uniform_wind([u.wind_speed + gust_now, u.vertical_wind_speed]);
+            return;
+        }
+        let (wx, wy) = cable.scratch.wind_mut();
+        for (i, (wx, wy)) in wx.iter_mut().zip(wy.iter_mut()).enumerate() {
+            let height = if i == 0 { 0.0 } else { x[2 * i - 1] };
+            let w = if with_gust {
+                cable.wind.at(&self.params, u, t, height)
+            } else {
+                cable.wind.mean_at(u, height)
+            };
+            (*wx, *wy) = (w[0], w[1]);
+        }
+    }
+
+    /// Evaluates every node force for state `x` in the wind already in the scratch
+    /// ([`Self::load_wind`]); returns the UAV loads.
+    fn evaluate(&mut self, x: &[f64], u: &Inputs) -> super::loads::UavLoads {
         let cable = &mut *self.cable;
         cable.scratch.load_state(x);
         let n = cable.constants.segments;
-        let uav = uav_loads(
+        let uav = uav_loads_in(
             &self.params,
-            wind,
+            cable.scratch.wind(n),
             &u.rotor_speeds,
             cable.scratch.velocity(n),
         );
         node_forces(
             &cable.constants,
             &self.params,
-            wind,
             uav.force,
             &mut cable.scratch,
         );
@@ -202,8 +247,8 @@ impl LumpedSystem {
 
     /// Net force on each node 1..=N at (t, x, u), for tests and diagnostics (allocates).
     pub fn node_forces(&mut self, t: f64, x: &[f64], u: &Inputs) -> Vec<[f64; 2]> {
-        let wind = u.wind_speed + gust(&self.params, t);
-        self.evaluate(wind, x, u);
+        self.load_wind(t, x, u, true);
+        self.evaluate(x, u);
         let scratch = &self.cable.scratch;
         (1..=self.segments())
             .map(|i| scratch.node_force(i))
@@ -213,8 +258,8 @@ impl LumpedSystem {
     /// Axial force of every segment (anchor segment first) at state `x`, zero velocity effects
     /// included (allocates; for tests and diagnostics).
     pub fn segment_forces(&mut self, t: f64, x: &[f64], u: &Inputs) -> Vec<f64> {
-        let wind = u.wind_speed + gust(&self.params, t);
-        self.evaluate(wind, x, u);
+        self.load_wind(t, x, u, true);
+        self.evaluate(x, u);
         self.cable.scratch.axial_forces().to_vec()
     }
 
@@ -260,8 +305,9 @@ impl LumpedSystem {
         total
     }
 
-    fn evaluate_outputs(&mut self, wind: f64, x: &[f64], u: &Inputs) -> Outputs {
-        let uav = self.evaluate(wind, x, u);
+    fn evaluate_outputs(&mut self, t: f64, x: &[f64], u: &Inputs, with_gust: bool) -> Outputs {
+        self.load_wind(t, x, u, with_gust);
+        let uav = self.evaluate(x, u);
         let n = self.cable.constants.segments;
         let scratch = &self.cable.scratch;
         let uav_position = scratch.position(n);
@@ -287,7 +333,8 @@ impl LumpedSystem {
         let l0 = self.cable.constants.segment_length;
         let slack = scratch.lengths().iter().any(|&len| len <= l0);
         let top = [m * a_top[0] - uav.force[0], m * a_top[1] - uav.force[1]];
-        let bottom = self.anchor_force(wind);
+        let bottom = self.anchor_force();
+        let uav_wind = scratch.wind(n);
         Outputs {
             top_tension: top[0].hypot(top[1]),
             bottom_tension: bottom[0].hypot(bottom[1]),
@@ -299,18 +346,19 @@ impl LumpedSystem {
             uav_vy: uav_velocity[1],
             lift: uav.lift,
             uav_drag: uav.drag,
-            total_wind_speed: wind,
+            total_wind_speed: uav_wind[0],
             cable_on_ground_length: self.ground_length(),
             cable_lowest_height: lowest,
             cable_slack: slack,
             min_axial_force: min_force,
+            uav_vertical_wind: uav_wind[1],
         }
     }
 
     /// Force of the cable on the anchor after [`Self::evaluate`]: the anchor segment's force plus
     /// the weight and drag of the half segment the anchor node owns (MoorDyn's anchor force); when
     /// that half segment rests on the ground (node 1 grounded) the ground carries its weight.
-    fn anchor_force(&self, wind: f64) -> [f64; 2] {
+    fn anchor_force(&self) -> [f64; 2] {
         let scratch = &self.cable.scratch;
         let (force, direction) = (scratch.axial_forces()[0], scratch.direction(0));
         let half = 0.5 * self.cable.constants.segment_length;
@@ -319,7 +367,7 @@ impl LumpedSystem {
         if !grounded {
             f[1] -= self.cable.constants.weight_per_length * half;
         }
-        let drag = cable_drag_per_length(&self.params, direction, [wind, 0.0]);
+        let drag = cable_drag_per_length(&self.params, direction, scratch.wind(0));
         f[0] += drag[0] * half;
         f[1] += drag[1] * half;
         f
@@ -359,18 +407,18 @@ impl TetherSystem for LumpedSystem {
     }
 
     fn derivative(&mut self, t: f64, x: &[f64], u: &Inputs, dx: &mut [f64]) {
-        let wind = u.wind_speed + gust(&self.params, t);
+        self.load_wind(t, x, u, true);
         let n = self.cable.constants.segments;
         let top_velocity = [x[4 * n - 2], x[4 * n - 1]];
-        let uav = uav_loads(&self.params, wind, &u.rotor_speeds, top_velocity);
         let cable = &mut *self.cable;
+        let top_wind = cable.scratch.wind(n);
+        let uav = uav_loads_in(&self.params, top_wind, &u.rotor_speeds, top_velocity);
         let (c, s) = (&cable.constants, &mut cable.scratch);
-        forces::state_derivative(c, &self.params, wind, uav.force, x, dx, s);
+        forces::state_derivative(c, &self.params, uav.force, x, dx, s);
     }
 
     fn outputs(&mut self, t: f64, x: &[f64], u: &Inputs) -> Outputs {
-        let wind = u.wind_speed + gust(&self.params, t);
-        self.evaluate_outputs(wind, x, u)
+        self.evaluate_outputs(t, x, u, true)
     }
 
     fn statics(&self) -> &StaticSummary {

@@ -16,7 +16,50 @@
 //! the UAV height by about k_g L0²/T, so it is hopelessly ill-conditioned with a stiff ground.
 
 use super::forces::{node_forces, CableConstants, ForceScratch};
+use crate::loads::uav_loads;
 use crate::params::Parameters;
+use crate::wind::ShearProfile;
+
+/// The mean wind of the static state (no gust, no turbulence, no vertical wind): the reference
+/// mean wind V̄_ref over the shear profile, and the rotor speeds whose lift depends on the wind at
+/// the UAV's height (docs/model.md §14.2).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct StaticWind {
+    /// V̄_ref (m/s).
+    pub mean: f64,
+    /// The profile f(z).
+    pub profile: ShearProfile,
+    /// Ω_1..Ω_4 (rad/s).
+    pub rotor_speeds: [f64; 4],
+}
+
+impl StaticWind {
+    /// The mean wind at height `z` (m/s).
+    pub fn at(&self, z: f64) -> f64 {
+        match self.profile {
+            ShearProfile::Uniform => self.mean,
+            profile => profile.factor(z) * self.mean,
+        }
+    }
+
+    /// The height at which the profile is 1: the reference height, or any height when uniform.
+    fn at_reference(&self) -> f64 {
+        match self.profile {
+            ShearProfile::Uniform => 0.0,
+            ShearProfile::Power {
+                reference_height, ..
+            }
+            | ShearProfile::Log {
+                reference_height, ..
+            } => reference_height,
+        }
+    }
+
+    /// The UAV's net load at rest at height `z`.
+    fn uav_force(&self, p: &Parameters, z: f64) -> [f64; 2] {
+        uav_loads(p, self.at(z), &self.rotor_speeds, [0.0, 0.0]).force
+    }
+}
 
 type Mat2 = [[f64; 2]; 2];
 
@@ -33,25 +76,20 @@ pub(crate) struct StaticShape {
 struct Residual<'a> {
     constants: &'a CableConstants,
     params: &'a Parameters,
-    wind: f64,
-    uav_force: [f64; 2],
+    wind: &'a StaticWind,
     scratch: ForceScratch,
 }
 
 impl<'a> Residual<'a> {
-    fn new(
-        constants: &'a CableConstants,
-        params: &'a Parameters,
-        wind: f64,
-        uav_force: [f64; 2],
-    ) -> Self {
+    fn new(constants: &'a CableConstants, params: &'a Parameters, wind: &'a StaticWind) -> Self {
         let n = constants.segments;
+        let mut scratch = ForceScratch::new(n);
+        scratch.set_uniform_wind([wind.mean, 0.0]);
         Residual {
             constants,
             params,
             wind,
-            uav_force,
-            scratch: ForceScratch::new(n),
+            scratch,
         }
     }
 
@@ -60,13 +98,18 @@ impl<'a> Residual<'a> {
         for (i, &r) in z.iter().enumerate() {
             self.scratch.set_node(i + 1, r, [0.0, 0.0]);
         }
-        node_forces(
-            self.constants,
-            self.params,
-            self.wind,
-            self.uav_force,
-            &mut self.scratch,
-        );
+        // With shear every node sees the wind at its own height, the UAV included: its lift and
+        // drag depend on its height, which the Newton iteration solves for with the rest.
+        let uav_height = z.last().map_or(0.0, |r| r[1]);
+        if self.wind.profile != ShearProfile::Uniform {
+            let (wx, _) = self.scratch.wind_mut();
+            wx[0] = self.wind.at(0.0);
+            for (w, r) in wx[1..].iter_mut().zip(z) {
+                *w = self.wind.at(r[1]);
+            }
+        }
+        let uav_force = self.wind.uav_force(self.params, uav_height);
+        node_forces(self.constants, self.params, uav_force, &mut self.scratch);
         for (i, f) in out.iter_mut().enumerate() {
             *f = self.scratch.node_force(i + 1);
         }
@@ -402,13 +445,15 @@ fn newton(
     None
 }
 
-/// Solves the static equilibrium at the mean wind `wind` with the UAV's net load `uav_force`.
+/// Solves the static equilibrium in the mean wind `static_wind`.
 pub(crate) fn solve_statics(
     c: &CableConstants,
     p: &Parameters,
-    wind: f64,
-    uav_force: [f64; 2],
+    static_wind: &StaticWind,
 ) -> Result<StaticShape, String> {
+    // the guesses take the wind at the reference height (the Newton iteration then sees the profile)
+    let wind = static_wind.mean;
+    let uav_force = static_wind.uav_force(p, static_wind.at_reference());
     let scale = uav_force[0]
         .hypot(uav_force[1])
         .max(c.weight_per_length * c.segment_length * c.segments as f64)
@@ -432,9 +477,9 @@ pub(crate) fn solve_statics(
     //    this is also the solution of the tension-only cable; otherwise it is a good start.
     let mut smooth_constants = c.clone();
     smooth_constants.bilateral = true;
-    let mut smooth = Residual::new(&smooth_constants, p, wind, uav_force);
+    let mut smooth = Residual::new(&smooth_constants, p, static_wind);
     let smooth_solution = newton(&mut smooth, guess.clone(), tolerance, stiffness_scale);
-    let mut direct = Residual::new(c, p, wind, uav_force);
+    let mut direct = Residual::new(c, p, static_wind);
     if let Some((z, _)) = &smooth_solution {
         if let Some((z, res)) = newton(&mut direct, z.clone(), tolerance, stiffness_scale) {
             return Ok(finish(z, res));
@@ -451,7 +496,7 @@ pub(crate) fn solve_statics(
         let mut scaled = p.clone();
         scaled.cable_normal_drag_coefficient *= k as f64 / steps as f64;
         scaled.cable_tangential_drag_coefficient *= k as f64 / steps as f64;
-        let mut res = Residual::new(c, &scaled, wind, uav_force);
+        let mut res = Residual::new(c, &scaled, static_wind);
         match newton(&mut res, z.clone(), tolerance, stiffness_scale) {
             Some((zk, r)) => {
                 z = zk;

@@ -6,6 +6,7 @@ fn inputs(op: &OperatingPoint) -> InputSignal {
     InputSignal::constant(Inputs {
         wind_speed: op.wind_speed,
         rotor_speeds: op.rotor_speeds,
+        ..Default::default()
     })
 }
 
@@ -234,6 +235,7 @@ fn energy_is_conserved_without_dissipation() {
     let run = Inputs {
         wind_speed: 7.0,
         rotor_speeds: op.rotor_speeds,
+        ..Default::default()
     };
     let lift = loads::total_lift(&p, 7.0, &op.rotor_speeds);
     let lift_force = [lift * p.pitch_angle.sin(), lift * p.pitch_angle.cos()];
@@ -546,7 +548,8 @@ fn kernel_matches_reference_assembly_bit_for_bit() {
                         for i in 1..=n {
                             s.set_node(i, pos[i], vel[i]);
                         }
-                        node_forces(&c, &p, wind, uav_force, &mut s);
+                        s.set_uniform_wind([wind, 0.0]);
+                        node_forces(&c, &p, uav_force, &mut s);
                         for i in 0..=n {
                             let f = want.forces[i];
                             assert_eq!(

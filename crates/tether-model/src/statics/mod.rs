@@ -20,6 +20,7 @@ pub mod ode;
 use super::loads::uav_loads;
 use super::params::{OperatingPoint, Parameters};
 use super::system::{ModelError, StaticSummary};
+use super::wind::ShearProfile;
 use ode::{integrate, OdeError, Tolerance, Y};
 
 /// Relative tolerance of the static integration.
@@ -34,10 +35,16 @@ struct Rhs {
     normal_drag: f64,
     /// ½ ρ_f C_dt d (N·s²/m³).
     tangential_drag_coefficient: f64,
-    /// V̄ (m/s).
+    /// V̄ (m/s): the wind at every height, or with shear at the reference height.
     wind: f64,
     /// Tension below which the cable is declared slack (N).
     tension_floor: f64,
+    /// The shear profile (docs/model.md §14.2).
+    profile: ShearProfile,
+    /// Height of the raw origin (the UAV) above the anchor, for the profile (m).
+    uav_height: f64,
+    /// ½ ρ_f C_dn d (N·s²/m³), for the wind at each height.
+    normal_drag_coefficient: f64,
 }
 
 impl Rhs {
@@ -56,16 +63,29 @@ impl Rhs {
                 * p.cable_diameter,
             wind,
             tension_floor: 1e-9 * tension_scale,
+            profile: ShearProfile::Uniform,
+            uav_height: 0.0,
+            normal_drag_coefficient: 0.5
+                * p.air_density
+                * p.cable_normal_drag_coefficient
+                * p.cable_diameter,
         }
     }
 
-    /// (dP/ds, K) at tension `p` and angle `theta`.
-    fn slopes(&self, p: f64, theta: f64) -> (f64, f64) {
+    /// (dP/ds, K) at tension `p`, angle `theta` and raw height `raw_y` (below the UAV).
+    fn slopes(&self, p: f64, theta: f64, raw_y: f64) -> (f64, f64) {
         let (s, c) = theta.sin_cos();
-        let vt = self.wind * c;
+        let (wind, normal_drag) = match self.profile {
+            ShearProfile::Uniform => (self.wind, self.normal_drag),
+            profile => {
+                let v = profile.factor(self.uav_height + raw_y) * self.wind;
+                (v, self.normal_drag_coefficient * v * v.abs())
+            }
+        };
+        let vt = wind * c;
         let ft = self.tangential_drag_coefficient * vt * vt.abs();
         let dp = self.rho_g * s - ft;
-        let k = (self.rho_g * c + self.normal_drag * s * s.abs()) / p;
+        let k = (self.rho_g * c + normal_drag * s * s.abs()) / p;
         (dp, k)
     }
 
@@ -76,7 +96,7 @@ impl Rhs {
                 "the cable tension vanishes (P = {p:.3e} N): the UAV cannot hold the cable up"
             ));
         }
-        let (dp, k) = self.slopes(p, theta);
+        let (dp, k) = self.slopes(p, theta, y[3]);
         let (s, c) = theta.sin_cos();
         Ok([dp, k, c, s])
     }
@@ -164,7 +184,12 @@ struct Top {
 }
 
 fn top_state(p: &Parameters, op: &OperatingPoint) -> Result<Top, ModelError> {
-    let loads = uav_loads(p, op.wind_speed, &op.rotor_speeds, [0.0, 0.0]);
+    top_state_in(p, op, op.wind_speed)
+}
+
+/// [`top_state`] in the wind `wind` at the UAV.
+fn top_state_in(p: &Parameters, op: &OperatingPoint, wind: f64) -> Result<Top, ModelError> {
+    let loads = uav_loads(p, wind, &op.rotor_speeds, [0.0, 0.0]);
     let [fx, fy] = loads.force;
     let tension = fx.hypot(fy);
     if tension.is_nan() || tension <= 0.0 || !tension.is_finite() {
@@ -198,10 +223,48 @@ impl StaticSolution {
     /// Errors with [`ModelError::NoEquilibrium`] when the cable tension vanishes somewhere (the UAV
     /// cannot hold the cable) or the loads balance exactly at the UAV. An unphysical state (cable or
     /// UAV below the anchor) is *not* an error here: it is flagged in the summary.
+    ///
+    /// With a shear profile (docs/model.md §14.2) the wind along the cable and at the UAV depends
+    /// on the UAV's height, which the integration yields: the solution is iterated on that height
+    /// (starting from the uniform wind's) until it changes by less than 1e-12 l.
     pub fn solve(p: &Parameters, op: &OperatingPoint) -> Result<Self, ModelError> {
-        let top = top_state(p, op)?;
+        let uniform = Self::solve_at(p, op, ShearProfile::Uniform, 0.0)?;
+        let profile = ShearProfile::of(p);
+        if profile == ShearProfile::Uniform {
+            return Ok(uniform);
+        }
         let l = p.cable_length;
-        let rhs = Rhs::new(p, op.wind_speed, top.tension + p.cable_weight());
+        let mut height = uniform.summary.uav_y;
+        for _ in 0..200 {
+            let sol = Self::solve_at(p, op, profile, height)?;
+            let next = sol.summary.uav_y;
+            if (next - height).abs() <= 1e-12 * l {
+                return Ok(sol);
+            }
+            height = next;
+        }
+        Err(ModelError::NoEquilibrium(format!(
+            "the sheared static state did not settle on a UAV height (last {height:.6} m);              reduce wind_shear_exponent or use tether_model = lumped"
+        )))
+    }
+
+    /// The static equilibrium with the profile `profile` and the UAV at `uav_height` above the
+    /// anchor (for the profile only).
+    fn solve_at(
+        p: &Parameters,
+        op: &OperatingPoint,
+        profile: ShearProfile,
+        uav_height: f64,
+    ) -> Result<Self, ModelError> {
+        let wind_at_uav = match profile {
+            ShearProfile::Uniform => op.wind_speed,
+            profile => profile.factor(uav_height) * op.wind_speed,
+        };
+        let top = top_state_in(p, op, wind_at_uav)?;
+        let l = p.cable_length;
+        let mut rhs = Rhs::new(p, op.wind_speed, top.tension + p.cable_weight());
+        rhs.profile = profile;
+        rhs.uav_height = uav_height;
         let tol = tolerance(p, top.tension);
         let mut node_s = vec![l];
         let y_top: Y = [top.tension, top.angle, 0.0, 0.0];
@@ -293,7 +356,7 @@ impl StaticSolution {
     }
 
     fn point(&self, s: f64, y: &Y) -> StaticPoint {
-        let (dp, k) = self.rhs.slopes(y[0], y[1]);
+        let (dp, k) = self.rhs.slopes(y[0], y[1], y[3]);
         StaticPoint {
             s,
             tension: y[0],

@@ -1,0 +1,147 @@
+//! The atmospheric wind field every cable element and the UAV fly in (docs/model.md §14): the mean
+//! wind at the reference height scaled by a shear profile of the height, the paper's gust (uniform
+//! in height, eq 26), seeded Dryden turbulence, and the vertical wind input.
+//!
+//! The field is a function of (t, height) only, evaluated wherever a model needs it: at every
+//! node (lumped), at every quadrature point of the reference shape (Galerkin), at the UAV.
+
+pub mod rng;
+pub mod turbulence;
+
+use crate::loads::gust;
+use crate::params::{Parameters, WindProfile};
+use crate::system::Inputs;
+pub use turbulence::{Turbulence, TurbulenceSpec};
+
+/// The mean-wind shear profile f(z): the mean horizontal wind at height z is f(z) · V̄_ref
+/// (docs/model.md §14.1).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ShearProfile {
+    /// f = 1 at every height: the paper's uniform wind (power law with exponent 0).
+    Uniform,
+    /// f = (max(z, 0) / z_ref)^α.
+    Power {
+        /// α.
+        exponent: f64,
+        /// z_ref (m).
+        reference_height: f64,
+    },
+    /// f = ln(max(z, z0) / z0) / ln(z_ref / z0): zero at and below the roughness length z0.
+    Log {
+        /// z0 (m).
+        roughness_length: f64,
+        /// z_ref (m).
+        reference_height: f64,
+    },
+}
+
+impl ShearProfile {
+    /// The profile the parameters select.
+    pub fn of(p: &Parameters) -> Self {
+        match p.wind_profile {
+            WindProfile::Power if p.wind_shear_exponent == 0.0 => ShearProfile::Uniform,
+            WindProfile::Power => ShearProfile::Power {
+                exponent: p.wind_shear_exponent,
+                reference_height: p.wind_reference_height,
+            },
+            WindProfile::Log => ShearProfile::Log {
+                roughness_length: p.wind_roughness_length,
+                reference_height: p.wind_reference_height,
+            },
+        }
+    }
+
+    /// f(z) for the height `z` above the anchor (m).
+    #[inline]
+    pub fn factor(&self, z: f64) -> f64 {
+        match *self {
+            ShearProfile::Uniform => 1.0,
+            ShearProfile::Power {
+                exponent,
+                reference_height,
+            } => libm::pow(z.max(0.0) / reference_height, exponent),
+            ShearProfile::Log {
+                roughness_length,
+                reference_height,
+            } => {
+                libm::log(z.max(roughness_length) / roughness_length)
+                    / libm::log(reference_height / roughness_length)
+            }
+        }
+    }
+}
+
+/// The wind field of one model instance: the profile, and the turbulence generator when the
+/// turbulence is on.
+#[derive(Debug, Clone, PartialEq)]
+pub struct WindField {
+    profile: ShearProfile,
+    /// Boxed: a model without turbulence carries one pointer.
+    turbulence: Option<Box<Turbulence>>,
+}
+
+impl WindField {
+    /// The field of `p` at the mean wind `mean_wind` at the reference height (the initial
+    /// `wind_speed`, which sets σ_u = I · |V̄| and the convection speed of the turbulence).
+    pub fn new(p: &Parameters, mean_wind: f64) -> Self {
+        let sigma_u = p.turbulence_intensity * mean_wind.abs();
+        let turbulence = (sigma_u > 0.0).then(|| {
+            Box::new(Turbulence::new(&TurbulenceSpec {
+                seed: p.turbulence_seed,
+                sigma_u,
+                sigma_w: p.turbulence_vertical_ratio * sigma_u,
+                length_scale: p.turbulence_length_scale,
+                convection_speed: mean_wind.abs(),
+                sample_period: p.turbulence_sample_period,
+                top_height: p.cable_length,
+            }))
+        });
+        WindField {
+            profile: ShearProfile::of(p),
+            turbulence,
+        }
+    }
+
+    /// The shear profile.
+    pub fn profile(&self) -> &ShearProfile {
+        &self.profile
+    }
+
+    /// The turbulence generator, if the turbulence is on.
+    pub fn turbulence_mut(&mut self) -> Option<&mut Turbulence> {
+        self.turbulence.as_deref_mut()
+    }
+
+    /// Whether the field is the paper's: the same at every height, no turbulence.
+    pub fn is_uniform(&self) -> bool {
+        self.profile == ShearProfile::Uniform && self.turbulence.is_none()
+    }
+
+    /// The mean wind at height `z` (no gust, no turbulence): f(z) V̄_ref, with the vertical input
+    /// (m/s).
+    #[inline]
+    pub fn mean_at(&self, u: &Inputs, z: f64) -> [f64; 2] {
+        let horizontal = match self.profile {
+            ShearProfile::Uniform => u.wind_speed,
+            profile => profile.factor(z) * u.wind_speed,
+        };
+        [horizontal, u.vertical_wind_speed]
+    }
+
+    /// The wind (horizontal, vertical) at time `t` and height `z` above the anchor (m/s):
+    /// f(z) V̄_ref + gust(t) + u'(t, z), and w_in + w'(t, z) (docs/model.md §14.4).
+    #[inline]
+    pub fn at(&mut self, p: &Parameters, u: &Inputs, t: f64, z: f64) -> [f64; 2] {
+        let [mean, vertical] = self.mean_at(u, z);
+        let mut w = [mean + gust(p, t), vertical];
+        if let Some(turbulence) = self.turbulence.as_mut() {
+            let [tu, tw] = turbulence.at(t, z);
+            w[0] += tu;
+            w[1] += tw;
+        }
+        w
+    }
+}
+
+#[cfg(test)]
+mod tests;

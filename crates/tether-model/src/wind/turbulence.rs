@@ -1,0 +1,353 @@
+//! Seeded Dryden turbulence on a fixed time grid, correlated between heights (docs/model.md §14.3).
+//!
+//! * **Filters.** The longitudinal component is Dryden's first-order filter
+//!   H_u(s) = σ_u √(2L_u/(πV)) / (1 + (L_u/V) s), the vertical one Dryden's second-order filter
+//!   H_w(s) = σ_w √(L_w/(πV)) (1 + √3 (L_w/V) s) / (1 + (L_w/V) s)² (MIL-HDBK-1797), driven by white
+//!   noise. Both are sampled **exactly** on the grid t_k = k Δ: a filter state x obeys
+//!   x_{k+1} = Φ x_k + G n_k with Φ = e^{AΔ} and G Gᵀ = P − Φ P Φᵀ (P the stationary covariance), so
+//!   the samples have the filter's autocovariance whatever Δ, and the first state is drawn from P
+//!   (no start-up transient).
+//! * **Heights.** K channels at heights z_j = j Δz from the anchor to the cable length; the white
+//!   noise of channel j is ρ_j n_{j−1} + √(1 − ρ_j²) η_j with ρ_j = exp(−Δz/L_u), so every pair of
+//!   channels has the frequency-independent coherence γ = exp(−|z_i − z_j| / L_u).
+//! * **Random access.** The samples are computed in blocks of [`BLOCK`] from checkpoints of the
+//!   filter states kept for every block generated so far; the field at any (t, z) is a pure
+//!   function of the seed, the parameters, t and z, so any integrator stage, any communication step
+//!   and any restored FMU state see the same wind.
+
+use super::rng::standard_normal;
+
+/// Samples per block of the cache (each block is computed from the filter states at its start).
+pub const BLOCK: usize = 512;
+
+/// The most channels: heights closer than L_u/4 add nothing but cost.
+pub const MAX_CHANNELS: usize = 65;
+
+/// Filter states of one channel: x_u (first-order), x_w1, x_w2 (second-order).
+type ChannelState = [f64; 3];
+
+/// The exact discrete Dryden filters of one (σ, L, V, Δ).
+#[derive(Debug, Clone, PartialEq)]
+struct DiscreteDryden {
+    /// x_u ← a_u x_u + b_u n.
+    a_u: f64,
+    b_u: f64,
+    /// x_w ← Φ x_w + G n (G lower triangular).
+    phi_w: [[f64; 2]; 2],
+    g_w: [[f64; 2]; 2],
+    /// Cholesky factor of the stationary covariance P of x_w.
+    p_w: [[f64; 2]; 2],
+    /// w' = σ_w (√3 x_w1 + (1 − √3) x_w2): unit variance for unit σ_w.
+    c_w: [f64; 2],
+}
+
+fn cholesky2(m: [[f64; 2]; 2]) -> [[f64; 2]; 2] {
+    let l11 = libm::sqrt(m[0][0].max(0.0));
+    let l21 = if l11 > 0.0 { m[1][0] / l11 } else { 0.0 };
+    let l22 = libm::sqrt((m[1][1] - l21 * l21).max(0.0));
+    [[l11, 0.0], [l21, l22]]
+}
+
+impl DiscreteDryden {
+    /// `tau_u` = L_u / V, `tau_w` = L_w / V, `dt` = Δ.
+    fn new(tau_u: f64, tau_w: f64, dt: f64) -> Self {
+        // First order, unit variance: x' = −x/τ + √(2/τ) ξ.
+        let a_u = libm::exp(-dt / tau_u);
+        let b_u = libm::sqrt(1.0 - a_u * a_u);
+        // Second order: x1' = (ξ − x1)/τ, x2' = (x1 − x2)/τ with noise intensity τ, whose
+        // stationary covariance is P = [[1/2, 1/4], [1/4, 1/4]] and whose output √3 x1 + (1 − √3) x2
+        // = (1 + √3 τ d/dt) x2 has unit variance and Dryden's vertical spectrum.
+        let r = dt / tau_w;
+        let e = libm::exp(-r);
+        let phi = [[e, 0.0], [r * e, e]];
+        let p = [[0.5, 0.25], [0.25, 0.25]];
+        // Q = P − Φ P Φᵀ
+        let mut php = [[0.0; 2]; 2];
+        for (i, row) in php.iter_mut().enumerate() {
+            for (j, v) in row.iter_mut().enumerate() {
+                let mut s = 0.0;
+                for a in 0..2 {
+                    for b in 0..2 {
+                        s += phi[i][a] * p[a][b] * phi[j][b];
+                    }
+                }
+                *v = s;
+            }
+        }
+        let q = [
+            [p[0][0] - php[0][0], p[0][1] - php[0][1]],
+            [p[1][0] - php[1][0], p[1][1] - php[1][1]],
+        ];
+        let sqrt3 = libm::sqrt(3.0);
+        DiscreteDryden {
+            a_u,
+            b_u,
+            phi_w: phi,
+            g_w: cholesky2(q),
+            p_w: cholesky2(p),
+            c_w: [sqrt3, 1.0 - sqrt3],
+        }
+    }
+}
+
+/// The turbulence generator of one parameter set.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Turbulence {
+    seed: u64,
+    dt: f64,
+    sigma_u: f64,
+    sigma_w: f64,
+    filters: DiscreteDryden,
+    /// Channel heights z_j (m), equally spaced from 0.
+    spacing: f64,
+    channels: usize,
+    /// ρ between neighbouring channels and √(1 − ρ²).
+    rho: f64,
+    rho_complement: f64,
+    /// Filter states of every channel at the start of blocks 0, 1, … generated so far.
+    checkpoints: Vec<Vec<ChannelState>>,
+    /// The two most recently used blocks: (block index, samples (BLOCK + 1) × channels of [u', w']).
+    cache: Vec<(usize, Vec<[f64; 2]>)>,
+}
+
+/// What the turbulence needs to know (docs/model.md §14.3).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TurbulenceSpec {
+    /// Seed of the random numbers.
+    pub seed: u64,
+    /// σ_u (m/s).
+    pub sigma_u: f64,
+    /// σ_w (m/s).
+    pub sigma_w: f64,
+    /// L_u (m); L_w = L_u / 2.
+    pub length_scale: f64,
+    /// The mean wind that convects the turbulence, V (m/s, > 0).
+    pub convection_speed: f64,
+    /// Sample period Δ (s).
+    pub sample_period: f64,
+    /// The highest channel (m): the cable length.
+    pub top_height: f64,
+}
+
+impl Turbulence {
+    /// The generator of `spec`.
+    pub fn new(spec: &TurbulenceSpec) -> Self {
+        let tau_u = spec.length_scale / spec.convection_speed;
+        let channels = ((4.0 * spec.top_height / spec.length_scale).ceil() as usize + 1)
+            .clamp(2, MAX_CHANNELS);
+        let spacing = spec.top_height / (channels - 1) as f64;
+        let rho = libm::exp(-spacing / spec.length_scale);
+        Turbulence {
+            seed: spec.seed,
+            dt: spec.sample_period,
+            sigma_u: spec.sigma_u,
+            sigma_w: spec.sigma_w,
+            filters: DiscreteDryden::new(tau_u, 0.5 * tau_u, spec.sample_period),
+            spacing,
+            channels,
+            rho,
+            rho_complement: libm::sqrt(1.0 - rho * rho),
+            checkpoints: Vec::new(),
+            cache: Vec::with_capacity(2),
+        }
+    }
+
+    /// The channel heights (m).
+    pub fn channel_heights(&self) -> Vec<f64> {
+        (0..self.channels)
+            .map(|j| j as f64 * self.spacing)
+            .collect()
+    }
+
+    /// The correlated white noise of sample `k` for every channel, component `component` (0: the
+    /// first-order filter, 1 and 2: the second-order one), into `out`.
+    fn noise(&self, k: u64, component: u64, out: &mut [f64]) {
+        let mut previous = 0.0;
+        for (j, o) in out.iter_mut().enumerate() {
+            let eta = standard_normal(self.seed, component * MAX_CHANNELS as u64 + j as u64, k);
+            previous = if j == 0 {
+                eta
+            } else {
+                self.rho * previous + self.rho_complement * eta
+            };
+            *o = previous;
+        }
+    }
+
+    fn first_states(&self) -> Vec<ChannelState> {
+        let k = self.channels;
+        let mut n = [vec![0.0; k], vec![0.0; k], vec![0.0; k]];
+        for (c, v) in n.iter_mut().enumerate() {
+            self.noise(0, c as u64, v);
+        }
+        let p = &self.filters.p_w;
+        (0..k)
+            .map(|j| {
+                [
+                    n[0][j],
+                    p[0][0] * n[1][j],
+                    p[1][0] * n[1][j] + p[1][1] * n[2][j],
+                ]
+            })
+            .collect()
+    }
+
+    fn output(&self, x: &ChannelState) -> [f64; 2] {
+        let c = &self.filters.c_w;
+        [
+            self.sigma_u * x[0],
+            self.sigma_w * (c[0] * x[1] + c[1] * x[2]),
+        ]
+    }
+
+    /// Computes block `b` (its samples and the checkpoint of block b + 1), generating the blocks
+    /// before it first if they have never been generated.
+    fn generate(&mut self, b: usize) -> Vec<[f64; 2]> {
+        if self.checkpoints.is_empty() {
+            let first = self.first_states();
+            self.checkpoints.push(first);
+        }
+        while self.checkpoints.len() <= b {
+            let last = self.checkpoints.len() - 1;
+            self.run_block(last);
+        }
+        self.run_block(b)
+    }
+
+    fn run_block(&mut self, b: usize) -> Vec<[f64; 2]> {
+        let k = self.channels;
+        let f = self.filters.clone();
+        let mut state = self.checkpoints[b].clone();
+        let mut samples = Vec::with_capacity((BLOCK + 1) * k);
+        samples.extend(state.iter().map(|x| self.output(x)));
+        let mut n = [vec![0.0; k], vec![0.0; k], vec![0.0; k]];
+        for i in 1..=BLOCK {
+            let index = (b * BLOCK + i) as u64;
+            for (c, v) in n.iter_mut().enumerate() {
+                self.noise(index, c as u64, v);
+            }
+            for (j, x) in state.iter_mut().enumerate() {
+                let (w1, w2) = (x[1], x[2]);
+                x[0] = f.a_u * x[0] + f.b_u * n[0][j];
+                x[1] = f.phi_w[0][0] * w1 + f.g_w[0][0] * n[1][j];
+                x[2] = f.phi_w[1][0] * w1
+                    + f.phi_w[1][1] * w2
+                    + f.g_w[1][0] * n[1][j]
+                    + f.g_w[1][1] * n[2][j];
+            }
+            samples.extend(state.iter().map(|x| self.output(x)));
+        }
+        if self.checkpoints.len() == b + 1 {
+            self.checkpoints.push(state);
+        }
+        samples
+    }
+
+    /// The samples of block `b`, from the cache or computed.
+    fn block(&mut self, b: usize) -> &[[f64; 2]] {
+        let position = match self.cache.iter().position(|(i, _)| *i == b) {
+            Some(p) => p,
+            None => {
+                let samples = self.generate(b);
+                if self.cache.len() == 2 {
+                    self.cache.remove(0);
+                }
+                self.cache.push((b, samples));
+                self.cache.len() - 1
+            }
+        };
+        &self.cache[position].1
+    }
+
+    /// The sample [u', w'] of channel `j` at grid index `k`.
+    pub fn sample(&mut self, k: usize, j: usize) -> [f64; 2] {
+        let channels = self.channels;
+        let (b, i) = (k / BLOCK, k % BLOCK);
+        self.block(b)[i * channels + j]
+    }
+
+    /// The turbulence [u', w'] (m/s) at time `t` and height `z`: linear in time between the grid
+    /// samples; between the two channels around `z` a linear blend whose weights are normalised
+    /// by the blend's standard deviation, so the variance is σ² at every height. Heights below 0
+    /// take channel 0, heights above the cable length the top channel; times before 0 the sample
+    /// at t = 0 (the grid starts at t = 0).
+    ///
+    /// The time is first rounded to 2⁻²⁰ of a sample period, so that two times that differ only in
+    /// their last bits (the same instant reached by a master's different communication steps:
+    /// t0 + k·h summed differently) read the same bits of wind.
+    pub fn at(&mut self, t: f64, z: f64) -> [f64; 2] {
+        const TIME_QUANTUM: f64 = (1u64 << 20) as f64;
+        let s = ((t / self.dt).max(0.0) * TIME_QUANTUM).round() / TIME_QUANTUM;
+        let k = s.floor();
+        let ft = s - k;
+        let k = k as usize;
+        let h = (z / self.spacing).clamp(0.0, (self.channels - 1) as f64);
+        let j = (h.floor() as usize).min(self.channels - 2);
+        let g = h - j as f64;
+        let (wa, wb) = (1.0 - g, g);
+        let norm = 1.0 / libm::sqrt(wa * wa + wb * wb + 2.0 * self.rho * wa * wb);
+        let mut out = [0.0; 2];
+        for (step, weight_t) in [(0usize, 1.0 - ft), (1, ft)] {
+            let a = self.sample(k + step, j);
+            let b = self.sample(k + step, j + 1);
+            for c in 0..2 {
+                out[c] += weight_t * norm * (wa * a[c] + wb * b[c]);
+            }
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn spec() -> TurbulenceSpec {
+        TurbulenceSpec {
+            seed: 11,
+            sigma_u: 1.0,
+            sigma_w: 0.5,
+            length_scale: 50.0,
+            convection_speed: 10.0,
+            sample_period: 0.1,
+            top_height: 200.0,
+        }
+    }
+
+    /// Random access gives the bits of sequential generation: a fresh generator asked for a late
+    /// time first, or after jumping back past its cache, returns the same numbers.
+    #[test]
+    fn random_access_reproduces_sequential_generation() {
+        let mut sequential = Turbulence::new(&spec());
+        let times: Vec<f64> = (0..4000).map(|i| i as f64 * 0.037).collect();
+        let values: Vec<[f64; 2]> = times.iter().map(|&t| sequential.at(t, 73.0)).collect();
+        let mut jumping = Turbulence::new(&spec());
+        for (i, &t) in times.iter().enumerate().rev().step_by(97) {
+            assert_eq!(jumping.at(t, 73.0), values[i], "t = {t}");
+        }
+        // and again after the cache moved far ahead
+        jumping.at(1000.0, 10.0);
+        assert_eq!(jumping.at(times[5], 73.0), values[5]);
+    }
+
+    /// The exact discretisation: the lag-one correlation of the longitudinal samples is e^{−Δ V/L}
+    /// and the variance σ² (one long record, within the sampling error of a correlated series).
+    #[test]
+    fn samples_have_the_filters_variance_and_correlation() {
+        let mut s = spec();
+        s.length_scale = 5.0; // τ = 0.5 s: many correlation times in a short record
+        let mut turb = Turbulence::new(&s);
+        let n = 200_000;
+        let u: Vec<f64> = (0..n).map(|k| turb.sample(k, 3)[0]).collect();
+        let w: Vec<f64> = (0..n).map(|k| turb.sample(k, 3)[1]).collect();
+        let var = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>() / v.len() as f64;
+        assert!((var(&u) - 1.0).abs() < 0.03, "var u {}", var(&u));
+        assert!((var(&w) - 0.25).abs() < 0.0075, "var w {}", var(&w));
+        let lag: f64 = u.windows(2).map(|p| p[0] * p[1]).sum::<f64>() / (n - 1) as f64;
+        let expected = (-0.1f64 * 10.0 / 5.0).exp();
+        assert!(
+            (lag / var(&u) - expected).abs() < 0.01,
+            "{lag} vs {expected}"
+        );
+    }
+}
