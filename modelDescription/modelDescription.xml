@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TetheredUAV" guid="{573619ca-b631-b825-7311-63d0941dae70}" description="Tethered quadrotor UAV in transient wind: lumped-mass or Galerkin tether, 1-cos gust" version="0.1.0" generationTool="tethered-uav-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TetheredUAV" guid="{0789f436-3c6f-d960-a48d-306d01fcd908}" description="Tethered quadrotor UAV in transient wind: lumped-mass or Galerkin tether, 1-cos gust" version="0.1.0" generationTool="tethered-uav-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TetheredUAV" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -61,7 +61,7 @@
   <DefaultExperiment startTime="0.0" stopTime="120.0" stepSize="0.01"/>
   <ModelVariables>
     <!-- index 1 -->
-    <ScalarVariable name="wind_speed" valueReference="1" description="Horizontal wind before the built-in gust is added (V bar)" causality="input" variability="continuous">
+    <ScalarVariable name="wind_speed" valueReference="1" description="Mean horizontal wind at wind_reference_height, before the gust and the turbulence are added (V bar)" causality="input" variability="continuous">
       <Real unit="m/s" min="-200.0" max="200.0" start="5.0"/>
     </ScalarVariable>
     <!-- index 2 -->
@@ -81,266 +81,312 @@
       <Real unit="rad/s" min="0.0" max="100000.0" start="482.0"/>
     </ScalarVariable>
     <!-- index 6 -->
+    <ScalarVariable name="vertical_wind_speed" valueReference="6" description="Vertical wind added to the field at every height (up positive; docs/model.md section 14.4)" causality="input" variability="continuous">
+      <Real unit="m/s" min="-100.0" max="100.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 7 -->
     <ScalarVariable name="top_tension" valueReference="101" description="Cable force on the UAV |T(l)| (force method)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 7 -->
+    <!-- index 8 -->
     <ScalarVariable name="bottom_tension" valueReference="102" description="Cable force on the anchor |T(0)|" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 8 -->
+    <!-- index 9 -->
     <ScalarVariable name="uav_tangential_displacement" valueReference="103" description="UAV displacement along the static top tangent, u1(l)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 9 -->
+    <!-- index 10 -->
     <ScalarVariable name="uav_normal_displacement" valueReference="104" description="UAV displacement along the static top normal, u2(l)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 10 -->
+    <!-- index 11 -->
     <ScalarVariable name="uav_x" valueReference="105" description="UAV horizontal position relative to the anchor (downwind positive)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 11 -->
+    <!-- index 12 -->
     <ScalarVariable name="uav_y" valueReference="106" description="UAV height relative to the anchor" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 12 -->
+    <!-- index 13 -->
     <ScalarVariable name="uav_vx" valueReference="107" description="UAV horizontal velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 13 -->
+    <!-- index 14 -->
     <ScalarVariable name="uav_vy" valueReference="108" description="UAV vertical velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 14 -->
+    <!-- index 15 -->
     <ScalarVariable name="lift" valueReference="109" description="Total rotor lift F_L (eq 16)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 15 -->
+    <!-- index 16 -->
     <ScalarVariable name="uav_drag" valueReference="110" description="Signed UAV drag F_D along the body axis (eq 14)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 16 -->
-    <ScalarVariable name="total_wind_speed" valueReference="111" description="Total horizontal wind V(t) = wind_speed + gust (eq 26)" causality="output" variability="continuous" initial="calculated">
+    <!-- index 17 -->
+    <ScalarVariable name="total_wind_speed" valueReference="111" description="Horizontal wind at the UAV: wind_speed times the shear profile at its height, plus the gust (eq 26) and the turbulence (docs/model.md section 14)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 17 -->
+    <!-- index 18 -->
     <ScalarVariable name="cable_on_ground_length" valueReference="112" description="Length of cable resting on the ground (0 for Galerkin)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 18 -->
+    <!-- index 19 -->
     <ScalarVariable name="cable_lowest_height" valueReference="113" description="Height of the lowest cable point relative to the anchor" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 19 -->
+    <!-- index 20 -->
     <ScalarVariable name="cable_slack" valueReference="114" description="Whether some part of the cable carries no tension" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 20 -->
+    <!-- index 21 -->
     <ScalarVariable name="min_axial_force" valueReference="115" description="Smallest axial force along the cable" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 21 -->
+    <!-- index 22 -->
+    <ScalarVariable name="uav_vertical_wind" valueReference="116" description="Vertical wind at the UAV: vertical_wind_speed plus the vertical turbulence (up positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 23 -->
     <ScalarVariable name="cable_length" valueReference="201" description="Cable length in the static reference configuration [l (Table 1)]" causality="parameter" variability="fixed">
       <Real unit="m" min="0.0" max="100000.0" start="200.0"/>
     </ScalarVariable>
-    <!-- index 22 -->
+    <!-- index 24 -->
     <ScalarVariable name="cable_diameter" valueReference="202" description="Cable diameter [d (Table 1)]" causality="parameter" variability="fixed">
       <Real unit="m" min="0.0" max="1.0" start="0.0034"/>
     </ScalarVariable>
-    <!-- index 23 -->
+    <!-- index 25 -->
     <ScalarVariable name="cable_linear_density" valueReference="203" description="Cable mass per unit length [rho (Table 1)]" causality="parameter" variability="fixed">
       <Real unit="kg/m" min="0.0" max="1000.0" start="0.0125"/>
     </ScalarVariable>
-    <!-- index 24 -->
+    <!-- index 26 -->
     <ScalarVariable name="cable_elastic_modulus" valueReference="204" description="Cable elastic modulus; EA = E*pi*d^2/4 [E (Table 1)]" causality="parameter" variability="fixed">
       <Real unit="Pa" min="0.0" max="10000000000000.0" start="1867000000.0"/>
     </ScalarVariable>
-    <!-- index 25 -->
+    <!-- index 27 -->
     <ScalarVariable name="cable_normal_drag_coefficient" valueReference="205" description="Cable normal drag coefficient [C_dn (eq 7)]" causality="parameter" variability="fixed">
       <Real min="0.0" max="10.0" start="1.2"/>
     </ScalarVariable>
-    <!-- index 26 -->
+    <!-- index 28 -->
     <ScalarVariable name="cable_tangential_drag_coefficient" valueReference="206" description="Cable tangential drag coefficient (the paper neglects it) [C_dt (eq 6)]" causality="parameter" variability="fixed">
       <Real min="0.0" max="10.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index 27 -->
+    <!-- index 29 -->
     <ScalarVariable name="air_density" valueReference="207" description="Air density [rho_f (Table 1)]" causality="parameter" variability="fixed">
       <Real unit="kg/m3" min="0.0" max="100.0" start="1.29"/>
     </ScalarVariable>
-    <!-- index 28 -->
+    <!-- index 30 -->
     <ScalarVariable name="uav_mass" valueReference="208" description="UAV mass [m (Table 1)]" causality="parameter" variability="fixed">
       <Real unit="kg" min="0.0" max="100000.0" start="5.8"/>
     </ScalarVariable>
-    <!-- index 29 -->
+    <!-- index 31 -->
     <ScalarVariable name="lift_coefficient" valueReference="209" description="Rotor lift coefficient: hover thrust of one rotor is k_1*Omega^2 [k_1 (eq 16)]" causality="parameter" variability="fixed">
       <Real unit="N.s2" min="0.0" max="1.0" start="6.134e-5"/>
     </ScalarVariable>
-    <!-- index 30 -->
+    <!-- index 32 -->
     <ScalarVariable name="propeller_area" valueReference="210" description="Projected area of one propeller [A (eq 16)]" causality="parameter" variability="fixed">
       <Real unit="m2" min="0.0" max="100.0" start="0.129"/>
     </ScalarVariable>
-    <!-- index 31 -->
+    <!-- index 33 -->
     <ScalarVariable name="uav_drag_area" valueReference="211" description="UAV drag area C_D*S [C_D (eq 14)]" causality="parameter" variability="fixed">
       <Real unit="m2" min="0.0" max="100.0" start="0.064"/>
     </ScalarVariable>
-    <!-- index 32 -->
+    <!-- index 34 -->
     <ScalarVariable name="pitch_angle" valueReference="212" description="UAV pitch angle; lift along (sin phi, cos phi) [phi (Table 1)]" causality="parameter" variability="fixed">
       <Real unit="rad" min="-1.4" max="1.4" start="0.08726646259971647"/>
     </ScalarVariable>
-    <!-- index 33 -->
+    <!-- index 35 -->
     <ScalarVariable name="gravity" valueReference="213" description="Gravitational acceleration [g]" causality="parameter" variability="fixed">
       <Real unit="m/s2" min="0.0" max="100.0" start="9.81"/>
     </ScalarVariable>
-    <!-- index 34 -->
+    <!-- index 36 -->
     <ScalarVariable name="gust_amplitude" valueReference="214" description="Gust amplitude of the 1-cos pulse [V_A (eq 26)]" causality="parameter" variability="tunable">
       <Real unit="m/s" min="-100.0" max="100.0" start="6.0"/>
     </ScalarVariable>
-    <!-- index 35 -->
+    <!-- index 37 -->
     <ScalarVariable name="gust_period" valueReference="215" description="Gust period (pulse duration) [T (eq 26)]" causality="parameter" variability="tunable">
       <Real unit="s" min="0.0" max="1000000.0" start="6.0"/>
     </ScalarVariable>
-    <!-- index 36 -->
+    <!-- index 38 -->
     <ScalarVariable name="gust_start" valueReference="216" description="Time at which the gust pulse starts" causality="parameter" variability="tunable">
       <Real unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index 37 -->
+    <!-- index 39 -->
     <ScalarVariable name="gust_mode" valueReference="217" description="Single pulse or periodic gust. 1 = single: one 1-cos pulse; 2 = periodic: the pulse repeated with period T" causality="parameter" variability="tunable">
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
-    <!-- index 38 -->
+    <!-- index 40 -->
     <ScalarVariable name="tether_model" valueReference="218" description="Tether model. 1 = lumped: lumped-mass segments with ground contact; 2 = galerkin: the paper&apos;s Galerkin model (no ground, no slack)" causality="parameter" variability="fixed">
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
-    <!-- index 39 -->
+    <!-- index 41 -->
     <ScalarVariable name="cable_drag_law" valueReference="219" description="Cable normal-drag law of the Galerkin model. 1 = paper: eq (7) as printed: deformed angle, force along e2; 2 = reference: eq (7) with the reference angle theta0; 3 = exact: Morison drag normal to the deformed cable" causality="parameter" variability="fixed">
       <Integer min="1" max="3" start="1"/>
     </ScalarVariable>
-    <!-- index 40 -->
+    <!-- index 42 -->
     <ScalarVariable name="uav_drag_projection" valueReference="220" description="Projection of the UAV drag velocity. 1 = consistent: body axis of eqs (12)-(13); 2 = paper: eq (15) as printed" causality="parameter" variability="fixed">
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
-    <!-- index 41 -->
+    <!-- index 43 -->
     <ScalarVariable name="galerkin_modes" valueReference="221" description="Galerkin modes per direction (paper: 2; converged: &gt;= 8)" causality="parameter" variability="fixed">
       <Integer min="1" max="64" start="2"/>
     </ScalarVariable>
-    <!-- index 42 -->
+    <!-- index 44 -->
     <ScalarVariable name="galerkin_quadrature_points" valueReference="222" description="Gauss-Legendre points along the cable for the Galerkin integrals" causality="parameter" variability="fixed">
       <Integer min="8" max="1024" start="96"/>
     </ScalarVariable>
-    <!-- index 43 -->
+    <!-- index 45 -->
     <ScalarVariable name="lumped_segments" valueReference="223" description="Number of lumped-mass cable segments" causality="parameter" variability="fixed">
       <Integer min="2" max="2000" start="20"/>
     </ScalarVariable>
-    <!-- index 44 -->
+    <!-- index 46 -->
     <ScalarVariable name="lumped_axial_damping" valueReference="224" description="Internal axial damping of the lumped cable (force per unit strain rate, MoorDyn&apos;s BA); highest-mode damping ratio c/(L0*sqrt(EA*rho))" causality="parameter" variability="fixed">
       <Real unit="N.s" min="0.0" max="1000000000.0" start="10.0"/>
     </ScalarVariable>
-    <!-- index 45 -->
+    <!-- index 47 -->
     <ScalarVariable name="ground_contact" valueReference="225" description="Whether the ground supports the lumped cable" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- index 46 -->
+    <!-- index 48 -->
     <ScalarVariable name="ground_stiffness" valueReference="226" description="Ground penalty stiffness per unit cable length (the lumped model refuses sqrt(k/rho)*solver_step &gt; 2.8)" causality="parameter" variability="fixed">
       <Real unit="N/m2" min="0.0" max="1000000000.0" start="3000.0"/>
     </ScalarVariable>
-    <!-- index 47 -->
+    <!-- index 49 -->
     <ScalarVariable name="ground_damping" valueReference="227" description="Ground penalty damping per unit cable length (the lumped model refuses c/rho*solver_step &gt; 2.8)" causality="parameter" variability="fixed">
       <Real unit="N.s/m2" min="0.0" max="1000000000.0" start="10.0"/>
     </ScalarVariable>
-    <!-- index 48 -->
+    <!-- index 50 -->
     <ScalarVariable name="solver_step" valueReference="228" description="Fixed internal integration step; both tether models refuse a step beyond the RK4 stability limit of their fastest rate, naming the largest allowed [dt]" causality="parameter" variability="fixed">
       <Real unit="s" min="0.0" max="10.0" start="0.0025"/>
     </ScalarVariable>
-    <!-- index 49 -->
+    <!-- index 51 -->
     <ScalarVariable name="allow_unphysical_statics" valueReference="229" description="Accept a static state with the cable or UAV below the anchor" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index 50 -->
+    <!-- index 52 -->
+    <ScalarVariable name="wind_profile" valueReference="230" description="Law of the mean wind over the height (docs/model.md section 14.1). 1 = power: power law (z/z_ref)^alpha; 2 = log: log law ln(z/z0)/ln(z_ref/z0)" causality="parameter" variability="fixed">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="wind_shear_exponent" valueReference="231" description="Power-law shear exponent: wind at height z is wind_speed*(z/wind_reference_height)^alpha; 0 = uniform [alpha]" causality="parameter" variability="fixed">
+      <Real min="0.0" max="1.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="wind_reference_height" valueReference="232" description="Height above the anchor at which wind_speed is the mean wind [z_ref]" causality="parameter" variability="fixed">
+      <Real unit="m" min="0.0" max="10000.0" start="10.0"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="wind_roughness_length" valueReference="233" description="Roughness length of the log law (must be below wind_reference_height) [z_0]" causality="parameter" variability="fixed">
+      <Real unit="m" min="0.0" max="10.0" start="0.03"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="turbulence_intensity" valueReference="234" description="Turbulence intensity sigma_u/|wind_speed| at the start; 0 = no turbulence [I]" causality="parameter" variability="fixed">
+      <Real min="0.0" max="2.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="turbulence_length_scale" valueReference="235" description="Dryden longitudinal length scale; vertical L_w = L_u/2; also the coherence decay length between heights [L_u]" causality="parameter" variability="fixed">
+      <Real unit="m" min="0.0" max="100000.0" start="150.0"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="turbulence_seed" valueReference="236" description="Seed of the turbulence&apos;s random numbers (the same seed gives the same wind on every platform)" causality="parameter" variability="fixed">
+      <Integer min="0" max="2147483647" start="1"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="turbulence_vertical_ratio" valueReference="237" description="Standard deviation of the vertical turbulence relative to the longitudinal one [sigma_w/sigma_u]" causality="parameter" variability="fixed">
+      <Real min="0.0" max="2.0" start="0.5"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="turbulence_sample_period" valueReference="238" description="Period of the turbulence&apos;s own time grid (independent of the communication step); at most L_u/(20*|wind_speed|) [Delta]" causality="parameter" variability="fixed">
+      <Real unit="s" min="0.0" max="10.0" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 61 -->
     <ScalarVariable name="static_top_tension" valueReference="301" description="Static top tension P(l)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 51 -->
+    <!-- index 62 -->
     <ScalarVariable name="static_top_angle" valueReference="302" description="Static top angle theta0(l) above +x" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 52 -->
+    <!-- index 63 -->
     <ScalarVariable name="static_bottom_tension" valueReference="303" description="Static bottom tension P(0)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 53 -->
+    <!-- index 64 -->
     <ScalarVariable name="static_bottom_angle" valueReference="304" description="Static anchor angle theta0(0) above +x" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 54 -->
+    <!-- index 65 -->
     <ScalarVariable name="static_uav_x" valueReference="305" description="Static UAV position x_l" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 55 -->
+    <!-- index 66 -->
     <ScalarVariable name="static_uav_y" valueReference="306" description="Static UAV height y_l" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 56 -->
+    <!-- index 67 -->
     <ScalarVariable name="static_lowest_height" valueReference="307" description="Static height of the lowest cable point" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 57 -->
+    <!-- index 68 -->
     <ScalarVariable name="static_lowest_s" valueReference="308" description="Arc length of the static lowest cable point" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 58 -->
+    <!-- index 69 -->
     <ScalarVariable name="static_on_ground_length" valueReference="309" description="Static cable length resting on the ground" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 59 -->
+    <!-- index 70 -->
     <ScalarVariable name="static_physical" valueReference="310" description="Whether the static state is physical (cable and UAV not below the anchor)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="6" dependencies="1 2 3 4 5" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="7" dependencies="1 2 3 4 5" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="8" dependencies=""/>
+      <Unknown index="7" dependencies="1 2 3 4 5 6" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="8" dependencies="1 2 3 4 5 6" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="9" dependencies=""/>
       <Unknown index="10" dependencies=""/>
       <Unknown index="11" dependencies=""/>
       <Unknown index="12" dependencies=""/>
       <Unknown index="13" dependencies=""/>
-      <Unknown index="14" dependencies="1 2 3 4 5" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="15" dependencies="1" dependenciesKind="dependent"/>
-      <Unknown index="16" dependencies="1" dependenciesKind="dependent"/>
-      <Unknown index="17" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
+      <Unknown index="15" dependencies="1 2 3 4 5 6" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="16" dependencies="1 6" dependenciesKind="dependent dependent"/>
+      <Unknown index="17" dependencies="1" dependenciesKind="dependent"/>
       <Unknown index="18" dependencies=""/>
       <Unknown index="19" dependencies=""/>
       <Unknown index="20" dependencies=""/>
+      <Unknown index="21" dependencies=""/>
+      <Unknown index="22" dependencies="6" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="6" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 45 46" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="7" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 45 46" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="8" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 45 46" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="9" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 45 46" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="10" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 45 46" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="11" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 45 46" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="12" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 45 46" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="13" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 45 46" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="14" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 45 46" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="15" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 45 46" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="16" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 45 46" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="17" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 45 46" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="18" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 45 46" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="19" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 45 46" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="20" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 45 46" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="50" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 38 39 40 41 42 43 45 46" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="51" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 38 39 40 41 42 43 45 46" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="52" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 38 39 40 41 42 43 45 46" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="53" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 38 39 40 41 42 43 45 46" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="54" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 38 39 40 41 42 43 45 46" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="55" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 38 39 40 41 42 43 45 46" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="56" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 38 39 40 41 42 43 45 46" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="57" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 38 39 40 41 42 43 45 46" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="58" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 38 39 40 41 42 43 45 46" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="59" dependencies="1 2 3 4 5 21 22 23 24 25 26 27 28 29 30 31 32 33 38 39 40 41 42 43 45 46" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="7" dependencies="1 2 3 4 5 6 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 47 48 52 53 54 55 56 57 58 59 60" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="8" dependencies="1 2 3 4 5 6 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 47 48 52 53 54 55 56 57 58 59 60" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="9" dependencies="1 2 3 4 5 6 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 47 48 52 53 54 55 56 57 58 59 60" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="10" dependencies="1 2 3 4 5 6 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 47 48 52 53 54 55 56 57 58 59 60" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="11" dependencies="1 2 3 4 5 6 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 47 48 52 53 54 55 56 57 58 59 60" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="12" dependencies="1 2 3 4 5 6 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 47 48 52 53 54 55 56 57 58 59 60" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="13" dependencies="1 2 3 4 5 6 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 47 48 52 53 54 55 56 57 58 59 60" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="14" dependencies="1 2 3 4 5 6 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 47 48 52 53 54 55 56 57 58 59 60" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="15" dependencies="1 2 3 4 5 6 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 47 48 52 53 54 55 56 57 58 59 60" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="16" dependencies="1 2 3 4 5 6 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 47 48 52 53 54 55 56 57 58 59 60" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="17" dependencies="1 2 3 4 5 6 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 47 48 52 53 54 55 56 57 58 59 60" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="18" dependencies="1 2 3 4 5 6 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 47 48 52 53 54 55 56 57 58 59 60" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="19" dependencies="1 2 3 4 5 6 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 47 48 52 53 54 55 56 57 58 59 60" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="20" dependencies="1 2 3 4 5 6 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 47 48 52 53 54 55 56 57 58 59 60" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="21" dependencies="1 2 3 4 5 6 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 47 48 52 53 54 55 56 57 58 59 60" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="22" dependencies="1 2 3 4 5 6 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 47 48 52 53 54 55 56 57 58 59 60" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 23 24 25 26 27 28 29 30 31 32 33 34 35 40 41 42 43 44 45 47 48 52 53 54 55 56 57 58 59 60" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 23 24 25 26 27 28 29 30 31 32 33 34 35 40 41 42 43 44 45 47 48 52 53 54 55 56 57 58 59 60" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 23 24 25 26 27 28 29 30 31 32 33 34 35 40 41 42 43 44 45 47 48 52 53 54 55 56 57 58 59 60" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6 23 24 25 26 27 28 29 30 31 32 33 34 35 40 41 42 43 44 45 47 48 52 53 54 55 56 57 58 59 60" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 23 24 25 26 27 28 29 30 31 32 33 34 35 40 41 42 43 44 45 47 48 52 53 54 55 56 57 58 59 60" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 23 24 25 26 27 28 29 30 31 32 33 34 35 40 41 42 43 44 45 47 48 52 53 54 55 56 57 58 59 60" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="67" dependencies="1 2 3 4 5 6 23 24 25 26 27 28 29 30 31 32 33 34 35 40 41 42 43 44 45 47 48 52 53 54 55 56 57 58 59 60" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 23 24 25 26 27 28 29 30 31 32 33 34 35 40 41 42 43 44 45 47 48 52 53 54 55 56 57 58 59 60" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 23 24 25 26 27 28 29 30 31 32 33 34 35 40 41 42 43 44 45 47 48 52 53 54 55 56 57 58 59 60" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="70" dependencies="1 2 3 4 5 6 23 24 25 26 27 28 29 30 31 32 33 34 35 40 41 42 43 44 45 47 48 52 53 54 55 56 57 58 59 60" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -11,7 +11,7 @@ use std::ffi::c_void;
 use std::ptr::null_mut;
 use tether_model::{build_simulation, InputSignal, Inputs, Parameters};
 
-fn signal(values: [f64; 5], t0: f64) -> InputSignal {
+fn signal(values: [f64; 6], t0: f64) -> InputSignal {
     InputSignal {
         t0,
         value: Inputs::from_array(values),

@@ -29,14 +29,15 @@ pub fn real_outputs() -> Vec<(u32, &'static str)> {
         .collect()
 }
 
-/// Value references of the five inputs.
-pub fn inputs() -> [u32; 5] {
+/// Value references of the inputs.
+pub fn inputs() -> [u32; 6] {
     [
         vr("wind_speed"),
         vr("rotor_speed_1"),
         vr("rotor_speed_2"),
         vr("rotor_speed_3"),
         vr("rotor_speed_4"),
+        vr("vertical_wind_speed"),
     ]
 }
 
@@ -152,13 +153,14 @@ impl Case {
 }
 
 /// The inputs of a case as the array the FMU takes.
-pub fn input_values(op: &OperatingPoint) -> [f64; 5] {
+pub fn input_values(op: &OperatingPoint) -> [f64; 6] {
     [
         op.wind_speed,
         op.rotor_speeds[0],
         op.rotor_speeds[1],
         op.rotor_speeds[2],
         op.rotor_speeds[3],
+        0.0,
     ]
 }
 

@@ -596,7 +596,7 @@ pub static PARAMETERS: &[ParamSpec] = &[
         set: |p, v| p.turbulence_seed = v as u64,
     },
     real!(turbulence_vertical_ratio, "sigma_w/sigma_u", "1", 0.0, false, 2.0, false, "Standard deviation of the vertical turbulence relative to the longitudinal one"),
-    real!(turbulence_sample_period, "Delta", "s", 0.0, true, 10.0, false, "Period of the turbulence's own time grid (independent of the communication step); must be below L_u/(10*|wind_speed|)"),
+    real!(turbulence_sample_period, "Delta", "s", 0.0, true, 10.0, false, "Period of the turbulence's own time grid (independent of the communication step); at most L_u/(20*|wind_speed|)"),
 ];
 
 /// Looks a parameter's description up by name.

@@ -21,6 +21,7 @@ impl AnyTether {
     pub fn new(params: &Parameters, op: &OperatingPoint) -> Result<Self, ModelError> {
         params.validate()?;
         validate_operating_point(op)?;
+        crate::wind::validate_turbulence(params, op)?;
         Ok(match params.tether_model {
             TetherKind::Galerkin => AnyTether::Galerkin(GalerkinSystem::new(params, op)?),
             TetherKind::Lumped => AnyTether::Lumped(LumpedSystem::new(params, op)?),

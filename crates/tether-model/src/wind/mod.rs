@@ -9,7 +9,7 @@ pub mod rng;
 pub mod turbulence;
 
 use crate::loads::gust;
-use crate::params::{Parameters, WindProfile};
+use crate::params::{OperatingPoint, ParamError, Parameters, WindProfile};
 use crate::system::Inputs;
 pub use turbulence::{Turbulence, TurbulenceSpec};
 
@@ -69,6 +69,36 @@ impl ShearProfile {
             }
         }
     }
+}
+
+/// Checks the turbulence against the operating point (docs/model.md §14.3): the intensity scales
+/// the mean wind at the start, so with no mean wind it would silently do nothing; and the grid must
+/// resolve the correlation time L_w / V̄ of the vertical filter with ten samples.
+pub fn validate_turbulence(p: &Parameters, op: &OperatingPoint) -> Result<(), ParamError> {
+    if p.turbulence_intensity == 0.0 {
+        return Ok(());
+    }
+    let v = op.wind_speed.abs();
+    if v == 0.0 {
+        return Err(ParamError {
+            name: "turbulence_intensity",
+            value: p.turbulence_intensity,
+            allowed: "0 while wind_speed is 0 at the start (sigma_u = intensity * |wind_speed|);                       set wind_speed != 0 or turbulence_intensity = 0"
+                .into(),
+        });
+    }
+    let longest = p.turbulence_length_scale / (20.0 * v);
+    if p.turbulence_sample_period > longest {
+        return Err(ParamError {
+            name: "turbulence_sample_period",
+            value: p.turbulence_sample_period,
+            allowed: format!(
+                "> 0 and <= {longest:.4e} s = turbulence_length_scale / (20 |wind_speed|) for L_u = {} m at {v} m/s (ten samples per correlation time L_w/V of the vertical turbulence); reduce turbulence_sample_period",
+                p.turbulence_length_scale
+            ),
+        });
+    }
+    Ok(())
 }
 
 /// The wind field of one model instance: the profile, and the turbulence generator when the

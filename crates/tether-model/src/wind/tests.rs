@@ -327,3 +327,27 @@ fn galerkin_sees_the_field() {
         "the updraft moves the cable"
     );
 }
+
+/// C67: turbulence settings that cannot work are refused with the parameter, its value, the
+/// allowed range and the fix; the fix then builds.
+#[test]
+fn bad_turbulence_settings_are_named() {
+    let (mut p, mut op) = Preset::Suspended.build();
+    p.turbulence_intensity = 0.1;
+    p.turbulence_length_scale = 3.0;
+    let e = crate::AnyTether::new(&p, &op).unwrap_err().to_string();
+    assert!(
+        e.contains("turbulence_sample_period") && e.contains("3.0000e-2"),
+        "{e}"
+    );
+    p.turbulence_sample_period = 0.01;
+    crate::AnyTether::new(&p, &op).unwrap();
+    op.wind_speed = 0.0;
+    let e = crate::AnyTether::new(&p, &op).unwrap_err().to_string();
+    assert!(
+        e.contains("turbulence_intensity") && e.contains("wind_speed"),
+        "{e}"
+    );
+    p.turbulence_intensity = 0.0;
+    crate::AnyTether::new(&p, &op).unwrap();
+}
