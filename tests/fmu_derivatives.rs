@@ -182,8 +182,12 @@ fn directional_derivatives_match(case: &Case) -> Vec<(&'static str, &'static str
         for (k, (_, name)) in outs.iter().enumerate() {
             let fd = (yp[k] - ym[k]) / (2.0 * eps);
             let scale = fd.abs().max(analytic[k].abs());
+            // plus the round-off of both differences (|y| ε / eps each): a derivative that is zero
+            // in exact arithmetic (the quadratic drag of a vertical wind on a horizontal segment,
+            // at W = 0) is noise of that size in both
+            let roundoff = 8.0 * f64::EPSILON * yp[k].abs().max(ym[k].abs()) / eps;
             assert!(
-                (analytic[k] - fd).abs() <= 1e-6 * scale.max(1e-9),
+                (analytic[k] - fd).abs() <= 1e-6 * scale.max(1e-9) + roundoff,
                 "{:?} d{name}/d{input}: directional {:e}, finite difference {fd:e}",
                 case.params.tether_model,
                 analytic[k]

@@ -124,15 +124,7 @@ impl Case {
                 assert_eq!(status, OK, "{}", spec.name);
             }
         }
-        let op = self.op;
-        let u = [
-            op.wind_speed,
-            op.rotor_speeds[0],
-            op.rotor_speeds[1],
-            op.rotor_speeds[2],
-            op.rotor_speeds[3],
-        ];
-        assert_eq!(inst.set_real(&inputs(), &u), OK);
+        assert_eq!(inst.set_real(&inputs(), &input_values(&self.op)), OK);
     }
 
     /// Instantiates, applies the case and initializes at `start` (stop time `stop`).

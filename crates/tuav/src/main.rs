@@ -2,7 +2,8 @@
 //!
 //! - `tuav simulate`: one scenario, a CSV time series, PNG plots and a printed summary;
 //! - `tuav sweep`: a parameter grid run in parallel, one CSV row per run and a bifurcation diagram;
-//! - `tuav amplitude-map`: the largest cable amplitude along s over a gust parameter (Figures 4–5).
+//! - `tuav amplitude-map`: the largest cable amplitude along s over a gust parameter (Figures 4–5);
+//! - `tuav turbulence`: Monte Carlo over turbulence seeds: response statistics and spectra.
 //!
 //! Every parameter of the FMU's variable table is settable by its FMU name with `--set name=value`.
 //! Bad arguments print one line naming the parameter, the value and the allowed range, and exit
@@ -22,6 +23,7 @@ mod simulate;
 mod spectrum;
 mod summary;
 mod sweep;
+mod turbulence;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -42,6 +44,9 @@ enum Command {
     Sweep(sweep::SweepArgs),
     /// Largest tangential and normal cable amplitude along s over one parameter (contour PNG).
     AmplitudeMap(amplitude_map::AmplitudeMapArgs),
+    /// Monte Carlo over turbulence seeds in parallel: tension and displacement statistics,
+    /// exceedance probabilities and spectra beside the wind's (CSV and PNG).
+    Turbulence(turbulence::TurbulenceArgs),
     /// List every settable name with its unit, range and default.
     Parameters,
 }
@@ -52,6 +57,7 @@ fn main() -> ExitCode {
         Command::Simulate(args) => simulate::run(&args),
         Command::Sweep(args) => sweep::run(&args),
         Command::AmplitudeMap(args) => amplitude_map::run(&args),
+        Command::Turbulence(args) => turbulence::run(&args),
         Command::Parameters => {
             case::print_parameter_table();
             Ok(())

@@ -1,0 +1,99 @@
+//! `tuav turbulence` on a short study: its CSV files and plot, the statistics against the wind
+//! that was asked for, the per-seed rows against a single `simulate` of that seed, and refusals.
+
+mod cli_common;
+
+use cli_common::{assert_png, tuav, Csv};
+
+const CASE: [&str; 8] = [
+    "--preset",
+    "suspended",
+    "--set",
+    "wind_shear_exponent=0.14",
+    "--t-end",
+    "60",
+    "--output-step",
+    "0.05",
+];
+const STUDY: [&str; 4] = ["--transient", "10", "--segment", "256"];
+
+#[test]
+fn seeds_give_statistics_spectra_and_a_plot() {
+    let dir = tempfile::tempdir().unwrap();
+    tuav()
+        .arg("turbulence")
+        .args(CASE)
+        .args(STUDY)
+        .args(["--seeds", "3", "--intensity", "0.2", "--length-scale", "60"])
+        .arg("--out")
+        .arg(dir.path())
+        .assert()
+        .success();
+    let runs = Csv::read(&dir.path().join("turbulence_runs.csv"));
+    assert_eq!(runs.rows.len(), 3);
+    assert_eq!(runs.column("seed"), vec![1.0, 2.0, 3.0]);
+    // every seed saw a different wind, and the wind at the UAV fluctuates
+    let sigma = runs.column("total_wind_speed_sigma");
+    assert!(sigma.iter().all(|&s| s > 0.1), "{sigma:?}");
+    assert!(sigma[0] != sigma[1] && sigma[1] != sigma[2]);
+    let stats = Csv::read(&dir.path().join("turbulence_stats.csv"));
+    let tension = stats
+        .rows
+        .iter()
+        .find(|r| r[stats.index("signal")] == "top_tension")
+        .unwrap();
+    let p1: f64 = tension[stats.index("p_exceed_1sigma")].parse().unwrap();
+    let p3: f64 = tension[stats.index("p_exceed_3sigma")].parse().unwrap();
+    assert!(p1 > 0.05 && p1 < 0.4 && p3 < p1, "exceedance {p1} {p3}");
+    let spectra = Csv::read(&dir.path().join("turbulence_spectra.csv"));
+    assert_eq!(spectra.rows.len(), 129);
+    let wind_psd = spectra.column("total_wind_speed_psd");
+    // the wind spectrum falls with frequency (Dryden: ∝ f⁻² above the corner)
+    assert!(
+        wind_psd[2] > 10.0 * wind_psd[100],
+        "{} {}",
+        wind_psd[2],
+        wind_psd[100]
+    );
+    assert_png(&dir.path().join("turbulence.png"));
+
+    // seed 2's row is the single run of seed 2
+    let single = tempfile::tempdir().unwrap();
+    tuav()
+        .arg("turbulence")
+        .args(CASE)
+        .args(STUDY)
+        .args(["--seeds", "1", "--first-seed", "2", "--intensity", "0.2"])
+        .args(["--length-scale", "60", "--no-plots", "--jobs", "1"])
+        .arg("--out")
+        .arg(single.path())
+        .assert()
+        .success();
+    let one = Csv::read(&single.path().join("turbulence_runs.csv"));
+    assert_eq!(one.rows[0][1..], runs.rows[1][1..]);
+}
+
+#[test]
+fn bad_study_arguments_are_named() {
+    let dir = tempfile::tempdir().unwrap();
+    for (args, needle) in [
+        (vec!["--seeds", "0"], "--seeds = 0"),
+        (vec!["--intensity", "0"], "--intensity = 0"),
+        (vec!["--segment", "100"], "--segment = 100"),
+        (vec!["--transient", "100"], "--transient = 100"),
+        (vec!["--length-scale", "2"], "turbulence_sample_period"),
+    ] {
+        let out = tuav()
+            .arg("turbulence")
+            .args(CASE)
+            .args(&args)
+            .arg("--out")
+            .arg(dir.path())
+            .assert()
+            .failure()
+            .get_output()
+            .clone();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(needle), "{args:?}: {err}");
+    }
+}
