@@ -170,7 +170,10 @@ mod tests {
         for name in DEFAULT_METRICS {
             assert_eq!(Metric::parse(name).unwrap().name(), name);
         }
-        assert_eq!(parse_list(&["all".into()]).unwrap().len(), 10 + 15 * 5);
+        assert_eq!(
+            parse_list(&["all".into()]).unwrap().len(),
+            10 + OUTPUTS.len() * 5
+        );
         assert!(Metric::parse("top_tension_median").is_err());
         assert!(Metric::parse("lift").is_err());
     }
