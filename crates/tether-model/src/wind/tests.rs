@@ -127,6 +127,13 @@ fn turbulence_has_the_requested_intensity() {
         (sum_sq[1] / count - mean[1] * mean[1]).sqrt(),
     ];
     let target = intensity * v;
+    eprintln!(
+        "C62: sigma_u/(I V) = {:.4}, sigma_w/(0.5 I V) = {:.4}, mean u = {:.4} m/s, mean w = {:.4} m/s",
+        sigma[0] / target,
+        sigma[1] / (0.5 * target),
+        mean[0],
+        mean[1]
+    );
     assert!(
         (sigma[0] / target - 1.0).abs() < 0.12,
         "σ_u {} vs {target}",
@@ -239,6 +246,10 @@ fn spectra_and_coherence_match_the_model() {
             "band {band:?}: PSD {est} vs {want}"
         );
         let gamma2 = (sxy[0] * sxy[0] + sxy[1] * sxy[1]) / (sxx * syy);
+        eprintln!(
+            "C64: bins {band:?}: PSD/target = {:.4}, coherence² = {gamma2:.4} (model {coherence:.4})",
+            est / want
+        );
         assert!(
             (gamma2 - coherence).abs() < 0.08,
             "band {band:?}: coherence² {gamma2} vs {coherence}"
