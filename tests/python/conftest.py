@@ -23,7 +23,9 @@ REPO = Path(__file__).resolve().parents[2]
 FMU = REPO / "target" / "fmu" / "TetheredUAV.fmu"
 CONTROLLER_FMU = REPO / "target" / "fmu" / "TetherController.fmu"
 
-INPUT_NAMES = ["wind_speed", "rotor_speed_1", "rotor_speed_2", "rotor_speed_3", "rotor_speed_4"]
+INPUT_NAMES = [
+    "wind_speed", "rotor_speed_1", "rotor_speed_2", "rotor_speed_3", "rotor_speed_4", "vertical_wind_speed",
+]
 
 
 @functools.cache
@@ -73,6 +75,7 @@ def case_start_values(**overrides: float) -> dict[str, float]:
     values["wind_speed"] = CASE_WIND
     for i in range(1, 5):
         values[f"rotor_speed_{i}"] = CASE_ROTOR
+    values["vertical_wind_speed"] = 0.0
     values.update(overrides)
     return values
 

@@ -8,7 +8,8 @@
 //!   --set NAME=VALUE     set a parameter of the FMU's table (repeatable), e.g. --set tether_model=2
 //!   --wind V             constant wind_speed input (m/s; default 5)
 //!   --rotor W            constant rotor speed for all four rotors (rad/s; default 482)
-//!   --input FILE.csv     input table with a header: `time` and any of wind_speed, rotor_speed_1..4
+//!   --input FILE.csv     input table with a header: `time` and any of wind_speed, rotor_speed_1..4,
+//!                        vertical_wind_speed (`--set vertical_wind_speed=V` sets its constant value)
 //!                        (columns not given stay at --wind / --rotor)
 //!   --start T0           start time (s; default 0)
 //!   --stop T1            stop time (s; default 120)
@@ -187,6 +188,7 @@ fn parse_args() -> Result<Options, Box<dyn Error>> {
     let mut params = Parameters::default();
     let op = OperatingPoint::default();
     let (mut wind, mut rotor) = (op.wind_speed, op.rotor_speeds[0]);
+    let mut vertical = 0.0;
     let mut input_file: Option<String> = None;
     let (mut start, mut stop, mut step) = (0.0, 120.0, 0.01);
     let mut derivatives = false;
@@ -207,7 +209,11 @@ fn parse_args() -> Result<Options, Box<dyn Error>> {
                 let (k, v) = kv
                     .split_once('=')
                     .ok_or_else(|| format!("--set {kv}: expected NAME=VALUE"))?;
-                params.set_by_name(k, number(v.to_string())?)?;
+                if k == "vertical_wind_speed" {
+                    vertical = number(v.to_string())?;
+                } else {
+                    params.set_by_name(k, number(v.to_string())?)?;
+                }
             }
             "--wind" => wind = number(value("a wind speed")?)?,
             "--rotor" => rotor = number(value("a rotor speed")?)?,
@@ -224,7 +230,7 @@ fn parse_args() -> Result<Options, Box<dyn Error>> {
             other => return Err(format!("unknown argument {other}").into()),
         }
     }
-    let defaults = [wind, rotor, rotor, rotor, rotor, 0.0];
+    let defaults = [wind, rotor, rotor, rotor, rotor, vertical];
     let inputs = match input_file {
         Some(path) => InputTable::read(&path, defaults)?,
         None => InputTable::constant(defaults),
