@@ -21,6 +21,7 @@ impl AnyTether {
     pub fn new(params: &Parameters, op: &OperatingPoint) -> Result<Self, ModelError> {
         params.validate()?;
         validate_operating_point(op)?;
+        crate::wind::validate_turbulence(params, op)?;
         Ok(match params.tether_model {
             TetherKind::Galerkin => AnyTether::Galerkin(GalerkinSystem::new(params, op)?),
             TetherKind::Lumped => AnyTether::Lumped(LumpedSystem::new(params, op)?),
@@ -99,6 +100,7 @@ mod tests {
         let u = Inputs {
             wind_speed: op.wind_speed,
             rotor_speeds: op.rotor_speeds,
+            ..Default::default()
         };
         let times: Vec<f64> = (0..30).map(|k| 0.5 + k as f64).collect();
         for tether_model in [TetherKind::Lumped, TetherKind::Galerkin] {
