@@ -20,8 +20,10 @@ point mass under rotor lift (eq 16, four rotor speeds as inputs), drag (eq 14), 
 force. The cable is either the lumped-mass model with ground contact (<code>tether_model = lumped</code>,
 the default) or the paper's Galerkin model (<code>tether_model = galerkin</code>,
 <code>galerkin_modes</code> modes per direction). The simulation starts from the static equilibrium at the
-inputs given by the end of initialization and is integrated with fixed-step RK4
-(<code>solver_step</code>), landing exactly on every communication point.</p>
+inputs given by the end of initialization and is integrated by <code>integrator</code>: automatic (the
+default: Dormand&ndash;Prince 5(4) for the Galerkin model, the implicit TR-BDF2 for the lumped one, both
+choosing their step from <code>relative_tolerance</code>) or fixed-step RK4 at <code>solver_step</code>,
+landing exactly on every communication point.</p>
 <h2>Interface</h2>
 <ul>
 <li>Any positive communication step; the input derivatives of <code>fmi2SetRealInputDerivatives</code>

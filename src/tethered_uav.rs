@@ -34,12 +34,15 @@ pub static INFO: ModelInfo = ModelInfo {
     default_start_time: 0.0,
     default_stop_time: 120.0,
     default_step_size: 0.01,
+    // the default of relative_tolerance, which the adaptive integrators use (the master's
+    // fmi2SetupExperiment tolerance is not taken over: the parameter is the one setting)
+    default_tolerance: Some(tether_model::params::DEFAULT_RELATIVE_TOLERANCE),
     can_interpolate_inputs: true,
     max_output_derivative_order: 1,
     provides_directional_derivative: true,
 };
 
-/// The most internal RK4 steps one `fmi2DoStep` may take (seconds to minutes of CPU time), so that a
+/// The most steps of `solver_step` one `fmi2DoStep` may span (seconds to minutes of CPU time), so that a
 /// huge communication step is refused instead of hanging the master.
 pub const MAX_SOLVER_STEPS_PER_CALL: f64 = 1e7;
 
@@ -337,8 +340,10 @@ impl FmuModel for TetheredUav {
     /// Layout (little-endian, after the shell's header and fields): u32 parameter count, one f64 per
     /// [`PARAMETERS`] entry; 5 f64 inputs; 5 f64 input derivatives; f64 start time; bool initialized;
     /// bool has-simulation, and if so: 5 f64 operating point of the static equilibrium, f64 time,
-    /// u64 state length and the f64 state. Deserialization recomputes the static equilibrium from
-    /// the parameters and operating point and then sets the state, checking every value.
+    /// u64 state length and the f64 state, u64 length and the f64 integrator state
+    /// ([`TetherSimulation::integrator_state`]: step size, error memory, Jacobian). Deserialization
+    /// recomputes the static equilibrium from the parameters and operating point and then sets the
+    /// state, checking every value.
     fn serialize(&self, out: &mut ByteWriter) {
         out.u32(PARAMETERS.len() as u32);
         for spec in PARAMETERS {
@@ -360,6 +365,7 @@ impl FmuModel for TetheredUav {
             }
             out.f64(sim.time());
             out.f64_slice(sim.state());
+            out.f64_slice(&sim.integrator_state());
         }
     }
 
@@ -403,6 +409,9 @@ impl FmuModel for TetheredUav {
             let mut sim = build_simulation(&params, &op, start_time)
                 .map_err(|e| format!("serialized FMU state: {e}"))?;
             sim.set_state(time, &state)
+                .map_err(|e| format!("serialized FMU state: {e}"))?;
+            let integrator = input.f64_vec()?;
+            sim.set_integrator_state(&integrator)
                 .map_err(|e| format!("serialized FMU state: {e}"))?;
             Some((sim, op))
         } else {

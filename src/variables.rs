@@ -151,9 +151,14 @@ fn parameter_variable(index: usize, defaults: &Parameters) -> Variable<UavKey> {
         ParamKind::Boolean => VariableType::Boolean {
             start: Some(start != 0.0),
         },
-        ParamKind::Enumeration { type_name, items } => VariableType::Selector {
+        ParamKind::Enumeration {
             type_name,
             items,
+            first,
+        } => VariableType::Selector {
+            type_name,
+            items,
+            first: first as i32,
             start: Some(start as i32),
         },
     };

@@ -79,7 +79,9 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
     unsafe { free_instance::<Model>(c) }
 }
 
-/// Sets the start and (optionally) stop time; the tolerance is not used (fixed-step RK4).
+/// Sets the start and (optionally) stop time. The tolerance is not used: a model with an adaptive
+/// integrator takes its tolerance from a parameter (TetheredUAV: `relative_tolerance`, whose
+/// default the default experiment's `tolerance` attribute gives), so one setting rules.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetupExperiment(
     c: fmi2Component,

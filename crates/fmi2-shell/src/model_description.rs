@@ -107,9 +107,12 @@ fn scalar_variable<K>(v: &Variable<K>) -> String {
             }
         }
         VariableType::Integer { min, max, start } => integer_element(&mut s, *min, *max, *start),
-        VariableType::Selector { items, start, .. } => {
-            integer_element(&mut s, 1, items.len() as i32, *start)
-        }
+        VariableType::Selector {
+            items,
+            first,
+            start,
+            ..
+        } => integer_element(&mut s, *first, first + items.len() as i32 - 1, *start),
         VariableType::Boolean { start } => {
             s.push_str("<Boolean");
             if let Some(x) = start {
@@ -168,9 +171,13 @@ fn description_with_guid<K>(info: &ModelInfo, variables: &[Variable<K>], guid: &
         );
     }
     x.push_str("  </LogCategories>\n");
+    let tolerance = info
+        .default_tolerance
+        .map(|t| format!(" tolerance=\"{}\"", xml_real(t)))
+        .unwrap_or_default();
     let _ = writeln!(
         x,
-        "  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\" stepSize=\"{}\"/>",
+        "  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\"{tolerance} stepSize=\"{}\"/>",
         xml_real(info.default_start_time),
         xml_real(info.default_stop_time),
         xml_real(info.default_step_size)
@@ -233,6 +240,7 @@ mod tests {
             kind: VariableType::Selector {
                 type_name: "TetherModel",
                 items: &[("lumped", "segments & ground"), ("galerkin", "modes")],
+                first: 1,
                 start: Some(start),
             },
             output_dependencies: Vec::new(),

@@ -26,6 +26,8 @@ pub struct ModelInfo {
     pub default_stop_time: f64,
     /// Default experiment communication step (s).
     pub default_step_size: f64,
+    /// Default experiment `tolerance`: the model's default relative tolerance, where it has one.
+    pub default_tolerance: Option<f64>,
     /// `canInterpolateInputs` (order-1 input derivatives).
     pub can_interpolate_inputs: bool,
     /// `maxOutputDerivativeOrder`.

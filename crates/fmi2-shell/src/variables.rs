@@ -105,15 +105,18 @@ pub enum VariableType {
         /// Start value.
         start: Option<bool>,
     },
-    /// A choice among named items, values 1, 2, …: declared in `modelDescription.xml` as an
-    /// `fmi2Integer` with `min="1"`, `max` the number of items and each value's meaning in the
+    /// A choice among named items, values `first`, `first` + 1, …: declared in
+    /// `modelDescription.xml` as an `fmi2Integer` with `min` = `first`, `max` the last item's
+    /// value and each value's meaning in the
     /// description ([`Variable::declared_description`]), not as an FMI 2.0 Enumeration, which
     /// libcosim and Ecos drop at load (docs/model.md §12).
     Selector {
         /// The name of the choice as a type (`TetherModel`), for the documentation.
         type_name: &'static str,
-        /// Item names and descriptions, values 1, 2, ...
+        /// Item names and descriptions, values `first`, `first` + 1, ...
         items: &'static [(&'static str, &'static str)],
+        /// The value of the first item: 1, or 0 where item 0 means "automatic" (`integrator`).
+        first: i32,
         /// Start value.
         start: Option<i32>,
     },
@@ -200,10 +203,10 @@ impl<K> Variable<K> {
                 }
             }
             VariableType::Integer { min, max, .. } => format!(">= {min} and <= {max}"),
-            VariableType::Selector { items, .. } => items
+            VariableType::Selector { items, first, .. } => items
                 .iter()
                 .enumerate()
-                .map(|(i, (n, _))| format!("{} ({n})", i + 1))
+                .map(|(i, (n, _))| format!("{} ({n})", i as i32 + first))
                 .collect::<Vec<_>>()
                 .join(", "),
             VariableType::Boolean { .. } => "fmi2True or fmi2False".to_string(),
@@ -241,11 +244,11 @@ impl<K> Variable<K> {
     /// 2 = galerkin: …`), the only place an Integer declaration can carry it.
     pub fn declared_description(&self) -> String {
         match &self.kind {
-            VariableType::Selector { items, .. } => {
+            VariableType::Selector { items, first, .. } => {
                 let values: Vec<String> = items
                     .iter()
                     .enumerate()
-                    .map(|(i, (name, meaning))| format!("{} = {name}: {meaning}", i + 1))
+                    .map(|(i, (name, meaning))| format!("{} = {name}: {meaning}", i as i32 + first))
                     .collect();
                 format!("{}. {}", self.description, values.join("; "))
             }
@@ -257,7 +260,9 @@ impl<K> Variable<K> {
     pub fn check_integer(&self, value: i32) -> Result<(), String> {
         let ok = match &self.kind {
             VariableType::Integer { min, max, .. } => (*min..=*max).contains(&value),
-            VariableType::Selector { items, .. } => value >= 1 && (value as usize) <= items.len(),
+            VariableType::Selector { items, first, .. } => {
+                value >= *first && i64::from(value) < i64::from(*first) + items.len() as i64
+            }
             _ => false,
         };
         if ok {
@@ -328,12 +333,16 @@ pub fn describe(kind: &VariableType) -> (String, String, String) {
         VariableType::Selector {
             type_name,
             items,
+            first,
             start,
         } => (
             format!("Integer (selector `{type_name}`)"),
             String::new(),
             start
-                .and_then(|x| items.get(x as usize - 1).map(|(n, _)| format!("{x} ({n})")))
+                .and_then(|x| {
+                    let index = usize::try_from(x - first).ok()?;
+                    items.get(index).map(|(n, _)| format!("{x} ({n})"))
+                })
                 .unwrap_or_default(),
         ),
     }

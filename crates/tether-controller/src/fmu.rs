@@ -30,6 +30,7 @@ pub static INFO: ModelInfo = ModelInfo {
     default_start_time: 0.0,
     default_stop_time: 60.0,
     default_step_size: 0.01,
+    default_tolerance: None,
     can_interpolate_inputs: false,
     max_output_derivative_order: 0,
     provides_directional_derivative: false,

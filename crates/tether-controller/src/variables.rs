@@ -266,6 +266,7 @@ pub fn build_table() -> Vec<Variable<ControllerKey>> {
         kind: VariableType::Selector {
             type_name: "ControlledVariable",
             items: CONTROLLED_VARIABLE_ITEMS,
+            first: 1,
             start: Some(controlled_variable_value(defaults.controlled)),
         },
         output_dependencies: Vec::new(),

@@ -10,12 +10,13 @@
 mod common;
 
 use tether_model::galerkin::GalerkinSystem;
-use tether_model::{InputSignal, Inputs, Preset, Simulation, TetherSystem};
+use tether_model::{InputSignal, Inputs, IntegratorKind, Preset, Simulation, TetherSystem};
 
 fn measure(modes: usize, simulated: f64, outputs_every: Option<f64>) -> (f64, f64, &'static str) {
     let (mut p, op) = Preset::PaperBase.build();
     p.allow_unphysical_statics = true;
     p.galerkin_modes = modes;
+    p.integrator = IntegratorKind::Rk4;
     let sys = GalerkinSystem::new(&p, &op).expect("model builds");
     let dt = sys.parameters().solver_step;
     let mut sim = Simulation::new(sys, 0.0);

@@ -9,7 +9,7 @@
 mod common;
 
 use tether_model::lumped::LumpedSystem;
-use tether_model::{InputSignal, Inputs, Parameters, Preset, Simulation};
+use tether_model::{InputSignal, Inputs, IntegratorKind, Parameters, Preset, Simulation};
 
 fn main() {
     let t_end = 120.0;
@@ -21,6 +21,7 @@ fn main() {
             let (p, op) = preset.build();
             let p = Parameters {
                 lumped_segments: segments,
+                integrator: IntegratorKind::Rk4,
                 ..p
             };
             let input = InputSignal::constant(Inputs {

@@ -10,11 +10,13 @@
 //! - [`galerkin`]: the paper's Galerkin model (docs/model.md §4–5);
 //! - [`lumped`]: the lumped-mass model with ground contact;
 //! - [`outputs`]: the table that describes every output;
-//! - [`system`], [`simulation`], [`tether`]: the one interface, the RK4 integrator and the model switch.
+//! - [`system`], [`simulation`], [`tether`]: the one interface, the integration loop and the model switch;
+//! - [`integrators`]: the adaptive integrators (Dormand–Prince 5(4), TR-BDF2) and the automatic rule.
 
 #![deny(missing_docs)]
 
 pub mod galerkin;
+pub mod integrators;
 pub mod loads;
 pub mod lumped;
 pub mod outputs;
@@ -26,8 +28,8 @@ pub mod tether;
 
 pub use outputs::{output_array, output_index, OutputKind, OutputSpec, OUTPUTS, OUTPUT_COUNT};
 pub use params::{
-    CableDragLaw, GustMode, OperatingPoint, ParamError, ParamKind, ParamSpec, Parameters, Preset,
-    TetherKind, UavDragProjection, PARAMETERS,
+    CableDragLaw, GustMode, IntegratorKind, OperatingPoint, ParamError, ParamKind, ParamSpec,
+    Parameters, Preset, TetherKind, UavDragProjection, PARAMETERS,
 };
 pub use simulation::{InputSignal, Simulation};
 pub use system::{Inputs, ModelError, Outputs, StaticSummary, TetherSystem};

@@ -37,6 +37,22 @@ pub enum UavDragProjection {
     Paper = 2,
 }
 
+/// How the tether's equations of motion are integrated in time (docs/model.md §7).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum IntegratorKind {
+    /// The model's own choice (docs/model.md §7.7): [`IntegratorKind::Dopri5`] for the Galerkin
+    /// model, [`IntegratorKind::TrBdf2`] for the lumped one.
+    Automatic = 0,
+    /// Classical RK4 at the fixed step `solver_step` (docs/model.md §7.1), refused beyond its
+    /// stability limit (§7.2).
+    Rk4 = 1,
+    /// Dormand–Prince 5(4), explicit, step chosen by the error estimate (docs/model.md §7.5).
+    Dopri5 = 2,
+    /// TR-BDF2, implicit and L-stable, Newton on the block-tridiagonal Jacobian of the lumped chain
+    /// (docs/model.md §7.6); the lumped model only.
+    TrBdf2 = 3,
+}
+
 /// Shape of the gust in time (docs/model.md §2.4).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum GustMode {
@@ -118,7 +134,15 @@ pub struct Parameters {
     pub solver_step: f64,
     /// Accept a static state with the cable or UAV below the anchor (paper-fidelity studies).
     pub allow_unphysical_statics: bool,
+    /// The time integrator (docs/model.md §7). Default: automatic.
+    pub integrator: IntegratorKind,
+    /// Relative tolerance of the adaptive integrators' local error (docs/model.md §7.4); the
+    /// absolute tolerance of a state value is the same number in its own unit (m, m/s).
+    pub relative_tolerance: f64,
 }
+
+/// Default of `relative_tolerance`, also the FMU's default-experiment tolerance.
+pub const DEFAULT_RELATIVE_TOLERANCE: f64 = 1e-6;
 
 impl Default for Parameters {
     /// The paper's Table 1 with the choices of docs/model.md.
@@ -153,6 +177,8 @@ impl Default for Parameters {
             ground_damping: 10.0,
             solver_step: 0.0025,
             allow_unphysical_statics: false,
+            integrator: IntegratorKind::Automatic,
+            relative_tolerance: DEFAULT_RELATIVE_TOLERANCE,
         }
     }
 }
@@ -268,12 +294,14 @@ pub enum ParamKind {
     Integer,
     /// A Boolean (carried as 0.0 / 1.0).
     Boolean,
-    /// An enumeration: its type name and its items (name, description), numbered from 1.
+    /// An enumeration: its type name and its items (name, description), numbered from `first`.
     Enumeration {
         /// The enumeration type's name.
         type_name: &'static str,
-        /// The items in order of their value, starting at 1.
+        /// The items in order of their value, starting at `first`.
         items: &'static [(&'static str, &'static str)],
+        /// The value of the first item: 1, or 0 where item 0 means "automatic" (`integrator`).
+        first: i64,
     },
 }
 
@@ -316,10 +344,10 @@ impl ParamSpec {
     pub fn allowed(&self) -> String {
         match self.kind {
             ParamKind::Boolean => "0 (false) or 1 (true)".to_string(),
-            ParamKind::Enumeration { items, .. } => items
+            ParamKind::Enumeration { items, first, .. } => items
                 .iter()
                 .enumerate()
-                .map(|(i, (n, _))| format!("{} ({n})", i + 1))
+                .map(|(i, (n, _))| format!("{} ({n})", i as i64 + first))
                 .collect::<Vec<_>>()
                 .join(", "),
             _ => {
@@ -391,6 +419,18 @@ const PROJECTION_ITEMS: &[(&str, &str)] = &[
     ("consistent", "body axis of eqs (12)-(13)"),
     ("paper", "eq (15) as printed"),
 ];
+const INTEGRATOR_ITEMS: &[(&str, &str)] = &[
+    (
+        "automatic",
+        "dopri5 for the Galerkin model, trbdf2 for the lumped one",
+    ),
+    ("rk4", "classical RK4 at the fixed step solver_step"),
+    ("dopri5", "Dormand-Prince 5(4), explicit, adaptive step"),
+    (
+        "trbdf2",
+        "TR-BDF2, implicit, adaptive step (lumped model only)",
+    ),
+];
 const GUST_ITEMS: &[(&str, &str)] = &[
     ("single", "one 1-cos pulse"),
     ("periodic", "the pulse repeated with period T"),
@@ -415,6 +455,14 @@ fn projection_from(v: f64) -> UavDragProjection {
         UavDragProjection::Paper
     } else {
         UavDragProjection::Consistent
+    }
+}
+fn integrator_from(v: f64) -> IntegratorKind {
+    match v as i64 {
+        1 => IntegratorKind::Rk4,
+        2 => IntegratorKind::Dopri5,
+        3 => IntegratorKind::TrBdf2,
+        _ => IntegratorKind::Automatic,
     }
 }
 fn gust_from(v: f64) -> GustMode {
@@ -478,15 +526,19 @@ macro_rules! boolean {
 
 macro_rules! enumeration {
     ($name:ident, $type:expr, $items:expr, $tun:expr, $from:ident, $desc:expr) => {
+        enumeration!($name, $type, $items, 1, $tun, $from, $desc)
+    };
+    ($name:ident, $type:expr, $items:expr, $first:expr, $tun:expr, $from:ident, $desc:expr) => {
         ParamSpec {
             name: stringify!($name),
             symbol: "",
             kind: ParamKind::Enumeration {
                 type_name: $type,
                 items: $items,
+                first: $first,
             },
-            min: 1.0,
-            max: $items.len() as f64,
+            min: $first as f64,
+            max: ($first + $items.len() as i64 - 1) as f64,
             min_exclusive: false,
             tunable: $tun,
             description: $desc,
@@ -524,10 +576,12 @@ pub static PARAMETERS: &[ParamSpec] = &[
     integer!(lumped_segments, 2.0, 2000.0, "Number of lumped-mass cable segments"),
     real!(lumped_axial_damping, "", "N.s", 0.0, false, 1e9, false, "Internal axial damping of the lumped cable (force per unit strain rate, MoorDyn's BA); highest-mode damping ratio c/(L0*sqrt(EA*rho))"),
     boolean!(ground_contact, "Whether the ground supports the lumped cable"),
-    real!(ground_stiffness, "", "N/m2", 0.0, false, 1e9, false, "Ground penalty stiffness per unit cable length (the lumped model refuses sqrt(k/rho)*solver_step > 2.8)"),
-    real!(ground_damping, "", "N.s/m2", 0.0, false, 1e9, false, "Ground penalty damping per unit cable length (the lumped model refuses c/rho*solver_step > 2.8)"),
-    real!(solver_step, "dt", "s", 0.0, true, 10.0, false, "Fixed internal integration step; both tether models refuse a step beyond the RK4 stability limit of their fastest rate, naming the largest allowed"),
+    real!(ground_stiffness, "", "N/m2", 0.0, false, 1e9, false, "Ground penalty stiffness per unit cable length (with integrator = rk4 the lumped model refuses sqrt(k/rho)*solver_step > 2.8)"),
+    real!(ground_damping, "", "N.s/m2", 0.0, false, 1e9, false, "Ground penalty damping per unit cable length (with integrator = rk4 the lumped model refuses c/rho*solver_step > 2.8)"),
+    real!(solver_step, "dt", "s", 0.0, true, 10.0, false, "Fixed internal integration step of integrator = rk4, where both tether models refuse a step beyond the RK4 stability limit of their fastest rate, naming the largest allowed; the first step the adaptive integrators try"),
     boolean!(allow_unphysical_statics, "Accept a static state with the cable or UAV below the anchor"),
+    enumeration!(integrator, "Integrator", INTEGRATOR_ITEMS, 0, false, integrator_from, "Time integrator; with rk4 solver_step is the fixed step, with the adaptive ones the first step tried"),
+    real!(relative_tolerance, "", "1", 1e-12, false, 1e-2, false, "Relative local-error tolerance of the adaptive integrators (absolute: the same number in each state value's unit)"),
 ];
 
 /// Looks a parameter's description up by name.

@@ -1,5 +1,9 @@
-//! Fixed-step RK4 integration of any [`TetherSystem`], landing exactly on any requested time.
+//! Time integration of any [`TetherSystem`], landing exactly on any requested time: fixed-step
+//! RK4 or one of the adaptive integrators of [`crate::integrators`] (docs/model.md §7).
 
+use super::integrators::dopri::Dopri;
+use super::integrators::trbdf2::{Failure, TrBdf2};
+use super::integrators::{step_factor, IntegrationStats, Method, Tolerance};
 use super::outputs::{output_array, OUTPUTS, OUTPUT_COUNT};
 use super::system::{Inputs, ModelError, Outputs, TetherSystem};
 
@@ -38,7 +42,7 @@ impl InputSignal {
     }
 }
 
-/// A tether model with its state, time and RK4 scratch space.
+/// A tether model with its state, time and the integrator's state and scratch space.
 #[derive(Debug, Clone)]
 pub struct Simulation<S: TetherSystem> {
     system: S,
@@ -47,6 +51,15 @@ pub struct Simulation<S: TetherSystem> {
     saved: Vec<f64>,
     k: [Vec<f64>; 4],
     stage: Vec<f64>,
+    method: Method,
+    /// The adaptive integrators' next step size (s): the controller's proposal after the last
+    /// accepted step, part of the FMU state.
+    next_step: f64,
+    /// The error norm of the last accepted adaptive step (the PI controller's memory).
+    last_error: f64,
+    dopri: Option<Box<Dopri>>,
+    trbdf2: Option<Box<TrBdf2>>,
+    stats: IntegrationStats,
 }
 
 impl<S: TetherSystem> Simulation<S> {
@@ -55,13 +68,98 @@ impl<S: TetherSystem> Simulation<S> {
         let n = system.state_len();
         let mut state = vec![0.0; n];
         system.initial_state(&mut state);
+        let method = Method::resolve(system.parameters().integrator, &system);
+        let dopri = (method == Method::Dopri5).then(|| Box::new(Dopri::new(n)));
+        let trbdf2 = match (method, system.chain_nodes()) {
+            (Method::TrBdf2, Some(nodes)) => Some(Box::new(TrBdf2::new(nodes))),
+            _ => None,
+        };
         Simulation {
+            next_step: system.parameters().solver_step,
+            last_error: 1.0,
             system,
             time: start_time,
             saved: state.clone(),
             state,
             k: std::array::from_fn(|_| vec![0.0; n]),
             stage: vec![0.0; n],
+            method,
+            dopri,
+            trbdf2,
+            stats: IntegrationStats::default(),
+        }
+    }
+
+    /// The integrator this simulation runs (`integrator = automatic` resolved, docs/model.md §7.7).
+    pub fn method(&self) -> Method {
+        self.method
+    }
+
+    /// Steps, rejections and evaluations of f so far.
+    pub fn stats(&self) -> IntegrationStats {
+        self.stats
+    }
+
+    /// The integrator's own state, part of the FMU state: the next step size of the adaptive
+    /// integrators and, for TR-BDF2, whether a Jacobian is held and its values (results after a
+    /// restore then match those of the original run bit for bit). Empty for RK4.
+    pub fn integrator_state(&self) -> Vec<f64> {
+        match self.method {
+            Method::Rk4 => Vec::new(),
+            Method::Dopri5 => vec![self.next_step, self.last_error],
+            Method::TrBdf2 => {
+                let implicit = self.trbdf2.as_ref().expect("built with the method");
+                let mut v = vec![
+                    self.next_step,
+                    self.last_error,
+                    f64::from(u8::from(implicit.jacobian_valid)),
+                ];
+                v.extend(implicit.jacobian.values());
+                v
+            }
+        }
+    }
+
+    /// Restores [`Simulation::integrator_state`], checking its length and values.
+    pub fn set_integrator_state(&mut self, v: &[f64]) -> Result<(), ModelError> {
+        let bad = |why: &str| Err(ModelError::BadState(format!("integrator state: {why}")));
+        if v.iter().any(|x| !x.is_finite()) {
+            return bad("non-finite value");
+        }
+        match self.method {
+            Method::Rk4 if v.is_empty() => Ok(()),
+            Method::Dopri5 if v.len() == 2 && v[0] > 0.0 && v[1] >= 0.0 => {
+                self.next_step = v[0];
+                self.last_error = v[1];
+                Ok(())
+            }
+            Method::TrBdf2
+                if v.len() >= 3 && v[0] > 0.0 && v[1] >= 0.0 && (v[2] == 0.0 || v[2] == 1.0) =>
+            {
+                let implicit = self.trbdf2.as_mut().expect("built with the method");
+                if !implicit.jacobian.set_values(&v[3..]) {
+                    return bad("wrong length for this cable");
+                }
+                implicit.jacobian_valid = v[2] == 1.0;
+                self.next_step = v[0];
+                self.last_error = v[1];
+                Ok(())
+            }
+            _ => bad(&format!(
+                "{} values do not fit the {} integrator",
+                v.len(),
+                self.method.name()
+            )),
+        }
+    }
+
+    /// Forgets what the integrator derived from the current time, state or parameters.
+    fn invalidate_stages(&mut self) {
+        if let Some(d) = self.dopri.as_mut() {
+            d.invalidate();
+        }
+        if let Some(i) = self.trbdf2.as_mut() {
+            i.invalidate();
         }
     }
 
@@ -72,6 +170,7 @@ impl<S: TetherSystem> Simulation<S> {
 
     /// The tether model, mutable (for tunable parameters).
     pub fn system_mut(&mut self) -> &mut S {
+        self.invalidate_stages();
         &mut self.system
     }
 
@@ -99,6 +198,7 @@ impl<S: TetherSystem> Simulation<S> {
         }
         self.time = time;
         self.state.copy_from_slice(state);
+        self.invalidate_stages();
         Ok(())
     }
 
@@ -141,13 +241,21 @@ impl<S: TetherSystem> Simulation<S> {
     /// `t_end` and at least every [`VALIDITY_CHECK_INTERVAL`] on the way), the state and time of the
     /// call's start are restored and the error returned.
     pub fn advance(&mut self, t_end: f64, inputs: &InputSignal) -> Result<(), ModelError> {
-        let dt = self.system.parameters().solver_step;
         if t_end.is_nan() || t_end < self.time || !t_end.is_finite() {
             return Err(ModelError::BadState(format!(
                 "cannot advance from t = {} s to t = {t_end} s",
                 self.time
             )));
         }
+        match self.method {
+            Method::Rk4 => self.advance_fixed(t_end, inputs),
+            Method::Dopri5 | Method::TrBdf2 => self.advance_adaptive(t_end, inputs),
+        }
+    }
+
+    /// [`Simulation::advance`] with RK4 at the fixed step `solver_step`.
+    fn advance_fixed(&mut self, t_end: f64, inputs: &InputSignal) -> Result<(), ModelError> {
+        let dt = self.system.parameters().solver_step;
         let start = self.time;
         self.saved.copy_from_slice(&self.state);
         let check_every = ((VALIDITY_CHECK_INTERVAL / dt).floor() as u64).max(1);
@@ -163,6 +271,8 @@ impl<S: TetherSystem> Simulation<S> {
                 remaining
             };
             self.rk4_step(h, inputs);
+            self.stats.accepted_steps += 1;
+            self.stats.evaluations += 4;
             steps += 1;
             self.time = if h == remaining {
                 t_end
@@ -193,9 +303,180 @@ impl<S: TetherSystem> Simulation<S> {
         Ok(())
     }
 
+    /// [`Simulation::advance`] with an adaptive integrator: steps chosen by the error estimate,
+    /// the last one shortened to land on `t_end` exactly. The domain is checked at the end of
+    /// every step and, inside a step longer than [`VALIDITY_CHECK_INTERVAL`], at every multiple
+    /// of it on the cubic Hermite interpolant of the step (from both ends' states and
+    /// derivatives, which the methods have anyway), so it is checked at least that often.
+    fn advance_adaptive(&mut self, t_end: f64, inputs: &InputSignal) -> Result<(), ModelError> {
+        let start = self.time;
+        let (saved_step, saved_error) = (self.next_step, self.last_error);
+        self.saved.copy_from_slice(&self.state);
+        let tol = Tolerance::of(self.system.parameters());
+        // the inputs may have changed at the communication point: no stage carries over
+        self.invalidate_stages();
+        // below this the tolerance cannot be met in floating point: the state changes too fast
+        let min_step = 1e-12 * start.abs().max(t_end.abs()).max(1.0);
+        let mut checks_done: u64 = 0;
+        while self.time < t_end {
+            let remaining = t_end - self.time;
+            let proposal = self.next_step;
+            let (h, lands) = if proposal * 1.01 >= remaining {
+                (remaining, true)
+            } else if 2.0 * proposal > remaining {
+                // two similar steps rather than a long one and a sliver
+                (0.5 * remaining, false)
+            } else {
+                (proposal, false)
+            };
+            let attempt = self.attempt(h, inputs, &tol);
+            match attempt {
+                Ok(err) if err <= 1.0 => {
+                    let t1 = if lands { t_end } else { self.time + h };
+                    loop {
+                        let tc = start + (checks_done + 1) as f64 * VALIDITY_CHECK_INTERVAL;
+                        if tc >= t1 {
+                            break;
+                        }
+                        checks_done += 1;
+                        if tc <= self.time {
+                            continue;
+                        }
+                        self.interpolate((tc - self.time) / h, h);
+                        if let Err(e) = self.system.check_state(tc, &self.stage) {
+                            self.restore(start);
+                            (self.next_step, self.last_error) = (saved_step, saved_error);
+                            return Err(e);
+                        }
+                    }
+                    self.accept_attempt();
+                    self.time = t1;
+                    self.stats.accepted_steps += 1;
+                    let factor = step_factor(err, self.last_error, self.method);
+                    self.last_error = err.max(1e-4);
+                    let next = h * factor;
+                    // a step shortened to land says nothing against the longer proposal
+                    self.next_step = if lands && factor >= 1.0 {
+                        next.max(self.next_step)
+                    } else {
+                        next
+                    };
+                    if !self.state.iter().fold(true, |ok, v| ok & v.is_finite()) {
+                        let err = ModelError::NonFinite { time: self.time };
+                        self.restore(start);
+                        (self.next_step, self.last_error) = (saved_step, saved_error);
+                        return Err(err);
+                    }
+                    if self.time < t_end {
+                        if let Err(e) = self.system.check_state(self.time, &self.state) {
+                            self.restore(start);
+                            (self.next_step, self.last_error) = (saved_step, saved_error);
+                            return Err(e);
+                        }
+                    }
+                }
+                rejected => {
+                    self.stats.rejected_steps += 1;
+                    let factor = match rejected {
+                        Ok(err) => step_factor(err, 1.0, self.method).min(0.9),
+                        Err(_) => 0.25,
+                    };
+                    self.next_step = h * factor;
+                    if self.next_step < min_step {
+                        let why = match rejected {
+                            Err(Failure::Singular) => "its Newton matrix is singular",
+                            Err(Failure::Newton) => "its Newton iteration does not converge",
+                            Ok(_) => "the local error stays above the tolerance",
+                        };
+                        let err = ModelError::OutOfDomain {
+                            time: self.time,
+                            reason: format!(
+                                "the {} step fell below {min_step:e} s ({why}): the state changes \
+                                 faster than it can follow",
+                                self.method.name()
+                            ),
+                        };
+                        self.restore(start);
+                        (self.next_step, self.last_error) = (saved_step, saved_error);
+                        return Err(err);
+                    }
+                }
+            }
+        }
+        if let Err(e) = self.system.check_state(self.time, &self.state) {
+            self.restore(start);
+            (self.next_step, self.last_error) = (saved_step, saved_error);
+            return Err(e);
+        }
+        Ok(())
+    }
+
+    /// One attempted adaptive step of `h`: the error norm, or why the implicit stages failed.
+    fn attempt(&mut self, h: f64, inputs: &InputSignal, tol: &Tolerance) -> Result<f64, Failure> {
+        let (t, x, sys) = (self.time, &self.state, &mut self.system);
+        match (self.dopri.as_mut(), self.trbdf2.as_mut()) {
+            (Some(d), _) => {
+                let (err, evaluations) = d.attempt(sys, t, x, h, inputs, tol);
+                self.stats.evaluations += evaluations;
+                Ok(if d.candidate.iter().all(|v| v.is_finite()) {
+                    err
+                } else {
+                    f64::INFINITY
+                })
+            }
+            (_, Some(i)) => {
+                let stats = &mut self.stats;
+                let err = i.attempt(
+                    sys,
+                    t,
+                    x,
+                    h,
+                    inputs,
+                    tol,
+                    &mut stats.evaluations,
+                    &mut stats.jacobians,
+                )?;
+                Ok(if i.candidate.iter().all(|v| v.is_finite()) {
+                    err
+                } else {
+                    f64::INFINITY
+                })
+            }
+            _ => unreachable!("an adaptive method has its workspace"),
+        }
+    }
+
+    /// The state at θ ∈ [0, 1] of the attempted step of `h` (before it is accepted): the cubic
+    /// Hermite interpolant of both ends' states and derivatives, written into the RK4 scratch
+    /// `stage` (unused by the adaptive methods).
+    fn interpolate(&mut self, theta: f64, h: f64) {
+        let (x1, f0, f1) = match (self.dopri.as_ref(), self.trbdf2.as_ref()) {
+            (Some(d), _) => d.ends(),
+            (_, Some(i)) => i.ends(),
+            _ => unreachable!("an adaptive method has its workspace"),
+        };
+        let (t2, t3) = (theta * theta, theta * theta * theta);
+        let h00 = 2.0 * t3 - 3.0 * t2 + 1.0;
+        let h10 = (t3 - 2.0 * t2 + theta) * h;
+        let h01 = -2.0 * t3 + 3.0 * t2;
+        let h11 = (t3 - t2) * h;
+        for (i, out) in self.stage.iter_mut().enumerate() {
+            *out = h00 * self.state[i] + h10 * f0[i] + h01 * x1[i] + h11 * f1[i];
+        }
+    }
+
+    fn accept_attempt(&mut self) {
+        if let Some(d) = self.dopri.as_mut() {
+            d.accept(&mut self.state);
+        } else if let Some(i) = self.trbdf2.as_mut() {
+            i.accept(&mut self.state);
+        }
+    }
+
     fn restore(&mut self, time: f64) {
         self.state.copy_from_slice(&self.saved);
         self.time = time;
+        self.invalidate_stages();
     }
 
     /// Outputs at the current time and state, with the inputs of `inputs` at that time.

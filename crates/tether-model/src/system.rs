@@ -178,6 +178,14 @@ pub trait TetherSystem: Clone + Send {
     fn set_tunable(&mut self, p: &Parameters);
     /// Checks that `x` is inside the model's validity domain (finite, strains sane, ...).
     fn check_state(&self, t: f64, x: &[f64]) -> Result<(), ModelError>;
+    /// `Some(n)` when the model is a chain of n point masses in the plane: the state is the n
+    /// positions (x, y) then the n velocities, and each node's acceleration depends only on the
+    /// positions and velocities of itself and its two neighbours, so the Jacobian of the
+    /// accelerations is block-tridiagonal with 2×2 blocks (what the implicit integrator of
+    /// docs/model.md §7.6 needs). `None` (the default) otherwise.
+    fn chain_nodes(&self) -> Option<usize> {
+        None
+    }
     /// Position (x, y) of the cable point at reference arc length `s` ∈ [0, l] in state `x`.
     fn cable_position(&self, x: &[f64], s: f64) -> [f64; 2];
     /// Displacement (u1, u2) of the cable point at `s` from its static position, in the static

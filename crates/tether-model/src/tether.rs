@@ -2,7 +2,9 @@
 
 use super::galerkin::GalerkinSystem;
 use super::lumped::LumpedSystem;
-use super::params::{validate_operating_point, OperatingPoint, Parameters, TetherKind};
+use super::params::{
+    validate_operating_point, IntegratorKind, OperatingPoint, ParamError, Parameters, TetherKind,
+};
 use super::simulation::Simulation;
 use super::system::{Inputs, ModelError, Outputs, StaticSummary, TetherSystem};
 
@@ -21,6 +23,16 @@ impl AnyTether {
     pub fn new(params: &Parameters, op: &OperatingPoint) -> Result<Self, ModelError> {
         params.validate()?;
         validate_operating_point(op)?;
+        if params.integrator == IntegratorKind::TrBdf2 && params.tether_model != TetherKind::Lumped
+        {
+            return Err(ModelError::Parameter(ParamError {
+                name: "integrator",
+                value: params.integrator as i64 as f64,
+                allowed: "0 (automatic), 1 (rk4) or 2 (dopri5) with the Galerkin model: trbdf2 \
+                          needs the lumped chain's block-tridiagonal Jacobian; set integrator = 0"
+                    .into(),
+            }));
+        }
         Ok(match params.tether_model {
             TetherKind::Galerkin => AnyTether::Galerkin(GalerkinSystem::new(params, op)?),
             TetherKind::Lumped => AnyTether::Lumped(LumpedSystem::new(params, op)?),
@@ -62,6 +74,9 @@ impl TetherSystem for AnyTether {
     fn check_state(&self, t: f64, x: &[f64]) -> Result<(), ModelError> {
         delegate!(self, m => m.check_state(t, x))
     }
+    fn chain_nodes(&self) -> Option<usize> {
+        delegate!(self, m => m.chain_nodes())
+    }
     fn cable_position(&self, x: &[f64], s: f64) -> [f64; 2] {
         delegate!(self, m => m.cable_position(x, s))
     }
@@ -70,7 +85,8 @@ impl TetherSystem for AnyTether {
     }
 }
 
-/// The simulation the FMU and the command line run: the selected tether model under RK4.
+/// The simulation the FMU and the command line run: the selected tether model under the selected
+/// integrator.
 pub type TetherSimulation = Simulation<AnyTether>;
 
 /// Builds the selected model in its static equilibrium at `start_time`.

@@ -3,8 +3,8 @@
 use tether_model::galerkin::GalerkinSystem;
 use tether_model::loads::total_wind;
 use tether_model::{
-    output_array, InputSignal, Inputs, OperatingPoint, Outputs, Parameters, Preset, Simulation,
-    TetherSystem,
+    output_array, InputSignal, Inputs, IntegratorKind, OperatingPoint, Outputs, Parameters, Preset,
+    Simulation, TetherSystem,
 };
 
 fn case(preset: Preset, modes: usize) -> (Parameters, OperatingPoint) {
@@ -69,6 +69,9 @@ fn item_12_energy_is_conserved_without_drag() {
     for (preset, x_normal) in [(Preset::PaperBase, 5.0), (Preset::PaperTunnel, 0.3)] {
         let (mut p, op) = case(preset, 2);
         drag_off(&mut p);
+        // the fixed-step RK4 this bound was set for (the adaptive integrators' drift is set by
+        // relative_tolerance instead)
+        p.integrator = IntegratorKind::Rk4;
         // displaced along the lowest structural mode (tip amplitude `x_normal`): a large, slow,
         // nonlinear swing that still resolves the stiff axial mode it couples to
         let modal = GalerkinSystem::new(&p, &op).unwrap().modal_analysis();
@@ -169,6 +172,7 @@ fn item_14_dt_convergence_is_fourth_order() {
         .iter()
         .map(|&dt| {
             let (mut p, op) = case(Preset::PaperBase, 2);
+            p.integrator = IntegratorKind::Rk4;
             p.solver_step = dt;
             let mut s = sim(&p, &op);
             s.advance(20.0, &inputs(&op)).unwrap();

@@ -9,7 +9,8 @@
 //! tether-model --test golden_trajectories` and says why in its commit.
 
 use tether_model::{
-    build_simulation, output_array, InputSignal, Inputs, OperatingPoint, Parameters, Preset,
+    build_simulation, output_array, InputSignal, Inputs, IntegratorKind, OperatingPoint,
+    Parameters, Preset,
 };
 
 const GOLDEN: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/golden/trajectories.txt");
@@ -46,12 +47,16 @@ const CASES: &[Case] = &[
     Case { name: "galerkin2_unphysical_table1", preset: Preset::PaperBase, changes: "tether_model=2,allow_unphysical_statics=1", rotor_speed: None, t_end: 30.0, step: 0.01 },
     Case { name: "galerkin4_tunnel", preset: Preset::PaperTunnel, changes: "tether_model=2,galerkin_modes=4", rotor_speed: None, t_end: 10.0, step: 0.01 },
     Case { name: "lumped_600rad_cdt", preset: Preset::PaperBase, changes: "cable_tangential_drag_coefficient=0.1,lumped_segments=30", rotor_speed: Some(600.0), t_end: 15.0, step: 0.01 },
+    Case { name: "galerkin2_dopri5", preset: Preset::Suspended, changes: "tether_model=2,integrator=2", rotor_speed: None, t_end: 60.0, step: 0.5 },
+    Case { name: "lumped_trbdf2_n40", preset: Preset::Suspended, changes: "lumped_segments=40,integrator=3", rotor_speed: None, t_end: 30.0, step: 0.1 },
 ];
 
 /// Runs a case: constant inputs over the first half, then wind and rotor 2 ramping with their
 /// derivatives passed (FMI input interpolation). Returns its golden line.
 fn run(case: &Case) -> String {
     let (mut params, mut op): (Parameters, OperatingPoint) = case.preset.build();
+    // today's fixed-step RK4, which these hashes were written with (a case may choose another)
+    params.integrator = IntegratorKind::Rk4;
     for change in case.changes.split(',').filter(|c| !c.is_empty()) {
         let (name, value) = change.split_once('=').unwrap();
         params.set_by_name(name, value.parse().unwrap()).unwrap();

@@ -175,9 +175,9 @@ pub fn parse_value(name: &str, text: &str) -> Result<f64, CliError> {
             "false" | "no" | "off" => return Ok(0.0),
             _ => {}
         },
-        Some(ParamKind::Enumeration { items, .. }) => {
+        Some(ParamKind::Enumeration { items, first, .. }) => {
             if let Some(i) = items.iter().position(|(item, _)| *item == text) {
-                return Ok((i + 1) as f64);
+                return Ok((i as i64 + first) as f64);
             }
         }
         _ => {}

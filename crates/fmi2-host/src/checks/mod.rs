@@ -53,9 +53,10 @@ pub enum Kind {
     },
     /// `fmi2Boolean`.
     Boolean { start: Option<bool> },
-    /// A selector: an `fmi2Integer` whose values 1..=`items.len()` name the items.
+    /// A selector: an `fmi2Integer` whose values `first`, `first` + 1, … name the items.
     Selector {
         start: Option<i32>,
+        first: i32,
         items: Vec<&'static str>,
     },
 }
@@ -97,12 +98,15 @@ impl VariableInfo {
             Kind::Boolean { start } => start.map(|b| f64::from(u8::from(b))),
         }
     }
-    /// The declared range as f64: Booleans 0 ..= 1, selectors 1 ..= the number of items.
+    /// The declared range as f64: Booleans 0 ..= 1, selectors the first item's value ..= the last's.
     pub fn range(&self) -> (f64, f64) {
         match &self.kind {
             Kind::Real { min, max, .. } => (*min, *max),
             Kind::Integer { min, max, .. } => (f64::from(*min), f64::from(*max)),
-            Kind::Selector { items, .. } => (1.0, items.len() as f64),
+            Kind::Selector { items, first, .. } => (
+                f64::from(*first),
+                f64::from(*first) + items.len() as f64 - 1.0,
+            ),
             Kind::Boolean { .. } => (0.0, 1.0),
         }
     }
@@ -144,8 +148,9 @@ impl VariableInfo {
                     None
                 }
             }
-            Kind::Selector { items, .. } => {
-                (items.len() >= 2).then_some(if start == 1.0 { 2.0 } else { 1.0 })
+            Kind::Selector { items, first, .. } => {
+                let first = f64::from(*first);
+                (items.len() >= 2).then_some(if start == first { first + 1.0 } else { first })
             }
             Kind::Boolean { .. } => Some(1.0 - start),
         }
@@ -190,8 +195,14 @@ pub fn variables_of<K>(table: &[Variable<K>]) -> Vec<VariableInfo> {
                     max: *max,
                 },
                 VariableType::Boolean { start } => Kind::Boolean { start: *start },
-                VariableType::Selector { items, start, .. } => Kind::Selector {
+                VariableType::Selector {
+                    items,
+                    first,
+                    start,
+                    ..
+                } => Kind::Selector {
                     start: *start,
+                    first: *first,
                     items: items.iter().map(|(n, _)| *n).collect(),
                 },
             },

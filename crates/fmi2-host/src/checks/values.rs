@@ -56,7 +56,7 @@ pub fn set_and_get_follow_causality_and_variability_in_every_state(fut: &FmuUnde
         for v in &fut.variables {
             let value = v.start().unwrap_or(match &v.kind {
                 Kind::Real { min, .. } if min.is_finite() => *min + 1.0,
-                Kind::Selector { .. } => 1.0,
+                Kind::Selector { first, .. } => f64::from(*first),
                 _ => 0.0,
             });
             let status = set_value(&inst, v, value);
@@ -166,15 +166,16 @@ fn bad_values(v: &VariableInfo) -> Vec<(f64, Vec<String>)> {
             }
             bad
         }
-        Kind::Selector { items, .. } => {
+        Kind::Selector { items, first, .. } => {
             let range: Vec<String> = items
                 .iter()
                 .enumerate()
-                .map(|(i, n)| format!("{} ({n})", i + 1))
+                .map(|(i, n)| format!("{} ({n})", i as i32 + first))
                 .collect();
+            let first = f64::from(*first);
             vec![
-                (0.0, vec![range.join(", ")]),
-                (items.len() as f64 + 1.0, vec![range.join(", ")]),
+                (first - 1.0, vec![range.join(", ")]),
+                (first + items.len() as f64, vec![range.join(", ")]),
             ]
         }
         Kind::Boolean { .. } => vec![(2.0, Vec::new()), (-1.0, Vec::new())],

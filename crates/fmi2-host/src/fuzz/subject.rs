@@ -96,9 +96,9 @@ impl<'a> Subject<'a> {
     fn tame(&self, v: &VariableInfo, u: f64) -> f64 {
         let near_start = || match &v.kind {
             Kind::Boolean { .. } => f64::from(u8::from(u >= 0.5)),
-            Kind::Selector { items, .. } => {
+            Kind::Selector { items, first, .. } => {
                 let n = items.len();
-                1.0 + ((u * n as f64) as usize).min(n - 1) as f64
+                f64::from(*first) + ((u * n as f64) as usize).min(n - 1) as f64
             }
             Kind::Integer { start, min, .. } => f64::from(start.unwrap_or(*min)),
             Kind::Real { start, max, .. } => match start {

@@ -166,7 +166,10 @@ impl GalerkinSystem {
             .fold(0.0_f64, |a, f| a.max(f.abs()));
         sys.omega_max = 2.0 * std::f64::consts::PI * f_max;
         let dt = params.solver_step;
-        if sys.omega_max * dt > RK4_STABILITY_LIMIT {
+        // Only the fixed-step RK4 has a stability limit on solver_step: the adaptive integrators
+        // choose their own step (docs/model.md §7.4).
+        let fixed_step = params.integrator == crate::params::IntegratorKind::Rk4;
+        if fixed_step && sys.omega_max * dt > RK4_STABILITY_LIMIT {
             let dt_max = RK4_STABILITY_LIMIT / sys.omega_max;
             return Err(ModelError::Parameter(ParamError {
                 name: "solver_step",

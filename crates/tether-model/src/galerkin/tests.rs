@@ -506,6 +506,9 @@ fn unphysical_statics_are_refused_with_the_fix() {
 fn unstable_step_is_a_parameter_error() {
     let (mut p, op) = tunnel();
     p.galerkin_modes = 16;
+    // the adaptive integrators choose their own step: no limit on solver_step (docs/model.md §7.4)
+    assert!(GalerkinSystem::new(&p, &op).is_ok());
+    p.integrator = crate::IntegratorKind::Rk4;
     match GalerkinSystem::new(&p, &op) {
         Err(ModelError::Parameter(e)) => {
             assert_eq!(e.name, "solver_step");

@@ -86,7 +86,11 @@ impl LumpedSystem {
         super::params::validate_operating_point(op)?;
         let constants = CableConstants::new(params);
         let n = constants.segments;
-        check_step(params, &constants)?;
+        // Only the fixed-step RK4 has a stability limit on solver_step: the adaptive integrators
+        // choose their own step (docs/model.md §7.4).
+        if params.integrator == super::params::IntegratorKind::Rk4 {
+            check_step(params, &constants)?;
+        }
         let rest = uav_loads(params, op.wind_speed, &op.rotor_speeds, [0.0, 0.0]);
         let shape = statics::solve_statics(&constants, params, op.wind_speed, rest.force)
             .map_err(ModelError::NoEquilibrium)?;
@@ -417,6 +421,10 @@ impl TetherSystem for LumpedSystem {
             previous = r;
         }
         Ok(())
+    }
+
+    fn chain_nodes(&self) -> Option<usize> {
+        Some(self.cable.constants.segments)
     }
 
     fn cable_position(&self, x: &[f64], s: f64) -> [f64; 2] {

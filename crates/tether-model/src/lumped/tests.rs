@@ -412,11 +412,14 @@ fn gust_response_is_finite_and_moves_the_uav() {
 }
 
 /// docs/model.md check C16: flipping the wind, the gust and the pitch mirrors the motion (x → −x)
-/// and leaves heights and tensions unchanged — catches sign errors in the drag and UAV loads.
+/// and leaves heights and tensions unchanged — catches sign errors in the drag and UAV loads. Under
+/// RK4, whose arithmetic is mirror-symmetric to the bit (the finite-difference Jacobian of TR-BDF2
+/// perturbs x by +h, which mirrors to −h, so its Newton iterates agree only to the tolerance).
 #[test]
 fn mirrored_wind_mirrors_the_motion() {
     for preset in [Preset::Suspended, Preset::PaperBase] {
-        let (p, op) = preset.build();
+        let (mut p, op) = preset.build();
+        p.integrator = crate::IntegratorKind::Rk4;
         let q = Parameters {
             pitch_angle: -p.pitch_angle,
             gust_amplitude: -p.gust_amplitude,
@@ -617,6 +620,9 @@ fn state_derivative_builds_agree_bit_for_bit() {
 fn unstable_step_is_refused_with_the_stable_limit() {
     let (mut p, op) = Preset::Suspended.build();
     p.cable_length = 9.0;
+    // the adaptive integrators choose their own step: no limit on solver_step (docs/model.md §7.4)
+    assert!(LumpedSystem::new(&p, &op).is_ok());
+    p.integrator = crate::IntegratorKind::Rk4;
     let err = LumpedSystem::new(&p, &op).unwrap_err();
     let ModelError::Parameter(e) = &err else {
         panic!("expected a parameter error, got {err}");
@@ -632,6 +638,7 @@ fn unstable_step_is_refused_with_the_stable_limit() {
     sim.advance(2.0, &inputs(&op)).unwrap();
     // and the default Table 1 cable is accepted up to N = 80, as docs/validation.md says
     let (mut q, op) = Preset::Suspended.build();
+    q.integrator = crate::IntegratorKind::Rk4;
     q.lumped_segments = 80;
     assert!(LumpedSystem::new(&q, &op).is_ok());
     q.lumped_segments = 120;

@@ -1,0 +1,282 @@
+//! The Jacobian of a chain of point masses and the Newton matrix of an implicit stage, both
+//! block-tridiagonal with 2×2 blocks, built and solved in O(N).
+//!
+//! The state is x = (r, v) with r, v the n node positions and velocities, ẋ = (v, a(t, r, v)), and
+//! a_i depends on nodes i − 1, i, i + 1 only ([`crate::TetherSystem::chain_nodes`]). The Jacobian
+//! blocks ∂a_i/∂r_j and ∂a_i/∂v_j (|i − j| ≤ 1) come from finite differences with three colours:
+//! the nodes i ≡ c (mod 3) are perturbed together, since no node sees two of them, so the whole
+//! Jacobian costs 12 evaluations of f whatever n (2 coordinates × 3 colours × positions and
+//! velocities).
+//!
+//! An implicit stage Z = B + hγ f(Z) is solved for the velocities alone: with R = B_r + hγ V the
+//! residual is G(V) = V − B_v − hγ a(R, V), and its Newton matrix
+//! M = I − hγ ∂a/∂v − (hγ)² ∂a/∂r is block-tridiagonal; block Gaussian elimination (the Thomas
+//! algorithm on 2×2 blocks) factors and solves it in O(n).
+
+use crate::simulation::InputSignal;
+use crate::system::TetherSystem;
+
+/// A 2×2 block, row-major.
+type Block = [f64; 4];
+
+fn mul(a: &Block, b: &Block) -> Block {
+    [
+        a[0] * b[0] + a[1] * b[2],
+        a[0] * b[1] + a[1] * b[3],
+        a[2] * b[0] + a[3] * b[2],
+        a[2] * b[1] + a[3] * b[3],
+    ]
+}
+
+fn mul_vec(a: &Block, v: [f64; 2]) -> [f64; 2] {
+    [a[0] * v[0] + a[1] * v[1], a[2] * v[0] + a[3] * v[1]]
+}
+
+/// The inverse of a 2×2 block, `None` when it is singular (or not finite).
+fn inverse(a: &Block) -> Option<Block> {
+    let det = a[0] * a[3] - a[1] * a[2];
+    if det == 0.0 || !det.is_finite() {
+        return None;
+    }
+    Some([a[3] / det, -a[1] / det, -a[2] / det, a[0] / det])
+}
+
+/// ∂a_i/∂(node j) for j = i − 1, i, i + 1 (`lower`, `diagonal`, `upper`), of positions or velocities.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Tridiagonal {
+    pub lower: Vec<Block>,
+    pub diagonal: Vec<Block>,
+    pub upper: Vec<Block>,
+}
+
+impl Tridiagonal {
+    fn new(n: usize) -> Self {
+        Tridiagonal {
+            lower: vec![[0.0; 4]; n],
+            diagonal: vec![[0.0; 4]; n],
+            upper: vec![[0.0; 4]; n],
+        }
+    }
+
+    /// y = A x for node vectors (x, y of n nodes, interleaved).
+    pub fn apply(&self, x: &[f64], y: &mut [f64]) {
+        let n = self.diagonal.len();
+        let node = |i: usize| [x[2 * i], x[2 * i + 1]];
+        for i in 0..n {
+            let mut s = mul_vec(&self.diagonal[i], node(i));
+            if i > 0 {
+                let l = mul_vec(&self.lower[i], node(i - 1));
+                s = [s[0] + l[0], s[1] + l[1]];
+            }
+            if i + 1 < n {
+                let u = mul_vec(&self.upper[i], node(i + 1));
+                s = [s[0] + u[0], s[1] + u[1]];
+            }
+            y[2 * i] = s[0];
+            y[2 * i + 1] = s[1];
+        }
+    }
+
+    fn block_mut(&mut self, i: usize, j: usize) -> &mut Block {
+        if j + 1 == i {
+            &mut self.lower[i]
+        } else if j == i {
+            &mut self.diagonal[i]
+        } else {
+            &mut self.upper[i]
+        }
+    }
+
+    /// Flattened, for FMU-state serialization.
+    fn values(&self) -> impl Iterator<Item = f64> + '_ {
+        self.lower
+            .iter()
+            .chain(&self.diagonal)
+            .chain(&self.upper)
+            .flat_map(|b| b.iter().copied())
+    }
+
+    fn set_values(&mut self, v: &[f64]) {
+        let n = self.diagonal.len();
+        for (k, chunk) in v.chunks_exact(4).enumerate() {
+            let b = match k / n {
+                0 => &mut self.lower[k % n],
+                1 => &mut self.diagonal[k % n],
+                _ => &mut self.upper[k % n],
+            };
+            b.copy_from_slice(chunk);
+        }
+    }
+}
+
+/// The chain's Jacobian ∂a/∂r, ∂a/∂v and the factored Newton matrix for one hγ.
+#[derive(Debug, Clone)]
+pub(crate) struct ChainJacobian {
+    pub positions: Tridiagonal,
+    pub velocities: Tridiagonal,
+    f0: Vec<f64>,
+    f1: Vec<f64>,
+    perturbed: Vec<f64>,
+    /// The hγ the factorization below belongs to (NaN: none).
+    factored_for: f64,
+    /// Inverses of the eliminated diagonal blocks.
+    pivot_inverse: Vec<Block>,
+    /// Elimination multipliers M_{i,i−1} · pivot_inverse_{i−1}.
+    multiplier: Vec<Block>,
+    /// The Newton matrix's upper blocks M_{i,i+1}.
+    newton_upper: Vec<Block>,
+}
+
+impl ChainJacobian {
+    pub fn new(nodes: usize) -> Self {
+        ChainJacobian {
+            positions: Tridiagonal::new(nodes),
+            velocities: Tridiagonal::new(nodes),
+            f0: vec![0.0; 4 * nodes],
+            f1: vec![0.0; 4 * nodes],
+            perturbed: vec![0.0; 4 * nodes],
+            factored_for: f64::NAN,
+            pivot_inverse: vec![[0.0; 4]; nodes],
+            multiplier: vec![[0.0; 4]; nodes],
+            newton_upper: vec![[0.0; 4]; nodes],
+        }
+    }
+
+    fn nodes(&self) -> usize {
+        self.pivot_inverse.len()
+    }
+
+    /// Evaluates the Jacobian at (t, x) by coloured finite differences: 13 evaluations of f
+    /// (returned).
+    pub fn evaluate<S: TetherSystem>(
+        &mut self,
+        sys: &mut S,
+        t: f64,
+        x: &[f64],
+        inputs: &InputSignal,
+    ) -> u64 {
+        let n = self.nodes();
+        let u = inputs.at(t);
+        sys.derivative(t, x, &u, &mut self.f0);
+        let mut evaluations = 1;
+        for (offset, matrix) in [(0, 0usize), (2 * n, 1usize)] {
+            for colour in 0..3 {
+                for coordinate in 0..2 {
+                    self.perturbed.copy_from_slice(x);
+                    for j in (colour..n).step_by(3) {
+                        let k = offset + 2 * j + coordinate;
+                        // √ε relative, at least √ε in the value's unit (m or m/s)
+                        self.perturbed[k] = x[k] + 1.5e-8 * x[k].abs().max(1.0);
+                    }
+                    sys.derivative(t, &self.perturbed, &u, &mut self.f1);
+                    evaluations += 1;
+                    let target = if matrix == 0 {
+                        &mut self.positions
+                    } else {
+                        &mut self.velocities
+                    };
+                    for i in 0..n {
+                        // the one perturbed node among i − 1, i, i + 1
+                        let neighbours = i.saturating_sub(1)..=(i + 1).min(n - 1);
+                        let Some(j) = neighbours.into_iter().find(|j| j % 3 == colour) else {
+                            continue;
+                        };
+                        // the step as represented, so that rounding of x + h does not bias it
+                        let kj = offset + 2 * j + coordinate;
+                        let step = self.perturbed[kj] - x[kj];
+                        let block = target.block_mut(i, j);
+                        for row in 0..2 {
+                            let k = 2 * n + 2 * i + row;
+                            block[2 * row + coordinate] = (self.f1[k] - self.f0[k]) / step;
+                        }
+                    }
+                }
+            }
+        }
+        self.factored_for = f64::NAN;
+        evaluations
+    }
+
+    /// Factors M = I − hγ ∂a/∂v − (hγ)² ∂a/∂r (unless already factored for this hγ); false when a
+    /// pivot block is singular.
+    pub fn factor(&mut self, hg: f64) -> bool {
+        if self.factored_for == hg {
+            return true;
+        }
+        let n = self.nodes();
+        let hg2 = hg * hg;
+        let combine = |v: &Block, r: &Block, identity: bool| -> Block {
+            let id = if identity { 1.0 } else { 0.0 };
+            [
+                id - hg * v[0] - hg2 * r[0],
+                -hg * v[1] - hg2 * r[1],
+                -hg * v[2] - hg2 * r[2],
+                id - hg * v[3] - hg2 * r[3],
+            ]
+        };
+        let (p, v) = (&self.positions, &self.velocities);
+        for i in 0..n {
+            self.newton_upper[i] = combine(&v.upper[i], &p.upper[i], false);
+        }
+        let mut pivot = combine(&v.diagonal[0], &p.diagonal[0], true);
+        for i in 0..n {
+            if i > 0 {
+                let lower = combine(&v.lower[i], &p.lower[i], false);
+                let w = mul(&lower, &self.pivot_inverse[i - 1]);
+                let wu = mul(&w, &self.newton_upper[i - 1]);
+                let d = combine(&v.diagonal[i], &p.diagonal[i], true);
+                pivot = [d[0] - wu[0], d[1] - wu[1], d[2] - wu[2], d[3] - wu[3]];
+                self.multiplier[i] = w;
+            }
+            match inverse(&pivot) {
+                Some(inv) => self.pivot_inverse[i] = inv,
+                None => {
+                    self.factored_for = f64::NAN;
+                    return false;
+                }
+            }
+        }
+        self.factored_for = hg;
+        true
+    }
+
+    /// Solves M y = b in place (after [`ChainJacobian::factor`]).
+    pub fn solve(&self, b: &mut [f64]) {
+        let n = self.nodes();
+        for i in 1..n {
+            let w = mul_vec(&self.multiplier[i], [b[2 * i - 2], b[2 * i - 1]]);
+            b[2 * i] -= w[0];
+            b[2 * i + 1] -= w[1];
+        }
+        for i in (0..n).rev() {
+            let mut y = [b[2 * i], b[2 * i + 1]];
+            if i + 1 < n {
+                let u = mul_vec(&self.newton_upper[i], [b[2 * i + 2], b[2 * i + 3]]);
+                y = [y[0] - u[0], y[1] - u[1]];
+            }
+            let s = mul_vec(&self.pivot_inverse[i], y);
+            b[2 * i] = s[0];
+            b[2 * i + 1] = s[1];
+        }
+    }
+
+    /// The Jacobian's values, for FMU-state serialization (the factorization is recomputed).
+    pub fn values(&self) -> Vec<f64> {
+        self.positions
+            .values()
+            .chain(self.velocities.values())
+            .collect()
+    }
+
+    /// Restores [`ChainJacobian::values`]; false on a wrong length.
+    pub fn set_values(&mut self, v: &[f64]) -> bool {
+        let half = 12 * self.nodes();
+        if v.len() != 2 * half {
+            return false;
+        }
+        self.positions.set_values(&v[..half]);
+        self.velocities.set_values(&v[half..]);
+        self.factored_for = f64::NAN;
+        true
+    }
+}

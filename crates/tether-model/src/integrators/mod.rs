@@ -1,0 +1,129 @@
+//! The adaptive integrators and the rule that picks one (docs/model.md §7.4–§7.7).
+//!
+//! [`crate::Simulation`] runs the loop (landing on every communication point, validity checks,
+//! restoring the state on failure); this module supplies one attempted step of each adaptive
+//! method with its error estimate, and the step-size controller.
+//!
+//! - [`dopri`]: Dormand–Prince 5(4), explicit, for the non-stiff Galerkin model;
+//! - [`trbdf2`]: TR-BDF2, implicit and L-stable, for the stiff lumped chain, with a simplified
+//!   Newton iteration on the chain's block-tridiagonal Jacobian ([`chain`]), O(N) per iteration.
+
+pub(crate) mod chain;
+pub mod comparison;
+pub(crate) mod dopri;
+pub(crate) mod trbdf2;
+
+use super::params::{IntegratorKind, Parameters};
+use super::system::TetherSystem;
+
+/// The integrator a simulation actually runs (automatic resolved).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Method {
+    /// Classical RK4 at the fixed step `solver_step`.
+    Rk4,
+    /// Dormand–Prince 5(4) with error control.
+    Dopri5,
+    /// TR-BDF2 with error control, Newton on the block-tridiagonal chain Jacobian.
+    TrBdf2,
+}
+
+impl Method {
+    /// The automatic rule (docs/model.md §7.7): a chain of point masses (the lumped model) is
+    /// stiff — its axial modes and ground contact are far faster than anything a user looks at —
+    /// and gets the implicit TR-BDF2; the Galerkin model's fastest mode is a structural one whose
+    /// period is resolved at the accuracy the tolerance asks for, so it gets the explicit
+    /// Dormand–Prince pair, cheaper per step and of higher order.
+    pub fn resolve<S: TetherSystem>(kind: IntegratorKind, system: &S) -> Method {
+        match kind {
+            IntegratorKind::Rk4 => Method::Rk4,
+            IntegratorKind::Dopri5 => Method::Dopri5,
+            IntegratorKind::TrBdf2 => Method::TrBdf2,
+            IntegratorKind::Automatic => {
+                if system.chain_nodes().is_some() {
+                    Method::TrBdf2
+                } else {
+                    Method::Dopri5
+                }
+            }
+        }
+    }
+
+    /// The order of the error estimate's leading term minus one (q in h_new = h · err^(−1/(q+1))).
+    pub(crate) fn estimate_order(self) -> f64 {
+        match self {
+            Method::Rk4 => 4.0,
+            Method::Dopri5 => 4.0,
+            Method::TrBdf2 => 2.0,
+        }
+    }
+
+    /// The command-line and documentation name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Rk4 => "rk4",
+            Method::Dopri5 => "dopri5",
+            Method::TrBdf2 => "trbdf2",
+        }
+    }
+}
+
+/// Local-error tolerance: component i is accepted when |err_i| ≤ atol + rtol · max(|x_i|, |x̃_i|);
+/// `atol` is the same number as `rtol` in the component's own unit (m, m/s, modal amplitude), so a
+/// state value near zero is held to an absolute error of rtol.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Tolerance {
+    pub rtol: f64,
+    pub atol: f64,
+}
+
+impl Tolerance {
+    pub fn of(p: &Parameters) -> Self {
+        Tolerance {
+            rtol: p.relative_tolerance,
+            atol: p.relative_tolerance,
+        }
+    }
+
+    /// The root mean square of err_i / (atol + rtol · max(|a_i|, |b_i|)): ≤ 1 means accepted.
+    pub fn norm(&self, err: &[f64], a: &[f64], b: &[f64]) -> f64 {
+        let sum = err.iter().zip(a).zip(b).fold(0.0, |s, ((e, a), b)| {
+            let w = self.atol + self.rtol * a.abs().max(b.abs());
+            let r = e / w;
+            s + r * r
+        });
+        (sum / err.len().max(1) as f64).sqrt()
+    }
+}
+
+/// Counters of one simulation's integration, for benchmarks and the work–precision table.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct IntegrationStats {
+    /// Accepted steps.
+    pub accepted_steps: u64,
+    /// Rejected step attempts (error too large or Newton not converged).
+    pub rejected_steps: u64,
+    /// Evaluations of the right-hand side f(t, x, u), Jacobian columns included.
+    pub evaluations: u64,
+    /// Jacobian evaluations (TR-BDF2).
+    pub jacobians: u64,
+}
+
+/// Weight β of the previous error in the PI step-size controller (Hairer, Nørsett & Wanner I,
+/// §IV.2; DOPRI5's default): it damps the oscillation of the step between accepted and rejected
+/// where stability, not accuracy, limits the step.
+const PI_BETA: f64 = 0.04;
+
+/// The step-size controller: the factor to multiply h by after an attempt with error norm `err`
+/// (≤ 1 accepted), `previous` the error norm of the last accepted step:
+/// h_new = h · 0.9 · err^(−1/(q+1) + 0.75 β) · previous^β, kept within [0.2, 5] so that one odd
+/// estimate cannot collapse or explode the step.
+pub(crate) fn step_factor(err: f64, previous: f64, method: Method) -> f64 {
+    if !err.is_finite() {
+        return 0.2;
+    }
+    let exponent = -1.0 / (method.estimate_order() + 1.0) + 0.75 * PI_BETA;
+    (0.9 * err.max(1e-10).powf(exponent) * previous.max(1e-4).powf(PI_BETA)).clamp(0.2, 5.0)
+}
+
+#[cfg(test)]
+mod tests;

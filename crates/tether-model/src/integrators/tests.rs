@@ -1,0 +1,200 @@
+//! Checks of the integrators' parts: the coloured Jacobian against a dense one, the block
+//! solver against its matrix, tolerance proportionality, independence of the communication grid,
+//! and bit-for-bit continuation from a saved integrator state (docs/model.md checks C46–C48, C53).
+
+use super::chain::ChainJacobian;
+use crate::lumped::LumpedSystem;
+use crate::params::{IntegratorKind, Parameters, Preset, TetherKind};
+use crate::simulation::{InputSignal, Simulation};
+use crate::system::{Inputs, TetherSystem};
+use crate::tether::build_simulation;
+
+fn inputs(p: &crate::OperatingPoint) -> InputSignal {
+    InputSignal::constant(Inputs {
+        wind_speed: p.wind_speed,
+        rotor_speeds: p.rotor_speeds,
+    })
+}
+
+/// A moving lumped state: the gust run for a while, so drag, damping and the ground all act.
+fn moving_lumped(segments: usize) -> (LumpedSystem, Vec<f64>, InputSignal) {
+    let (mut p, op) = Preset::PaperBase.build();
+    p.lumped_segments = segments;
+    p.integrator = IntegratorKind::Rk4;
+    let sys = LumpedSystem::new(&p, &op).unwrap();
+    let mut sim = Simulation::new(sys.clone(), 0.0);
+    sim.advance(3.0, &inputs(&op)).unwrap();
+    (sys, sim.state().to_vec(), inputs(&op))
+}
+
+/// C46: the coloured finite differences give the dense Jacobian of the accelerations, and the
+/// dense one has nothing outside the block tridiagonal (the structure TR-BDF2 relies on).
+#[test]
+fn coloured_jacobian_is_the_dense_one_and_block_tridiagonal() {
+    let n = 8;
+    let (mut sys, x, u) = moving_lumped(n);
+    let t = 3.0;
+    let mut jac = ChainJacobian::new(n);
+    jac.evaluate(&mut sys, t, &x, &u);
+    let mut f0 = vec![0.0; 4 * n];
+    let mut f1 = vec![0.0; 4 * n];
+    sys.derivative(t, &x, &u.at(t), &mut f0);
+    let mut worst = 0.0f64;
+    let mut scale = 0.0f64;
+    for col in 0..4 * n {
+        let mut xp = x.clone();
+        let h = 1.5e-8 * x[col].abs().max(1.0);
+        xp[col] += h;
+        let h = xp[col] - x[col];
+        sys.derivative(t, &xp, &u.at(t), &mut f1);
+        let (matrix, node_j, coord) = if col < 2 * n {
+            (&jac.positions, col / 2, col % 2)
+        } else {
+            (&jac.velocities, (col - 2 * n) / 2, col % 2)
+        };
+        for row in 0..2 * n {
+            let dense = (f1[2 * n + row] - f0[2 * n + row]) / h;
+            let (node_i, r) = (row / 2, row % 2);
+            let banded = match node_j as i64 - node_i as i64 {
+                -1 => matrix.lower[node_i][2 * r + coord],
+                0 => matrix.diagonal[node_i][2 * r + coord],
+                1 => matrix.upper[node_i][2 * r + coord],
+                _ => {
+                    assert_eq!(dense, 0.0, "a_{node_i} depends on node {node_j}");
+                    0.0
+                }
+            };
+            worst = worst.max((dense - banded).abs());
+            scale = scale.max(dense.abs());
+        }
+    }
+    assert!(scale > 1e3, "the cable is stiff: {scale}");
+    assert!(
+        worst <= 1e-6 * scale,
+        "coloured vs dense: {worst} of {scale}"
+    );
+}
+
+/// C47: the block-tridiagonal elimination solves M y = b, M = I − hγ A_v − (hγ)² A_r, to
+/// rounding (checked by multiplying back), for a stiff cable where hγ ω ≫ 1.
+#[test]
+fn block_solver_solves_the_newton_matrix() {
+    let n = 30;
+    let (mut sys, x, u) = moving_lumped(n);
+    let mut jac = ChainJacobian::new(n);
+    jac.evaluate(&mut sys, 3.0, &x, &u);
+    let hg = 0.2;
+    assert!(jac.factor(hg));
+    let b: Vec<f64> = (0..2 * n).map(|i| ((i * 7919) % 13) as f64 - 6.0).collect();
+    let mut y = b.clone();
+    jac.solve(&mut y);
+    let (mut av, mut ar) = (vec![0.0; 2 * n], vec![0.0; 2 * n]);
+    jac.velocities.apply(&y, &mut av);
+    jac.positions.apply(&y, &mut ar);
+    let residual = (0..2 * n)
+        .map(|i| (y[i] - hg * av[i] - hg * hg * ar[i] - b[i]).abs())
+        .fold(0.0, f64::max);
+    let size = ar.iter().fold(0.0f64, |m, v| m.max((hg * hg * v).abs()));
+    assert!(size > 5.0, "the matrix is far from the identity: {size}");
+    assert!(residual < 1e-10 * size, "residual {residual} of {size}");
+}
+
+fn final_state(p: &Parameters, t_end: f64, steps: usize) -> Vec<f64> {
+    let op = Preset::Suspended.build().1;
+    let mut sim = build_simulation(p, &op, 0.0).unwrap();
+    for k in 1..=steps {
+        sim.advance(t_end * k as f64 / steps as f64, &inputs(&op))
+            .unwrap();
+    }
+    sim.state().to_vec()
+}
+
+fn max_difference(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max)
+}
+
+/// C48: tighter tolerance, smaller error: the distance to RK4 at a small step falls by more than
+/// a factor 10 from relative_tolerance 1e-4 to 1e-7, for both adaptive integrators.
+#[test]
+fn error_falls_with_the_tolerance() {
+    for (model, method) in [
+        (TetherKind::Galerkin, IntegratorKind::Dopri5),
+        (TetherKind::Lumped, IntegratorKind::TrBdf2),
+    ] {
+        let base = Parameters {
+            tether_model: model,
+            lumped_segments: 10,
+            ..Preset::Suspended.build().0
+        };
+        let reference = final_state(
+            &Parameters {
+                integrator: IntegratorKind::Rk4,
+                solver_step: 2.5e-4,
+                ..base.clone()
+            },
+            8.0,
+            1,
+        );
+        let error = |rtol: f64| {
+            let p = Parameters {
+                integrator: method,
+                relative_tolerance: rtol,
+                ..base.clone()
+            };
+            max_difference(&final_state(&p, 8.0, 1), &reference)
+        };
+        let (loose, tight) = (error(1e-4), error(1e-7));
+        assert!(
+            tight * 10.0 < loose,
+            "{method:?}: {loose:e} at 1e-4, {tight:e} at 1e-7"
+        );
+    }
+}
+
+/// C48: the result does not depend on how the master splits time beyond the tolerance: one
+/// communication step of 8 s and 800 of 0.01 s end within a few tolerances of each other.
+#[test]
+fn results_do_not_depend_on_the_communication_grid() {
+    for model in [TetherKind::Galerkin, TetherKind::Lumped] {
+        let p = Parameters {
+            tether_model: model,
+            ..Preset::Suspended.build().0
+        };
+        let coarse = final_state(&p, 8.0, 1);
+        let fine = final_state(&p, 8.0, 800);
+        let scale = coarse.iter().fold(1.0f64, |m, v| m.max(v.abs()));
+        let d = max_difference(&coarse, &fine);
+        assert!(d > 0.0, "{model:?}: different grids, different steps");
+        assert!(d < 1e3 * p.relative_tolerance * scale, "{model:?}: {d:e}");
+    }
+}
+
+/// C53: a simulation rebuilt from the state and the integrator state continues bit for bit like
+/// the original (what FMU-state serialization relies on), for both adaptive integrators.
+#[test]
+fn integrator_state_restores_the_run_bit_for_bit() {
+    for model in [TetherKind::Galerkin, TetherKind::Lumped] {
+        let (mut p, op) = Preset::Suspended.build();
+        p.tether_model = model;
+        let mut original = build_simulation(&p, &op, 0.0).unwrap();
+        original.advance(4.0, &inputs(&op)).unwrap();
+        let saved = original.integrator_state();
+        assert!(!saved.is_empty());
+        let mut copy = build_simulation(&p, &op, 0.0).unwrap();
+        copy.set_state(original.time(), original.state()).unwrap();
+        copy.set_integrator_state(&saved).unwrap();
+        for k in 1..=10 {
+            let t = 4.0 + 0.7 * k as f64;
+            original.advance(t, &inputs(&op)).unwrap();
+            copy.advance(t, &inputs(&op)).unwrap();
+        }
+        let bits = |s: &[f64]| s.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(original.state()), bits(copy.state()), "{model:?}");
+        // a state of the wrong shape is refused, naming what is wrong
+        let err = copy.set_integrator_state(&saved[..1]).unwrap_err();
+        assert!(err.to_string().contains("integrator state"), "{err}");
+    }
+}
