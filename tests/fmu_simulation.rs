@@ -233,14 +233,21 @@ fn galerkin_with_table_1_rotor_speeds_is_refused_with_advice() {
     assert_eq!(inst.get_boolean(&[vr("static_physical")]), (OK, vec![0]));
 }
 
-/// A lumped cable too stiff for its solver step (9 m in 20 segments at the default 0.0025 s) is
+/// A lumped cable too stiff for RK4's solver step (9 m in 20 segments at the default 0.0025 s) is
 /// refused at initialization with the parameter, its value and the largest stable step; that step
-/// then runs.
+/// then runs. Under the default (automatic, implicit for the lumped model) the same cable runs at
+/// the default settings.
 #[test]
 fn an_unstable_lumped_solver_step_is_refused_with_the_largest_stable_step() {
     let fmu = uav_fmu();
     let inst = Instance::new(&fmu, "stiff", guid());
     assert_eq!(inst.set_real(&[vr("cable_length")], &[9.0]), OK);
+    assert_eq!(inst.enter_init(), OK);
+    assert_eq!(inst.exit_init(), OK, "{:?}", inst.take_log());
+    assert_eq!(inst.do_step(0.0, 1.0), OK, "{:?}", inst.take_log());
+    assert_eq!(inst.reset(), OK);
+    assert_eq!(inst.set_real(&[vr("cable_length")], &[9.0]), OK);
+    assert_eq!(inst.set_integer(&[vr("integrator")], &[1]), OK);
     assert_eq!(inst.enter_init(), OK);
     assert_eq!(inst.exit_init(), ERROR);
     let log = inst.take_log();
@@ -260,6 +267,7 @@ fn an_unstable_lumped_solver_step_is_refused_with_the_largest_stable_step() {
     assert!(limit > 1e-5 && limit < 0.0025, "{limit}");
     assert_eq!(inst.reset(), OK);
     assert_eq!(inst.set_real(&[vr("cable_length")], &[9.0]), OK);
+    assert_eq!(inst.set_integer(&[vr("integrator")], &[1]), OK);
     assert_eq!(inst.set_real(&[vr("solver_step")], &[0.95 * limit]), OK);
     assert_eq!(inst.enter_init(), OK);
     assert_eq!(inst.exit_init(), OK, "{:?}", inst.take_log());

@@ -114,7 +114,12 @@ impl<S: TetherSystem> Simulation<S> {
                     self.last_error,
                     f64::from(u8::from(implicit.jacobian_valid)),
                 ];
-                v.extend(implicit.jacobian.values());
+                if implicit.jacobian_valid {
+                    v.extend(implicit.jacobian.values());
+                } else {
+                    // nothing to keep (and what the buffers hold may be a failed evaluation's)
+                    v.extend(std::iter::repeat(0.0).take(implicit.jacobian.values().len()));
+                }
                 v
             }
         }

@@ -260,6 +260,14 @@ impl ChainJacobian {
         }
     }
 
+    /// Whether every entry is finite (f may overflow far outside the model's domain).
+    pub fn is_finite(&self) -> bool {
+        self.positions
+            .values()
+            .chain(self.velocities.values())
+            .all(f64::is_finite)
+    }
+
     /// The Jacobian's values, for FMU-state serialization (the factorization is recomputed).
     pub fn values(&self) -> Vec<f64> {
         self.positions

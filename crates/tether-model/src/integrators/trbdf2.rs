@@ -107,6 +107,10 @@ impl TrBdf2 {
             if !self.jacobian_valid {
                 *evaluations += self.jacobian.evaluate(sys, t, x, inputs);
                 *jacobians += 1;
+                if !self.jacobian.is_finite() {
+                    // the state is beyond what f can evaluate: a shorter step may not reach it
+                    return Err(Failure::Singular);
+                }
                 self.jacobian_valid = true;
                 self.jacobian_fresh = true;
             }

@@ -173,6 +173,12 @@ impl LumpedSystem {
         &self.cable.static_positions
     }
 
+    /// The largest step RK4 accepts on this cable (s): [`RK4_STABILITY_LIMIT`] over its fastest
+    /// rate (docs/model.md §7.2).
+    pub fn max_stable_step(&self) -> f64 {
+        RK4_STABILITY_LIMIT / fastest_rate(&self.params, &self.cable.constants)
+    }
+
     /// Largest force imbalance the static solver left on any node (N).
     pub fn static_residual(&self) -> f64 {
         self.cable.static_residual

@@ -1,0 +1,144 @@
+//! The issue-14 rows: the default (automatic) integrator against today's RK4, each row measured
+//! side by side in one run, with the deviation of the extremes (top tension, u1, u2 at the
+//! communication points) from RK4 at a small step.
+//!
+//! `cargo bench -p tether-model --bench integrators` prints a Markdown table (README's speed
+//! section and docs/validation.md carry the figures). CPU time is the thread's
+//! ([`common::time_of`]). Under `cargo test` (no `--bench`) it runs shortened cases as a smoke test.
+
+mod common;
+
+use tether_model::integrators::comparison::{run_extremes, Extremes};
+use tether_model::lumped::LumpedSystem;
+use tether_model::{IntegratorKind, Parameters, Preset, TetherKind};
+
+struct Row {
+    name: &'static str,
+    params: Parameters,
+    t_end: f64,
+    step: f64,
+    /// RK4's step today: the default, or the largest stable one where the default is refused.
+    rk4_step: f64,
+    /// RK4's step for the accuracy reference.
+    reference_step: f64,
+    /// Simulated seconds RK4 is timed over (shorter than `t_end` where it would take minutes; its
+    /// CPU is then scaled to `t_end`).
+    rk4_timed: f64,
+}
+
+fn run(p: &Parameters, t_end: f64, step: f64) -> (Extremes, f64, &'static str) {
+    let op = Preset::Suspended.build().1;
+    let mut result = None;
+    let timing = common::time_of(|| result = Some(run_extremes(p, &op, t_end, step).unwrap()));
+    (result.unwrap().0, timing.seconds, timing.clock)
+}
+
+fn with(p: &Parameters, integrator: IntegratorKind, step: f64) -> Parameters {
+    Parameters {
+        integrator,
+        solver_step: step,
+        ..p.clone()
+    }
+}
+
+fn main() {
+    let bench = std::env::args().any(|a| a == "--bench");
+    let shorten = if bench { 1.0 } else { 0.05 };
+    let suspended = Preset::Suspended.build();
+    let lumped = |n: usize| Parameters {
+        lumped_segments: n,
+        ..suspended.0.clone()
+    };
+    let stable_step = |n: usize| {
+        let p = with(&lumped(n), IntegratorKind::Rk4, 1e-6);
+        LumpedSystem::new(&p, &suspended.1)
+            .unwrap()
+            .max_stable_step()
+    };
+    let rows = [
+        Row {
+            name: "Galerkin N = 2, 300 s, 1 s steps",
+            params: Parameters {
+                tether_model: TetherKind::Galerkin,
+                ..suspended.0.clone()
+            },
+            t_end: 300.0,
+            step: 1.0,
+            rk4_step: 2.5e-3,
+            reference_step: 2.5e-4,
+            rk4_timed: 300.0,
+        },
+        Row {
+            name: "lumped N = 20, 120 s, 0.05 s steps",
+            params: lumped(20),
+            t_end: 120.0,
+            step: 0.05,
+            rk4_step: 2.5e-3,
+            reference_step: 2.5e-4,
+            rk4_timed: 120.0,
+        },
+        Row {
+            name: "lumped N = 200, 30 s, 0.05 s steps",
+            params: lumped(200),
+            t_end: 30.0,
+            step: 0.05,
+            rk4_step: stable_step(200),
+            reference_step: 0.5 * stable_step(200),
+            rk4_timed: 30.0,
+        },
+        Row {
+            name: "lumped N = 2000, 10 s, 0.05 s steps",
+            params: lumped(2000),
+            t_end: 10.0,
+            step: 0.05,
+            rk4_step: stable_step(2000),
+            reference_step: 0.0,
+            rk4_timed: 0.5,
+        },
+    ];
+    println!(
+        "(times: {} time of the integrating thread)",
+        run(&rows[0].params, 1.0, 1.0).2
+    );
+    println!("| case | RK4 step | RK4 CPU | default CPU | CPU ratio | default × real time | deviation from RK4 at its step | deviation from fine RK4 |");
+    println!("|---|---|---|---|---|---|---|---|");
+    for row in &rows {
+        let t_end = (row.t_end * shorten).max(row.step);
+        let rk4_t = (row.rk4_timed * shorten).max(row.step).min(t_end);
+        let (fast, cpu, _) = run(&row.params, t_end, row.step);
+        let (rk4, rk4_cpu, _) = run(
+            &with(&row.params, IntegratorKind::Rk4, row.rk4_step),
+            rk4_t,
+            row.step.min(rk4_t),
+        );
+        let rk4_cpu = rk4_cpu * t_end / rk4_t;
+        let today = if rk4_t == t_end {
+            format!("{:.2e}", fast.deviation_from(&rk4).0)
+        } else {
+            "(RK4 timed over the first {rk4_t} s only)".replace("{rk4_t}", &rk4_t.to_string())
+        };
+        let fine = if row.reference_step > 0.0 {
+            let (reference, _, _) = run(
+                &with(&row.params, IntegratorKind::Rk4, row.reference_step),
+                t_end,
+                row.step,
+            );
+            let (d, output) = fast.deviation_from(&reference);
+            format!("{d:.2e} ({output})")
+        } else {
+            "-".into()
+        };
+        println!(
+            "| {} | {:.3e} s | {:.3} s | {:.4} s | {:.1}× | {:.0}× | {today} | {fine} |",
+            row.name,
+            row.rk4_step,
+            rk4_cpu,
+            cpu,
+            rk4_cpu / cpu,
+            t_end / cpu,
+        );
+    }
+    if !bench {
+        println!("(smoke run: every case shortened to 5 %; `cargo bench -p tether-model --bench integrators` runs them in full)");
+    }
+}
