@@ -228,7 +228,9 @@ fmi2Component fmi2Instantiate(fmi2String instanceName,
 void fmi2FreeInstance(fmi2Component c);
 
 /*
- Sets the start and (optionally) stop time; the tolerance is not used (fixed-step RK4).
+ Sets the start and (optionally) stop time. The tolerance is not used: a model with an adaptive
+ integrator takes its tolerance from a parameter (TetheredUAV: `relative_tolerance`, whose
+ default the default experiment's `tolerance` attribute gives), so one setting rules.
  */
 fmi2Status fmi2SetupExperiment(fmi2Component c,
                                fmi2Boolean toleranceDefined,

@@ -63,6 +63,8 @@ fn run() -> Result<(), String> {
         i += 1;
     }
     let (mut p, op) = preset.build();
+    // RK4 at a fixed dt, as MoorDyn integrates (`--set integrator=0` for the adaptive default)
+    p.integrator = tether_model::IntegratorKind::Rk4;
     if let Some(n) = segments {
         p.set_by_name("lumped_segments", n)?;
     }

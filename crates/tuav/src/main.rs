@@ -22,6 +22,7 @@ mod simulate;
 mod spectrum;
 mod summary;
 mod sweep;
+mod work_precision;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -44,6 +45,8 @@ enum Command {
     AmplitudeMap(amplitude_map::AmplitudeMapArgs),
     /// List every settable name with its unit, range and default.
     Parameters,
+    /// Error against CPU time of every integrator on two cases: a Markdown table and a PNG.
+    WorkPrecision(work_precision::WorkPrecisionArgs),
 }
 
 fn main() -> ExitCode {
@@ -52,6 +55,7 @@ fn main() -> ExitCode {
         Command::Simulate(args) => simulate::run(&args),
         Command::Sweep(args) => sweep::run(&args),
         Command::AmplitudeMap(args) => amplitude_map::run(&args),
+        Command::WorkPrecision(args) => work_precision::run(&args),
         Command::Parameters => {
             case::print_parameter_table();
             Ok(())
