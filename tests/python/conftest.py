@@ -48,7 +48,13 @@ CASE_PARAMETERS: dict[str, float] = {}
 # Every selector of the UAV off its default (Integer parameters, docs/model.md §12), with the
 # Galerkin model in a case it accepts at the input start values (a 4 kg UAV lifts the cable at
 # 482 rad/s): what the tests of every master set to show the selectors reach the model.
-SELECTORS = {"tether_model": 2, "gust_mode": 2, "cable_drag_law": 3, "uav_drag_projection": 2}
+SELECTORS = {
+    "tether_model": 2,
+    "gust_mode": 2,
+    "cable_drag_law": 3,
+    "uav_drag_projection": 2,
+    "integrator": 2,
+}
 GALERKIN_CASE = {**SELECTORS, "uav_mass": 4.0, "galerkin_modes": 4}
 # The constant inputs of the case (the FMU's input start values are the paper's: 5 m/s, 482 rad/s).
 CASE_WIND = 5.0
