@@ -11,11 +11,13 @@
 //! - [`lumped`]: the lumped-mass model with ground contact;
 //! - [`outputs`]: the table that describes every output;
 //! - [`wind`]: the wind field over the height: shear, seeded turbulence, vertical wind;
-//! - [`system`], [`simulation`], [`tether`]: the one interface, the RK4 integrator and the model switch.
+//! - [`system`], [`simulation`], [`tether`]: the one interface, the integration loop and the model switch;
+//! - [`integrators`]: the adaptive integrators (Dormand–Prince 5(4), TR-BDF2) and the automatic rule.
 
 #![deny(missing_docs)]
 
 pub mod galerkin;
+pub mod integrators;
 pub mod loads;
 pub mod lumped;
 pub mod outputs;
@@ -28,8 +30,8 @@ pub mod wind;
 
 pub use outputs::{output_array, output_index, OutputKind, OutputSpec, OUTPUTS, OUTPUT_COUNT};
 pub use params::{
-    CableDragLaw, GustMode, OperatingPoint, ParamError, ParamKind, ParamSpec, Parameters, Preset,
-    TetherKind, UavDragProjection, WindProfile, PARAMETERS,
+    CableDragLaw, GustMode, IntegratorKind, OperatingPoint, ParamError, ParamKind, ParamSpec,
+    Parameters, Preset, TetherKind, UavDragProjection, WindProfile, PARAMETERS,
 };
 pub use simulation::{InputSignal, Simulation};
 pub use system::{Inputs, ModelError, Outputs, StaticSummary, TetherSystem};

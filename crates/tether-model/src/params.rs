@@ -37,6 +37,22 @@ pub enum UavDragProjection {
     Paper = 2,
 }
 
+/// How the tether's equations of motion are integrated in time (docs/model.md §7).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum IntegratorKind {
+    /// The model's own choice (docs/model.md §7.7): [`IntegratorKind::Dopri5`] for the Galerkin
+    /// model, [`IntegratorKind::TrBdf2`] for the lumped one.
+    Automatic = 0,
+    /// Classical RK4 at the fixed step `solver_step` (docs/model.md §7.1), refused beyond its
+    /// stability limit (§7.2).
+    Rk4 = 1,
+    /// Dormand–Prince 5(4), explicit, step chosen by the error estimate (docs/model.md §7.5).
+    Dopri5 = 2,
+    /// TR-BDF2, implicit and L-stable, Newton on the block-tridiagonal Jacobian of the lumped chain
+    /// (docs/model.md §7.6); the lumped model only.
+    TrBdf2 = 3,
+}
+
 /// Shape of the gust in time (docs/model.md §2.4).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum GustMode {
@@ -145,7 +161,15 @@ pub struct Parameters {
     pub turbulence_vertical_ratio: f64,
     /// Period Δ of the turbulence's time grid (s). Default 0.05 s.
     pub turbulence_sample_period: f64,
+    /// The time integrator (docs/model.md §7). Default: automatic.
+    pub integrator: IntegratorKind,
+    /// Relative tolerance of the adaptive integrators' local error (docs/model.md §7.4); the
+    /// absolute tolerance of a state value is the same number in its own unit (m, m/s).
+    pub relative_tolerance: f64,
 }
+
+/// Default of `relative_tolerance`, also the FMU's default-experiment tolerance.
+pub const DEFAULT_RELATIVE_TOLERANCE: f64 = 1e-6;
 
 impl Default for Parameters {
     /// The paper's Table 1 with the choices of docs/model.md.
@@ -189,6 +213,8 @@ impl Default for Parameters {
             turbulence_seed: 1,
             turbulence_vertical_ratio: 0.5,
             turbulence_sample_period: 0.05,
+            integrator: IntegratorKind::Automatic,
+            relative_tolerance: DEFAULT_RELATIVE_TOLERANCE,
         }
     }
 }
@@ -304,12 +330,14 @@ pub enum ParamKind {
     Integer,
     /// A Boolean (carried as 0.0 / 1.0).
     Boolean,
-    /// An enumeration: its type name and its items (name, description), numbered from 1.
+    /// An enumeration: its type name and its items (name, description), numbered from `first`.
     Enumeration {
         /// The enumeration type's name.
         type_name: &'static str,
-        /// The items in order of their value, starting at 1.
+        /// The items in order of their value, starting at `first`.
         items: &'static [(&'static str, &'static str)],
+        /// The value of the first item: 1, or 0 where item 0 means "automatic" (`integrator`).
+        first: i64,
     },
 }
 
@@ -352,10 +380,10 @@ impl ParamSpec {
     pub fn allowed(&self) -> String {
         match self.kind {
             ParamKind::Boolean => "0 (false) or 1 (true)".to_string(),
-            ParamKind::Enumeration { items, .. } => items
+            ParamKind::Enumeration { items, first, .. } => items
                 .iter()
                 .enumerate()
-                .map(|(i, (n, _))| format!("{} ({n})", i + 1))
+                .map(|(i, (n, _))| format!("{} ({n})", i as i64 + first))
                 .collect::<Vec<_>>()
                 .join(", "),
             _ => {
@@ -427,6 +455,18 @@ const PROJECTION_ITEMS: &[(&str, &str)] = &[
     ("consistent", "body axis of eqs (12)-(13)"),
     ("paper", "eq (15) as printed"),
 ];
+const INTEGRATOR_ITEMS: &[(&str, &str)] = &[
+    (
+        "automatic",
+        "dopri5 for the Galerkin model, trbdf2 for the lumped one",
+    ),
+    ("rk4", "classical RK4 at the fixed step solver_step"),
+    ("dopri5", "Dormand-Prince 5(4), explicit, adaptive step"),
+    (
+        "trbdf2",
+        "TR-BDF2, implicit, adaptive step (lumped model only)",
+    ),
+];
 const GUST_ITEMS: &[(&str, &str)] = &[
     ("single", "one 1-cos pulse"),
     ("periodic", "the pulse repeated with period T"),
@@ -464,6 +504,14 @@ fn projection_from(v: f64) -> UavDragProjection {
         UavDragProjection::Paper
     } else {
         UavDragProjection::Consistent
+    }
+}
+fn integrator_from(v: f64) -> IntegratorKind {
+    match v as i64 {
+        1 => IntegratorKind::Rk4,
+        2 => IntegratorKind::Dopri5,
+        3 => IntegratorKind::TrBdf2,
+        _ => IntegratorKind::Automatic,
     }
 }
 fn gust_from(v: f64) -> GustMode {
@@ -527,15 +575,19 @@ macro_rules! boolean {
 
 macro_rules! enumeration {
     ($name:ident, $type:expr, $items:expr, $tun:expr, $from:ident, $desc:expr) => {
+        enumeration!($name, $type, $items, 1, $tun, $from, $desc)
+    };
+    ($name:ident, $type:expr, $items:expr, $first:expr, $tun:expr, $from:ident, $desc:expr) => {
         ParamSpec {
             name: stringify!($name),
             symbol: "",
             kind: ParamKind::Enumeration {
                 type_name: $type,
                 items: $items,
+                first: $first,
             },
-            min: 1.0,
-            max: $items.len() as f64,
+            min: $first as f64,
+            max: ($first + $items.len() as i64 - 1) as f64,
             min_exclusive: false,
             tunable: $tun,
             description: $desc,
@@ -573,11 +625,11 @@ pub static PARAMETERS: &[ParamSpec] = &[
     integer!(lumped_segments, 2.0, 2000.0, "Number of lumped-mass cable segments"),
     real!(lumped_axial_damping, "", "N.s", 0.0, false, 1e9, false, "Internal axial damping of the lumped cable (force per unit strain rate, MoorDyn's BA); highest-mode damping ratio c/(L0*sqrt(EA*rho))"),
     boolean!(ground_contact, "Whether the ground supports the lumped cable"),
-    real!(ground_stiffness, "", "N/m2", 0.0, false, 1e9, false, "Ground penalty stiffness per unit cable length (the lumped model refuses sqrt(k/rho)*solver_step > 2.8)"),
-    real!(ground_damping, "", "N.s/m2", 0.0, false, 1e9, false, "Ground penalty damping per unit cable length (the lumped model refuses c/rho*solver_step > 2.8)"),
-    real!(solver_step, "dt", "s", 0.0, true, 10.0, false, "Fixed internal integration step; both tether models refuse a step beyond the RK4 stability limit of their fastest rate, naming the largest allowed"),
+    real!(ground_stiffness, "", "N/m2", 0.0, false, 1e9, false, "Ground penalty stiffness per unit cable length (with integrator = rk4 the lumped model refuses sqrt(k/rho)*solver_step > 2.8)"),
+    real!(ground_damping, "", "N.s/m2", 0.0, false, 1e9, false, "Ground penalty damping per unit cable length (with integrator = rk4 the lumped model refuses c/rho*solver_step > 2.8)"),
+    real!(solver_step, "dt", "s", 0.0, true, 10.0, false, "Fixed internal integration step of integrator = rk4, where both tether models refuse a step beyond the RK4 stability limit of their fastest rate, naming the largest allowed; the first step the adaptive integrators try"),
     boolean!(allow_unphysical_statics, "Accept a static state with the cable or UAV below the anchor"),
-    enumeration!(wind_profile, "WindProfile", WIND_PROFILE_ITEMS, false, wind_profile_from, "Law of the mean wind over the height (docs/model.md section 14.1)"),
+    enumeration!(wind_profile, "WindProfile", WIND_PROFILE_ITEMS, 1, false, wind_profile_from, "Law of the mean wind over the height (docs/model.md section 14.1)"),
     real!(wind_shear_exponent, "alpha", "1", 0.0, false, 1.0, false, "Power-law shear exponent: wind at height z is wind_speed*(z/wind_reference_height)^alpha; 0 = uniform"),
     real!(wind_reference_height, "z_ref", "m", 0.0, true, 1e4, false, "Height above the anchor at which wind_speed is the mean wind"),
     real!(wind_roughness_length, "z_0", "m", 0.0, true, 10.0, false, "Roughness length of the log law (must be below wind_reference_height)"),
@@ -597,6 +649,8 @@ pub static PARAMETERS: &[ParamSpec] = &[
     },
     real!(turbulence_vertical_ratio, "sigma_w/sigma_u", "1", 0.0, false, 2.0, false, "Standard deviation of the vertical turbulence relative to the longitudinal one"),
     real!(turbulence_sample_period, "Delta", "s", 0.0, true, 10.0, false, "Period of the turbulence's own time grid (independent of the communication step); at most L_u/(20*|wind_speed|)"),
+    enumeration!(integrator, "Integrator", INTEGRATOR_ITEMS, 0, false, integrator_from, "Time integrator; with rk4 solver_step is the fixed step, with the adaptive ones the first step tried"),
+    real!(relative_tolerance, "", "1", 1e-12, false, 1e-2, false, "Relative local-error tolerance of the adaptive integrators (absolute: the same number in each state value's unit)"),
 ];
 
 /// Looks a parameter's description up by name.

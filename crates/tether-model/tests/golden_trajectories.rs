@@ -9,15 +9,19 @@
 //! tether-model --test golden_trajectories` and says why in its commit.
 
 use tether_model::{
-    build_simulation, output_array, InputSignal, Inputs, OperatingPoint, Parameters, Preset,
+    build_simulation, output_array, InputSignal, Inputs, IntegratorKind, OperatingPoint,
+    Parameters, Preset,
 };
 
 const GOLDEN: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/golden/trajectories.txt");
 
 /// The outputs the cases of the paper's uniform wind hash: the first 15 of `OUTPUTS`, the table
 /// the file was first written with, so that an output appended later (`uav_vertical_wind`, 0 in
-/// those cases) leaves their lines as they were. The wind cases hash every output.
+/// those cases) leaves their lines as they were. The wind cases hash the first 16
+/// (`WIND_OUTPUTS`, up to `uav_vertical_wind`), for the same reason.
 const FIRST_OUTPUTS: usize = 15;
+/// The outputs the wind cases hash (see `FIRST_OUTPUTS`).
+const WIND_OUTPUTS: usize = 16;
 
 /// FNV-1a over the bits of `v`.
 fn hash_into(h: &mut u64, v: f64) {
@@ -54,12 +58,16 @@ const CASES: &[Case] = &[
     Case { name: "wind_lumped_power_shear", preset: Preset::Suspended, changes: "wind_shear_exponent=0.14", rotor_speed: None, t_end: 20.0, step: 0.01 },
     Case { name: "wind_lumped_log_shear_turbulent", preset: Preset::Suspended, changes: "wind_profile=2,turbulence_intensity=0.15,turbulence_seed=7,gust_amplitude=0", rotor_speed: None, t_end: 20.0, step: 0.02 },
     Case { name: "wind_galerkin4_shear_turbulent", preset: Preset::Suspended, changes: "tether_model=2,galerkin_modes=4,wind_shear_exponent=0.2,turbulence_intensity=0.1,turbulence_length_scale=80", rotor_speed: None, t_end: 20.0, step: 0.01 },
+    Case { name: "galerkin2_dopri5", preset: Preset::Suspended, changes: "tether_model=2,integrator=2", rotor_speed: None, t_end: 60.0, step: 0.5 },
+    Case { name: "lumped_trbdf2_n40", preset: Preset::Suspended, changes: "lumped_segments=40,integrator=3", rotor_speed: None, t_end: 30.0, step: 0.1 },
 ];
 
 /// Runs a case: constant inputs over the first half, then wind and rotor 2 ramping with their
 /// derivatives passed (FMI input interpolation). Returns its golden line.
 fn run(case: &Case) -> String {
     let (mut params, mut op): (Parameters, OperatingPoint) = case.preset.build();
+    // today's fixed-step RK4, which these hashes were written with (a case may choose another)
+    params.integrator = IntegratorKind::Rk4;
     for change in case.changes.split(',').filter(|c| !c.is_empty()) {
         let (name, value) = change.split_once('=').unwrap();
         params.set_by_name(name, value.parse().unwrap()).unwrap();
@@ -96,7 +104,7 @@ fn run(case: &Case) -> String {
             .unwrap_or_else(|e| panic!("{}: {e}", case.name));
         let outputs = output_array(&sim.outputs(&signal));
         let hashed = if case.name.starts_with("wind_") {
-            &outputs[..]
+            &outputs[..WIND_OUTPUTS]
         } else {
             &outputs[..FIRST_OUTPUTS]
         };

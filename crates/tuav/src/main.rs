@@ -24,6 +24,7 @@ mod spectrum;
 mod summary;
 mod sweep;
 mod turbulence;
+mod work_precision;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -49,6 +50,8 @@ enum Command {
     Turbulence(turbulence::TurbulenceArgs),
     /// List every settable name with its unit, range and default.
     Parameters,
+    /// Error against CPU time of every integrator on two cases: a Markdown table and a PNG.
+    WorkPrecision(work_precision::WorkPrecisionArgs),
 }
 
 fn main() -> ExitCode {
@@ -58,6 +61,7 @@ fn main() -> ExitCode {
         Command::Sweep(args) => sweep::run(&args),
         Command::AmplitudeMap(args) => amplitude_map::run(&args),
         Command::Turbulence(args) => turbulence::run(&args),
+        Command::WorkPrecision(args) => work_precision::run(&args),
         Command::Parameters => {
             case::print_parameter_table();
             Ok(())

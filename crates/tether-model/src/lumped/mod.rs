@@ -89,7 +89,11 @@ impl LumpedSystem {
         super::params::validate_operating_point(op)?;
         let constants = CableConstants::new(params);
         let n = constants.segments;
-        check_step(params, &constants)?;
+        // Only the fixed-step RK4 has a stability limit on solver_step: the adaptive integrators
+        // choose their own step (docs/model.md §7.4).
+        if params.integrator == super::params::IntegratorKind::Rk4 {
+            check_step(params, &constants)?;
+        }
         let wind = WindField::new(params, op.wind_speed);
         let static_wind = statics::StaticWind {
             mean: op.wind_speed,
@@ -184,6 +188,12 @@ impl LumpedSystem {
     /// Static node positions, anchor first (m).
     pub fn static_positions(&self) -> &[[f64; 2]] {
         &self.cable.static_positions
+    }
+
+    /// The largest step RK4 accepts on this cable (s): [`RK4_STABILITY_LIMIT`] over its fastest
+    /// rate (docs/model.md §7.2).
+    pub fn max_stable_step(&self) -> f64 {
+        RK4_STABILITY_LIMIT / fastest_rate(&self.params, &self.cable.constants)
     }
 
     /// Largest force imbalance the static solver left on any node (N).
@@ -465,6 +475,10 @@ impl TetherSystem for LumpedSystem {
             previous = r;
         }
         Ok(())
+    }
+
+    fn chain_nodes(&self) -> Option<usize> {
+        Some(self.cable.constants.segments)
     }
 
     fn cable_position(&self, x: &[f64], s: f64) -> [f64; 2] {
