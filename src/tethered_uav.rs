@@ -17,6 +17,7 @@ use fmi2_shell::model_description::guid_of;
 use fmi2_shell::model_interface::{FmuModel, ModelInfo, StepFailure};
 use fmi2_shell::serialization::{ByteReader, ByteWriter};
 use fmi2_shell::variables::{key_error, Variable};
+use number_text::number;
 use std::path::PathBuf;
 use std::sync::OnceLock;
 use tether_model::{
@@ -74,7 +75,7 @@ impl TetheredUav {
         if self.simulation.is_none() {
             let op = operating_point(&self.inputs);
             let sim =
-                build_simulation(&self.params, &op, self.start_time).map_err(|e| explain(&e))?;
+                build_simulation(&self.params, &op, self.start_time).map_err(|e| e.to_string())?;
             self.simulation = Some((sim, op));
         }
         let sim = &mut self.simulation.as_mut().expect("just built").0;
@@ -109,9 +110,17 @@ impl TetheredUav {
     }
 
     fn set_parameter(&mut self, index: usize, value: f64) -> Result<(), String> {
+        let mut changed = self.params.clone();
         PARAMETERS[index]
-            .apply(&mut self.params, value)
+            .apply(&mut changed, value)
             .map_err(|e| e.to_string())?;
+        // Before initialization parameters may pass through combinations on the way to the final
+        // one (checked at fmi2ExitInitializationMode); a tunable change during the run must keep
+        // the gust resolved by the solver step on its own.
+        if self.initialized {
+            tether_model::validity::check_gust_resolution(&changed).map_err(|e| e.to_string())?;
+        }
+        self.params = changed;
         if let Some((sim, _)) = self.simulation.as_mut().filter(|_| self.initialized) {
             sim.system_mut().set_tunable(&self.params);
         }
@@ -134,22 +143,16 @@ pub fn guid() -> &'static str {
     GUID.get_or_init(|| guid_of(&INFO, variable_table()))
 }
 
-/// The message for a model error at initialization, with what to change (the model's own advice
-/// when it gives some).
-fn explain(e: &ModelError) -> String {
-    match e {
-        ModelError::Unphysical(m) if !m.contains("tether_model") => format!(
-            "{e} (set tether_model = lumped, raise the rotor speeds, or set allow_unphysical_statics = true for paper-fidelity studies)"
-        ),
-        _ => e.to_string(),
-    }
-}
-
 /// Checks every input against its declared range ([`INPUTS`]).
 fn check_inputs(inputs: &Inputs) -> Result<(), String> {
     for (&(name, unit, _, min, max, _), v) in INPUTS.iter().zip(inputs.to_array()) {
         if !(min..=max).contains(&v) {
-            return Err(format!("{name} = {v} {unit} is outside [{min}, {max}]"));
+            return Err(format!(
+                "{name} = {} {unit} is outside [{}, {}]",
+                number(v),
+                number(min),
+                number(max)
+            ));
         }
     }
     Ok(())

@@ -11,6 +11,7 @@ use fmi2_shell::variables::{
     markdown_table, Causality, Dependency, Initial, Variability, Variable, VariableType,
 };
 use std::sync::OnceLock;
+use tether_model::params::{ROTOR_SPEED_RANGE, WIND_SPEED_RANGE};
 use tether_model::{OutputKind, ParamKind, Parameters, StaticSummary, OUTPUTS, PARAMETERS};
 
 /// How the model reads and writes a variable of the table.
@@ -32,40 +33,40 @@ pub const INPUTS: [(&str, &str, f64, f64, f64, &str); 5] = [
         "wind_speed",
         "m/s",
         5.0,
-        -200.0,
-        200.0,
+        WIND_SPEED_RANGE.0,
+        WIND_SPEED_RANGE.1,
         "Horizontal wind before the built-in gust is added (V bar)",
     ),
     (
         "rotor_speed_1",
         "rad/s",
         482.0,
-        0.0,
-        1e5,
+        ROTOR_SPEED_RANGE.0,
+        ROTOR_SPEED_RANGE.1,
         "Speed of rotor 1 (Omega_1, eq 16)",
     ),
     (
         "rotor_speed_2",
         "rad/s",
         482.0,
-        0.0,
-        1e5,
+        ROTOR_SPEED_RANGE.0,
+        ROTOR_SPEED_RANGE.1,
         "Speed of rotor 2 (Omega_2, eq 16)",
     ),
     (
         "rotor_speed_3",
         "rad/s",
         482.0,
-        0.0,
-        1e5,
+        ROTOR_SPEED_RANGE.0,
+        ROTOR_SPEED_RANGE.1,
         "Speed of rotor 3 (Omega_3, eq 16)",
     ),
     (
         "rotor_speed_4",
         "rad/s",
         482.0,
-        0.0,
-        1e5,
+        ROTOR_SPEED_RANGE.0,
+        ROTOR_SPEED_RANGE.1,
         "Speed of rotor 4 (Omega_4, eq 16)",
     ),
 ];

@@ -191,8 +191,10 @@ impl<K> Variable<K> {
                 min_exclusive,
                 ..
             } => {
+                let (min_finite, max_finite) = (min.is_finite(), max.is_finite());
                 let lo = if *min_exclusive { ">" } else { ">=" };
-                match (min.is_finite(), max.is_finite()) {
+                let (min, max) = (number_text::number(*min), number_text::number(*max));
+                match (min_finite, max_finite) {
                     (true, true) => format!("{lo} {min} and <= {max}"),
                     (true, false) => format!("{lo} {min}"),
                     (false, true) => format!("<= {max}"),
@@ -232,7 +234,7 @@ impl<K> Variable<K> {
         if ok {
             Ok(())
         } else {
-            Err(self.range_message(&format!("{value}")))
+            Err(self.range_message(&number_text::number(value)))
         }
     }
 

@@ -23,6 +23,7 @@ pub mod simulation;
 pub mod statics;
 pub mod system;
 pub mod tether;
+pub mod validity;
 
 pub use outputs::{output_array, output_index, OutputKind, OutputSpec, OUTPUTS, OUTPUT_COUNT};
 pub use params::{

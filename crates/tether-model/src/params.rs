@@ -249,7 +249,9 @@ impl fmt::Display for ParamError {
         write!(
             f,
             "parameter {} = {} is out of range: allowed {}",
-            self.name, self.value, self.allowed
+            self.name,
+            number_text::number(self.value),
+            self.allowed
         )
     }
 }
@@ -324,10 +326,11 @@ impl ParamSpec {
                 .join(", "),
             _ => {
                 let lo = if self.min_exclusive { ">" } else { ">=" };
+                let (min, max) = (number_text::number(self.min), number_text::number(self.max));
                 if self.max.is_infinite() {
-                    format!("{lo} {}", self.min)
+                    format!("{lo} {min}")
                 } else {
-                    format!("{lo} {} and <= {}", self.min, self.max)
+                    format!("{lo} {min} and <= {max}")
                 }
             }
         }
@@ -512,7 +515,7 @@ pub static PARAMETERS: &[ParamSpec] = &[
     real!(uav_drag_area, "C_D (eq 14)", "m2", 0.0, false, 100.0, false, "UAV drag area C_D*S"),
     real!(pitch_angle, "phi (Table 1)", "rad", -1.4, false, 1.4, false, "UAV pitch angle; lift along (sin phi, cos phi)"),
     real!(gravity, "g", "m/s2", 0.0, false, 100.0, false, "Gravitational acceleration"),
-    real!(gust_amplitude, "V_A (eq 26)", "m/s", -100.0, false, 100.0, true, "Gust amplitude of the 1-cos pulse"),
+    real!(gust_amplitude, "V_A (eq 26)", "m/s", WIND_SPEED_RANGE.0, false, WIND_SPEED_RANGE.1, true, "Gust amplitude of the 1-cos pulse"),
     real!(gust_period, "T (eq 26)", "s", 0.0, true, 1e6, true, "Gust period (pulse duration)"),
     real!(gust_start, "", "s", -1e9, false, 1e9, true, "Time at which the gust pulse starts"),
     enumeration!(gust_mode, "GustMode", GUST_ITEMS, true, gust_from, "Single pulse or periodic gust"),
@@ -579,24 +582,37 @@ impl Parameters {
     }
 }
 
-/// Checks an operating point: finite wind, rotor speeds finite and ≥ 0.
+/// The declared range of the mean wind input V̄ (m/s), and of the gust amplitude: the quadratic
+/// drag laws of eqs (6), (7) and (14) hold for incompressible flow, i.e. below Mach 0.3 ≈ 100 m/s
+/// (docs/model.md §9.8).
+pub const WIND_SPEED_RANGE: (f64, f64) = (-100.0, 100.0);
+
+/// The declared range of each rotor speed Ω_i (rad/s): 0 to 3000 rad/s (28 600 rpm), above the
+/// fastest electric multirotor motors and 6 times the paper's hover speed; what a given cable can
+/// carry is checked at initialization (the static strain, docs/model.md §9.5), not declared.
+pub const ROTOR_SPEED_RANGE: (f64, f64) = (0.0, 3000.0);
+
+/// Checks an operating point against [`WIND_SPEED_RANGE`] and [`ROTOR_SPEED_RANGE`].
 pub fn validate_operating_point(op: &OperatingPoint) -> Result<(), ParamError> {
     let [wind_name, rotor_names @ ..] = Inputs::NAMES;
-    if !op.wind_speed.is_finite() || op.wind_speed.abs() > 200.0 {
-        return Err(ParamError {
-            name: wind_name,
-            value: op.wind_speed,
-            allowed: ">= -200 and <= 200".into(),
-        });
-    }
-    for (name, &omega) in rotor_names.iter().zip(&op.rotor_speeds) {
-        if !omega.is_finite() || !(0.0..=1e5).contains(&omega) {
-            return Err(ParamError {
+    let check = |name: &'static str, value: f64, (min, max): (f64, f64)| {
+        if value.is_finite() && (min..=max).contains(&value) {
+            Ok(())
+        } else {
+            Err(ParamError {
                 name,
-                value: omega,
-                allowed: ">= 0 and <= 100000".into(),
-            });
+                value,
+                allowed: format!(
+                    ">= {} and <= {}",
+                    number_text::number(min),
+                    number_text::number(max)
+                ),
+            })
         }
+    };
+    check(wind_name, op.wind_speed, WIND_SPEED_RANGE)?;
+    for (name, &omega) in rotor_names.iter().zip(&op.rotor_speeds) {
+        check(name, omega, ROTOR_SPEED_RANGE)?;
     }
     Ok(())
 }

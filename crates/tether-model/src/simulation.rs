@@ -148,6 +148,7 @@ impl<S: TetherSystem> Simulation<S> {
                 self.time
             )));
         }
+        crate::validity::check_time_resolution(t_end, dt)?;
         let start = self.time;
         self.saved.copy_from_slice(&self.state);
         let check_every = ((VALIDITY_CHECK_INTERVAL / dt).floor() as u64).max(1);

@@ -5,6 +5,7 @@ use super::lumped::LumpedSystem;
 use super::params::{validate_operating_point, OperatingPoint, Parameters, TetherKind};
 use super::simulation::Simulation;
 use super::system::{Inputs, ModelError, Outputs, StaticSummary, TetherSystem};
+use super::validity;
 
 /// Either tether model.
 #[derive(Debug, Clone)]
@@ -21,10 +22,37 @@ impl AnyTether {
     pub fn new(params: &Parameters, op: &OperatingPoint) -> Result<Self, ModelError> {
         params.validate()?;
         validate_operating_point(op)?;
-        Ok(match params.tether_model {
-            TetherKind::Galerkin => AnyTether::Galerkin(GalerkinSystem::new(params, op)?),
-            TetherKind::Lumped => AnyTether::Lumped(LumpedSystem::new(params, op)?),
-        })
+        let (system, strain_bound, name) = match params.tether_model {
+            TetherKind::Galerkin => (
+                AnyTether::Galerkin(GalerkinSystem::new(params, op)?),
+                crate::galerkin::STRAIN_LIMIT,
+                "Galerkin",
+            ),
+            TetherKind::Lumped => (
+                AnyTether::Lumped(LumpedSystem::new(params, op)?),
+                crate::lumped::MAX_STRAIN,
+                "lumped",
+            ),
+        };
+        validity::check_gust_resolution(params)?;
+        // The validity domain of a step holds at the start too (docs/model.md §9.5): the strain
+        // bound with its cause and a fix, then the model's own state check.
+        validity::check_static_strain(
+            params,
+            op,
+            system.statics().top_tension,
+            strain_bound,
+            name,
+        )?;
+        let mut x0 = vec![0.0; system.state_len()];
+        system.initial_state(&mut x0);
+        system.check_state(0.0, &x0).map_err(|e| match e {
+            ModelError::OutOfDomain { reason, .. } => ModelError::Unphysical(format!(
+                "the static state is outside the {name} model's validity domain: {reason}"
+            )),
+            other => other,
+        })?;
+        Ok(system)
     }
 }
 
@@ -79,6 +107,7 @@ pub fn build_simulation(
     op: &OperatingPoint,
     start_time: f64,
 ) -> Result<TetherSimulation, ModelError> {
+    validity::check_time_resolution(start_time, params.solver_step)?;
     Ok(Simulation::new(AnyTether::new(params, op)?, start_time))
 }
 

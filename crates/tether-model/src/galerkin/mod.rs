@@ -25,7 +25,7 @@ pub use modes::{beta_root, beta_roots, Modes};
 pub use operators::{CubicOperators, Operators, PointData};
 
 use super::loads::{total_wind, uav_loads, UavLoads};
-use super::params::{CableDragLaw, OperatingPoint, ParamError, Parameters};
+use super::params::{CableDragLaw, OperatingPoint, Parameters};
 use super::statics::{unphysical_message, StaticSolution};
 use super::system::{Inputs, ModelError, Outputs, StaticSummary, TetherSystem};
 
@@ -165,19 +165,14 @@ impl GalerkinSystem {
             .iter()
             .fold(0.0_f64, |a, f| a.max(f.abs()));
         sys.omega_max = 2.0 * std::f64::consts::PI * f_max;
-        let dt = params.solver_step;
-        if sys.omega_max * dt > RK4_STABILITY_LIMIT {
-            let dt_max = RK4_STABILITY_LIMIT / sys.omega_max;
-            return Err(ModelError::Parameter(ParamError {
-                name: "solver_step",
-                value: dt,
-                allowed: format!(
-                    "> 0 and <= {dt_max:.3e} for {n} Galerkin modes (RK4 stability: the fastest \
-                     structural mode has omega = {:.1} rad/s)",
-                    sys.omega_max
-                ),
-            }));
-        }
+        crate::validity::check_solver_step(
+            params,
+            sys.omega_max,
+            &format!(
+                "for {n} Galerkin modes (their fastest structural mode; fewer galerkin_modes allow \
+                 a longer step)"
+            ),
+        )?;
         Ok(sys)
     }
 
@@ -228,7 +223,7 @@ impl GalerkinSystem {
 
     /// The largest RK4 step this mode set accepts (s).
     pub fn max_stable_step(&self) -> f64 {
-        RK4_STABILITY_LIMIT / self.omega_max
+        crate::validity::max_solver_step(self.omega_max)
     }
 
     /// Linear structural modes with the aerodynamics off: the generalized symmetric

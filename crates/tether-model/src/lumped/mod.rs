@@ -31,15 +31,14 @@ pub(crate) mod statics;
 #[cfg(test)]
 mod tests;
 
-use super::galerkin::RK4_STABILITY_LIMIT;
 use super::loads::{cable_drag_per_length, gust, uav_loads};
-use super::params::{OperatingPoint, ParamError, Parameters};
+use super::params::{OperatingPoint, Parameters};
 use super::system::{Inputs, ModelError, Outputs, StaticSummary, TetherSystem};
 use forces::{node_forces, CableConstants, ForceScratch};
 
 /// Largest segment strain the model accepts before [`TetherSystem::check_state`] reports the state
 /// as out of its validity domain (a real tether breaks long before).
-const MAX_STRAIN: f64 = 0.5;
+pub(crate) const MAX_STRAIN: f64 = 0.5;
 
 /// The lumped-mass tether–UAV system.
 #[derive(Debug, Clone)]
@@ -138,12 +137,29 @@ impl LumpedSystem {
             on_ground_length: out.cable_on_ground_length,
             physical,
         };
+        // A UAV at or below the anchor is outside the model whatever allow_unphysical_statics says
+        // (that flag is for a cable hanging below a ground-less anchor, docs/model.md §6.3).
+        if params.ground_contact && out.uav_y <= 0.0 {
+            return Err(ModelError::Unphysical(grounded_uav_message(
+                params, op, sp[n][1],
+            )));
+        }
         if !physical && !params.allow_unphysical_statics {
+            let rotor_fix = crate::statics::minimum_physical_rotor_speed(params, op)
+                .map(|w| {
+                    format!(
+                        ", set rotor_speeds >= {} rad/s each",
+                        number_text::number(w)
+                    )
+                })
+                .unwrap_or_default();
             return Err(ModelError::Unphysical(format!(
-                "the lumped static state has the UAV at y = {:.3} m and the lowest cable point at \
-                 y = {:.3} m; switch ground_contact on, raise the rotor speeds, or set \
-                 allow_unphysical_statics",
-                sp[n][1], lowest
+                "the lumped static state without ground contact has the UAV at y = {} m and the \
+                 cable hanging to y = {} m, below the anchor; set ground_contact = true (the \
+                 ground then carries that part){rotor_fix}, or set allow_unphysical_statics = true \
+                 for a comparison with the Galerkin model",
+                number_text::approx(sp[n][1]),
+                number_text::approx(lowest)
             )));
         }
         Ok(system)
@@ -400,6 +416,19 @@ impl TetherSystem for LumpedSystem {
         let n = self.cable.constants.segments;
         let l = self.params.cable_length;
         let l0 = self.cable.constants.segment_length;
+        // The UAV rides on the top node, which the penalty ground would throw back up like a
+        // spring: a landing is outside the model (docs/model.md §9.9), so a step that reaches the
+        // ground is discarded.
+        let uav = self.node_position(x, n);
+        if self.params.ground_contact && uav[1] < 0.0 {
+            let vy = x[2 * n + 2 * (n - 1) + 1];
+            return out(format!(
+                "the UAV reached the ground (y = {} m, vertical speed {} m/s): the lumped model \
+                 has no landing; keep the rotor speeds high enough to hover",
+                number_text::approx(uav[1]),
+                number_text::approx(vy)
+            ));
+        }
         let mut previous = [0.0, 0.0];
         for i in 1..=n {
             let r = self.node_position(x, i);
@@ -444,6 +473,73 @@ impl TetherSystem for LumpedSystem {
     }
 }
 
+/// The height of the UAV in the discrete static equilibrium of `p` (its own `lumped_segments`), if
+/// the statics converge.
+fn static_uav_height(p: &Parameters, op: &OperatingPoint) -> Option<f64> {
+    let constants = CableConstants::new(p);
+    let rest = uav_loads(p, op.wind_speed, &op.rotor_speeds, [0.0, 0.0]);
+    let shape = statics::solve_statics(&constants, p, op.wind_speed, rest.force).ok()?;
+    shape.positions.last().map(|r| r[1])
+}
+
+/// Why the discrete statics put the UAV on the ground, and what works instead (docs/model.md
+/// §6.3): either the segments are coarser than the suspended part of the cable (a finer
+/// discretization hovers: the segment counts N·2, N·4, … up to the range's maximum are tried and
+/// the first that hovers is named, with the solver step it needs), or the rotors cannot hold the
+/// UAV up at any discretization (the rotor speed of the touch-down trim of the continuous cable,
+/// docs/model.md §3.4, is named: the cable is then fully suspended).
+fn grounded_uav_message(p: &Parameters, op: &OperatingPoint, uav_y: f64) -> String {
+    let n = p.lumped_segments;
+    let max_segments =
+        crate::params::param_spec("lumped_segments").map_or(2000.0, |s| s.max) as usize;
+    let mut candidates: Vec<usize> = std::iter::successors(Some(2 * n), |&k| Some(2 * k))
+        .take_while(|&k| k < max_segments)
+        .collect();
+    candidates.push(max_segments);
+    for k in candidates.into_iter().filter(|&k| k > n) {
+        let finer = Parameters {
+            lumped_segments: k,
+            ..p.clone()
+        };
+        let Some(height) = static_uav_height(&finer, op).filter(|&y| y > 0.0) else {
+            continue;
+        };
+        let constants = CableConstants::new(&finer);
+        let step_fix = match check_step(&finer, &constants) {
+            Ok(()) => String::new(),
+            Err(_) => format!(
+                " and solver_step <= {}",
+                number_text::upper_limit(crate::validity::max_solver_step(fastest_rate(
+                    &finer, &constants
+                )))
+            ),
+        };
+        return format!(
+            "the lumped statics put the UAV on the ground (y = {} m): lumped_segments = {n} gives \
+             segments of {} m, longer than the suspended part of the cable; with lumped_segments = \
+             {k} the UAV hovers at y = {} m. Set lumped_segments = {k}{step_fix}",
+            number_text::approx(uav_y),
+            number_text::approx(p.cable_length / n as f64),
+            number_text::number((height * 100.0).round() / 100.0),
+        );
+    }
+    let rotor_fix = match crate::statics::minimum_physical_rotor_speed(p, op) {
+        Some(w) => format!(
+            "set rotor_speeds >= {} rad/s each (the touch-down trim of the \
+             continuous cable at wind {} m/s: the cable is then fully suspended)",
+            number_text::lower_limit(w),
+            number_text::number(op.wind_speed)
+        ),
+        None => "raise the rotor speeds".to_string(),
+    };
+    format!(
+        "the lumped statics put the UAV on the ground (y = {} m) at every lumped_segments up to \
+         {max_segments}: the rotor speeds {:?} rad/s cannot hold the UAV and cable up; {rotor_fix}",
+        number_text::approx(uav_y),
+        op.rotor_speeds
+    )
+}
+
 /// The fastest rate of the discrete cable (1/s): the highest axial chain mode
 /// ω = 2 √(EA / (L0 · ρ L0)), the highest mode of the internal damping 4 c / (L0 · ρ L0), and the
 /// ground contact √(k_g / ρ) and c_g / ρ, whichever is largest.
@@ -465,19 +561,14 @@ pub(crate) fn fastest_rate(p: &Parameters, c: &CableConstants) -> f64 {
 /// largest step that works, so that an unstable configuration fails at initialization with advice
 /// instead of diverging in the first steps.
 fn check_step(p: &Parameters, c: &CableConstants) -> Result<(), ModelError> {
-    let rate = fastest_rate(p, c);
-    let dt_max = RK4_STABILITY_LIMIT / rate;
-    if p.solver_step > dt_max {
-        return Err(ModelError::Parameter(ParamError {
-            name: "solver_step",
-            value: p.solver_step,
-            allowed: format!(
-                "> 0 and <= {dt_max:.3e} for lumped_segments = {} on this cable (RK4 stability: \
-                 segments of {:.3} m have a fastest rate of {rate:.1} 1/s; reduce solver_step or \
-                 lumped_segments)",
-                c.segments, c.segment_length
-            ),
-        }));
-    }
-    Ok(())
+    crate::validity::check_solver_step(
+        p,
+        fastest_rate(p, c),
+        &format!(
+            "for lumped_segments = {} on this cable (segments of {} m; fewer segments allow a \
+             longer step)",
+            c.segments,
+            number_text::approx(c.segment_length)
+        ),
+    )
 }

@@ -1,4 +1,5 @@
 use super::*;
+use crate::galerkin::RK4_STABILITY_LIMIT;
 use crate::params::Preset;
 use crate::simulation::{InputSignal, Simulation};
 

@@ -684,9 +684,9 @@ pub fn unphysical_message(p: &Parameters, op: &OperatingPoint, sol: &StaticSolut
     let why = sol.unphysical_reason().unwrap_or_default();
     let fix = match minimum_physical_rotor_speed(p, op) {
         Some(w) => format!(
-            "raise the rotor speeds to at least {w:.0} rad/s each (trim to anchor angle 0 at wind \
-             {} m/s)",
-            op.wind_speed
+            "set rotor_speeds >= {} rad/s each (the trim to anchor angle 0 at wind {} m/s)",
+            number_text::number(w),
+            number_text::number(op.wind_speed)
         ),
         None => "raise the rotor speeds".to_string(),
     };

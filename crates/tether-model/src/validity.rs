@@ -1,0 +1,213 @@
+//! The validity domain shared by both tether models (docs/model.md §9.5–§9.8): what a configuration
+//! must satisfy to be integrated, checked once at initialization with the same bounds a step
+//! checks, and what every refusal suggests instead. Each bound is declared here once.
+//!
+//! * the RK4 stability limit of the solver step ([`check_solver_step`], the one place that turns a
+//!   model's fastest rate into a step limit);
+//! * the resolution of the gust by the solver step ([`check_gust_resolution`]);
+//! * the resolution of time itself by `f64` ([`check_time_resolution`]);
+//! * the static strain of the cable against the model's strain bound ([`check_static_strain`]).
+
+use super::galerkin::RK4_STABILITY_LIMIT;
+use super::loads::uav_loads;
+use super::params::{OperatingPoint, ParamError, Parameters};
+use super::system::ModelError;
+use number_text::{approx, lower_limit, number, upper_limit};
+
+/// Fewest solver steps per gust period T (docs/model.md §9.6): the 1 − cos pulse of eq (26) is
+/// sampled by RK4 at t, t + Δt/2, t + Δt, so a pulse of a few steps is aliased (a periodic gust's
+/// response then depends on Δt) or falls between the samples (a single pulse is lost). With 20
+/// steps a period RK4's phase and amplitude error of the forcing is below 1e-4.
+pub const GUST_MIN_STEPS: f64 = 20.0;
+
+/// The spacing of `f64` values at time t must stay below this fraction of the solver step
+/// (docs/model.md §9.7); beyond it the internal times are rounded by more than 0.1 % of a step,
+/// and near 1e17 s a step of 0.01 s does not advance time at all.
+pub const TIME_RESOLUTION_FRACTION: f64 = 1e-3;
+
+/// Refuses `solver_step` when `fastest_rate · solver_step` exceeds RK4's stability limit; the
+/// message names the largest step that works (rounded down, so it is accepted) and, through
+/// `context`, the model quantity that sets the rate and what else can be changed.
+pub fn check_solver_step(
+    p: &Parameters,
+    fastest_rate: f64,
+    context: &str,
+) -> Result<(), ModelError> {
+    let dt_max = max_solver_step(fastest_rate);
+    if p.solver_step > dt_max {
+        return Err(ModelError::Parameter(ParamError {
+            name: "solver_step",
+            value: p.solver_step,
+            allowed: format!(
+                "> 0 and <= {} {context} (RK4 stability: rate {} 1/s; set solver_step <= {})",
+                upper_limit(dt_max),
+                approx(fastest_rate),
+                upper_limit(dt_max)
+            ),
+        }));
+    }
+    Ok(())
+}
+
+/// The largest stable RK4 step for a system whose fastest rate is `fastest_rate` (1/s).
+pub fn max_solver_step(fastest_rate: f64) -> f64 {
+    RK4_STABILITY_LIMIT / fastest_rate
+}
+
+/// Refuses a gust whose period is shorter than [`GUST_MIN_STEPS`] solver steps (a gust of zero
+/// amplitude is never refused). Checked at initialization and whenever a tunable gust parameter
+/// changes during the run.
+pub fn check_gust_resolution(p: &Parameters) -> Result<(), ModelError> {
+    let shortest = GUST_MIN_STEPS * p.solver_step;
+    if p.gust_amplitude != 0.0 && p.gust_period < shortest {
+        return Err(ModelError::Parameter(ParamError {
+            name: "gust_period",
+            value: p.gust_period,
+            allowed: format!(
+                ">= {} s for solver_step = {} s (at least {} solver steps per gust period, or the \
+                 pulse is lost between the steps); set gust_period >= {}, or set solver_step <= {}",
+                lower_limit(shortest),
+                number(p.solver_step),
+                GUST_MIN_STEPS,
+                lower_limit(shortest),
+                upper_limit(p.gust_period / GUST_MIN_STEPS)
+            ),
+        }));
+    }
+    Ok(())
+}
+
+/// Spacing of the `f64` values at `t` (one unit in the last place of |t|).
+fn spacing_at(t: f64) -> f64 {
+    let a = t.abs();
+    f64::from_bits(a.to_bits() + 1) - a
+}
+
+/// The largest |t| at which the `f64` spacing is still within [`TIME_RESOLUTION_FRACTION`] of
+/// `solver_step` (a power of two times the fraction of the step).
+pub fn latest_resolved_time(solver_step: f64) -> f64 {
+    let mut t = 1.0_f64;
+    while spacing_at(2.0 * t) <= TIME_RESOLUTION_FRACTION * solver_step {
+        t *= 2.0;
+    }
+    t
+}
+
+/// Refuses a time at which `f64` cannot resolve the solver step (docs/model.md §9.7).
+pub fn check_time_resolution(t: f64, solver_step: f64) -> Result<(), ModelError> {
+    if !t.is_finite() || spacing_at(t) > TIME_RESOLUTION_FRACTION * solver_step {
+        return Err(ModelError::BadState(format!(
+            "time t = {} s cannot resolve solver_step = {} s: consecutive doubles are {} s apart \
+             there (the bound is {} of the step); keep |t| <= {} s, e.g. start at 0",
+            number(t),
+            number(solver_step),
+            approx(spacing_at(t)),
+            number(TIME_RESOLUTION_FRACTION),
+            upper_limit(latest_resolved_time(solver_step))
+        )));
+    }
+    Ok(())
+}
+
+/// The fraction of a model's strain bound the suggested rotor speed aims at, so that the static
+/// state has room for the dynamics (the bound is checked during the steps too).
+const SUGGESTION_STRAIN_FRACTION: f64 = 0.5;
+
+/// Refuses a static state whose top tension `top_tension` stretches the cable by more than
+/// `strain_bound` (the bound the model checks during a step), naming the cause and a rotor speed
+/// that keeps the static strain at half the bound.
+pub fn check_static_strain(
+    p: &Parameters,
+    op: &OperatingPoint,
+    top_tension: f64,
+    strain_bound: f64,
+    model: &str,
+) -> Result<(), ModelError> {
+    let ea = p.axial_stiffness();
+    let strain = top_tension / ea;
+    if strain <= strain_bound {
+        return Ok(());
+    }
+    let target = SUGGESTION_STRAIN_FRACTION * strain_bound * ea;
+    let fix = match largest_rotor_speed_for_tension(p, op, target) {
+        Some(w) => format!("set rotor_speeds <= {} rad/s each", upper_limit(w)),
+        None => format!(
+            "the UAV's weight and drag alone exceed it: set cable_elastic_modulus >= {} Pa",
+            lower_limit(top_tension / (SUGGESTION_STRAIN_FRACTION * strain_bound * p.cable_area()))
+        ),
+    };
+    Err(ModelError::Unphysical(format!(
+        "the static top tension {} N stretches the cable (EA = {} N) by {} %, beyond the {model} \
+         model's validity bound of {} % strain (the rotor speeds {:?} rad/s lift far more than the \
+         UAV and cable weigh); {fix}",
+        approx(top_tension),
+        approx(ea),
+        approx(100.0 * strain),
+        number(100.0 * strain_bound),
+        op.rotor_speeds
+    )))
+}
+
+/// The largest equal rotor speed at which the UAV's net static load (lift, drag in the mean wind,
+/// weight) is at most `tension` in magnitude: the top tension of a cable at rest. `None` when even
+/// the rotors at rest exceed it.
+fn largest_rotor_speed_for_tension(
+    p: &Parameters,
+    op: &OperatingPoint,
+    tension: f64,
+) -> Option<f64> {
+    let load = |w: f64| {
+        let f = uav_loads(p, op.wind_speed, &[w; 4], [0.0, 0.0]).force;
+        f[0].hypot(f[1])
+    };
+    // The load first falls (lift cancels weight) and then grows with Ω², so start the search at
+    // the speed of the smallest load.
+    let mut hi = op.rotor_speeds.iter().fold(0.0_f64, |a, &b| a.max(b));
+    let hover = (0..=200)
+        .map(|i| hi * i as f64 / 200.0)
+        .min_by(|a, b| load(*a).total_cmp(&load(*b)))?;
+    if load(hover) > tension {
+        return None;
+    }
+    let mut lo = hover;
+    if load(hi) <= tension {
+        return Some(hi);
+    }
+    for _ in 0..100 {
+        let mid = 0.5 * (lo + hi);
+        if load(mid) <= tension {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Some(lo)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn time_resolution_bound_matches_its_definition() {
+        let dt = 0.0025;
+        let t = latest_resolved_time(dt);
+        assert!(check_time_resolution(t, dt).is_ok());
+        assert!(check_time_resolution(4.0 * t, dt).is_err());
+        assert!(check_time_resolution(1e17, dt).is_err());
+        assert!(check_time_resolution(1e9, dt).is_ok());
+    }
+
+    #[test]
+    fn suggested_rotor_speed_meets_the_tension() {
+        let p = Parameters::default();
+        let op = OperatingPoint {
+            wind_speed: 5.0,
+            rotor_speeds: [1e5; 4],
+        };
+        let target = 0.5 * 0.5 * p.axial_stiffness();
+        let w = largest_rotor_speed_for_tension(&p, &op, target).unwrap();
+        let f = uav_loads(&p, 5.0, &[w; 4], [0.0, 0.0]).force;
+        assert!((f[0].hypot(f[1]) - target).abs() < 1e-6 * target, "{w}");
+    }
+}

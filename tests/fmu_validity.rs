@@ -1,0 +1,368 @@
+//! The validity domain through the FMU (docs/model.md §9.5–§9.9, checks C38–C42): every
+//! configuration a new user tries one step away from the paper's cases either runs or is refused
+//! with a message that names the parameter and a fix; each fix is parsed from the message and
+//! applied, and the instance then initializes and steps.
+
+mod common;
+
+use common::uav::*;
+use common::*;
+use fmi2_shell::variables::VariableType;
+use std::sync::Arc;
+use tethered_uav_fmu::variable_table;
+
+/// A configuration: parameter or input settings (`rotor_speeds` sets all four rotors) by name, and
+/// the start time.
+#[derive(Debug, Clone)]
+struct Config {
+    settings: Vec<(String, String)>,
+    start: f64,
+}
+
+fn config(settings: &[(&str, &str)]) -> Config {
+    Config {
+        settings: settings
+            .iter()
+            .map(|(n, v)| (n.to_string(), v.to_string()))
+            .collect(),
+        start: 0.0,
+    }
+}
+
+/// Writes `value` (a number, `true`/`false` or an enumeration item's name) to the variable `name`.
+fn set(inst: &Instance, name: &str, value: &str) -> Status {
+    if name == "rotor_speeds" {
+        let v: f64 = value.parse().unwrap();
+        let rotors = &inputs()[1..];
+        return inst.set_real(rotors, &[v; 4]);
+    }
+    let var = variable_table()
+        .iter()
+        .find(|v| v.name == name)
+        .unwrap_or_else(|| panic!("a fix names an unknown variable {name}"));
+    let r = var.value_reference;
+    match &var.kind {
+        VariableType::Real { .. } => inst.set_real(&[r], &[value.parse().unwrap()]),
+        VariableType::Boolean { .. } => inst.set_boolean(&[r], &[(value == "true") as i32]),
+        VariableType::Integer { .. } => inst.set_integer(&[r], &[value.parse().unwrap()]),
+        VariableType::Selector { items, .. } => {
+            let index = items
+                .iter()
+                .position(|(item, _)| *item == value)
+                .map(|i| i as i32 + 1)
+                .or_else(|| value.parse().ok())
+                .unwrap_or_else(|| panic!("{name} has no item {value}"));
+            inst.set_integer(&[r], &[index])
+        }
+    }
+}
+
+/// Instantiates, applies `cfg` and initializes: the status of fmi2ExitInitializationMode and the
+/// log.
+fn initialize(fmu: &Arc<Fmu>, cfg: &Config) -> (Instance, Status, String) {
+    let inst = Instance::new(fmu, "validity", guid());
+    assert_eq!(inst.setup(cfg.start, None), OK);
+    for (name, value) in &cfg.settings {
+        assert_eq!(
+            set(&inst, name, value),
+            OK,
+            "{name} = {value}: {:?}",
+            inst.take_log()
+        );
+    }
+    assert_eq!(inst.enter_init(), OK, "{:?}", inst.take_log());
+    let status = inst.exit_init();
+    let log = inst
+        .take_log()
+        .iter()
+        .map(|r| r.message.clone())
+        .collect::<Vec<_>>()
+        .join("\n");
+    (inst, status, log)
+}
+
+/// Every fix a message suggests: `set NAME OP VALUE` (OP one of `=`, `<=`, `>=`; a bound is applied
+/// as the bound itself, which the message promises is accepted), joined by `and` when several
+/// settings make one fix.
+fn fixes(message: &str) -> Vec<Vec<(String, String)>> {
+    let words: Vec<&str> = message.split_whitespace().collect();
+    let clean = |w: &str| w.trim_end_matches(['.', ',', ';', ')', ':']).to_string();
+    let assignment = |i: usize| -> Option<(String, String)> {
+        let (name, op, value) = (words.get(i)?, words.get(i + 1)?, words.get(i + 2)?);
+        let is_name = name
+            .chars()
+            .all(|c| c.is_ascii_lowercase() || c == '_' || c.is_ascii_digit());
+        (is_name && ["=", "<=", ">="].contains(op)).then(|| (clean(name), clean(value)))
+    };
+    let mut out = Vec::new();
+    for i in 0..words.len() {
+        if !words[i].eq_ignore_ascii_case("set") {
+            continue;
+        }
+        let Some(first) = assignment(i + 1) else {
+            continue;
+        };
+        let mut fix = vec![first];
+        let mut j = i + 4;
+        while words.get(j) == Some(&"and") {
+            match assignment(j + 1) {
+                Some(a) => fix.push(a),
+                None => break,
+            }
+            j += 4;
+        }
+        out.push(fix);
+    }
+    out
+}
+
+/// Applies each fix of the refusal of `cfg` and shows that the instance then initializes and
+/// takes a step; returns the refusal message.
+fn refused_with_working_fixes(fmu: &Arc<Fmu>, cfg: &Config, names: &str) -> String {
+    let (_, status, log) = initialize(fmu, cfg);
+    assert_eq!(status, ERROR, "{cfg:?} initialized: {log}");
+    assert!(
+        log.contains(names),
+        "the refusal does not name {names}: {log}"
+    );
+    let suggested = fixes(&log);
+    assert!(!suggested.is_empty(), "no fix in: {log}");
+    for fix in suggested {
+        let mut fixed = cfg.clone();
+        for (name, value) in &fix {
+            fixed.settings.retain(|(n, _)| n != name);
+            fixed.settings.push((name.clone(), value.clone()));
+        }
+        let (inst, status, fixed_log) = initialize(fmu, &fixed);
+        assert_eq!(
+            status, OK,
+            "fix {fix:?} of {log}\n did not initialize: {fixed_log}"
+        );
+        assert_eq!(
+            inst.do_step(cfg.start, 0.05),
+            OK,
+            "fix {fix:?} of {log}\n did not step: {:?}",
+            inst.take_log()
+        );
+        let (_, y) = inst.get_real(&[vr("uav_y")]);
+        let paper_fidelity = fix.iter().any(|(n, _)| n == "allow_unphysical_statics");
+        assert!(
+            y[0].is_finite() && (y[0] > 0.0 || paper_fidelity),
+            "fix {fix:?}: uav_y = {}",
+            y[0]
+        );
+    }
+    log
+}
+
+/// C38: the largest solver step a refusal names is accepted (it was printed rounded up).
+#[test]
+fn solver_step_limits_are_accepted() {
+    let fmu = uav_fmu();
+    for cfg in [
+        config(&[("solver_step", "10")]),
+        config(&[("cable_length", "1")]),
+        config(&[("cable_length", "5")]),
+        config(&[
+            ("tether_model", "galerkin"),
+            ("galerkin_modes", "64"),
+            ("rotor_speeds", "555"),
+        ]),
+    ] {
+        let log = refused_with_working_fixes(&fmu, &cfg, "solver_step");
+        assert!(!log.contains("e-3 for") || log.contains("<="), "{log}");
+    }
+}
+
+/// C39: a cable whose segments are longer than its suspended part is refused naming
+/// `lumped_segments` and a count that hovers; rotors at rest are refused naming a rotor speed; both
+/// without the duplicated and wrong hints (ground contact is on, the model is lumped), and
+/// `allow_unphysical_statics` does not make a grounded UAV acceptable.
+#[test]
+fn grounded_uav_is_refused_with_the_real_cause() {
+    let fmu = uav_fmu();
+    let long = config(&[("cable_length", "10000")]);
+    let log = refused_with_working_fixes(&fmu, &long, "lumped_segments");
+    assert!(log.contains("longer than the suspended part"), "{log}");
+    for wrong in ["switch ground_contact on", "tether_model = lumped"] {
+        assert!(!log.contains(wrong), "{log}");
+    }
+    let mut allowed = long.clone();
+    allowed
+        .settings
+        .push(("allow_unphysical_statics".into(), "true".into()));
+    assert_eq!(initialize(&fmu, &allowed).1, ERROR);
+
+    let log = refused_with_working_fixes(&fmu, &config(&[("rotor_speeds", "0")]), "rotor_speeds");
+    assert!(!log.contains("ground_contact"), "{log}");
+    let log = refused_with_working_fixes(
+        &fmu,
+        &config(&[("ground_contact", "false")]),
+        "ground_contact = true",
+    );
+    assert!(!log.contains("on the ground"), "{log}");
+}
+
+/// C40: the static state is checked against the bounds a step checks: rotors that stretch the
+/// cable beyond the strain bound are refused at initialization (both models) with a rotor speed
+/// that works, and rotor speeds beyond the declared range are refused when set.
+#[test]
+fn overstretched_static_state_is_refused() {
+    let fmu = uav_fmu();
+    for model in ["lumped", "galerkin"] {
+        let cfg = config(&[
+            ("tether_model", model),
+            ("cable_elastic_modulus", "1.867e8"),
+            ("rotor_speeds", "3000"),
+        ]);
+        let log = refused_with_working_fixes(&fmu, &cfg, "strain");
+        assert!(log.contains("rotor_speeds <="), "{log}");
+    }
+    let inst = Instance::new(&fmu, "range", guid());
+    assert_eq!(inst.setup(0.0, None), OK);
+    assert_eq!(inst.set_real(&[vr("rotor_speed_1")], &[1e5]), ERROR);
+    assert!(inst.logged("<= 3000"), "{:?}", inst.take_log());
+}
+
+/// C41: a gust shorter than 20 solver steps is refused, naming the shortest period and the step
+/// that resolves it; both fixes work (the gust was silently lost or aliased before).
+#[test]
+fn short_gust_is_refused() {
+    let fmu = uav_fmu();
+    for mode in ["single", "periodic"] {
+        let cfg = config(&[
+            ("gust_period", "1e-3"),
+            ("gust_amplitude", "100"),
+            ("gust_mode", mode),
+        ]);
+        let log = refused_with_working_fixes(&fmu, &cfg, "gust_period");
+        assert!(log.contains("solver_step <="), "{log}");
+    }
+    // gust_period is tunable: the same bound holds when it changes during the run.
+    let (inst, status, log) = initialize(&fmu, &config(&[]));
+    assert_eq!(status, OK, "{log}");
+    assert_eq!(inst.set_real(&[vr("gust_period")], &[1e-3]), ERROR);
+    assert!(inst.logged("gust_period"), "{:?}", inst.take_log());
+    assert_eq!(inst.do_step(0.0, 0.05), OK, "{:?}", inst.take_log());
+}
+
+/// C42: a start time at which `f64` cannot resolve the solver step is refused naming the latest
+/// start that works, which then advances; and huge values are printed in short notation.
+#[test]
+fn time_resolution_and_number_text() {
+    let fmu = uav_fmu();
+    let cfg = Config {
+        settings: Vec::new(),
+        start: 1e17,
+    };
+    let (_, status, log) = initialize(&fmu, &cfg);
+    assert_eq!(status, ERROR, "{log}");
+    let latest: f64 = log
+        .split("keep |t| <= ")
+        .nth(1)
+        .and_then(|rest| rest.split_whitespace().next())
+        .and_then(|v| v.parse().ok())
+        .unwrap_or_else(|| panic!("no latest start in {log}"));
+    let (inst, status, log) = initialize(
+        &fmu,
+        &Config {
+            settings: Vec::new(),
+            start: latest,
+        },
+    );
+    assert_eq!(status, OK, "{log}");
+    assert_eq!(inst.do_step(latest, 0.01), OK, "{:?}", inst.take_log());
+    let (_, t) = inst.real_status(LAST_SUCCESSFUL_TIME);
+    assert!(t > latest, "time did not advance from {latest}");
+
+    let inst = Instance::new(&fmu, "text", guid());
+    assert_eq!(inst.setup(0.0, None), OK);
+    assert_eq!(inst.set_real(&[vr("cable_length")], &[1e308]), ERROR);
+    let log = inst.take_log();
+    let message = &log.last().unwrap().message;
+    assert!(
+        message.contains("1e308") && message.len() < 300,
+        "{message}"
+    );
+}
+
+/// C43: a UAV that falls onto the ground is discarded, not thrown back up by the penalty ground.
+#[test]
+fn landing_is_discarded() {
+    let fmu = uav_fmu();
+    let (inst, status, log) = initialize(&fmu, &config(&[]));
+    assert_eq!(status, OK, "{log}");
+    assert_eq!(inst.set_real(&inputs()[1..], &[0.0; 4]), OK);
+    let (mut t, h) = (0.0, 0.05);
+    let mut lowest = f64::INFINITY;
+    loop {
+        match inst.do_step(t, h) {
+            OK => {
+                let (_, y) = inst.get_real(&[vr("uav_y")]);
+                assert!(
+                    y[0] <= lowest + 1e-9,
+                    "the UAV rose from {lowest} m to {} m",
+                    y[0]
+                );
+                lowest = y[0];
+                t += h;
+                assert!(t < 10.0, "the UAV did not reach the ground in 10 s");
+            }
+            DISCARD => break,
+            other => panic!("status {other}: {:?}", inst.take_log()),
+        }
+    }
+    assert!(
+        inst.logged("the UAV reached the ground"),
+        "{:?}",
+        inst.take_log()
+    );
+}
+
+#[test]
+fn fixes_are_parsed() {
+    let f = fixes("x; Set lumped_segments = 160 and solver_step <= 0.0005. or set rotor_speeds >= 549 rad/s, set tether_model = lumped (");
+    assert_eq!(
+        f,
+        vec![
+            vec![
+                ("lumped_segments".to_string(), "160".to_string()),
+                ("solver_step".to_string(), "0.0005".to_string())
+            ],
+            vec![("rotor_speeds".to_string(), "549".to_string())],
+            vec![("tether_model".to_string(), "lumped".to_string())],
+        ]
+    );
+}
+
+/// Prints the refusals of the configurations (for the report and docs/model.md §9).
+#[test]
+#[ignore = "prints messages"]
+fn print_refusals() {
+    let fmu = uav_fmu();
+    for cfg in [
+        config(&[("solver_step", "10")]),
+        config(&[("cable_length", "1")]),
+        config(&[("cable_length", "10000")]),
+        config(&[("rotor_speeds", "0")]),
+        config(&[
+            ("cable_elastic_modulus", "1.867e8"),
+            ("rotor_speeds", "3000"),
+        ]),
+        config(&[
+            ("tether_model", "galerkin"),
+            ("cable_elastic_modulus", "1.867e8"),
+            ("rotor_speeds", "3000"),
+        ]),
+        config(&[("gust_period", "1e-3"), ("gust_amplitude", "100")]),
+        config(&[("tether_model", "galerkin")]),
+        config(&[("ground_contact", "false")]),
+    ] {
+        let t = std::time::Instant::now();
+        let (_, status, log) = initialize(&fmu, &cfg);
+        println!(
+            "{cfg:?}\n  status {status} in {:.3} s: {log}\n",
+            t.elapsed().as_secs_f64()
+        );
+    }
+}
