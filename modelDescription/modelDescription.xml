@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TetheredUAV" guid="{573619ca-b631-b825-7311-63d0941dae70}" description="Tethered quadrotor UAV in transient wind: lumped-mass or Galerkin tether, 1-cos gust" version="0.1.0" generationTool="tethered-uav-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TetheredUAV" guid="{3b882930-2e4a-3554-6d9a-86a823150f68}" description="Tethered quadrotor UAV in transient wind: lumped-mass or Galerkin tether, 1-cos gust" version="0.1.0" generationTool="tethered-uav-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TetheredUAV" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -62,23 +62,23 @@
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="wind_speed" valueReference="1" description="Horizontal wind before the built-in gust is added (V bar)" causality="input" variability="continuous">
-      <Real unit="m/s" min="-200.0" max="200.0" start="5.0"/>
+      <Real unit="m/s" min="-100.0" max="100.0" start="5.0"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="rotor_speed_1" valueReference="2" description="Speed of rotor 1 (Omega_1, eq 16)" causality="input" variability="continuous">
-      <Real unit="rad/s" min="0.0" max="100000.0" start="482.0"/>
+      <Real unit="rad/s" min="0.0" max="3000.0" start="482.0"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="rotor_speed_2" valueReference="3" description="Speed of rotor 2 (Omega_2, eq 16)" causality="input" variability="continuous">
-      <Real unit="rad/s" min="0.0" max="100000.0" start="482.0"/>
+      <Real unit="rad/s" min="0.0" max="3000.0" start="482.0"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="rotor_speed_3" valueReference="4" description="Speed of rotor 3 (Omega_3, eq 16)" causality="input" variability="continuous">
-      <Real unit="rad/s" min="0.0" max="100000.0" start="482.0"/>
+      <Real unit="rad/s" min="0.0" max="3000.0" start="482.0"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="rotor_speed_4" valueReference="5" description="Speed of rotor 4 (Omega_4, eq 16)" causality="input" variability="continuous">
-      <Real unit="rad/s" min="0.0" max="100000.0" start="482.0"/>
+      <Real unit="rad/s" min="0.0" max="3000.0" start="482.0"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="top_tension" valueReference="101" description="Cable force on the UAV |T(l)| (force method)" causality="output" variability="continuous" initial="calculated">
@@ -197,7 +197,7 @@
       <Real unit="m/s" min="-100.0" max="100.0" start="6.0"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="gust_period" valueReference="215" description="Gust period (pulse duration) [T (eq 26)]" causality="parameter" variability="tunable">
+    <ScalarVariable name="gust_period" valueReference="215" description="Gust period (pulse duration); with a non-zero amplitude at least 20 solver steps (shorter gusts are refused) [T (eq 26)]" causality="parameter" variability="tunable">
       <Real unit="s" min="0.0" max="1000000.0" start="6.0"/>
     </ScalarVariable>
     <!-- index 36 -->
@@ -253,7 +253,7 @@
       <Real unit="s" min="0.0" max="10.0" start="0.0025"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="allow_unphysical_statics" valueReference="229" description="Accept a static state with the cable or UAV below the anchor" causality="parameter" variability="fixed">
+    <ScalarVariable name="allow_unphysical_statics" valueReference="229" description="Accept a static state with the cable or UAV below the anchor (never a lumped UAV on the ground with ground_contact)" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 50 -->

@@ -81,40 +81,7 @@ fn initialize(fmu: &Arc<Fmu>, cfg: &Config) -> (Instance, Status, String) {
     (inst, status, log)
 }
 
-/// Every fix a message suggests: `set NAME OP VALUE` (OP one of `=`, `<=`, `>=`; a bound is applied
-/// as the bound itself, which the message promises is accepted), joined by `and` when several
-/// settings make one fix.
-fn fixes(message: &str) -> Vec<Vec<(String, String)>> {
-    let words: Vec<&str> = message.split_whitespace().collect();
-    let clean = |w: &str| w.trim_end_matches(['.', ',', ';', ')', ':']).to_string();
-    let assignment = |i: usize| -> Option<(String, String)> {
-        let (name, op, value) = (words.get(i)?, words.get(i + 1)?, words.get(i + 2)?);
-        let is_name = name
-            .chars()
-            .all(|c| c.is_ascii_lowercase() || c == '_' || c.is_ascii_digit());
-        (is_name && ["=", "<=", ">="].contains(op)).then(|| (clean(name), clean(value)))
-    };
-    let mut out = Vec::new();
-    for i in 0..words.len() {
-        if !words[i].eq_ignore_ascii_case("set") {
-            continue;
-        }
-        let Some(first) = assignment(i + 1) else {
-            continue;
-        };
-        let mut fix = vec![first];
-        let mut j = i + 4;
-        while words.get(j) == Some(&"and") {
-            match assignment(j + 1) {
-                Some(a) => fix.push(a),
-                None => break,
-            }
-            j += 4;
-        }
-        out.push(fix);
-    }
-    out
-}
+use tether_model::validity::suggested_fixes as fixes;
 
 /// Applies each fix of the refusal of `cfg` and shows that the instance then initializes and
 /// takes a step; returns the refusal message.
@@ -316,22 +283,6 @@ fn landing_is_discarded() {
         inst.logged("the UAV reached the ground"),
         "{:?}",
         inst.take_log()
-    );
-}
-
-#[test]
-fn fixes_are_parsed() {
-    let f = fixes("x; Set lumped_segments = 160 and solver_step <= 0.0005. or set rotor_speeds >= 549 rad/s, set tether_model = lumped (");
-    assert_eq!(
-        f,
-        vec![
-            vec![
-                ("lumped_segments".to_string(), "160".to_string()),
-                ("solver_step".to_string(), "0.0005".to_string())
-            ],
-            vec![("rotor_speeds".to_string(), "549".to_string())],
-            vec![("tether_model".to_string(), "lumped".to_string())],
-        ]
     );
 }
 

@@ -516,7 +516,7 @@ pub static PARAMETERS: &[ParamSpec] = &[
     real!(pitch_angle, "phi (Table 1)", "rad", -1.4, false, 1.4, false, "UAV pitch angle; lift along (sin phi, cos phi)"),
     real!(gravity, "g", "m/s2", 0.0, false, 100.0, false, "Gravitational acceleration"),
     real!(gust_amplitude, "V_A (eq 26)", "m/s", WIND_SPEED_RANGE.0, false, WIND_SPEED_RANGE.1, true, "Gust amplitude of the 1-cos pulse"),
-    real!(gust_period, "T (eq 26)", "s", 0.0, true, 1e6, true, "Gust period (pulse duration)"),
+    real!(gust_period, "T (eq 26)", "s", 0.0, true, 1e6, true, "Gust period (pulse duration); with a non-zero amplitude at least 20 solver steps (shorter gusts are refused)"),
     real!(gust_start, "", "s", -1e9, false, 1e9, true, "Time at which the gust pulse starts"),
     enumeration!(gust_mode, "GustMode", GUST_ITEMS, true, gust_from, "Single pulse or periodic gust"),
     enumeration!(tether_model, "TetherModel", TETHER_ITEMS, false, tether_from, "Tether model"),
@@ -530,7 +530,7 @@ pub static PARAMETERS: &[ParamSpec] = &[
     real!(ground_stiffness, "", "N/m2", 0.0, false, 1e9, false, "Ground penalty stiffness per unit cable length (the lumped model refuses sqrt(k/rho)*solver_step > 2.8)"),
     real!(ground_damping, "", "N.s/m2", 0.0, false, 1e9, false, "Ground penalty damping per unit cable length (the lumped model refuses c/rho*solver_step > 2.8)"),
     real!(solver_step, "dt", "s", 0.0, true, 10.0, false, "Fixed internal integration step; both tether models refuse a step beyond the RK4 stability limit of their fastest rate, naming the largest allowed"),
-    boolean!(allow_unphysical_statics, "Accept a static state with the cable or UAV below the anchor"),
+    boolean!(allow_unphysical_statics, "Accept a static state with the cable or UAV below the anchor (never a lumped UAV on the ground with ground_contact)"),
 ];
 
 /// Looks a parameter's description up by name.

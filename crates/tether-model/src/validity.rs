@@ -138,14 +138,20 @@ pub fn check_static_strain(
     };
     Err(ModelError::Unphysical(format!(
         "the static top tension {} N stretches the cable (EA = {} N) by {} %, beyond the {model} \
-         model's validity bound of {} % strain (the rotor speeds {:?} rad/s lift far more than the \
+         model's validity bound of {} % strain (the rotor speeds {} rad/s lift far more than the \
          UAV and cable weigh); {fix}",
         approx(top_tension),
         approx(ea),
         approx(100.0 * strain),
         number(100.0 * strain_bound),
-        op.rotor_speeds
+        speeds_text(&op.rotor_speeds)
     )))
+}
+
+/// Four rotor speeds for a message: `[482, 482, 482, 482]`.
+pub fn speeds_text(speeds: &[f64; 4]) -> String {
+    let items: Vec<String> = speeds.iter().map(|&w| approx(w)).collect();
+    format!("[{}]", items.join(", "))
 }
 
 /// The largest equal rotor speed at which the UAV's net static load (lift, drag in the mean wind,
@@ -184,9 +190,67 @@ fn largest_rotor_speed_for_tension(
     Some(lo)
 }
 
+/// Every fix a refusal suggests, in the one grammar every message uses: `set NAME OP VALUE` (OP one
+/// of `=`, `<=`, `>=`; NAME a parameter, an input or `rotor_speeds` for all four rotors; VALUE a
+/// number, `true`/`false` or an enumeration item), several settings of one fix joined by `and`.
+/// A bound is meant to be applied as the bound itself, which the message promises is accepted.
+/// For tests and masters that act on refusals.
+pub fn suggested_fixes(message: &str) -> Vec<Vec<(String, String)>> {
+    let words: Vec<&str> = message.split_whitespace().collect();
+    let clean = |w: &str| w.trim_end_matches(['.', ',', ';', ')', ':']).to_string();
+    let assignment = |i: usize| -> Option<(String, String)> {
+        let (name, op, value) = (words.get(i)?, words.get(i + 1)?, words.get(i + 2)?);
+        let is_name = name
+            .chars()
+            .all(|c| c.is_ascii_lowercase() || c == '_' || c.is_ascii_digit());
+        (is_name && ["=", "<=", ">="].contains(op)).then(|| (clean(name), clean(value)))
+    };
+    let mut out = Vec::new();
+    for i in 0..words.len() {
+        if !words[i].eq_ignore_ascii_case("set") {
+            continue;
+        }
+        let Some(first) = assignment(i + 1) else {
+            continue;
+        };
+        let mut fix = vec![first];
+        let mut j = i + 4;
+        while words.get(j) == Some(&"and") {
+            match assignment(j + 1) {
+                Some(a) => fix.push(a),
+                None => break,
+            }
+            j += 4;
+        }
+        out.push(fix);
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn fixes_are_parsed() {
+        let f = suggested_fixes(
+            "x; Set lumped_segments = 160 and solver_step <= 0.0005. or set rotor_speeds >= 549 \
+             rad/s, set tether_model = lumped (; set lumped_segments <= 12)",
+        );
+        let pair = |a: &str, b: &str| (a.to_string(), b.to_string());
+        assert_eq!(
+            f,
+            vec![
+                vec![
+                    pair("lumped_segments", "160"),
+                    pair("solver_step", "0.0005")
+                ],
+                vec![pair("rotor_speeds", "549")],
+                vec![pair("tether_model", "lumped")],
+                vec![pair("lumped_segments", "12")],
+            ]
+        );
+    }
 
     #[test]
     fn time_resolution_bound_matches_its_definition() {

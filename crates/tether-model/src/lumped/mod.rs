@@ -528,16 +528,57 @@ fn grounded_uav_message(p: &Parameters, op: &OperatingPoint, uav_y: f64) -> Stri
             "set rotor_speeds >= {} rad/s each (the touch-down trim of the \
              continuous cable at wind {} m/s: the cable is then fully suspended)",
             number_text::lower_limit(w),
-            number_text::number(op.wind_speed)
+            number_text::approx(op.wind_speed)
         ),
-        None => "raise the rotor speeds".to_string(),
+        None => match longest_liftable_cable(p, op) {
+            Some((length, w)) => format!(
+                "no equal rotor speed up to {} rad/s suspends this cable; a shorter one can: set \
+                 cable_length = {} and rotor_speeds >= {} rad/s each",
+                number_text::number(crate::params::ROTOR_SPEED_RANGE.1),
+                number_text::upper_limit(length),
+                number_text::number(w)
+            ),
+            None => format!(
+                "no equal rotor speed up to {} rad/s suspends the cable: a lighter cable \
+                 (cable_linear_density) or a lighter UAV (uav_mass) is needed",
+                number_text::number(crate::params::ROTOR_SPEED_RANGE.1)
+            ),
+        },
     };
     format!(
         "the lumped statics put the UAV on the ground (y = {} m) at every lumped_segments up to \
-         {max_segments}: the rotor speeds {:?} rad/s cannot hold the UAV and cable up; {rotor_fix}",
+         {max_segments}: the rotor speeds {} rad/s cannot hold the UAV and cable up; {rotor_fix}",
         number_text::approx(uav_y),
-        op.rotor_speeds
+        crate::validity::speeds_text(&op.rotor_speeds)
     )
+}
+
+/// The longest cable (at most 0.99 of `p.cable_length`) whose touch-down trim speed lies in the
+/// declared rotor-speed range, with that speed (bisection on a log scale), if there is one.
+fn longest_liftable_cable(p: &Parameters, op: &OperatingPoint) -> Option<(f64, f64)> {
+    let trim = |length: f64| {
+        let q = Parameters {
+            cable_length: length,
+            ..p.clone()
+        };
+        crate::statics::minimum_physical_rotor_speed(&q, op)
+    };
+    let (mut lo, mut hi) = (1e-3 * p.cable_length, 0.99 * p.cable_length);
+    if trim(hi).is_some() {
+        return trim(hi).map(|w| (hi, w));
+    }
+    trim(lo)?;
+    for _ in 0..40 {
+        let mid = (lo * hi).sqrt();
+        if trim(mid).is_some() {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    // The printed length is rounded down; the trim is taken at that length.
+    let length: f64 = number_text::upper_limit(lo).parse().ok()?;
+    trim(length).map(|w| (length, w))
 }
 
 /// The fastest rate of the discrete cable (1/s): the highest axial chain mode
@@ -561,12 +602,39 @@ pub(crate) fn fastest_rate(p: &Parameters, c: &CableConstants) -> f64 {
 /// largest step that works, so that an unstable configuration fails at initialization with advice
 /// instead of diverging in the first steps.
 fn check_step(p: &Parameters, c: &CableConstants) -> Result<(), ModelError> {
+    let rate = fastest_rate(p, c);
+    if p.solver_step <= crate::validity::max_solver_step(rate) {
+        return Ok(());
+    }
+    // The axial and damping rates fall with the segment length, the ground's do not: the largest
+    // count that is stable at this step, if any, is the other fix.
+    let stable = |segments: usize| {
+        let q = Parameters {
+            lumped_segments: segments,
+            ..p.clone()
+        };
+        p.solver_step
+            <= crate::validity::max_solver_step(fastest_rate(&q, &CableConstants::new(&q)))
+    };
+    let fewer = if stable(2) {
+        let (mut lo, mut hi) = (2, c.segments);
+        while hi - lo > 1 {
+            let mid = (lo + hi) / 2;
+            if stable(mid) {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        format!(", or set lumped_segments <= {lo}")
+    } else {
+        String::new()
+    };
     crate::validity::check_solver_step(
         p,
-        fastest_rate(p, c),
+        rate,
         &format!(
-            "for lumped_segments = {} on this cable (segments of {} m; fewer segments allow a \
-             longer step)",
+            "for lumped_segments = {} on this cable (segments of {} m{fewer})",
             c.segments,
             number_text::approx(c.segment_length)
         ),

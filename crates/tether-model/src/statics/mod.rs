@@ -673,9 +673,13 @@ impl StaticSolution {
 }
 
 /// The smallest equal rotor speed that makes the static state physical (the touch-down trim,
-/// rounded up to a whole rad/s), if it exists.
+/// rounded up to a whole rad/s), if it exists within the declared rotor-speed range (a fix must be
+/// a value the FMU accepts).
 pub fn minimum_physical_rotor_speed(p: &Parameters, op: &OperatingPoint) -> Option<f64> {
-    trim_rotor_speed(p, op, 0.0).ok().map(|w| w.ceil())
+    trim_rotor_speed(p, op, 0.0)
+        .ok()
+        .map(|w| w.ceil())
+        .filter(|&w| w <= crate::params::ROTOR_SPEED_RANGE.1)
 }
 
 /// The message of [`ModelError::Unphysical`] for a model that cannot represent `sol`: why, and what
@@ -684,16 +688,20 @@ pub fn unphysical_message(p: &Parameters, op: &OperatingPoint, sol: &StaticSolut
     let why = sol.unphysical_reason().unwrap_or_default();
     let fix = match minimum_physical_rotor_speed(p, op) {
         Some(w) => format!(
-            "set rotor_speeds >= {} rad/s each (the trim to anchor angle 0 at wind {} m/s)",
+            "To fix it, set rotor_speeds >= {} rad/s each (the trim to anchor angle 0 at wind {} \
+             m/s), or",
             number_text::number(w),
-            number_text::number(op.wind_speed)
+            number_text::approx(op.wind_speed)
         ),
-        None => "raise the rotor speeds".to_string(),
+        None => format!(
+            "No equal rotor speed up to {} rad/s lifts it; to fix it,",
+            number_text::number(crate::params::ROTOR_SPEED_RANGE.1)
+        ),
     };
     format!(
-        "{why}; the Galerkin model has no ground. To fix it, {fix}, or set tether_model = lumped \
-         (which models the cable on the ground), or set allow_unphysical_statics = true for a \
-         paper-fidelity study"
+        "{why}; the Galerkin model has no ground. {fix} set tether_model = lumped (which models \
+         the cable on the ground), or set allow_unphysical_statics = true for a paper-fidelity \
+         study"
     )
 }
 
