@@ -52,6 +52,16 @@ fn initializes(c: &Configuration) -> bool {
     ok
 }
 
+/// During the run a tunable change must keep the gust resolved by the solver step
+/// (docs/model.md §9.6).
+fn accepts_while_running(c: &Configuration) -> bool {
+    let mut params = Parameters::default();
+    for spec in PARAMETERS {
+        (spec.set)(&mut params, c.value(spec.name));
+    }
+    tether_model::validity::check_gust_resolution(&params).is_ok()
+}
+
 /// A step of more than [`MAX_SOLVER_STEPS_PER_CALL`] solver steps is refused; one may be
 /// discarded after an extreme setting, with input derivatives that take an input out of range,
 /// or with fast input ramps.
@@ -122,6 +132,7 @@ fn tethered_uav() -> checks::FmuUnderTest {
             ],
             // 8 000 here and 6 000 for the controller cost what 10 000 here alone did.
             cases: 8_000,
+            accepts_while_running,
             ..fuzz::Fuzzing::new(initializes)
         },
     }

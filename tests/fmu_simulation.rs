@@ -260,7 +260,8 @@ fn an_unstable_lumped_solver_step_is_refused_with_the_largest_stable_step() {
     assert!(limit > 1e-5 && limit < 0.0025, "{limit}");
     assert_eq!(inst.reset(), OK);
     assert_eq!(inst.set_real(&[vr("cable_length")], &[9.0]), OK);
-    assert_eq!(inst.set_real(&[vr("solver_step")], &[0.95 * limit]), OK);
+    // The printed limit itself (rounded toward the allowed side) is accepted (C38).
+    assert_eq!(inst.set_real(&[vr("solver_step")], &[limit]), OK);
     assert_eq!(inst.enter_init(), OK);
     assert_eq!(inst.exit_init(), OK, "{:?}", inst.take_log());
     assert_eq!(inst.do_step(0.0, 1.0), OK, "{:?}", inst.take_log());

@@ -286,6 +286,54 @@ fn landing_is_discarded() {
     );
 }
 
+/// C45: an FMU state saved after a step and restored in initialization mode (a warm start from a
+/// deserialized state) keeps the instance in initialization mode; fmi2ExitInitializationMode is
+/// then legal and the run continues from the saved time bit for bit. A snapshot of a failed step
+/// is refused there and the instance stays usable.
+#[test]
+fn state_restored_in_initialization_mode_continues() {
+    let fmu = uav_fmu();
+    let (a, status, log) = initialize(&fmu, &config(&[]));
+    assert_eq!(status, OK, "{log}");
+    for k in 0..4 {
+        assert_eq!(a.do_step(0.05 * k as f64, 0.05), OK);
+    }
+    let mut saved = std::ptr::null_mut();
+    assert_eq!(a.get_fmu_state(&mut saved), OK);
+    let (status, bytes) = a.serialize(saved);
+    assert_eq!(status, OK);
+    assert_eq!(a.do_step(0.2, 0.05), OK);
+    let expected = outputs_of(&a);
+
+    let b = Instance::new(&fmu, "warm", guid());
+    assert_eq!(b.setup(0.0, None), OK);
+    assert_eq!(b.enter_init(), OK);
+    let mut restored = std::ptr::null_mut();
+    assert_eq!(b.deserialize(&bytes, &mut restored), OK);
+    assert_eq!(b.set_fmu_state(restored), OK, "{:?}", b.take_log());
+    assert_eq!(b.exit_init(), OK, "{:?}", b.take_log());
+    let (_, t) = b.real_status(LAST_SUCCESSFUL_TIME);
+    assert_eq!(t, 0.2);
+    assert_eq!(b.do_step(0.2, 0.05), OK, "{:?}", b.take_log());
+    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    assert_eq!(bits(&outputs_of(&b)), bits(&expected));
+
+    let failed = diverging_case();
+    let c = failed.initialized(&fmu, "failed", 0.0, None);
+    assert_eq!(c.do_step(0.0, DIVERGING_STEP), DISCARD);
+    let mut failed_state = std::ptr::null_mut();
+    assert_eq!(c.get_fmu_state(&mut failed_state), OK);
+    let (_, failed_bytes) = c.serialize(failed_state);
+    let d = Instance::new(&fmu, "refuses", guid());
+    assert_eq!(d.setup(0.0, None), OK);
+    assert_eq!(d.enter_init(), OK);
+    let mut handle = std::ptr::null_mut();
+    assert_eq!(d.deserialize(&failed_bytes, &mut handle), OK);
+    assert_eq!(d.set_fmu_state(handle), ERROR);
+    assert!(d.logged("step failed"), "{:?}", d.take_log());
+    assert_eq!(d.exit_init(), OK, "{:?}", d.take_log());
+}
+
 /// Prints the refusals of the configurations (for the report and docs/model.md §9).
 #[test]
 #[ignore = "prints messages"]

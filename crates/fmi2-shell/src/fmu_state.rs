@@ -92,9 +92,30 @@ impl<M: FmuModel> Instance<M> {
         Ok(fmi2Status::fmi2OK)
     }
 
-    /// `fmi2SetFMUstate`: the instance becomes the snapshot, machine state included.
+    /// `fmi2SetFMUstate`: the instance becomes the snapshot, machine state included, with one
+    /// exception: in initialization mode, a snapshot taken after a completed step keeps the
+    /// instance in initialization mode, with the snapshot's time as the start time, so that the
+    /// `fmi2ExitInitializationMode` the master must call next is legal and continues from the
+    /// snapshot (a warm start). A snapshot of a failed step, a terminated or an erroneous instance
+    /// cannot be restored there (fmi2Error, nothing changes).
     pub fn set_fmu_state(&mut self, handle: fmi2FMUstate) -> CallResult {
-        let core = self.snapshot(handle)?.clone();
+        let mut core = self.snapshot(handle)?.clone();
+        let setup_snapshot = matches!(
+            core.state,
+            MachineState::Instantiated | MachineState::InitializationMode
+        );
+        if self.core.state == MachineState::InitializationMode && !setup_snapshot {
+            if core.state != MachineState::StepComplete {
+                return Err(CallError::error(format!(
+                    "FMU state {handle:p} was saved in state '{}'; in initialization mode only a \
+                     state saved before initialization or after a completed step can be \
+                     restored (restore it after fmi2ExitInitializationMode)",
+                    core.state.name()
+                )));
+            }
+            core.state = MachineState::InitializationMode;
+            core.start_time = core.time;
+        }
         self.core = core;
         self.event(&format!("FMU state restored to t = {} s", self.core.time));
         Ok(fmi2Status::fmi2OK)

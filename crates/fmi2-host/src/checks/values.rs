@@ -134,7 +134,7 @@ fn bad_values(v: &VariableInfo) -> Vec<(f64, Vec<String>)> {
             min_exclusive,
             ..
         } => {
-            let bound = |x: f64| format!("{x}");
+            let bound = number_text::number;
             let mut bad: Vec<(f64, Vec<String>)> = [f64::NAN, f64::INFINITY, f64::NEG_INFINITY]
                 .into_iter()
                 .map(|x| (x, Vec::new()))
@@ -199,7 +199,8 @@ pub fn out_of_range_and_mistyped_values_are_refused_named_and_change_nothing(fut
             let shown = if v.is_boolean() || !v.is_real() {
                 format!("{}", bad as i32)
             } else {
-                format!("{bad}")
+                // as every message of the FMUs prints a number (shortest, 1e300 not 301 digits)
+                number_text::number(bad)
             };
             assert!(
                 log.iter().any(|r| r.status == ERROR

@@ -41,6 +41,9 @@ pub struct Fuzzing {
     /// A legal value of a settable variable that is cheap to simulate, chosen by a number in
     /// [0, 1); `None` leaves the choice to the fuzzer (near the start value).
     pub tame_value: fn(&VariableInfo, f64) -> Option<f64>,
+    /// Whether the model accepts these settings (the state after a set of tunable parameters or
+    /// inputs during the run); a model that cross-checks tunable parameters refuses some.
+    pub accepts_while_running: fn(&Configuration) -> bool,
     /// Settings worth reaching more often than random values would.
     pub presets: Vec<Preset>,
     /// Random call sequences per run (`PROPTEST_CASES` overrides); the forged-state property runs
@@ -55,6 +58,7 @@ impl Fuzzing {
     pub fn new(initializes: fn(&Configuration) -> bool) -> Fuzzing {
         Fuzzing {
             initializes,
+            accepts_while_running: |_| true,
             outputs_need_initial_state: false,
             step: |_, _| StepOutcome::Ok,
             tame_value: |_, _| None,

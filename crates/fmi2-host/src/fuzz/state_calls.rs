@@ -5,6 +5,7 @@
 use super::ops::{HandleSel, Mutation};
 use super::reference::{allowed, ok_or_error};
 use super::run::Run;
+use crate::checks::State;
 use crate::ERROR;
 use std::ffi::c_char;
 
@@ -45,9 +46,27 @@ impl Run<'_> {
         let handle = self.handle(h);
         let got = self.inst.set_fmu_state(handle);
         let found = self.live_index(handle);
-        let ok = allowed("fmi2SetFMUstate", self.r.state) && found.is_some();
+        let mut ok = allowed("fmi2SetFMUstate", self.r.state) && found.is_some();
         if let (true, Some(i)) = (ok, found) {
-            self.r = self.live[i].1.clone();
+            let mut snapshot = self.live[i].1.clone();
+            // In initialization mode a snapshot taken after a completed step is a warm start: the
+            // instance stays there, the snapshot's time becomes the start time; a snapshot of a
+            // failed, terminated or erroneous instance is refused (docs/model.md §9.11).
+            let setup = matches!(
+                snapshot.state,
+                State::Instantiated | State::InitializationMode
+            );
+            if self.r.state == State::InitializationMode && !setup {
+                if snapshot.state == State::StepComplete {
+                    snapshot.state = State::InitializationMode;
+                    snapshot.start = snapshot.time;
+                } else {
+                    ok = false;
+                }
+            }
+            if ok {
+                self.r = snapshot;
+            }
         }
         self.expect(&format!("SetFMUstate({handle:p})"), got, ok_or_error(ok));
     }

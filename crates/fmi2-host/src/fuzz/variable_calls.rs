@@ -7,7 +7,7 @@ use super::reference::{allowed, ok_or_error};
 use super::rules::Preset;
 use super::run::Run;
 use super::subject::Subject;
-use crate::checks::VariableInfo;
+use crate::checks::{State, VariableInfo};
 use fmi2_shell::variables::Causality;
 use std::ffi::{c_char, CString};
 
@@ -61,12 +61,24 @@ impl Run<'_> {
             }
         };
         let name = base.name();
-        let ok = allowed(&format!("fmi2Set{name}"), self.r.state)
+        let mut ok = allowed(&format!("fmi2Set{name}"), self.r.state)
             && vrs.iter().zip(values).all(|(vr, (x, _))| {
                 self.subject
                     .var(*vr)
                     .is_some_and(|v| Base::of(v) == base && self.r.settable(v) && v.accepts(*x))
             });
+        if ok
+            && !matches!(
+                self.r.state,
+                State::Instantiated | State::InitializationMode
+            )
+        {
+            let mut after = self.r.clone();
+            after.apply(vrs, values);
+            ok = (self.subject.fut.fuzzing.accepts_while_running)(
+                &after.configuration(self.subject),
+            );
+        }
         if ok {
             self.r.apply(vrs, values);
         }

@@ -24,6 +24,7 @@
 //!   is the direction of the UAV's net static load (the continuous θ0(l) of docs/model.md §3, so
 //!   the basis is the Galerkin model's).
 
+mod advice;
 pub(crate) mod forces;
 #[cfg(test)]
 pub(crate) mod reference;
@@ -34,6 +35,7 @@ mod tests;
 use super::loads::{cable_drag_per_length, gust, uav_loads};
 use super::params::{OperatingPoint, Parameters};
 use super::system::{Inputs, ModelError, Outputs, StaticSummary, TetherSystem};
+use advice::{check_step, grounded_uav_message};
 use forces::{node_forces, CableConstants, ForceScratch};
 
 /// Largest segment strain the model accepts before [`TetherSystem::check_state`] reports the state
@@ -473,114 +475,6 @@ impl TetherSystem for LumpedSystem {
     }
 }
 
-/// The height of the UAV in the discrete static equilibrium of `p` (its own `lumped_segments`), if
-/// the statics converge.
-fn static_uav_height(p: &Parameters, op: &OperatingPoint) -> Option<f64> {
-    let constants = CableConstants::new(p);
-    let rest = uav_loads(p, op.wind_speed, &op.rotor_speeds, [0.0, 0.0]);
-    let shape = statics::solve_statics(&constants, p, op.wind_speed, rest.force).ok()?;
-    shape.positions.last().map(|r| r[1])
-}
-
-/// Why the discrete statics put the UAV on the ground, and what works instead (docs/model.md
-/// §6.3): either the segments are coarser than the suspended part of the cable (a finer
-/// discretization hovers: the segment counts N·2, N·4, … up to the range's maximum are tried and
-/// the first that hovers is named, with the solver step it needs), or the rotors cannot hold the
-/// UAV up at any discretization (the rotor speed of the touch-down trim of the continuous cable,
-/// docs/model.md §3.4, is named: the cable is then fully suspended).
-fn grounded_uav_message(p: &Parameters, op: &OperatingPoint, uav_y: f64) -> String {
-    let n = p.lumped_segments;
-    let max_segments =
-        crate::params::param_spec("lumped_segments").map_or(2000.0, |s| s.max) as usize;
-    let mut candidates: Vec<usize> = std::iter::successors(Some(2 * n), |&k| Some(2 * k))
-        .take_while(|&k| k < max_segments)
-        .collect();
-    candidates.push(max_segments);
-    for k in candidates.into_iter().filter(|&k| k > n) {
-        let finer = Parameters {
-            lumped_segments: k,
-            ..p.clone()
-        };
-        let Some(height) = static_uav_height(&finer, op).filter(|&y| y > 0.0) else {
-            continue;
-        };
-        let constants = CableConstants::new(&finer);
-        let step_fix = match check_step(&finer, &constants) {
-            Ok(()) => String::new(),
-            Err(_) => format!(
-                " and solver_step <= {}",
-                number_text::upper_limit(crate::validity::max_solver_step(fastest_rate(
-                    &finer, &constants
-                )))
-            ),
-        };
-        return format!(
-            "the lumped statics put the UAV on the ground (y = {} m): lumped_segments = {n} gives \
-             segments of {} m, longer than the suspended part of the cable; with lumped_segments = \
-             {k} the UAV hovers at y = {} m. Set lumped_segments = {k}{step_fix}",
-            number_text::approx(uav_y),
-            number_text::approx(p.cable_length / n as f64),
-            number_text::number((height * 100.0).round() / 100.0),
-        );
-    }
-    let rotor_fix = match crate::statics::minimum_physical_rotor_speed(p, op) {
-        Some(w) => format!(
-            "set rotor_speeds >= {} rad/s each (the touch-down trim of the \
-             continuous cable at wind {} m/s: the cable is then fully suspended)",
-            number_text::lower_limit(w),
-            number_text::approx(op.wind_speed)
-        ),
-        None => match longest_liftable_cable(p, op) {
-            Some((length, w)) => format!(
-                "no equal rotor speed up to {} rad/s suspends this cable; a shorter one can: set \
-                 cable_length = {} and rotor_speeds >= {} rad/s each",
-                number_text::number(crate::params::ROTOR_SPEED_RANGE.1),
-                number_text::upper_limit(length),
-                number_text::number(w)
-            ),
-            None => format!(
-                "no equal rotor speed up to {} rad/s suspends the cable: a lighter cable \
-                 (cable_linear_density) or a lighter UAV (uav_mass) is needed",
-                number_text::number(crate::params::ROTOR_SPEED_RANGE.1)
-            ),
-        },
-    };
-    format!(
-        "the lumped statics put the UAV on the ground (y = {} m) at every lumped_segments up to \
-         {max_segments}: the rotor speeds {} rad/s cannot hold the UAV and cable up; {rotor_fix}",
-        number_text::approx(uav_y),
-        crate::validity::speeds_text(&op.rotor_speeds)
-    )
-}
-
-/// The longest cable (at most 0.99 of `p.cable_length`) whose touch-down trim speed lies in the
-/// declared rotor-speed range, with that speed (bisection on a log scale), if there is one.
-fn longest_liftable_cable(p: &Parameters, op: &OperatingPoint) -> Option<(f64, f64)> {
-    let trim = |length: f64| {
-        let q = Parameters {
-            cable_length: length,
-            ..p.clone()
-        };
-        crate::statics::minimum_physical_rotor_speed(&q, op)
-    };
-    let (mut lo, mut hi) = (1e-3 * p.cable_length, 0.99 * p.cable_length);
-    if trim(hi).is_some() {
-        return trim(hi).map(|w| (hi, w));
-    }
-    trim(lo)?;
-    for _ in 0..40 {
-        let mid = (lo * hi).sqrt();
-        if trim(mid).is_some() {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
-    // The printed length is rounded down; the trim is taken at that length.
-    let length: f64 = number_text::upper_limit(lo).parse().ok()?;
-    trim(length).map(|w| (length, w))
-}
-
 /// The fastest rate of the discrete cable (1/s): the highest axial chain mode
 /// ω = 2 √(EA / (L0 · ρ L0)), the highest mode of the internal damping 4 c / (L0 · ρ L0), and the
 /// ground contact √(k_g / ρ) and c_g / ρ, whichever is largest.
@@ -596,47 +490,4 @@ pub(crate) fn fastest_rate(p: &Parameters, c: &CableConstants) -> f64 {
         None => (0.0, 0.0),
     };
     axial.max(damping).max(ground_k).max(ground_c)
-}
-
-/// Refuses a `solver_step` beyond the RK4 stability limit of the discrete cable, naming the
-/// largest step that works, so that an unstable configuration fails at initialization with advice
-/// instead of diverging in the first steps.
-fn check_step(p: &Parameters, c: &CableConstants) -> Result<(), ModelError> {
-    let rate = fastest_rate(p, c);
-    if p.solver_step <= crate::validity::max_solver_step(rate) {
-        return Ok(());
-    }
-    // The axial and damping rates fall with the segment length, the ground's do not: the largest
-    // count that is stable at this step, if any, is the other fix.
-    let stable = |segments: usize| {
-        let q = Parameters {
-            lumped_segments: segments,
-            ..p.clone()
-        };
-        p.solver_step
-            <= crate::validity::max_solver_step(fastest_rate(&q, &CableConstants::new(&q)))
-    };
-    let fewer = if stable(2) {
-        let (mut lo, mut hi) = (2, c.segments);
-        while hi - lo > 1 {
-            let mid = (lo + hi) / 2;
-            if stable(mid) {
-                lo = mid;
-            } else {
-                hi = mid;
-            }
-        }
-        format!(", or set lumped_segments <= {lo}")
-    } else {
-        String::new()
-    };
-    crate::validity::check_solver_step(
-        p,
-        rate,
-        &format!(
-            "for lumped_segments = {} on this cable (segments of {} m{fewer})",
-            c.segments,
-            number_text::approx(c.segment_length)
-        ),
-    )
 }
