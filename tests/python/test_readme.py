@@ -85,6 +85,6 @@ def test_readme_numbers_are_the_fmus(fmu_path, capfd):
     with pytest.raises(Exception):
         simulate_fmu(fmu_path, start_values={"tether_model": 2}, stop_time=0.1)
     message = capfd.readouterr().out
-    speed = re.search(r"at least (\d+) rad/s", message)
+    speed = re.search(r"rotor_speeds >= (\d+) rad/s", message)
     assert speed, message
     assert f"at least {speed.group(1)} rad/s" in first_screen
