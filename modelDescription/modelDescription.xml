@@ -67,19 +67,19 @@
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="rotor_speed_1" valueReference="2" description="Speed of rotor 1 (Omega_1, eq 16)" causality="input" variability="continuous">
-      <Real unit="rad/s" min="0.0" max="100000.0" start="482.0"/>
+      <Real unit="rad/s" min="0.0" max="3000.0" start="482.0"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="rotor_speed_2" valueReference="3" description="Speed of rotor 2 (Omega_2, eq 16)" causality="input" variability="continuous">
-      <Real unit="rad/s" min="0.0" max="100000.0" start="482.0"/>
+      <Real unit="rad/s" min="0.0" max="3000.0" start="482.0"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="rotor_speed_3" valueReference="4" description="Speed of rotor 3 (Omega_3, eq 16)" causality="input" variability="continuous">
-      <Real unit="rad/s" min="0.0" max="100000.0" start="482.0"/>
+      <Real unit="rad/s" min="0.0" max="3000.0" start="482.0"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="rotor_speed_4" valueReference="5" description="Speed of rotor 4 (Omega_4, eq 16)" causality="input" variability="continuous">
-      <Real unit="rad/s" min="0.0" max="100000.0" start="482.0"/>
+      <Real unit="rad/s" min="0.0" max="3000.0" start="482.0"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="vertical_wind_speed" valueReference="6" description="Vertical wind added to the field at every height (up positive; docs/model.md section 14.4)" causality="input" variability="continuous">

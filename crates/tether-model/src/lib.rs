@@ -26,6 +26,7 @@ pub mod simulation;
 pub mod statics;
 pub mod system;
 pub mod tether;
+pub mod validity;
 pub mod wind;
 
 pub use outputs::{output_array, output_index, OutputKind, OutputSpec, OUTPUTS, OUTPUT_COUNT};

@@ -252,6 +252,7 @@ impl<S: TetherSystem> Simulation<S> {
                 self.time
             )));
         }
+        crate::validity::check_time_resolution(t_end, self.system.parameters().solver_step)?;
         match self.method {
             Method::Rk4 => self.advance_fixed(t_end, inputs),
             Method::Dopri5 | Method::TrBdf2 => self.advance_adaptive(t_end, inputs),

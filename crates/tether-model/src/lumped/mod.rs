@@ -24,6 +24,7 @@
 //!   is the direction of the UAV's net static load (the continuous θ0(l) of docs/model.md §3, so
 //!   the basis is the Galerkin model's).
 
+mod advice;
 pub(crate) mod forces;
 #[cfg(test)]
 pub(crate) mod reference;
@@ -31,16 +32,16 @@ pub(crate) mod statics;
 #[cfg(test)]
 mod tests;
 
-use super::galerkin::RK4_STABILITY_LIMIT;
 use super::loads::{cable_drag_per_length, gust, uav_loads_in};
-use super::params::{OperatingPoint, ParamError, Parameters};
+use super::params::{OperatingPoint, Parameters};
 use super::system::{Inputs, ModelError, Outputs, StaticSummary, TetherSystem};
 use super::wind::WindField;
+use advice::{check_step, grounded_uav_message};
 use forces::{node_forces, CableConstants, ForceScratch};
 
 /// Largest segment strain the model accepts before [`TetherSystem::check_state`] reports the state
 /// as out of its validity domain (a real tether breaks long before).
-const MAX_STRAIN: f64 = 0.5;
+pub(crate) const MAX_STRAIN: f64 = 0.5;
 
 /// The lumped-mass tether–UAV system.
 #[derive(Debug, Clone)]
@@ -159,12 +160,29 @@ impl LumpedSystem {
             on_ground_length: out.cable_on_ground_length,
             physical,
         };
+        // A UAV at or below the anchor is outside the model whatever allow_unphysical_statics says
+        // (that flag is for a cable hanging below a ground-less anchor, docs/model.md §6.3).
+        if params.ground_contact && out.uav_y <= 0.0 {
+            return Err(ModelError::Unphysical(grounded_uav_message(
+                params, op, sp[n][1],
+            )));
+        }
         if !physical && !params.allow_unphysical_statics {
+            let rotor_fix = crate::statics::minimum_physical_rotor_speed(params, op)
+                .map(|w| {
+                    format!(
+                        ", set rotor_speeds >= {} rad/s each",
+                        number_text::number(w)
+                    )
+                })
+                .unwrap_or_default();
             return Err(ModelError::Unphysical(format!(
-                "the lumped static state has the UAV at y = {:.3} m and the lowest cable point at \
-                 y = {:.3} m; switch ground_contact on, raise the rotor speeds, or set \
-                 allow_unphysical_statics",
-                sp[n][1], lowest
+                "the lumped static state without ground contact has the UAV at y = {} m and the \
+                 cable hanging to y = {} m, below the anchor; set ground_contact = true (the \
+                 ground then carries that part){rotor_fix}, or set allow_unphysical_statics = true \
+                 for a comparison with the Galerkin model",
+                number_text::approx(sp[n][1]),
+                number_text::approx(lowest)
             )));
         }
         Ok(system)
@@ -458,6 +476,19 @@ impl TetherSystem for LumpedSystem {
         let n = self.cable.constants.segments;
         let l = self.params.cable_length;
         let l0 = self.cable.constants.segment_length;
+        // The UAV rides on the top node, which the penalty ground would throw back up like a
+        // spring: a landing is outside the model (docs/model.md §9.9), so a step that reaches the
+        // ground is discarded.
+        let uav = self.node_position(x, n);
+        if self.params.ground_contact && uav[1] < 0.0 {
+            let vy = x[2 * n + 2 * (n - 1) + 1];
+            return out(format!(
+                "the UAV reached the ground (y = {} m, vertical speed {} m/s): the lumped model \
+                 has no landing; keep the rotor speeds high enough to hover",
+                number_text::approx(uav[1]),
+                number_text::approx(vy)
+            ));
+        }
         let mut previous = [0.0, 0.0];
         for i in 1..=n {
             let r = self.node_position(x, i);
@@ -521,25 +552,4 @@ pub(crate) fn fastest_rate(p: &Parameters, c: &CableConstants) -> f64 {
         None => (0.0, 0.0),
     };
     axial.max(damping).max(ground_k).max(ground_c)
-}
-
-/// Refuses a `solver_step` beyond the RK4 stability limit of the discrete cable, naming the
-/// largest step that works, so that an unstable configuration fails at initialization with advice
-/// instead of diverging in the first steps.
-fn check_step(p: &Parameters, c: &CableConstants) -> Result<(), ModelError> {
-    let rate = fastest_rate(p, c);
-    let dt_max = RK4_STABILITY_LIMIT / rate;
-    if p.solver_step > dt_max {
-        return Err(ModelError::Parameter(ParamError {
-            name: "solver_step",
-            value: p.solver_step,
-            allowed: format!(
-                "> 0 and <= {dt_max:.3e} for lumped_segments = {} on this cable (RK4 stability: \
-                 segments of {:.3} m have a fastest rate of {rate:.1} 1/s; reduce solver_step or \
-                 lumped_segments)",
-                c.segments, c.segment_length
-            ),
-        }));
-    }
-    Ok(())
 }
