@@ -26,6 +26,9 @@ pub(crate) type Model = TetheredUav;
 #[path = "../crates/fmi2-shell/exports/mod.rs"]
 pub mod exports;
 
+#[path = "../crates/fmi2-shell/exports3/mod.rs"]
+pub mod exports3;
+
 /// The `modelDescription.xml` of the tethered-UAV FMU.
 pub fn tethered_uav_model_description() -> String {
     fmi2_shell::model_description::model_description::<TetheredUav>()

@@ -68,6 +68,10 @@ impl<M: FmuModel> Instance<M> {
         let ok = match variable.causality {
             Causality::Input => true,
             Causality::Parameter => before_init || variable.variability == Variability::Tunable,
+            Causality::StructuralParameter => matches!(
+                state,
+                MachineState::Instantiated | MachineState::ConfigurationMode
+            ),
             Causality::Output | Causality::CalculatedParameter => false,
         };
         if ok {
@@ -76,6 +80,10 @@ impl<M: FmuModel> Instance<M> {
             let why = match variable.causality {
                 Causality::Output => "it is an output".to_string(),
                 Causality::CalculatedParameter => "it is a calculated parameter".to_string(),
+                Causality::StructuralParameter => format!(
+                    "it is a structural parameter, settable only before fmi3EnterInitializationMode (in Instantiated or Configuration Mode), and the instance is in state '{}'",
+                    state.name()
+                ),
                 _ => format!(
                     "it is a fixed parameter and the instance is in state '{}'",
                     state.name()

@@ -16,6 +16,9 @@
 //! - [`package`]: writing the `.fmu` archive; [`documentation`] its HTML page; [`header`] (feature `header`, for build scripts):
 //!   the cbindgen C header of the exports.
 //!
+//! - [`fmi3`]: the FMI 3.0 front over the same instance, state machine, boundary, FMU states,
+//!   serialization and variable table (the crate keeps its name `fmi2-shell`).
+//!
 //! The crate exports no C symbol itself. The 34 `#[no_mangle]` functions are templates in
 //! `exports/` that each FMU crate includes once, as a `#[path]` module next to its own
 //! `type Model = …` (the recipe is in `exports/mod.rs`), so two FMUs built from the workspace never
@@ -30,6 +33,7 @@ pub mod access;
 pub mod boundary;
 pub mod documentation;
 pub mod export_support;
+pub mod fmi3;
 pub mod fmu_state;
 #[cfg(feature = "header")]
 pub mod header;

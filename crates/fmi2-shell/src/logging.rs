@@ -1,6 +1,7 @@
 //! Log messages through the master's logger callback: `"%s"` as the format (so a message containing
 //! `%` is shown as text), the master's componentEnvironment, and the instance name.
 
+use crate::fmi3::types::{fmi3LogMessageCallback, fmi3Status};
 use crate::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status};
 use std::ffi::CString;
 
@@ -41,10 +42,19 @@ impl Category {
     }
 }
 
+/// The master's logger callback, in the form of the standard the instance was created through.
+#[derive(Debug, Clone, Copy)]
+enum Callback {
+    /// FMI 2.0: `logger(env, instanceName, status, category, format, ...)`.
+    Fmi2(fmi2CallbackLogger),
+    /// FMI 3.0: `logMessage(instanceEnvironment, status, category, message)`.
+    Fmi3(fmi3LogMessageCallback),
+}
+
 /// The master's logger with the instance's debug-logging settings.
 #[derive(Debug)]
 pub struct Logger {
-    callback: fmi2CallbackLogger,
+    callback: Callback,
     environment: fmi2ComponentEnvironment,
     instance_name: CString,
     debug_categories: [bool; 4],
@@ -63,7 +73,23 @@ impl Logger {
         logging_on: bool,
     ) -> Self {
         Logger {
-            callback,
+            callback: Callback::Fmi2(callback),
+            environment,
+            instance_name: to_c_string(instance_name),
+            debug_categories: [logging_on; 4],
+        }
+    }
+
+    /// A logger for an instance created with `fmi3Instantiate*`: FMI 3.0's callback has no
+    /// instance-name argument, so the name only appears where the shell writes it into a message.
+    pub fn new_fmi3(
+        callback: fmi3LogMessageCallback,
+        environment: fmi2ComponentEnvironment,
+        instance_name: &str,
+        logging_on: bool,
+    ) -> Self {
+        Logger {
+            callback: Callback::Fmi3(callback),
             environment,
             instance_name: to_c_string(instance_name),
             debug_categories: [logging_on; 4],
@@ -113,23 +139,37 @@ impl Logger {
         if !self.enabled(category) {
             return;
         }
-        let Some(callback) = self.callback else {
-            return;
-        };
         let message = to_c_string(message);
         let category = to_c_string(category.name());
-        // SAFETY: the master gave us this callback for this purpose; every pointer passed is a
-        // NUL-terminated string alive for the call, and the format "%s" consumes exactly the one
-        // variadic argument passed, so no message text is ever read as a format.
-        unsafe {
-            callback(
-                self.environment,
-                self.instance_name.as_ptr(),
-                status,
-                category.as_ptr(),
-                c"%s".as_ptr(),
-                message.as_ptr(),
-            );
+        match self.callback {
+            Callback::Fmi2(Some(callback)) => {
+                // SAFETY: the master gave us this callback for this purpose; every pointer passed is
+                // a NUL-terminated string alive for the call, and the format "%s" consumes exactly
+                // the one variadic argument passed, so no message text is ever read as a format.
+                unsafe {
+                    callback(
+                        self.environment,
+                        self.instance_name.as_ptr(),
+                        status,
+                        category.as_ptr(),
+                        c"%s".as_ptr(),
+                        message.as_ptr(),
+                    );
+                }
+            }
+            Callback::Fmi3(Some(callback)) => {
+                // SAFETY: the master's callback of fmi3Instantiate*, called with its own environment
+                // and two NUL-terminated strings alive for the call (FMI 3.0 has no format string).
+                unsafe {
+                    callback(
+                        self.environment,
+                        fmi3Status::from(status),
+                        category.as_ptr(),
+                        message.as_ptr(),
+                    );
+                }
+            }
+            Callback::Fmi2(None) | Callback::Fmi3(None) => {}
         }
     }
 }

@@ -110,6 +110,12 @@ fn scalar_variable<K>(v: &Variable<K>) -> String {
         VariableType::Selector { items, start, .. } => {
             integer_element(&mut s, 1, items.len() as i32, *start)
         }
+        VariableType::UInt64 { .. } | VariableType::RealArray { .. } => {
+            unreachable!(
+                "{} is an FMI 3.0 variable: FmuModel::variables() must not list it",
+                v.name
+            )
+        }
         VariableType::Boolean { start } => {
             s.push_str("<Boolean");
             if let Some(x) = start {

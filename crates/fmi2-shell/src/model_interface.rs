@@ -120,6 +120,26 @@ pub trait FmuModel: Clone + Send + Sized + 'static {
         Err(unreachable_call("fmi2GetDirectionalDerivative", unknowns))
     }
 
+    /// The FMI 3.0 variable table: [`FmuModel::variables`] followed by the rows FMI 2.0 cannot
+    /// declare (UInt64 structural parameters, arrays), which must come last so that the value
+    /// references and order of the shared rows are the same in both descriptions.
+    fn fmi3_variables() -> Vec<Variable<Self::Key>> {
+        Self::variables()
+    }
+    /// Reads a UInt64 structural parameter (FMI 3.0 only; only called for such rows).
+    fn get_uint64(&mut self, key: Self::Key) -> Result<u64, String> {
+        Err(unreachable_call("fmi3GetUInt64", key))
+    }
+    /// Writes a UInt64 structural parameter (range checked by the shell; only before
+    /// initialization).
+    fn set_uint64(&mut self, key: Self::Key, _value: u64) -> Result<(), String> {
+        Err(unreachable_call("fmi3SetUInt64", key))
+    }
+    /// Reads a Float64 array output (FMI 3.0 only), as many values as its dimension says.
+    fn get_real_array(&mut self, key: Self::Key) -> Result<Vec<f64>, String> {
+        Err(unreachable_call("fmi3GetFloat64 (array)", key))
+    }
+
     /// Writes the model's part of a serialized FMU state (explicit little-endian values).
     fn serialize(&self, out: &mut ByteWriter);
     /// Rebuilds a model from [`FmuModel::serialize`]'s bytes; must reject any inconsistent content.

@@ -25,11 +25,13 @@ pub enum MachineState {
     Error = 32,
     /// A call returned `fmi2Fatal`.
     Fatal = 64,
+    /// FMI 3.0 only: between `fmi3EnterConfigurationMode` and `fmi3ExitConfigurationMode`.
+    ConfigurationMode = 128,
 }
 
 impl MachineState {
     /// All states, for tests.
-    pub const ALL: [MachineState; 7] = [
+    pub const ALL: [MachineState; 8] = [
         MachineState::Instantiated,
         MachineState::InitializationMode,
         MachineState::StepComplete,
@@ -37,6 +39,7 @@ impl MachineState {
         MachineState::Terminated,
         MachineState::Error,
         MachineState::Fatal,
+        MachineState::ConfigurationMode,
     ];
 
     /// The state's name as used in log messages.
@@ -49,6 +52,7 @@ impl MachineState {
             MachineState::Terminated => "terminated",
             MachineState::Error => "error",
             MachineState::Fatal => "fatal",
+            MachineState::ConfigurationMode => "configuration mode",
         }
     }
 
@@ -63,6 +67,11 @@ impl MachineState {
 pub struct StateSet(u8);
 
 impl StateSet {
+    /// The set of `states` (for the FMI 3.0 table, [`crate::fmi3::state_machine`]).
+    pub const fn of(states: &[MachineState]) -> StateSet {
+        set(states)
+    }
+
     /// Whether `state` is in the set.
     pub fn contains(self, state: MachineState) -> bool {
         self.0 & state as u8 != 0

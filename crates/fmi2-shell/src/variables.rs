@@ -6,7 +6,7 @@
 
 use crate::model_description::xml_escape;
 
-/// FMI 2.0 causality.
+/// FMI 2.0 causality (and FMI 3.0's `structuralParameter`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Causality {
     /// An independent parameter set by the master.
@@ -17,6 +17,9 @@ pub enum Causality {
     Input,
     /// Computed by the FMU.
     Output,
+    /// FMI 3.0 only: a parameter that sizes arrays (a `<Dimension>` refers to it), set in
+    /// Instantiated or Configuration Mode only.
+    StructuralParameter,
 }
 
 impl Causality {
@@ -27,6 +30,7 @@ impl Causality {
             Causality::CalculatedParameter => "calculatedParameter",
             Causality::Input => "input",
             Causality::Output => "output",
+            Causality::StructuralParameter => "structuralParameter",
         }
     }
 }
@@ -105,6 +109,23 @@ pub enum VariableType {
         /// Start value.
         start: Option<bool>,
     },
+    /// FMI 3.0 only: `fmi3UInt64`, the type a `<Dimension>` must refer to.
+    UInt64 {
+        /// Smallest allowed value.
+        min: u64,
+        /// Largest allowed value.
+        max: u64,
+        /// Start value.
+        start: Option<u64>,
+    },
+    /// FMI 3.0 only: a one-dimensional `fmi3Float64` array whose length is the value of the
+    /// structural parameter `dimension` (by name).
+    RealArray {
+        /// SI unit of every element.
+        unit: Option<&'static str>,
+        /// The name of the [`VariableType::UInt64`] structural parameter that gives the length.
+        dimension: &'static str,
+    },
     /// A choice among named items, values 1, 2, …: declared in `modelDescription.xml` as an
     /// `fmi2Integer` with `min="1"`, `max` the number of items and each value's meaning in the
     /// description ([`Variable::declared_description`]), not as an FMI 2.0 Enumeration, which
@@ -134,6 +155,13 @@ impl VariableType {
     /// Whether the variable is read and written with the `fmi2*Boolean` functions.
     pub fn is_boolean(&self) -> bool {
         matches!(self, VariableType::Boolean { .. })
+    }
+    /// Whether the variable exists in FMI 3.0 only (FMI 2.0 has neither UInt64 nor arrays).
+    pub fn is_fmi3_only(&self) -> bool {
+        matches!(
+            self,
+            VariableType::UInt64 { .. } | VariableType::RealArray { .. }
+        )
     }
 }
 
@@ -207,6 +235,8 @@ impl<K> Variable<K> {
                 .collect::<Vec<_>>()
                 .join(", "),
             VariableType::Boolean { .. } => "fmi2True or fmi2False".to_string(),
+            VariableType::UInt64 { min, max, .. } => format!(">= {min} and <= {max}"),
+            VariableType::RealArray { .. } => "any finite values".to_string(),
         }
     }
 
@@ -267,6 +297,14 @@ impl<K> Variable<K> {
         }
     }
 
+    /// Checks a UInt64 value against the range.
+    pub fn check_uint64(&self, value: u64) -> Result<(), String> {
+        match &self.kind {
+            VariableType::UInt64 { min, max, .. } if (*min..=*max).contains(&value) => Ok(()),
+            _ => Err(self.range_message(&format!("{value}"))),
+        }
+    }
+
     fn range_message(&self, value: &str) -> String {
         format!(
             "{} = {value} is out of range: allowed {}",
@@ -291,7 +329,9 @@ pub fn markdown_table<K>(table: &[Variable<K>]) -> String {
     for v in table {
         let (ty, unit, start) = describe(&v.kind);
         let range = match v.causality {
-            Causality::Parameter | Causality::Input => v.allowed_range(),
+            Causality::Parameter | Causality::Input | Causality::StructuralParameter => {
+                v.allowed_range()
+            }
             _ => String::new(),
         };
         s.push_str(&format!(
@@ -325,6 +365,16 @@ pub fn describe(kind: &VariableType) -> (String, String, String) {
             String::new(),
             start.map(|x| x.to_string()).unwrap_or_default(),
         ),
+        VariableType::UInt64 { start, .. } => (
+            "UInt64".into(),
+            String::new(),
+            start.map(|x| x.to_string()).unwrap_or_default(),
+        ),
+        VariableType::RealArray { unit, dimension } => (
+            format!("Float64[{dimension}]"),
+            unit.unwrap_or("").into(),
+            String::new(),
+        ),
         VariableType::Selector {
             type_name,
             items,
@@ -346,7 +396,9 @@ pub fn html_table_rows<K>(table: &[Variable<K>]) -> String {
     for v in table {
         let (ty, unit, start) = describe(&v.kind);
         let range = match v.causality {
-            Causality::Parameter | Causality::Input => v.allowed_range(),
+            Causality::Parameter | Causality::Input | Causality::StructuralParameter => {
+                v.allowed_range()
+            }
             _ => String::new(),
         };
         rows.push_str("<tr>");

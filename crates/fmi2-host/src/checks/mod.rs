@@ -194,6 +194,9 @@ pub fn variables_of<K>(table: &[Variable<K>]) -> Vec<VariableInfo> {
                     start: *start,
                     items: items.iter().map(|(n, _)| *n).collect(),
                 },
+                VariableType::UInt64 { .. } | VariableType::RealArray { .. } => {
+                    unreachable!("{}: FMI 3.0 rows are not in an FMI 2.0 table", v.name)
+                }
             },
         })
         .collect()
