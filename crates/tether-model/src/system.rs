@@ -183,4 +183,14 @@ pub trait TetherSystem: Clone + Send {
     /// Displacement (u1, u2) of the cable point at `s` from its static position, in the static
     /// tangent/normal basis e1(s), e2(s) (the paper's u1, u2).
     fn cable_displacement(&self, x: &[f64], s: f64) -> [f64; 2];
+    /// The cable shape in state `x`: the positions (x, y) of `points` ≥ 2 points at equally spaced
+    /// reference arc lengths s_k = l·k/(points − 1), from the anchor (k = 0) to the UAV
+    /// (docs/model.md §13). By default [`TetherSystem::cable_position`] at each s_k.
+    fn cable_shape(&self, x: &[f64], points: usize) -> Vec<[f64; 2]> {
+        let l = self.parameters().cable_length;
+        let last = points.saturating_sub(1).max(1) as f64;
+        (0..points)
+            .map(|k| self.cable_position(x, l * k as f64 / last))
+            .collect()
+    }
 }

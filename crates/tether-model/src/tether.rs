@@ -68,6 +68,9 @@ impl TetherSystem for AnyTether {
     fn cable_displacement(&self, x: &[f64], s: f64) -> [f64; 2] {
         delegate!(self, m => m.cable_displacement(x, s))
     }
+    fn cable_shape(&self, x: &[f64], points: usize) -> Vec<[f64; 2]> {
+        delegate!(self, m => m.cable_shape(x, points))
+    }
 }
 
 /// The simulation the FMU and the command line run: the selected tether model under RK4.

@@ -426,6 +426,25 @@ impl TetherSystem for LumpedSystem {
         [a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1])]
     }
 
+    /// A point that falls on node j (k·N divisible by points − 1) is that node's position, bit for
+    /// bit; one between nodes lies on the straight segment between them, as the lumped cable does.
+    fn cable_shape(&self, x: &[f64], points: usize) -> Vec<[f64; 2]> {
+        let n = self.cable.constants.segments;
+        let last = points.saturating_sub(1).max(1);
+        (0..points)
+            .map(|k| {
+                let (node, rest) = ((k * n) / last, (k * n) % last);
+                let a = self.node_position(x, node);
+                if rest == 0 {
+                    return a;
+                }
+                let b = self.node_position(x, node + 1);
+                let f = rest as f64 / last as f64;
+                [a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1])]
+            })
+            .collect()
+    }
+
     fn cable_displacement(&self, x: &[f64], s: f64) -> [f64; 2] {
         let (j, f) = self.locate(s);
         let r = self.cable_position(x, s);

@@ -637,3 +637,36 @@ fn unstable_step_is_refused_with_the_stable_limit() {
     q.lumped_segments = 120;
     assert!(LumpedSystem::new(&q, &op).is_err());
 }
+
+/// docs/model.md §13 (check C56): with one point per node the cable shape is the state's node
+/// positions bit for bit, anchor first and UAV last; with fewer points, every point that falls on
+/// a node is that node and the others lie on the straight segment between two nodes.
+#[test]
+fn cable_shape_is_the_nodes_from_anchor_to_uav() {
+    let (p, op) = Preset::PaperBase.build();
+    let mut sim = Simulation::new(LumpedSystem::new(&p, &op).expect("statics"), 0.0);
+    let u = inputs(&op);
+    sim.advance(3.0, &u).expect("3 s of gust");
+    let x = sim.state().to_vec();
+    let n = sim.system().segments();
+    let shape = sim.system().cable_shape(&x, n + 1);
+    assert_eq!(shape.len(), n + 1);
+    assert_eq!(shape[0], [0.0, 0.0]);
+    for (i, point) in shape.iter().enumerate().skip(1) {
+        assert_eq!(*point, [x[2 * (i - 1)], x[2 * (i - 1) + 1]], "node {i}");
+    }
+    let o = sim.outputs(&u);
+    assert_eq!(shape[n], [o.uav_x, o.uav_y]);
+    // 11 points on 20 segments: every other node; 8 points: nodes 0, 20 and points between.
+    let half = sim.system().cable_shape(&x, n / 2 + 1);
+    for (k, point) in half.iter().enumerate() {
+        assert_eq!(*point, shape[2 * k]);
+    }
+    let seven = sim.system().cable_shape(&x, 8);
+    assert_eq!((seven[0], seven[7]), (shape[0], shape[n]));
+    let (a, b) = (shape[2], shape[3]); // s = 20/7 segments lies between nodes 2 and 3
+    let f = 20.0 / 7.0 - 2.0;
+    for d in 0..2 {
+        assert!((seven[1][d] - (a[d] + f * (b[d] - a[d]))).abs() < 1e-9);
+    }
+}
