@@ -2,6 +2,8 @@
 # Builds the release shared libraries and packages the workspace's two FMUs:
 #   target/fmu/TetheredUAV.fmu       (the tethered UAV)
 #   target/fmu/TetherController.fmu  (the height/tension controller)
+#   target/fmu/fmi3/TetheredUAV.fmu, target/fmu/fmi3/TetherController.fmu  (the same libraries,
+#                                    which export both APIs, as FMI 3.0 Co-Simulation FMUs)
 # each with modelDescription.xml, binaries/<platform>/<id>.<so|dll|dylib> and
 # documentation/index.html.
 #
@@ -62,4 +64,8 @@ fi
   "$target_dir/fmu/TetheredUAV.fmu" ${uav_extra[@]+"${uav_extra[@]}"}
 "$target_dir/release/package_controller_fmu" "$libs/${prefix}tether_controller.$ext" \
   "$target_dir/fmu/TetherController.fmu" ${controller_extra[@]+"${controller_extra[@]}"}
-echo "wrote $target_dir/fmu/TetheredUAV.fmu and $target_dir/fmu/TetherController.fmu (libraries from $libs)"
+"$target_dir/release/package_fmu" --fmi3 "$libs/${prefix}tethered_uav_fmu.$ext" \
+  "$target_dir/fmu/fmi3/TetheredUAV.fmu" ${uav_extra[@]+"${uav_extra[@]}"}
+"$target_dir/release/package_controller_fmu" --fmi3 "$libs/${prefix}tether_controller.$ext" \
+  "$target_dir/fmu/fmi3/TetherController.fmu" ${controller_extra[@]+"${controller_extra[@]}"}
+echo "wrote $target_dir/fmu/TetheredUAV.fmu and $target_dir/fmu/TetherController.fmu, and their FMI 3.0 versions in $target_dir/fmu/fmi3/ (libraries from $libs)"

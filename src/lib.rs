@@ -8,13 +8,16 @@
 //! - [`TetheredUav`]: the [`fmi2_shell::FmuModel`] implementation over
 //!   [`tether_model::TetherSimulation`];
 //! - [`documentation_html`]: `documentation/index.html` inside the `.fmu`;
-//! - [`exports`]: the 34 C entry points, the shell's one template instantiated for [`TetheredUav`].
+//! - [`exports`]: the 34 C entry points, the shell's one template instantiated for [`TetheredUav`];
+//! - [`exports3`]: the FMI 3.0 entry points from the shell's FMI 3.0 template, and
+//!   [`variables_fmi3`] the rows only FMI 3.0 declares (the cable-shape arrays).
 
 #![deny(missing_docs)]
 
 mod documentation;
 mod tethered_uav;
 pub mod variables;
+pub mod variables_fmi3;
 
 pub use documentation::documentation_html;
 pub use tethered_uav::{guid, TetheredUav, INFO, MAX_SOLVER_STEPS_PER_CALL};
@@ -26,8 +29,15 @@ pub(crate) type Model = TetheredUav;
 #[path = "../crates/fmi2-shell/exports/mod.rs"]
 pub mod exports;
 
+/// The FMI 3.0 entry points, from the shell's FMI 3.0 template (the same library serves both
+/// `.fmu` files).
 #[path = "../crates/fmi2-shell/exports3/mod.rs"]
 pub mod exports3;
+
+/// The FMI 3.0 `modelDescription.xml` of the tethered-UAV FMU.
+pub fn tethered_uav_model_description_fmi3() -> String {
+    fmi2_shell::fmi3::model_description::model_description::<TetheredUav>()
+}
 
 /// The `modelDescription.xml` of the tethered-UAV FMU.
 pub fn tethered_uav_model_description() -> String {

@@ -13,6 +13,7 @@
 //!   central difference of the output map with the state held fixed (error O(h⁴), h = 10⁻³·max(1, |u|)).
 
 use crate::variables::{build_table, variable_table, UavKey, INPUTS, STATICS};
+use crate::variables_fmi3::{build_fmi3_table, DEFAULT_CABLE_POINTS, MAX_CABLE_POINTS};
 use fmi2_shell::model_description::guid_of;
 use fmi2_shell::model_interface::{FmuModel, ModelInfo, StepFailure};
 use fmi2_shell::serialization::{ByteReader, ByteWriter};
@@ -54,6 +55,8 @@ pub struct TetheredUav {
     /// The simulation with the operating point its static equilibrium was computed at.
     simulation: Option<(TetherSimulation, OperatingPoint)>,
     outputs: Option<[f64; OUTPUT_COUNT]>,
+    /// FMI 3.0's structural parameter `cable_points` (the length of `cable_x`, `cable_y`).
+    cable_points: u64,
 }
 
 fn operating_point(u: &Inputs) -> OperatingPoint {
@@ -175,6 +178,7 @@ impl FmuModel for TetheredUav {
             initialized: false,
             simulation: None,
             outputs: None,
+            cable_points: DEFAULT_CABLE_POINTS,
         })
     }
 
@@ -230,6 +234,7 @@ impl FmuModel for TetheredUav {
             UavKey::Output(i) => Ok(self.output_values()?[i]),
             UavKey::Parameter(i) => Ok((PARAMETERS[i].get)(&self.params)),
             UavKey::Static(i) => self.static_value(i),
+            UavKey::CablePoints | UavKey::CableShape(_) => Err(key_error(key, "scalar Real")),
         }
     }
 
@@ -275,6 +280,37 @@ impl FmuModel for TetheredUav {
             UavKey::Parameter(i) => self.set_parameter(i, if value { 1.0 } else { 0.0 }),
             _ => Err(key_error(key, "Boolean")),
         }
+    }
+
+    fn fmi3_variables() -> Vec<Variable<UavKey>> {
+        build_fmi3_table()
+    }
+
+    fn get_uint64(&mut self, key: UavKey) -> Result<u64, String> {
+        match key {
+            UavKey::CablePoints => Ok(self.cable_points),
+            _ => Err(key_error(key, "UInt64")),
+        }
+    }
+
+    fn set_uint64(&mut self, key: UavKey, value: u64) -> Result<(), String> {
+        match key {
+            UavKey::CablePoints => {
+                self.cable_points = value;
+                Ok(())
+            }
+            _ => Err(key_error(key, "UInt64")),
+        }
+    }
+
+    fn get_real_array(&mut self, key: UavKey) -> Result<Vec<f64>, String> {
+        let UavKey::CableShape(axis) = key else {
+            return Err(key_error(key, "array"));
+        };
+        let points = self.cable_points as usize;
+        let (sim, _) = self.ensure_built()?;
+        let shape = sim.system().cable_shape(sim.state(), points);
+        Ok(shape.iter().map(|p| p[axis]).collect())
     }
 
     fn set_input_derivative(&mut self, key: UavKey, value: f64) -> Result<(), String> {
@@ -337,7 +373,7 @@ impl FmuModel for TetheredUav {
     /// Layout (little-endian, after the shell's header and fields): u32 parameter count, one f64 per
     /// [`PARAMETERS`] entry; 5 f64 inputs; 5 f64 input derivatives; f64 start time; bool initialized;
     /// bool has-simulation, and if so: 5 f64 operating point of the static equilibrium, f64 time,
-    /// u64 state length and the f64 state. Deserialization recomputes the static equilibrium from
+    /// u64 state length and the f64 state; then u64 `cable_points` (FMI 3.0's structural parameter). Deserialization recomputes the static equilibrium from
     /// the parameters and operating point and then sets the state, checking every value.
     fn serialize(&self, out: &mut ByteWriter) {
         out.u32(PARAMETERS.len() as u32);
@@ -361,6 +397,7 @@ impl FmuModel for TetheredUav {
             out.f64(sim.time());
             out.f64_slice(sim.state());
         }
+        out.u64(self.cable_points);
     }
 
     fn deserialize(input: &mut ByteReader<'_>) -> Result<Self, String> {
@@ -408,6 +445,12 @@ impl FmuModel for TetheredUav {
         } else {
             None
         };
+        let cable_points = input.u64()?;
+        if !(2..=MAX_CABLE_POINTS).contains(&cable_points) {
+            return Err(format!(
+                "serialized FMU state corrupted: cable_points = {cable_points}"
+            ));
+        }
         if initialized && simulation.is_none() {
             return Err("serialized FMU state corrupted: initialized without a simulation".into());
         }
@@ -419,6 +462,7 @@ impl FmuModel for TetheredUav {
             initialized,
             simulation,
             outputs: None,
+            cable_points,
         })
     }
 }

@@ -24,6 +24,10 @@ pub enum UavKey {
     Parameter(usize),
     /// Field `i` of [`STATICS`].
     Static(usize),
+    /// FMI 3.0 only: the structural parameter `cable_points` ([`crate::variables_fmi3`]).
+    CablePoints,
+    /// FMI 3.0 only: coordinate `i` (0: x, 1: y) of the cable shape, an array output.
+    CableShape(usize),
 }
 
 /// Name, unit, start, min, max and description of each input, in `Inputs::to_array` order.

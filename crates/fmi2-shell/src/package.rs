@@ -141,6 +141,32 @@ impl Platform {
     }
 }
 
+/// Which standard an archive is written for: its `modelDescription.xml` and platform folders.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Standard {
+    /// FMI 2.0: `binaries/linux64`, `win64`, ….
+    Fmi2,
+    /// FMI 3.0: `binaries/x86_64-linux`, `x86_64-windows`, … (the same shared library, which
+    /// exports both APIs).
+    Fmi3,
+}
+
+impl Standard {
+    /// The folder under `binaries/` for `platform` (named by its FMI 2.0 folder) in this standard.
+    /// FMI 2.0's `darwin64` becomes `aarch64-darwin` on an arm64 Mac, `x86_64-darwin` elsewhere.
+    pub fn folder(self, platform: &Platform) -> &'static str {
+        match (self, platform.folder) {
+            (Standard::Fmi2, folder) => folder,
+            (Standard::Fmi3, "linux64") => "x86_64-linux",
+            (Standard::Fmi3, "linux32") => "x86-linux",
+            (Standard::Fmi3, "win64") => "x86_64-windows",
+            (Standard::Fmi3, "win32") => "x86-windows",
+            (Standard::Fmi3, _) if std::env::consts::ARCH == "aarch64" => "aarch64-darwin",
+            (Standard::Fmi3, _) => "x86_64-darwin",
+        }
+    }
+}
+
 /// One shared library and the platform folder it goes into.
 #[derive(Debug, PartialEq, Eq)]
 pub struct Binary {
@@ -174,6 +200,17 @@ pub fn write_fmu<M: FmuModel>(
     documentation_html: &str,
     output: &Path,
 ) -> Result<(), String> {
+    write_fmu_for::<M>(Standard::Fmi2, binaries, documentation_html, output)
+}
+
+/// [`write_fmu`] for either standard: the FMI 3.0 archive has the FMI 3.0 description
+/// ([`crate::fmi3::model_description`]) and FMI 3.0 platform folders ([`Standard::folder`]).
+pub fn write_fmu_for<M: FmuModel>(
+    standard: Standard,
+    binaries: &[Binary],
+    documentation_html: &str,
+    output: &Path,
+) -> Result<(), String> {
     let identifier = M::info().model_identifier;
     let mut entries: Vec<(String, Vec<u8>)> = Vec::new();
     for (i, b) in binaries.iter().enumerate() {
@@ -202,7 +239,8 @@ pub fn write_fmu<M: FmuModel>(
         }
         let name = format!(
             "binaries/{}/{identifier}.{}",
-            b.platform.folder, b.platform.extension
+            standard.folder(b.platform),
+            b.platform.extension
         );
         entries.push((name, bytes));
     }
@@ -213,7 +251,11 @@ pub fn write_fmu<M: FmuModel>(
         0,
         (
             "modelDescription.xml".to_string(),
-            model_description::<M>().into_bytes(),
+            match standard {
+                Standard::Fmi2 => model_description::<M>(),
+                Standard::Fmi3 => crate::fmi3::model_description::model_description::<M>(),
+            }
+            .into_bytes(),
         ),
     );
     entries.push((
@@ -292,16 +334,24 @@ pub fn parse_arguments(
 }
 
 /// The `main` of an FMU crate's packaging binary:
-/// `<program> <built library> <output .fmu> [--add-binary PLATFORM=PATH]...`.
+/// `<program> [--fmi3] <built library> <output .fmu> [--add-binary PLATFORM=PATH]...`
+/// (`--fmi3`: the FMI 3.0 archive of the same library; PLATFORM is always an FMI 2.0 folder name).
 /// Exits 2 on a usage error and 1 when packaging fails.
 pub fn package_main<M: FmuModel>(documentation_html: &str) {
-    let args: Vec<String> = std::env::args().collect();
+    let mut args: Vec<String> = std::env::args().collect();
+    let standard = match args.iter().position(|a| a == "--fmi3") {
+        Some(at) => {
+            args.remove(at);
+            Standard::Fmi3
+        }
+        None => Standard::Fmi2,
+    };
     let program = args.first().map(String::as_str).unwrap_or("package");
     let request = match parse_arguments(args.get(1..).unwrap_or_default(), host_platform()) {
         Ok(r) => r,
         Err(e) => {
             eprintln!(
-                "{program}: {e}\nusage: {program} <built shared library> <{}.fmu> \
+                "{program}: {e}\nusage: {program} [--fmi3] <built shared library> <{}.fmu> \
                  [--add-binary PLATFORM=PATH]...  (PLATFORM: {})",
                 M::info().model_identifier,
                 PLATFORMS.map(|p| p.folder).join(", ")
@@ -309,7 +359,12 @@ pub fn package_main<M: FmuModel>(documentation_html: &str) {
             std::process::exit(2);
         }
     };
-    if let Err(e) = write_fmu::<M>(&request.binaries, documentation_html, &request.output) {
+    if let Err(e) = write_fmu_for::<M>(
+        standard,
+        &request.binaries,
+        documentation_html,
+        &request.output,
+    ) {
         eprintln!("{program}: {e}");
         std::process::exit(1);
     }

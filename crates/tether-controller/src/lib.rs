@@ -27,6 +27,11 @@ pub(crate) type Model = TetherControllerFmu;
 #[path = "../../fmi2-shell/exports/mod.rs"]
 pub mod exports;
 
+/// The FMI 3.0 entry points, from the shell's FMI 3.0 template (the same library serves both
+/// `.fmu` files).
+#[path = "../../fmi2-shell/exports3/mod.rs"]
+pub mod exports3;
+
 /// The `modelDescription.xml` of the controller FMU.
 pub fn model_description() -> String {
     fmi2_shell::model_description::model_description::<TetherControllerFmu>()

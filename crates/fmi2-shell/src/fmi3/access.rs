@@ -4,6 +4,7 @@
 //! code ([`crate::access`]), so range checks, settability and all-or-nothing sets are shared.
 
 use crate::access::{lookup, Access};
+use crate::fmi3::model_description::TIME_VALUE_REFERENCE;
 use crate::fmi3::types::{fmi3DependencyKind, fmi3Dependent, fmi3Fixed, fmi3Tunable};
 use crate::instance::{CallError, CallResult, Instance};
 use crate::model_interface::FmuModel;
@@ -80,6 +81,11 @@ impl<M: FmuModel> Instance<M> {
         let mut rows = Vec::with_capacity(vrs.len());
         let mut needed = 0usize;
         for vr in vrs {
+            if *vr == TIME_VALUE_REFERENCE {
+                needed += 1;
+                rows.push((None, 1));
+                continue;
+            }
             let row = table
                 .variables
                 .iter()
@@ -97,13 +103,18 @@ impl<M: FmuModel> Instance<M> {
                 _ => 1,
             };
             needed += length;
-            rows.push((row, length));
+            rows.push((Some(row), length));
         }
         if needed != values.len() {
             return Err(count_mismatch("fmi3GetFloat64", values.len(), needed));
         }
         let mut at = 0;
         for (row, length) in rows {
+            let Some(row) = row else {
+                values[at] = self.core.time;
+                at += 1;
+                continue;
+            };
             match row.kind {
                 VariableType::RealArray { .. } => {
                     let array = self

@@ -14,6 +14,10 @@ use sha2::{Digest, Sha256};
 use std::collections::BTreeSet;
 use std::fmt::Write;
 
+/// The value reference of `time`, the independent variable FMI 3.0 requires in every description
+/// (no row of a variable table may use it); `fmi3GetFloat64` reads it as the instance's time.
+pub const TIME_VALUE_REFERENCE: u32 = 0;
+
 const ZERO_TOKEN: &str = "{00000000-0000-0000-0000-000000000000}";
 
 /// The value reference of the variable called `name` (dependencies and dimensions name variables).
@@ -139,6 +143,7 @@ fn units_used<K>(variables: &[Variable<K>]) -> BTreeSet<&'static str> {
             VariableType::Real { unit, .. } | VariableType::RealArray { unit, .. } => *unit,
             _ => None,
         })
+        .chain(["s"])
         .collect()
 }
 
@@ -189,6 +194,16 @@ fn description_with_token<K>(info: &ModelInfo, variables: &[Variable<K>], token:
         xml_real(info.default_step_size)
     );
     x.push_str("  <ModelVariables>\n");
+    assert!(
+        variables
+            .iter()
+            .all(|v| v.value_reference != TIME_VALUE_REFERENCE),
+        "value reference {TIME_VALUE_REFERENCE} is time's in FMI 3.0"
+    );
+    let _ = writeln!(
+        x,
+        "    <Float64 name=\"time\" valueReference=\"{TIME_VALUE_REFERENCE}\" description=\"Simulation time\" causality=\"independent\" variability=\"continuous\" unit=\"s\"/>"
+    );
     for v in variables {
         x.push_str(&variable_element(variables, v));
     }
