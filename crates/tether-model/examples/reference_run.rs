@@ -14,6 +14,8 @@
 //!   --stop T1            stop time (s; default 120)
 //!   --step H             communication step = output interval (s; default 0.01)
 //!   --derivatives        also pass the input table's slopes (fmi2SetRealInputDerivatives, order 1)
+//!   --cable-points N     also write the cable shape, N points (FMI 3.0's cable_x, cable_y):
+//!                        columns cable_x_0 … cable_x_{N-1}, cable_y_0 … (TetherSystem::cable_shape)
 //!   --out FILE.csv       where to write `time,<outputs...>` (required)
 //! ```
 //!
@@ -37,8 +39,8 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use tether_model::{
-    build_simulation, output_array, InputSignal, Inputs, OperatingPoint, Parameters, OUTPUTS,
-    OUTPUT_COUNT,
+    build_simulation, output_array, InputSignal, Inputs, OperatingPoint, Parameters,
+    TetherSimulation, TetherSystem, OUTPUTS, OUTPUT_COUNT,
 };
 
 /// Python's `math.isclose(a, b)` with its defaults (rel_tol = 1e-9, abs_tol = 0), as fmpy uses it.
@@ -176,6 +178,7 @@ struct Options {
     stop: f64,
     step: f64,
     derivatives: bool,
+    cable_points: usize,
     out: PathBuf,
 }
 
@@ -186,6 +189,7 @@ fn parse_args() -> Result<Options, Box<dyn Error>> {
     let mut input_file: Option<String> = None;
     let (mut start, mut stop, mut step) = (0.0, 120.0, 0.01);
     let mut derivatives = false;
+    let mut cable_points = 0usize;
     let mut out: Option<PathBuf> = None;
     let mut args = std::env::args().skip(1);
     while let Some(arg) = args.next() {
@@ -212,6 +216,10 @@ fn parse_args() -> Result<Options, Box<dyn Error>> {
             "--stop" => stop = number(value("a time")?)?,
             "--step" => step = number(value("a step")?)?,
             "--derivatives" => derivatives = true,
+            "--cable-points" => {
+                let n = value("a number of points")?;
+                cable_points = n.parse().map_err(|e| format!("--cable-points {n}: {e}"))?;
+            }
             "--out" => out = Some(PathBuf::from(value("a file")?)),
             "-h" | "--help" => {
                 println!("see the documentation at the top of crates/tether-model/examples/reference_run.rs");
@@ -236,6 +244,7 @@ fn parse_args() -> Result<Options, Box<dyn Error>> {
         stop,
         step,
         derivatives,
+        cable_points,
         out: out.ok_or("--out FILE.csv is required")?,
     })
 }
@@ -248,13 +257,25 @@ fn signal(t0: f64, (value, rate): ([f64; 5], [f64; 5]), derivatives: bool) -> In
     }
 }
 
-fn row(csv: &mut String, time: f64, outputs: &[f64; OUTPUT_COUNT]) {
+fn row(csv: &mut String, time: f64, outputs: &[f64; OUTPUT_COUNT], shape: &[[f64; 2]]) {
     // `{}` prints the shortest decimal that reads back to the same f64: the CSV is exact.
     write!(csv, "{time}").unwrap();
     for v in outputs {
         write!(csv, ",{v}").unwrap();
     }
+    for axis in 0..2 {
+        for point in shape {
+            write!(csv, ",{}", point[axis]).unwrap();
+        }
+    }
     csv.push('\n');
+}
+
+fn shape(sim: &TetherSimulation, points: usize) -> Vec<[f64; 2]> {
+    if points == 0 {
+        return Vec::new();
+    }
+    sim.system().cable_shape(sim.state(), points)
 }
 
 fn run(o: &Options) -> Result<(), Box<dyn Error>> {
@@ -269,11 +290,17 @@ fn run(o: &Options) -> Result<(), Box<dyn Error>> {
     for spec in OUTPUTS {
         write!(csv, ",{}", spec.name).unwrap();
     }
+    for axis in ["x", "y"] {
+        for k in 0..o.cable_points {
+            write!(csv, ",cable_{axis}_{k}").unwrap();
+        }
+    }
     csv.push('\n');
 
     let mut time = o.start;
     let mut sig = signal(time, o.inputs.interpolate(time, false), o.derivatives);
-    row(&mut csv, time, &output_array(&sim.outputs(&sig)));
+    let outputs = output_array(&sim.outputs(&sig));
+    row(&mut csv, time, &outputs, &shape(&sim, o.cable_points));
 
     let mut n_steps: u64 = 0;
     loop {
@@ -296,7 +323,8 @@ fn run(o: &Options) -> Result<(), Box<dyn Error>> {
         sim.advance(time + h, &sig)
             .map_err(|e| format!("step from t = {time} s failed: {e}"))?;
         time = next;
-        row(&mut csv, time, &output_array(&sim.outputs(&sig)));
+        let outputs = output_array(&sim.outputs(&sig));
+        row(&mut csv, time, &outputs, &shape(&sim, o.cable_points));
         if isclose(time, next_regular) {
             n_steps += 1;
         }

@@ -20,7 +20,7 @@ fn not_of_type(vr: u32, type_name: &str) -> CallError {
 
 fn count_mismatch(function: &str, n_values: usize, needed: usize) -> CallError {
     CallError::error(format!(
-        "{function}: nValues = {n_values}, but the value references given hold {needed} values (arrays count every element)"
+        "nValues = {n_values}, but the value references given to {function} hold {needed} values (arrays count every element)"
     ))
 }
 
