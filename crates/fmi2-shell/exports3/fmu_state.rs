@@ -91,8 +91,7 @@ pub unsafe extern "C" fn fmi3SerializeFMUState(
             )));
         }
         // SAFETY: a writable buffer of `size` bytes (FMI contract).
-        let out =
-            unsafe { output_slice(serializedState as *mut u8, bytes.len(), "serializedState")? };
+        let out = unsafe { output_slice(serializedState, bytes.len(), "serializedState")? };
         out.copy_from_slice(&bytes);
         ok()
     };
@@ -112,7 +111,7 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
         // SAFETY: `size` readable bytes and one writable handle slot (FMI contract).
         let (bytes, slot) = unsafe {
             (
-                input_slice(serializedState as *const u8, size, "serializedState")?,
+                input_slice(serializedState, size, "serializedState")?,
                 output_slice(FMUState, 1, "FMUState")?,
             )
         };
