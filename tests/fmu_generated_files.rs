@@ -63,3 +63,46 @@ fn guid_changes_with_the_description() {
     other.default_stop_time = 60.0;
     assert_ne!(guid_of(&other, &vars), guid);
 }
+
+/// The FMI 3.0 description (docs/model.md §13) is committed too, so that a change shows in review.
+#[test]
+fn fmi3_model_description_is_current() {
+    check_current(
+        &repo("modelDescription/fmi3/modelDescription.xml"),
+        &tethered_uav_fmu::tethered_uav_model_description_fmi3(),
+        UPDATE,
+    );
+}
+
+#[test]
+fn fmi3_c_header_is_current() {
+    let generated = include_str!(concat!(env!("OUT_DIR"), "/TetheredUAV_fmi3.h"));
+    check_current(&repo("include/TetheredUAV_fmi3.h"), generated, UPDATE);
+    assert!(generated.contains("#ifndef TETHERED_UAV_FMI3_H"));
+    for function in [
+        "fmi3InstantiateCoSimulation(",
+        "fmi3DoStep(",
+        "fmi3GetFloat64(",
+    ] {
+        assert!(generated.contains(function), "{function}");
+    }
+    assert!(
+        !generated.contains("fmi2DoStep("),
+        "the FMI 2.0 API is TetheredUAV.h's"
+    );
+}
+
+/// Each standard's description has its own identifier: a master cannot instantiate the FMI 3.0
+/// interface with the FMI 2.0 GUID, or the other way round.
+#[test]
+fn fmi3_instantiation_token_differs_from_the_fmi2_guid() {
+    let fmi3 = tethered_uav_fmu::tethered_uav_model_description_fmi3();
+    let token = fmi3
+        .split("instantiationToken=\"")
+        .nth(1)
+        .and_then(|rest| rest.split('"').next())
+        .expect("an instantiationToken");
+    assert_eq!(token.len(), 38);
+    assert_ne!(token, tethered_uav_fmu::guid());
+    assert!(tethered_uav_model_description().contains(tethered_uav_fmu::guid()));
+}

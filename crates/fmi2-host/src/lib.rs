@@ -25,6 +25,7 @@ use std::sync::Mutex;
 pub mod checks;
 pub mod fuzz;
 pub mod standard_headers;
+pub mod standard_headers_fmi3;
 
 pub type Component = *mut c_void;
 pub type Status = c_int;

@@ -52,3 +52,26 @@ fn guid_is_that_of_the_description_and_differs_from_the_uav() {
     assert!(model_description().contains(&format!("guid=\"{guid}\"")));
     assert!(!include_str!("../../../modelDescription/modelDescription.xml").contains(guid));
 }
+
+#[test]
+fn fmi3_model_description_is_current() {
+    check_current(
+        &crate_file("modelDescription/fmi3/modelDescription.xml"),
+        &fmi2_shell::fmi3::model_description::model_description::<
+            tether_controller::TetherControllerFmu,
+        >(),
+        UPDATE,
+    );
+}
+
+#[test]
+fn fmi3_c_header_is_current() {
+    let header = include_str!(concat!(env!("OUT_DIR"), "/TetherController_fmi3.h"));
+    check_current(
+        &crate_file("include/TetherController_fmi3.h"),
+        header,
+        UPDATE,
+    );
+    assert!(header.contains("#ifndef TETHER_CONTROLLER_FMI3_H"));
+    assert!(header.contains("fmi3InstantiateCoSimulation(") && header.contains("fmi3DoStep("));
+}

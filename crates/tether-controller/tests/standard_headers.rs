@@ -17,3 +17,19 @@ fn exports_match_the_standard_fmi2_headers() {
         "{printed}"
     );
 }
+
+/// The same for the FMI 3.0 exports (`fmi2_host::standard_headers_fmi3`, docs/model.md check C54).
+#[test]
+fn fmi3_exports_match_the_standard_fmi3_headers() {
+    let printed = fmi2_host::standard_headers_fmi3::check_fmi3_exports(
+        &fmi2_host::cdylib_beside_executable("tether_controller"),
+        &Path::new(env!("OUT_DIR")).join("TetherController_fmi3.h"),
+        Path::new(env!("OUT_DIR")),
+        Path::new(env!("CARGO_TARGET_TMPDIR")),
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    assert!(
+        printed.starts_with("75 exports match fmi3Functions.h; 23 layout facts match; version 3.0"),
+        "{printed}"
+    );
+}
