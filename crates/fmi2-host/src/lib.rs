@@ -23,6 +23,7 @@ use std::sync::Arc;
 use std::sync::Mutex;
 
 pub mod checks;
+pub mod fmi3;
 pub mod fuzz;
 pub mod standard_headers;
 pub mod standard_headers_fmi3;

@@ -1,0 +1,243 @@
+//! The whole-FMU checks of the FMI 3.0 front (docs/model.md §13, checks C55, C57, C59) through the
+//! small FMI 3.0 host of `fmi2_host::fmi3`: the FMI 3.0 instance steps to the same bits as the FMI
+//! 2.0 one; FMU states and their serialization round-trip; bad requests are refused with a message
+//! that names the thing and its allowed values, the fix then works and the instance stays usable;
+//! adjoint and directional derivatives agree.
+
+mod common;
+
+use common::uav::{guid, inputs, real_outputs, vr};
+use common::{Instance, ERROR, OK};
+use fmi2_host::fmi3::{Fmu3, Instance3Handle};
+use std::sync::Arc;
+use tethered_uav_fmu::variables_fmi3::{CABLE_POINTS_VR, CABLE_X_VR};
+
+fn token() -> String {
+    fmi2_shell::fmi3::lifecycle::description::<tethered_uav_fmu::TetheredUav>().guid
+}
+
+fn fmu3() -> Arc<Fmu3> {
+    Fmu3::load(&common::library_path()).expect("the library exports the FMI 3.0 API")
+}
+
+fn instance3(fmu: &Arc<Fmu3>) -> Instance3Handle {
+    Instance3Handle::new(fmu, "uav3", &token(), false)
+        .0
+        .expect("fmi3InstantiateCoSimulation returned NULL")
+}
+
+fn outputs3(i: &Instance3Handle) -> Vec<f64> {
+    let vrs: Vec<u32> = real_outputs().iter().map(|(v, _)| *v).collect();
+    let (s, y) = i.get_float64(&vrs, vrs.len());
+    assert_eq!(s, OK, "{:?}", i.take_log());
+    y
+}
+
+/// C55 in Rust: 3 s of a varying wind, step 0.01 s: every Real output of the FMI 3.0 instance
+/// equals the FMI 2.0 instance's to the bit, and fmi3DoStep reports no event, no early return and
+/// the end of the step as the last successful time.
+#[test]
+fn fmi3_instance_steps_to_the_fmi2_bits() {
+    let two = Instance::new(&common::uav_fmu(), "uav2", guid());
+    let fmu = fmu3();
+    let three = instance3(&fmu);
+    assert_eq!(two.setup(0.0, Some(10.0)), OK);
+    assert_eq!(two.enter_init(), OK);
+    assert_eq!(three.enter_init(0.0, Some(10.0)), OK);
+    assert_eq!((two.exit_init(), three.exit_init()), (OK, OK));
+    let h = 0.01;
+    let wind = [inputs()[0]];
+    for k in 0..300 {
+        let t = k as f64 * h;
+        let w = 5.0 + 3.0 * (0.7 * t).sin();
+        assert_eq!(
+            (two.set_real(&wind, &[w]), three.set_float64(&wind, &[w])),
+            (OK, OK)
+        );
+        assert_eq!(two.do_step(t, h), OK);
+        let (s, out) = three.do_step(t, h);
+        assert_eq!(s, OK);
+        assert!(!out.event_handling_needed && !out.early_return && !out.terminate);
+        assert_eq!(out.last_successful_time, t + h);
+        if k % 50 == 49 {
+            let (_, y2) = two.get_real(&real_outputs().iter().map(|(v, _)| *v).collect::<Vec<_>>());
+            common::uav::assert_bits_equal(&outputs3(&three), &y2, &format!("t = {}", t + h));
+        }
+    }
+}
+
+/// FMU states and serialization: a state saved at 1 s, serialized and deserialized into a fresh
+/// handle, restored after 1 s more, replays the next second to the same bits; an FMI 2.0
+/// serialization (another identifier in its frame) is refused.
+#[test]
+fn fmi3_fmu_states_serialize_and_replay() {
+    let fmu = fmu3();
+    let i = instance3(&fmu);
+    assert_eq!((i.enter_init(0.0, None), i.exit_init()), (OK, OK));
+    let h = 0.05;
+    for k in 0..20 {
+        assert_eq!(i.do_step(k as f64 * h, h).0, OK);
+    }
+    let mut state = std::ptr::null_mut();
+    assert_eq!(i.get_fmu_state(&mut state), OK);
+    let (s, bytes) = i.serialize(state);
+    assert_eq!(s, OK);
+    let mut restored = std::ptr::null_mut();
+    assert_eq!(i.deserialize(&bytes, &mut restored), OK);
+    let run = |from: usize| {
+        for k in from..from + 20 {
+            assert_eq!(i.do_step(k as f64 * h, h).0, OK);
+        }
+        let (_, shape) = i.get_float64(&[CABLE_X_VR, CABLE_X_VR + 1], 42);
+        (outputs3(&i), shape)
+    };
+    let first = run(20);
+    assert_eq!(i.set_fmu_state(restored), OK);
+    let again = run(20);
+    common::uav::assert_bits_equal(&again.0, &first.0, "replayed outputs");
+    common::uav::assert_bits_equal(&again.1, &first.1, "replayed cable shape");
+    assert_eq!(i.free_fmu_state(&mut state), OK);
+    assert_eq!(i.free_fmu_state(&mut restored), OK);
+    assert!(restored.is_null());
+
+    let two = Instance::new(&common::uav_fmu(), "uav2", guid());
+    let mut s2 = std::ptr::null_mut();
+    assert_eq!(two.get_fmu_state(&mut s2), OK);
+    let (_, fmi2_bytes) = two.serialize(s2);
+    let mut refused = std::ptr::null_mut();
+    assert_eq!(i.deserialize(&fmi2_bytes, &mut refused), ERROR);
+    assert!(refused.is_null());
+}
+
+/// Bad requests: each refused with what it was, what is allowed and what to do; the fix works.
+#[test]
+fn fmi3_refuses_bad_requests_naming_the_fix() {
+    let fmu = fmu3();
+    let (none, log) = Instance3Handle::new(&fmu, "u", guid(), false);
+    assert!(none.is_none());
+    assert!(log
+        .iter()
+        .any(|r| r.message.contains("does not match") && r.message.contains(&token())));
+    let (none, log) = Instance3Handle::new(&fmu, "u", &token(), true);
+    assert!(none.is_none());
+    assert!(log
+        .iter()
+        .any(|r| r.message.contains("eventModeUsed = false")));
+
+    let i = instance3(&fmu);
+    assert_eq!(i.do_step(0.0, 0.1).0, ERROR);
+    assert!(i.logged("illegal call sequence: fmi3DoStep is not allowed in state 'instantiated'"));
+    // The structural parameter: range, Configuration Mode, and never after initialization.
+    assert_eq!(i.enter_configuration(), OK);
+    assert_eq!(i.set_uint64(&[CABLE_POINTS_VR], &[1]), ERROR);
+    assert!(i.logged("cable_points = 1 is out of range: allowed >= 2 and <= 100001"));
+    assert_eq!(i.set_float64(&[inputs()[0]], &[6.0]), ERROR);
+    assert!(i.logged("only structural parameters"));
+    assert_eq!(i.set_uint64(&[CABLE_POINTS_VR], &[5]), OK);
+    assert_eq!(i.get_uint64(&[CABLE_POINTS_VR]), (OK, vec![5]));
+    assert_eq!(i.exit_configuration(), OK);
+    assert_eq!((i.enter_init(0.0, None), i.exit_init()), (OK, OK));
+    assert_eq!(i.set_uint64(&[CABLE_POINTS_VR], &[9]), ERROR);
+    assert!(i.logged("settable only before fmi3EnterInitializationMode"));
+    // nValues must be what the arrays hold.
+    assert_eq!(i.get_float64(&[CABLE_X_VR], 21).0, ERROR);
+    assert!(
+        i.logged("nValues = 21, but the value references given to fmi3GetFloat64 hold 5 values")
+    );
+    let (s, x) = i.get_float64(&[CABLE_X_VR, vr("uav_x")], 6);
+    assert_eq!(s, OK);
+    assert_eq!((x[0], x[4]), (0.0, x[5]), "anchor first, UAV last");
+    // Types and features the FMU does not have.
+    assert_eq!(i.get_float32(&[vr("uav_x")]), ERROR);
+    assert!(i.logged("is not a Float32 variable of this FMU (it has none)"));
+    assert_eq!(i.enter_event_mode(), ERROR);
+    assert!(i.logged("no Event Mode (hasEventMode = false)"));
+    // The instance goes on after every refusal.
+    assert_eq!(i.do_step(0.0, 0.1).0, OK);
+    assert_eq!(i.get_boolean(&[vr("cable_slack")]), (OK, vec![0]));
+    assert_eq!(i.get_int32(&[vr("tether_model")]), (OK, vec![1]));
+    assert_eq!(
+        i.set_int32(&[vr("tether_model")], &[2]),
+        ERROR,
+        "fixed after initialization"
+    );
+    // Model Exchange is refused at instantiation.
+    let name = std::ffi::CString::new("me").unwrap();
+    // SAFETY: a NULL logger is allowed; the strings live for the call.
+    let me = unsafe {
+        (fmu.f.fmi3InstantiateModelExchange)(
+            name.as_ptr(),
+            name.as_ptr(),
+            std::ptr::null(),
+            0,
+            0,
+            std::ptr::null_mut(),
+            None,
+        )
+    };
+    assert!(me.is_null());
+}
+
+/// Adjoint derivatives are the transposed directional ones (seedᵀ J = (Jᵀ seed)ᵀ), output
+/// derivatives are those of the FMI 2.0 front, and the dependencies are ModelStructure's.
+#[test]
+fn fmi3_derivatives_agree_with_each_other_and_fmi2() {
+    let fmu = fmu3();
+    let i = instance3(&fmu);
+    assert_eq!((i.enter_init(0.0, None), i.exit_init()), (OK, OK));
+    for k in 0..40 {
+        assert_eq!(i.do_step(k as f64 * 0.05, 0.05).0, OK);
+    }
+    let unknowns = [vr("top_tension"), vr("lift"), vr("total_wind_speed")];
+    let knowns = inputs();
+    let mut jacobian = Vec::new();
+    for known in knowns {
+        let (s, column) = i.derivative(false, &unknowns, &[known], &[1.0], unknowns.len());
+        assert_eq!(s, OK);
+        jacobian.push(column);
+    }
+    let seed = [0.5, -2.0, 1.25];
+    let (s, adjoint) = i.derivative(true, &unknowns, &knowns, &seed, knowns.len());
+    assert_eq!(s, OK);
+    for j in 0..knowns.len() {
+        let expected: f64 = (0..unknowns.len()).map(|r| seed[r] * jacobian[j][r]).sum();
+        assert!(
+            (adjoint[j] - expected).abs() <= 1e-12 * expected.abs().max(1.0),
+            "{j}"
+        );
+    }
+    assert!(
+        jacobian[0][2] > 0.9,
+        "∂total_wind/∂wind ≈ 1: {}",
+        jacobian[0][2]
+    );
+    assert_eq!(
+        i.derivative(false, &unknowns, &knowns, &seed, 3).0,
+        ERROR,
+        "nSeed ≠ nKnowns"
+    );
+
+    let two = Instance::new(&common::uav_fmu(), "uav2", guid());
+    assert_eq!(
+        (two.setup(0.0, None), two.enter_init(), two.exit_init()),
+        (OK, OK, OK)
+    );
+    for k in 0..40 {
+        assert_eq!(two.do_step(k as f64 * 0.05, 0.05), OK);
+    }
+    let outs = [vr("uav_x"), vr("uav_y")];
+    let (_, d2) = two.output_derivatives(&outs, &[1, 1]);
+    assert_eq!(i.output_derivatives(&outs), (OK, d2));
+    let md = tethered_uav_fmu::tethered_uav_model_description_fmi3();
+    let line = md
+        .lines()
+        .find(|l| l.contains(&format!("<Output valueReference=\"{}\"", vr("top_tension"))))
+        .expect("top_tension in ModelStructure");
+    let declared = line
+        .split("dependencies=\"")
+        .nth(1)
+        .and_then(|r| r.split('"').next())
+        .map_or(0, |d| d.split_whitespace().count());
+    assert_eq!(i.number_of_dependencies(vr("top_tension")), (OK, declared));
+    assert!(declared > 0);
+}
