@@ -51,7 +51,9 @@ fn root() -> PathBuf {
 fn participant(library: &Path, model_description: &Path) -> Participant {
     let xml = std::fs::read_to_string(model_description).expect("the model description");
     Participant {
-        fmu: fmi2_host::Fmu::load(library).expect("the library loads"),
+        fmu: fmi2_host::Fmu::load(library)
+            .expect("the library loads")
+            .into(),
         description: ModelDescription::parse(&xml).expect("the model description parses"),
         resource_location: "file:///tmp/resources".to_string(),
     }

@@ -32,16 +32,22 @@
 
 #![allow(dead_code)]
 
-use fmi2_host::{Fmu, Instance, InstantiateOptions, Status, CO_SIMULATION, OK};
+#[path = "instance.rs"]
+mod instance;
+
+use fmi2_host::{Status, OK};
+use instance::Any;
+pub use instance::Binary;
 use std::collections::HashMap;
-use std::sync::Arc;
 
 /// What the master needs from a `modelDescription.xml`: the GUID, the model identifier of the
 /// co-simulation interface and the value reference of each variable by name.
 #[derive(Debug, Clone)]
 pub struct ModelDescription {
-    /// The `guid` attribute of `<fmiModelDescription>`.
+    /// The `guid` attribute of `<fmiModelDescription>` (FMI 3.0: `instantiationToken`).
     pub guid: String,
+    /// Whether the description is FMI 3.0 (`fmiVersion="3.0"`).
+    pub fmi3: bool,
     /// The `modelIdentifier` of `<CoSimulation>` (the binary is `<id>.so`).
     pub model_identifier: String,
     value_references: HashMap<String, u32>,
@@ -93,14 +99,21 @@ impl ModelDescription {
             .into_iter()
             .next()
             .ok_or("no <fmiModelDescription> element")?;
-        let guid = attribute(root, "guid").ok_or("no guid attribute")?;
+        let fmi3 = attribute(root, "fmiVersion") == Some("3.0");
+        let guid = attribute(root, if fmi3 { "instantiationToken" } else { "guid" })
+            .ok_or("no guid or instantiationToken attribute")?;
         let cs = tags(xml, "CoSimulation")
             .into_iter()
             .next()
             .ok_or("no <CoSimulation> element: not a co-simulation FMU")?;
         let model_identifier = attribute(cs, "modelIdentifier").ok_or("no modelIdentifier")?;
         let mut value_references = HashMap::new();
-        for tag in tags(xml, "ScalarVariable") {
+        let elements: &[&str] = if fmi3 {
+            &["Float64", "Int32", "UInt64", "Boolean"]
+        } else {
+            &["ScalarVariable"]
+        };
+        for tag in elements.iter().flat_map(|e| tags(xml, e)) {
             let name = attribute(tag, "name").ok_or("a ScalarVariable without name")?;
             let vr = attribute(tag, "valueReference")
                 .ok_or_else(|| format!("{name}: no valueReference"))?;
@@ -111,6 +124,7 @@ impl ModelDescription {
         }
         Ok(ModelDescription {
             guid: guid.to_string(),
+            fmi3,
             model_identifier: model_identifier.to_string(),
             value_references,
         })
@@ -127,11 +141,11 @@ impl ModelDescription {
 
 /// A loaded FMU and what the master knows about it.
 pub struct Participant {
-    /// The loaded binary.
-    pub fmu: Arc<Fmu>,
+    /// The loaded binary (FMI 2.0 or FMI 3.0, as its description says).
+    pub fmu: Binary,
     /// Its model description.
     pub description: ModelDescription,
-    /// The `fmuResourceLocation` URI passed to `fmi2Instantiate`.
+    /// The `fmuResourceLocation` URI passed to `fmi2Instantiate` (unused for FMI 3.0).
     pub resource_location: String,
 }
 
@@ -259,27 +273,17 @@ impl Run {
 
 /// An instance of a participant, with the FMI status checks.
 struct Fmi {
-    instance: Instance,
+    instance: Any,
     name: String,
 }
 
 impl Fmi {
     fn new(p: &Participant, name: &str) -> Result<Fmi, String> {
-        let (instance, log) = Instance::new_with(
-            &p.fmu,
-            InstantiateOptions {
-                name: Some(name),
-                fmu_type: CO_SIMULATION,
-                guid: Some(&p.description.guid),
-                resource_location: Some(&p.resource_location),
-                with_logger: true,
-                logging_on: false,
-            },
-        );
-        let instance = instance.ok_or_else(|| {
-            let messages: Vec<String> = log.into_iter().map(|r| r.message).collect();
-            format!("{name}: fmi2Instantiate failed: {}", messages.join("; "))
-        })?;
+        let instance =
+            Any::new(&p.fmu, name, &p.description.guid, &p.resource_location).map_err(|log| {
+                let messages: Vec<String> = log.into_iter().map(|r| r.message).collect();
+                format!("{name}: instantiation failed: {}", messages.join("; "))
+            })?;
         Ok(Fmi {
             instance,
             name: name.to_string(),

@@ -10,7 +10,8 @@
 //!
 //! Each `.fmu` is unpacked into a temporary directory (removed at exit); the master reads the GUID,
 //! the model identifier and the value references from its `modelDescription.xml` and loads
-//! `binaries/linux64/<modelIdentifier>.so`. The coupling (connections, initialization, the
+//! `binaries/linux64/<modelIdentifier>.so`, or for an FMI 3.0 FMU (`target/fmu/fmi3/`, even mixed
+//! with an FMI 2.0 one) the instantiation token and `binaries/x86_64-linux/<modelIdentifier>.so`. The coupling (connections, initialization, the
 //! fixed-step Jacobi loop) is documented in [`coupling`]. With `--open-loop` the UAV runs alone with
 //! its rotor speeds at their start values; `--controller` is then not needed.
 //!
@@ -73,11 +74,20 @@ fn unpack(fmu: &Path) -> Result<(Participant, tempfile::TempDir), String> {
     let xml = std::fs::read_to_string(dir.path().join("modelDescription.xml"))
         .map_err(|e| context(&format!("modelDescription.xml: {e}")))?;
     let description = ModelDescription::parse(&xml).map_err(|e| context(&e))?;
+    let folder = if description.fmi3 {
+        "binaries/x86_64-linux"
+    } else {
+        "binaries/linux64"
+    };
     let binary = dir
         .path()
-        .join("binaries/linux64")
+        .join(folder)
         .join(format!("{}.so", description.model_identifier));
-    let fmu = fmi2_host::Fmu::load(&binary)?;
+    let fmu = if description.fmi3 {
+        coupling::Binary::Fmi3(fmi2_host::fmi3::Fmu3::load(&binary)?)
+    } else {
+        coupling::Binary::Fmi2(fmi2_host::Fmu::load(&binary)?)
+    };
     let resource_location = format!("file://{}", dir.path().join("resources").display());
     Ok((
         Participant {

@@ -161,3 +161,17 @@ def test_closed_loop_fmi3_equals_fmi2(tmp_path):
     assert a.shape == b.shape == (2001, 4)
     assert np.max(np.abs(a - b)) <= SAME
     assert np.ptp(b[:, 3]) > 1.0  # the controller acted on the gust
+
+
+def test_rust_master_runs_the_fmi3_closed_loop_as_fmi2(closed_loop_bin, tmp_path):
+    """examples/closed_loop reads either standard's description: the closed loop of the two FMI 3.0
+    FMUs writes the same CSV, to the last digit, as that of the two FMI 2.0 FMUs."""
+    outputs = []
+    for uav, controller, name in ((FMU, CONTROLLER_FMU, "fmi2"), (FMU3, CONTROLLER_FMU3, "fmi3")):
+        out = tmp_path / f"{name}.csv"
+        subprocess.run([str(closed_loop_bin), "--uav", str(uav), "--controller", str(controller),
+                        "--stop", "20", "--out", str(out)], check=True, capture_output=True)
+        outputs.append(out.read_text())
+    assert outputs[0] == outputs[1]
+    rows = np.genfromtxt(tmp_path / "fmi3.csv", delimiter=",", names=True)
+    assert len(rows) == 2001 and np.ptp(rows["rotor_speed_1"]) > 1.0
