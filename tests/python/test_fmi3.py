@@ -175,3 +175,14 @@ def test_rust_master_runs_the_fmi3_closed_loop_as_fmi2(closed_loop_bin, tmp_path
     assert outputs[0] == outputs[1]
     rows = np.genfromtxt(tmp_path / "fmi3.csv", delimiter=",", names=True)
     assert len(rows) == 2001 and np.ptp(rows["rotor_speed_1"]) > 1.0
+
+
+def test_readme_fmi3_example_runs():
+    """The README's FMI 3.0 example (its one ```py block) runs and gives what its comment says."""
+    import re
+    blocks = re.findall(r"```py\n(.*?)```", (REPO / "README.md").read_text(), flags=re.S)
+    assert len(blocks) == 1
+    code = blocks[0].replace('"target/fmu/fmi3/TetheredUAV.fmu"', repr(str(FMU3)))
+    namespace: dict = {}
+    exec(compile(code, "README.md", "exec"), namespace)
+    assert namespace["r"]["cable_x"].shape == (201, 21)
