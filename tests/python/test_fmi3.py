@@ -7,6 +7,7 @@ bit, from the anchor to the UAV; the structural parameter cable_points sizes the
 from __future__ import annotations
 
 import subprocess
+import zipfile
 
 import numpy as np
 import pytest
@@ -37,6 +38,9 @@ def test_fmi3_fmu_validates(path):
     md = read_model_description(str(path))
     assert md.fmiVersion == "3.0" and md.coSimulation is not None
     assert md.coSimulation.canHandleVariableCommunicationStepSize
+    names = zipfile.ZipFile(path).namelist()
+    assert f"binaries/x86_64-linux/{md.coSimulation.modelIdentifier}.so" in names, names
+    assert not any(n.startswith("binaries/linux64") for n in names), "FMI 3.0 folder names only"
 
 
 @pytest.mark.parametrize("start", [{}, GALERKIN], ids=["lumped", "galerkin"])

@@ -449,6 +449,20 @@ mod tests {
         assert!(accepted("darwin64", &macho) && !accepted("darwin64", &elf(2, 62)));
     }
 
+    /// FMI 3.0 names its folders `<arch>-<os>` (FMI 3.0, section 2.5.1.1): the same library goes
+    /// into `binaries/x86_64-linux` of the FMI 3.0 archive.
+    #[test]
+    fn fmi3_archives_use_the_fmi3_platform_folders() {
+        let folder = |f| Standard::Fmi3.folder(platform(f).unwrap());
+        assert_eq!(folder("linux64"), "x86_64-linux");
+        assert_eq!(folder("win64"), "x86_64-windows");
+        assert_eq!(folder("linux32"), "x86-linux");
+        assert_eq!(
+            Standard::Fmi2.folder(platform("linux64").unwrap()),
+            "linux64"
+        );
+    }
+
     #[test]
     fn this_machine_has_a_platform_folder() {
         // The project builds and tests on x86-64 Linux; on another system this names its folder.
