@@ -207,3 +207,14 @@ def test_fmi_sim_runs_both_fmi3_fmus(fmi_sim, tmp_path):
         for name in names:
             scale = max(1.0, float(np.max(np.abs(ref[name]))))
             assert float(np.max(np.abs(ours[name] - ref[name]))) / scale <= MASTER_RTOL, name
+
+
+@pytest.mark.parametrize("fmi2,fmi3", [(FMU, FMU3), (CONTROLLER_FMU, CONTROLLER_FMU3)],
+                         ids=["TetheredUAV", "TetherController"])
+def test_fmi3_fmu_carries_the_fmi2_library(fmi2, fmi3):
+    """One library per model serves both standards (portable or native, whichever build-fmu.sh
+    made): the FMI 3.0 archive's binary is the FMI 2.0 archive's, byte for byte."""
+    name = read_model_description(str(fmi3)).coSimulation.modelIdentifier
+    two = zipfile.ZipFile(fmi2).read(f"binaries/linux64/{name}.so")
+    three = zipfile.ZipFile(fmi3).read(f"binaries/x86_64-linux/{name}.so")
+    assert two == three and len(two) > 100_000
