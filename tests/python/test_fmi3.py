@@ -56,15 +56,13 @@ def test_fmi3_gives_the_fmi2_trajectories(start):
     assert np.ptp(b["top_tension"]) > 1.0  # the gust moved it: not a trivial comparison
 
 
-def library_run(start: dict, points: int, stop: float, step: float) -> np.ndarray:
-    subprocess.run(["cargo", "build", "--release", "-q", "-p", "tether-model", "--example",
-                    "reference_run"], cwd=REPO, check=True)
-    out = REPO / "target" / "fmi3_cable_reference.csv"
+def library_run(reference_bin, out, start: dict, points: int, stop: float, step: float) -> np.ndarray:
+    """The library's own run (crates/tether-model/examples/reference_run.rs) with the cable shape."""
     values = dict(start)
     rotor = values.pop("rotor_speed_1", 482.0)
     for i in range(2, 5):
         values.pop(f"rotor_speed_{i}", None)
-    args = [str(REPO / "target" / "release" / "examples" / "reference_run"), "--out", str(out),
+    args = [str(reference_bin), "--out", str(out),
             "--stop", repr(stop), "--step", repr(step), "--rotor", repr(rotor),
             "--cable-points", str(points)]
     for name, value in values.items():
@@ -76,13 +74,13 @@ def library_run(start: dict, points: int, stop: float, step: float) -> np.ndarra
 # fmpy's recorder sizes an array from its dimension's start value, so cable_points keeps its default
 # here; a non-default cable_points is read through fmpy's FMU3Slave in the next test.
 @pytest.mark.parametrize("start,points", [({}, 21), (GALERKIN, 21)], ids=["lumped", "galerkin"])
-def test_cable_shape_is_the_library_run_bit_for_bit(start, points):
+def test_cable_shape_is_the_library_run_bit_for_bit(start, points, reference_bin, tmp_path):
     values = dict(start)
     if points != 21:
         values["cable_points"] = points  # a structural parameter, set before initialization
     r = simulate_fmu(str(FMU3), start_values=values, stop_time=8.0, output_interval=0.1,
                      output=["uav_x", "uav_y", "cable_x", "cable_y"])
-    ref = library_run(start, points, 8.0, 0.1)
+    ref = library_run(reference_bin, tmp_path / "reference.csv", start, points, 8.0, 0.1)
     assert r["cable_x"].shape == (81, points)
     for axis in "xy":
         expected = np.column_stack([ref[f"cable_{axis}_{k}"] for k in range(points)])
