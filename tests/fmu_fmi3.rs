@@ -241,3 +241,77 @@ fn fmi3_derivatives_agree_with_each_other_and_fmi2() {
     assert_eq!(i.number_of_dependencies(vr("top_tension")), (OK, declared));
     assert!(declared > 0);
 }
+
+fn attribute_of(xml: &str, attribute: &str) -> String {
+    xml.split(&format!(" {attribute}=\""))
+        .nth(1)
+        .and_then(|rest| rest.split('"').next())
+        .unwrap_or_else(|| panic!("no {attribute}"))
+        .to_string()
+}
+
+fn controller_vr(xml: &str, name: &str) -> u32 {
+    let tag = xml
+        .split('<')
+        .find(|t| t.contains(&format!("name=\"{name}\"")))
+        .unwrap_or_else(|| panic!("no {name}"));
+    attribute_of(&format!(" {tag}"), "valueReference")
+        .parse()
+        .unwrap()
+}
+
+/// The controller FMU's FMI 3.0 front steps to its FMI 2.0 bits too (5 s of a height that drops
+/// and recovers), from its committed descriptions (this crate cannot link the controller's rlib).
+#[test]
+fn controller_fmi3_steps_to_the_fmi2_bits() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let read = |p: &str| std::fs::read_to_string(root.join(p)).unwrap();
+    let xml2 = read("crates/tether-controller/modelDescription/modelDescription.xml");
+    let xml3 = read("crates/tether-controller/modelDescription/fmi3/modelDescription.xml");
+    let library = fmi2_host::cdylib_beside_executable("tether_controller");
+    let two = Instance::new(
+        &fmi2_host::Fmu::load(&library).unwrap(),
+        "c2",
+        &attribute_of(&xml2, "guid"),
+    );
+    let fmu = Fmu3::load(&library).unwrap();
+    let three = Instance3Handle::new(
+        &fmu,
+        "c3",
+        &attribute_of(&xml3, "instantiationToken"),
+        false,
+    )
+    .0
+    .expect("the controller instantiates through FMI 3.0");
+    let height = [controller_vr(&xml2, "uav_height")];
+    assert_eq!(
+        height[0],
+        controller_vr(&xml3, "uav_height"),
+        "same value references"
+    );
+    let rotors: Vec<u32> = (1..=4)
+        .map(|i| controller_vr(&xml2, &format!("rotor_speed_{i}")))
+        .collect();
+    assert_eq!((two.setup(0.0, None), two.enter_init()), (OK, OK));
+    assert_eq!(three.enter_init(0.0, None), OK);
+    assert_eq!((two.exit_init(), three.exit_init()), (OK, OK));
+    let mut moved = 0.0f64;
+    for k in 0..500 {
+        let t = k as f64 * 0.01;
+        let y = 40.0 - 2.0 * (0.8 * t).sin();
+        assert_eq!(
+            (
+                two.set_real(&height, &[y]),
+                three.set_float64(&height, &[y])
+            ),
+            (OK, OK)
+        );
+        assert_eq!((two.do_step(t, 0.01), three.do_step(t, 0.01).0), (OK, OK));
+        let (_, a) = two.get_real(&rotors);
+        let (s, b) = three.get_float64(&rotors, 4);
+        assert_eq!(s, OK);
+        common::uav::assert_bits_equal(&b, &a, &format!("t = {}", t + 0.01));
+        moved = moved.max((a[0] - a[1]).abs().max((a[0] - 482.0).abs()));
+    }
+    assert!(moved > 1.0, "the controller acted: {moved}");
+}
