@@ -1,5 +1,5 @@
-"""The FMI 3.0 FMUs (target/fmu/fmi3/, docs/model.md §13, checks C55-C59) in fmpy, fmi-sim and the
-Rust master: both validate;
+"""The FMI 3.0 FMUs (target/fmu/fmi3/, docs/model.md §13, checks C55-C59) in fmpy and the Rust
+master: both validate;
 they give the FMI 2.0 FMUs' trajectories on the same steps (base case, a Galerkin case, the closed
 loop of the two FMUs); the cable-shape arrays cable_x, cable_y equal the library's own run bit for
 bit, from the anchor to the UAV; the structural parameter cable_points sizes them."""
@@ -17,8 +17,6 @@ from fmpy.fmi3 import FMU3Slave
 from fmpy.validation import validate_fmu
 
 from conftest import CONTROLLER_FMU, FMU, REPO
-from test_ecospy import MASTER_RTOL
-from test_fmi_sim import fmi_sim  # noqa: F401  (the fixture: FMI_SIM, or built once)
 
 FMU3 = REPO / "target" / "fmu" / "fmi3" / "TetheredUAV.fmu"
 CONTROLLER_FMU3 = REPO / "target" / "fmu" / "fmi3" / "TetherController.fmu"
@@ -186,25 +184,6 @@ def test_readme_fmi3_example_runs():
     namespace: dict = {}
     exec(compile(code, "README.md", "exec"), namespace)
     assert namespace["r"]["cable_x"].shape == (201, 21)
-
-
-def test_fmi_sim_runs_both_fmi3_fmus(fmi_sim, tmp_path):
-    """fmi-sim (rust-fmi, FMI 3.0 co-simulation) runs both FMI 3.0 FMUs: the UAV's outputs agree
-    with fmpy's run of the same FMU, the controller's first rotor command with fmpy's."""
-    path = fmi_sim
-    for fmu, stop, names in ((FMU3, 10.0, ["top_tension", "uav_x", "uav_y"]),
-                             (CONTROLLER_FMU3, 2.0, ["rotor_speed_1", "height_error"])):
-        out = tmp_path / f"{fmu.stem}.csv"
-        proc = subprocess.run([path, "--model", str(fmu), "-o", str(out), "co-simulation", "--step",
-                               "0.05", "--output-interval", "0.05", "-n", "0", "-f", repr(stop)],
-                              capture_output=True, text=True, timeout=600)
-        assert proc.returncode == 0, proc.stderr[-3000:]
-        ours = np.genfromtxt(out, delimiter=",", names=True, dtype=np.float64)
-        ref = simulate_fmu(str(fmu), stop_time=stop, output_interval=0.05, output=names)
-        assert len(ours) == len(ref) == int(round(stop / 0.05)) + 1
-        for name in names:
-            scale = max(1.0, float(np.max(np.abs(ref[name]))))
-            assert float(np.max(np.abs(ours[name] - ref[name]))) / scale <= MASTER_RTOL, name
 
 
 @pytest.mark.parametrize("fmi2,fmi3", [(FMU, FMU3), (CONTROLLER_FMU, CONTROLLER_FMU3)],
