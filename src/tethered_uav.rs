@@ -13,6 +13,7 @@
 //!   central difference of the output map with the state held fixed (error O(h⁴), h = 10⁻³·max(1, |u|)).
 
 use crate::variables::{build_table, variable_table, UavKey, INPUTS, STATICS};
+use crate::variables_fmi3::{build_fmi3_table, DEFAULT_CABLE_POINTS, MAX_CABLE_POINTS};
 use fmi2_shell::model_description::guid_of;
 use fmi2_shell::model_interface::{FmuModel, ModelInfo, StepFailure};
 use fmi2_shell::serialization::{ByteReader, ByteWriter};
@@ -58,6 +59,8 @@ pub struct TetheredUav {
     /// The simulation with the operating point its static equilibrium was computed at.
     simulation: Option<(TetherSimulation, OperatingPoint)>,
     outputs: Option<[f64; OUTPUT_COUNT]>,
+    /// FMI 3.0's structural parameter `cable_points` (the length of `cable_x`, `cable_y`).
+    cable_points: u64,
 }
 
 fn operating_point(u: &Inputs) -> OperatingPoint {
@@ -181,6 +184,7 @@ impl FmuModel for TetheredUav {
             initialized: false,
             simulation: None,
             outputs: None,
+            cable_points: DEFAULT_CABLE_POINTS,
         })
     }
 
@@ -236,6 +240,7 @@ impl FmuModel for TetheredUav {
             UavKey::Output(i) => Ok(self.output_values()?[i]),
             UavKey::Parameter(i) => Ok((PARAMETERS[i].get)(&self.params)),
             UavKey::Static(i) => self.static_value(i),
+            UavKey::CablePoints | UavKey::CableShape(_) => Err(key_error(key, "scalar Real")),
         }
     }
 
@@ -281,6 +286,37 @@ impl FmuModel for TetheredUav {
             UavKey::Parameter(i) => self.set_parameter(i, if value { 1.0 } else { 0.0 }),
             _ => Err(key_error(key, "Boolean")),
         }
+    }
+
+    fn fmi3_variables() -> Vec<Variable<UavKey>> {
+        build_fmi3_table()
+    }
+
+    fn get_uint64(&mut self, key: UavKey) -> Result<u64, String> {
+        match key {
+            UavKey::CablePoints => Ok(self.cable_points),
+            _ => Err(key_error(key, "UInt64")),
+        }
+    }
+
+    fn set_uint64(&mut self, key: UavKey, value: u64) -> Result<(), String> {
+        match key {
+            UavKey::CablePoints => {
+                self.cable_points = value;
+                Ok(())
+            }
+            _ => Err(key_error(key, "UInt64")),
+        }
+    }
+
+    fn get_real_array(&mut self, key: UavKey) -> Result<Vec<f64>, String> {
+        let UavKey::CableShape(axis) = key else {
+            return Err(key_error(key, "array"));
+        };
+        let points = self.cable_points as usize;
+        let (sim, _) = self.ensure_built()?;
+        let shape = sim.system().cable_shape(sim.state(), points);
+        Ok(shape.iter().map(|p| p[axis]).collect())
     }
 
     fn set_input_derivative(&mut self, key: UavKey, value: f64) -> Result<(), String> {
@@ -344,11 +380,12 @@ impl FmuModel for TetheredUav {
     /// [`PARAMETERS`] entry; the f64 inputs ([`Inputs::COUNT`]); their f64 derivatives; f64 start
     /// time; bool initialized; bool has-simulation, and if so: 5 f64 operating point of the static
     /// equilibrium, f64 time, u64 state length and the f64 state, u64 length and the f64 integrator
-    /// state ([`TetherSimulation::integrator_state`]: step size, error memory, Jacobian).
-    /// Deserialization recomputes the static equilibrium from the parameters and operating point and
-    /// then sets the state, checking every value. The turbulence (docs/model.md §14.3) is a pure
-    /// function of its seed, the parameters and the time, all of which are here: the restored
-    /// instance regenerates the same wind from them.
+    /// state ([`TetherSimulation::integrator_state`]: step size, error memory, Jacobian); then u64
+    /// `cable_points` (FMI 3.0's structural parameter). Deserialization recomputes the static
+    /// equilibrium from the parameters and operating point and then sets the state, checking every
+    /// value. The turbulence (docs/model.md §14.3) is a pure function of its seed, the parameters
+    /// and the time, all of which are here: the restored instance regenerates the same wind from
+    /// them.
     fn serialize(&self, out: &mut ByteWriter) {
         out.u32(PARAMETERS.len() as u32);
         for spec in PARAMETERS {
@@ -372,6 +409,7 @@ impl FmuModel for TetheredUav {
             out.f64_slice(sim.state());
             out.f64_slice(&sim.integrator_state());
         }
+        out.u64(self.cable_points);
     }
 
     fn deserialize(input: &mut ByteReader<'_>) -> Result<Self, String> {
@@ -422,6 +460,12 @@ impl FmuModel for TetheredUav {
         } else {
             None
         };
+        let cable_points = input.u64()?;
+        if !(2..=MAX_CABLE_POINTS).contains(&cable_points) {
+            return Err(format!(
+                "serialized FMU state corrupted: cable_points = {cable_points}"
+            ));
+        }
         if initialized && simulation.is_none() {
             return Err("serialized FMU state corrupted: initialized without a simulation".into());
         }
@@ -433,6 +477,7 @@ impl FmuModel for TetheredUav {
             initialized,
             simulation,
             outputs: None,
+            cable_points,
         })
     }
 }
