@@ -45,14 +45,17 @@ fn set(inst: &Instance, name: &str, value: &str) -> Status {
         VariableType::Real { .. } => inst.set_real(&[r], &[value.parse().unwrap()]),
         VariableType::Boolean { .. } => inst.set_boolean(&[r], &[(value == "true") as i32]),
         VariableType::Integer { .. } => inst.set_integer(&[r], &[value.parse().unwrap()]),
-        VariableType::Selector { items, .. } => {
+        VariableType::Selector { items, first, .. } => {
             let index = items
                 .iter()
                 .position(|(item, _)| *item == value)
-                .map(|i| i as i32 + 1)
+                .map(|i| i as i32 + first)
                 .or_else(|| value.parse().ok())
                 .unwrap_or_else(|| panic!("{name} has no item {value}"));
             inst.set_integer(&[r], &[index])
+        }
+        VariableType::UInt64 { .. } | VariableType::RealArray { .. } => {
+            panic!("a fix names the FMI 3.0-only variable {name}")
         }
     }
 }

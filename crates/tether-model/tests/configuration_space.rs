@@ -205,6 +205,7 @@ fn check_one(p: &Parameters, op: &OperatingPoint) -> Result<Outcome, String> {
     let inputs = Inputs {
         wind_speed: op.wind_speed,
         rotor_speeds: op.rotor_speeds,
+        ..Default::default()
     };
     let started = Instant::now();
     let advanced = sim.advance(1.0, &InputSignal::constant(inputs));

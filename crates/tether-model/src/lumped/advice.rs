@@ -5,7 +5,6 @@
 
 use super::forces::CableConstants;
 use super::{fastest_rate, statics};
-use crate::loads::uav_loads;
 use crate::params::{OperatingPoint, Parameters};
 use crate::system::ModelError;
 
@@ -56,8 +55,12 @@ pub(super) fn check_step(p: &Parameters, c: &CableConstants) -> Result<(), Model
 /// the statics converge.
 fn static_uav_height(p: &Parameters, op: &OperatingPoint) -> Option<f64> {
     let constants = CableConstants::new(p);
-    let rest = uav_loads(p, op.wind_speed, &op.rotor_speeds, [0.0, 0.0]);
-    let shape = statics::solve_statics(&constants, p, op.wind_speed, rest.force).ok()?;
+    let static_wind = statics::StaticWind {
+        mean: op.wind_speed,
+        profile: *crate::wind::WindField::new(p, op.wind_speed).profile(),
+        rotor_speeds: op.rotor_speeds,
+    };
+    let shape = statics::solve_statics(&constants, p, &static_wind).ok()?;
     shape.positions.last().map(|r| r[1])
 }
 

@@ -32,6 +32,7 @@ pub(crate) mod statics;
 #[cfg(test)]
 mod tests;
 
+use super::galerkin::RK4_STABILITY_LIMIT;
 use super::loads::{cable_drag_per_length, gust, uav_loads_in};
 use super::params::{OperatingPoint, Parameters};
 use super::system::{Inputs, ModelError, Outputs, StaticSummary, TetherSystem};
