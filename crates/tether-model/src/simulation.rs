@@ -326,7 +326,11 @@ impl<S: TetherSystem> Simulation<S> {
         let mut checks_done: u64 = 0;
         while self.time < t_end {
             let remaining = t_end - self.time;
-            let proposal = self.next_step;
+            let proposal = crate::integrators::forcing::forcing_step_limit(
+                self.system.parameters(),
+                self.time,
+                self.next_step,
+            );
             let (h, lands) = if proposal * 1.01 >= remaining {
                 (remaining, true)
             } else if 2.0 * proposal > remaining {

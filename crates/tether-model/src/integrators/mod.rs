@@ -11,6 +11,7 @@
 pub(crate) mod chain;
 pub mod comparison;
 pub(crate) mod dopri;
+pub(crate) mod forcing;
 pub(crate) mod trbdf2;
 
 use super::params::{IntegratorKind, Parameters};

@@ -199,3 +199,48 @@ fn integrator_state_restores_the_run_bit_for_bit() {
         assert!(err.to_string().contains("integrator state"), "{err}");
     }
 }
+
+/// docs/model.md §7.9: a short gust after a long rest, crossed in one communication step, moves
+/// the cable under both adaptive integrators as it does under RK4 at a small step. Without the
+/// forcing's step limit the error control, seeing a cable at rest, steps over the gust.
+#[test]
+fn a_short_gust_inside_one_long_step_is_not_stepped_over() {
+    for (model, integrator) in [
+        (TetherKind::Galerkin, IntegratorKind::Dopri5),
+        (TetherKind::Lumped, IntegratorKind::TrBdf2),
+    ] {
+        let (mut p, op) = Preset::Suspended.build();
+        p.tether_model = model;
+        p.gust_start = 20.0;
+        p.gust_period = 0.5;
+        p.gust_amplitude = 8.0;
+        let run = |integrator, solver_step| {
+            let mut q = p.clone();
+            q.integrator = integrator;
+            q.solver_step = solver_step;
+            let mut sim = build_simulation(&q, &op, 0.0).unwrap();
+            let rest = sim.state().to_vec();
+            sim.advance(21.0, &inputs(&op)).unwrap();
+            let moved: Vec<f64> = sim.state().iter().zip(&rest).map(|(a, b)| a - b).collect();
+            moved
+        };
+        let reference = run(IntegratorKind::Rk4, 2.5e-4);
+        let adaptive = run(integrator, 2.5e-3);
+        let norm = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
+        let diff: Vec<f64> = adaptive
+            .iter()
+            .zip(&reference)
+            .map(|(a, b)| a - b)
+            .collect();
+        assert!(
+            norm(&reference) > 1e-3,
+            "{model:?}: the gust moves the cable"
+        );
+        assert!(
+            norm(&diff) < 0.02 * norm(&reference),
+            "{model:?} {integrator:?}: |adaptive - rk4| = {:.3e} against a motion of {:.3e}",
+            norm(&diff),
+            norm(&reference)
+        );
+    }
+}
