@@ -293,12 +293,16 @@ impl<S: TetherSystem> Simulation<S> {
             }
             // The validity domain is checked along the way too, at least every
             // VALIDITY_CHECK_INTERVAL of simulated time, so that an excursion out of it is caught
-            // whatever the communication step (not only when it lasts until t_end).
-            if steps % check_every == 0 && self.time < t_end {
-                if let Err(e) = self.system.check_state(self.time, &self.state) {
-                    self.restore(start);
-                    return Err(e);
-                }
+            // whatever the communication step (not only when it lasts until t_end); its cheap
+            // part at every step.
+            let checked = if steps % check_every == 0 && self.time < t_end {
+                self.system.check_state(self.time, &self.state)
+            } else {
+                self.system.check_every_step(self.time, &self.state)
+            };
+            if let Err(e) = checked {
+                self.restore(start);
+                return Err(e);
             }
         }
         self.time = t_end;

@@ -189,6 +189,12 @@ pub trait TetherSystem: Clone + Send {
     fn set_tunable(&mut self, p: &Parameters);
     /// Checks that `x` is inside the model's validity domain (finite, strains sane, ...).
     fn check_state(&self, t: f64, x: &[f64]) -> Result<(), ModelError>;
+    /// The part of [`TetherSystem::check_state`] cheap enough for every fixed step, for an
+    /// excursion too short for the checks every [`crate::simulation::VALIDITY_CHECK_INTERVAL`]:
+    /// the lumped UAV touching the ground (docs/model.md §9.9). None by default.
+    fn check_every_step(&self, _t: f64, _x: &[f64]) -> Result<(), ModelError> {
+        Ok(())
+    }
     /// `Some(n)` when the model is a chain of n point masses in the plane: the state is the n
     /// positions (x, y) then the n velocities, and each node's acceleration depends only on the
     /// positions and velocities of itself and its two neighbours, so the Jacobian of the

@@ -100,6 +100,9 @@ impl TetherSystem for AnyTether {
     fn set_tunable(&mut self, p: &Parameters) {
         delegate!(self, m => m.set_tunable(p))
     }
+    fn check_every_step(&self, t: f64, x: &[f64]) -> Result<(), ModelError> {
+        delegate!(self, m => m.check_every_step(t, x))
+    }
     fn check_state(&self, t: f64, x: &[f64]) -> Result<(), ModelError> {
         delegate!(self, m => m.check_state(t, x))
     }

@@ -462,6 +462,31 @@ impl TetherSystem for LumpedSystem {
         self.params.copy_tunable_from(p);
     }
 
+    fn check_every_step(&self, t: f64, x: &[f64]) -> Result<(), ModelError> {
+        let n = self.cable.constants.segments;
+        if x.len() != self.state_len() {
+            return Ok(()); // check_state names the wrong length
+        }
+        // The UAV rides on the top node, which the penalty ground would throw back up like a
+        // spring: a landing is outside the model (docs/model.md §9.9), so a step that reaches the
+        // ground is discarded. Checked at every fixed step: a bounce can be shorter than the
+        // checks every 0.05 s.
+        let uav = self.node_position(x, n);
+        if self.params.ground_contact && uav[1] < 0.0 {
+            let vy = x[2 * n + 2 * (n - 1) + 1];
+            return Err(ModelError::OutOfDomain {
+                time: t,
+                reason: format!(
+                    "the UAV reached the ground (y = {} m, vertical speed {} m/s): the lumped \
+                     model has no landing; keep the rotor speeds high enough to hover",
+                    number_text::approx(uav[1]),
+                    number_text::approx(vy)
+                ),
+            });
+        }
+        Ok(())
+    }
+
     fn check_state(&self, t: f64, x: &[f64]) -> Result<(), ModelError> {
         let out = |reason: String| Err(ModelError::OutOfDomain { time: t, reason });
         if x.len() != self.state_len() {
@@ -477,19 +502,7 @@ impl TetherSystem for LumpedSystem {
         let n = self.cable.constants.segments;
         let l = self.params.cable_length;
         let l0 = self.cable.constants.segment_length;
-        // The UAV rides on the top node, which the penalty ground would throw back up like a
-        // spring: a landing is outside the model (docs/model.md §9.9), so a step that reaches the
-        // ground is discarded.
-        let uav = self.node_position(x, n);
-        if self.params.ground_contact && uav[1] < 0.0 {
-            let vy = x[2 * n + 2 * (n - 1) + 1];
-            return out(format!(
-                "the UAV reached the ground (y = {} m, vertical speed {} m/s): the lumped model \
-                 has no landing; keep the rotor speeds high enough to hover",
-                number_text::approx(uav[1]),
-                number_text::approx(vy)
-            ));
-        }
+        self.check_every_step(t, x)?;
         let mut previous = [0.0, 0.0];
         for i in 1..=n {
             let r = self.node_position(x, i);

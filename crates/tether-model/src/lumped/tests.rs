@@ -12,7 +12,7 @@ fn inputs(op: &OperatingPoint) -> InputSignal {
 }
 
 fn build(p: &Parameters, op: &OperatingPoint) -> LumpedSystem {
-    LumpedSystem::new(p, op).expect("static equilibrium")
+    LumpedSystem::new(p, op).unwrap_or_else(|e| panic!("static equilibrium: {e}"))
 }
 
 /// Largest force imbalance over the free nodes, relative to the largest force in the problem.
@@ -680,4 +680,42 @@ fn cable_shape_is_the_nodes_from_anchor_to_uav() {
     for d in 0..2 {
         assert!((seven[1][d] - (a[d] + f * (b[d] - a[d]))).abs() < 1e-9);
     }
+}
+
+/// docs/model.md §9.9: with RK4 a UAV that touches the ground is caught at the step it does,
+/// not only at the domain checks every 0.05 s: on a stiff ground its contact lasts a few
+/// milliseconds, and between two checks the penalty would throw it back up.
+#[test]
+fn a_short_touchdown_is_caught_at_its_step() {
+    let (mut p, op) = Preset::PaperBase.build();
+    p.integrator = crate::params::IntegratorKind::Rk4;
+    p.ground_stiffness = 1e5;
+    p.solver_step = 9.899e-4; // RK4's limit on this ground, as its refusal names it
+    let sys = build(&p, &op);
+    let mut sim = Simulation::new(sys, 0.0);
+    let cut = OperatingPoint {
+        rotor_speeds: [0.0; 4],
+        ..op
+    };
+    let n = p.lumped_segments;
+    let mut lowest = f64::INFINITY;
+    let mut t = 0.0;
+    let err = loop {
+        t += 0.5;
+        assert!(t < 20.0, "the UAV did not reach the ground");
+        match sim.advance(t, &inputs(&cut)) {
+            Ok(()) => {
+                let y = sim.state()[2 * n - 1];
+                assert!(y <= lowest + 1e-9, "the UAV rose from {lowest} m to {y} m");
+                lowest = y;
+            }
+            Err(e) => break e,
+        }
+    };
+    assert!(
+        format!("{err}").contains("the UAV reached the ground"),
+        "{err}"
+    );
+    // the step that touched down was undone: the state is the last good one, above the ground
+    assert!(sim.state()[2 * n - 1] >= 0.0);
 }
