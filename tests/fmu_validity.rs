@@ -33,7 +33,7 @@ fn config(settings: &[(&str, &str)]) -> Config {
 fn set(inst: &Instance, name: &str, value: &str) -> Status {
     if name == "rotor_speeds" {
         let v: f64 = value.parse().unwrap();
-        let rotors = &inputs()[1..];
+        let rotors = &inputs()[1..5];
         return inst.set_real(rotors, &[v; 4]);
     }
     let var = variable_table()
@@ -125,21 +125,34 @@ fn refused_with_working_fixes(fmu: &Arc<Fmu>, cfg: &Config, names: &str) -> Stri
     log
 }
 
-/// C38: the largest solver step a refusal names is accepted (it was printed rounded up).
+/// C38: the largest solver step a refusal names is accepted (it was printed rounded up). The
+/// limit is RK4's (`integrator = rk4`); the default adaptive integrators have none, and initialize
+/// the same configurations as they are (docs/model.md §7.4).
 #[test]
 fn solver_step_limits_are_accepted() {
     let fmu = uav_fmu();
-    for cfg in [
-        config(&[("solver_step", "10")]),
-        config(&[("cable_length", "1")]),
-        config(&[("cable_length", "5")]),
-        config(&[
+    for settings in [
+        vec![("solver_step", "10")],
+        vec![("cable_length", "1")],
+        vec![("cable_length", "5")],
+        vec![
             ("tether_model", "galerkin"),
             ("galerkin_modes", "64"),
             ("rotor_speeds", "555"),
-        ]),
+        ],
     ] {
-        let log = refused_with_working_fixes(&fmu, &cfg, "solver_step");
+        // (a 10 s first step is still held to the gust's resolution, docs/model.md §9)
+        if settings[0].0 != "solver_step" {
+            let (inst, status, log) = initialize(&fmu, &config(&settings));
+            assert_eq!(
+                status, OK,
+                "{settings:?} with the default integrator: {log}"
+            );
+            drop(inst);
+        }
+        let mut rk4 = settings.clone();
+        rk4.push(("integrator", "rk4"));
+        let log = refused_with_working_fixes(&fmu, &config(&rk4), "solver_step");
         assert!(!log.contains("e-3 for") || log.contains("<="), "{log}");
     }
 }
@@ -262,7 +275,7 @@ fn landing_is_discarded() {
     let fmu = uav_fmu();
     let (inst, status, log) = initialize(&fmu, &config(&[]));
     assert_eq!(status, OK, "{log}");
-    assert_eq!(inst.set_real(&inputs()[1..], &[0.0; 4]), OK);
+    assert_eq!(inst.set_real(&inputs()[1..5], &[0.0; 4]), OK);
     let (mut t, h) = (0.0, 0.05);
     let mut lowest = f64::INFINITY;
     loop {

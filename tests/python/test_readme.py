@@ -71,6 +71,20 @@ def test_readme_python_example_runs(fmu_path):
     assert np.all(np.isfinite(result["top_tension"]))
 
 
+def test_readme_wind_example_runs(fmu_path):
+    """The Wind section's example (a fence of its own, ```python wind) runs: a sheared turbulent
+    field, so the horizontal wind at the UAV varies and is above the reference height's mean."""
+    code = code_block("python wind").replace('"target/fmu/TetheredUAV.fmu"', repr(fmu_path))
+    namespace: dict = {"simulate_fmu": simulate_fmu}
+    exec(compile(code, "README.md", "exec"), namespace)
+    result = namespace["result"]
+    assert result["time"][-1] == pytest.approx(300.0)
+    wind = result["total_wind_speed"]
+    assert np.all(np.isfinite(result["top_tension"]))
+    assert float(np.std(wind)) > 0.3, "turbulence reaches the UAV"
+    assert float(np.mean(wind)) > 5.0, "the UAV flies above the 10 m reference height, in more wind"
+
+
 def test_readme_numbers_are_the_fmus(fmu_path, capfd):
     """The first screen's numbers come from the FMU: the lift at rest, the lumped static state, and
     the rotor speed the Galerkin refusal asks for."""

@@ -17,8 +17,15 @@ fn repository() -> PathBuf {
 }
 
 /// The folder with the standard's `fmi2Functions.h`, `fmi2FunctionTypes.h` and
-/// `fmi2TypesPlatform.h`.
+/// `fmi2TypesPlatform.h`. Found once per process: the FMI 2.0 and FMI 3.0 checks of one test
+/// binary run in parallel threads, and two `setup-venv.sh` creating the same venv at once break
+/// each other's pip.
 pub fn standard_header_dir() -> PathBuf {
+    static DIR: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    DIR.get_or_init(locate_standard_header_dir).clone()
+}
+
+fn locate_standard_header_dir() -> PathBuf {
     if let Some(dir) = std::env::var_os("FMI2_STANDARD_HEADERS") {
         return PathBuf::from(dir);
     }

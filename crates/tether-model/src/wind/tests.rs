@@ -266,6 +266,9 @@ fn turbulent_runs_replay_from_states() {
     p.turbulence_intensity = 0.2;
     p.wind_shear_exponent = 0.14;
     p.gust_amplitude = 0.0;
+    // The wind's replay, on the fixed step: the adaptive integrators' own state and their
+    // dependence on the communication grid (within the tolerance) are checks C48 and C53.
+    p.integrator = crate::params::IntegratorKind::Rk4;
     let u = InputSignal::constant(Inputs {
         vertical_wind_speed: 0.3,
         ..at_rest(&op)
