@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TetheredUAV" guid="{ea3cbc3d-76cd-db9c-0718-f30dc5d93a51}" description="Tethered quadrotor UAV in transient wind: lumped-mass or Galerkin tether, 1-cos gust" version="0.1.0" generationTool="tethered-uav-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TetheredUAV" guid="{7ef13ca2-a8c8-e5ca-3b8f-be5ef42472ef}" description="Tethered quadrotor UAV in transient wind: lumped-mass or Galerkin tether, 1-cos gust" version="0.1.0" generationTool="tethered-uav-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TetheredUAV" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -285,8 +285,8 @@
       <Real min="0.0" max="2.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="turbulence_length_scale" valueReference="235" description="Dryden longitudinal length scale; vertical L_w = L_u/2; also the coherence decay length between heights [L_u]" causality="parameter" variability="fixed">
-      <Real unit="m" min="0.0" max="100000.0" start="150.0"/>
+    <ScalarVariable name="turbulence_length_scale" valueReference="235" description="Dryden longitudinal length scale; vertical L_w = L_u/2; also the coherence decay length between heights (at least 1 m: the height channels are L_u/4 apart) [L_u]" causality="parameter" variability="fixed">
+      <Real unit="m" min="1.0" max="100000.0" start="150.0"/>
     </ScalarVariable>
     <!-- index 58 -->
     <ScalarVariable name="turbulence_seed" valueReference="236" description="Seed of the turbulence&apos;s random numbers (the same seed gives the same wind on every platform)" causality="parameter" variability="fixed">
@@ -297,8 +297,8 @@
       <Real min="0.0" max="2.0" start="0.5"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="turbulence_sample_period" valueReference="238" description="Period of the turbulence&apos;s own time grid (independent of the communication step); at most L_u/(20*|wind_speed|) [Delta]" causality="parameter" variability="fixed">
-      <Real unit="s" min="0.0" max="10.0" start="0.05"/>
+    <ScalarVariable name="turbulence_sample_period" valueReference="238" description="Period of the turbulence&apos;s own time grid (independent of the communication step); at least 1 ms (the samples are generated from t = 0) and at most L_u/(20*|wind_speed|) [Delta]" causality="parameter" variability="fixed">
+      <Real unit="s" min="0.001" max="10.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 61 -->
     <ScalarVariable name="integrator" valueReference="239" description="Time integrator; with rk4 solver_step is the fixed step, with the adaptive ones the first step tried. 0 = automatic: dopri5 for the Galerkin model, trbdf2 for the lumped one; 1 = rk4: classical RK4 at the fixed step solver_step; 2 = dopri5: Dormand-Prince 5(4), explicit, adaptive step; 3 = trbdf2: TR-BDF2, implicit, adaptive step (lumped model only)" causality="parameter" variability="fixed">

@@ -122,8 +122,10 @@ impl TetheredUav {
             .map_err(|e| e.to_string())?;
         // Before initialization parameters may pass through combinations on the way to the final
         // one (checked at fmi2ExitInitializationMode); a tunable change during the run must keep
-        // the gust resolved by the solver step on its own.
-        if self.initialized {
+        // the gust resolved by the solver step on its own. A fixed parameter changes only in
+        // initialization mode (also after a warm start from a restored state, when the instance
+        // is already initialized) and is checked at its exit.
+        if self.initialized && PARAMETERS[index].tunable {
             tether_model::validity::check_gust_resolution(&changed).map_err(|e| e.to_string())?;
         }
         self.params = changed;

@@ -637,7 +637,7 @@ pub static PARAMETERS: &[ParamSpec] = &[
     real!(wind_reference_height, "z_ref", "m", 0.0, true, 1e4, false, "Height above the anchor at which wind_speed is the mean wind"),
     real!(wind_roughness_length, "z_0", "m", 0.0, true, 10.0, false, "Roughness length of the log law (must be below wind_reference_height)"),
     real!(turbulence_intensity, "I", "1", 0.0, false, 2.0, false, "Turbulence intensity sigma_u/|wind_speed| at the start; 0 = no turbulence"),
-    real!(turbulence_length_scale, "L_u", "m", 0.0, true, 1e5, false, "Dryden longitudinal length scale; vertical L_w = L_u/2; also the coherence decay length between heights"),
+    real!(turbulence_length_scale, "L_u", "m", 1.0, false, 1e5, false, "Dryden longitudinal length scale; vertical L_w = L_u/2; also the coherence decay length between heights (at least 1 m: the height channels are L_u/4 apart)"),
     ParamSpec {
         name: "turbulence_seed",
         symbol: "",
@@ -651,7 +651,7 @@ pub static PARAMETERS: &[ParamSpec] = &[
         set: |p, v| p.turbulence_seed = v as u64,
     },
     real!(turbulence_vertical_ratio, "sigma_w/sigma_u", "1", 0.0, false, 2.0, false, "Standard deviation of the vertical turbulence relative to the longitudinal one"),
-    real!(turbulence_sample_period, "Delta", "s", 0.0, true, 10.0, false, "Period of the turbulence's own time grid (independent of the communication step); at most L_u/(20*|wind_speed|)"),
+    real!(turbulence_sample_period, "Delta", "s", 1e-3, false, 10.0, false, "Period of the turbulence's own time grid (independent of the communication step); at least 1 ms (the samples are generated from t = 0) and at most L_u/(20*|wind_speed|)"),
     enumeration!(integrator, "Integrator", INTEGRATOR_ITEMS, 0, false, integrator_from, "Time integrator; with rk4 solver_step is the fixed step, with the adaptive ones the first step tried"),
     real!(relative_tolerance, "", "1", 1e-12, false, 1e-2, false, "Relative local-error tolerance of the adaptive integrators (absolute: the same number in each state value's unit)"),
 ];
