@@ -32,7 +32,7 @@ pub mod wind;
 pub use outputs::{output_array, output_index, OutputKind, OutputSpec, OUTPUTS, OUTPUT_COUNT};
 pub use params::{
     CableDragLaw, GustMode, IntegratorKind, OperatingPoint, ParamError, ParamKind, ParamSpec,
-    Parameters, Preset, TetherKind, UavDragProjection, WindProfile, PARAMETERS,
+    Parameters, Preset, TetherKind, TurbulenceSpectrum, UavDragProjection, WindProfile, PARAMETERS,
 };
 pub use simulation::{InputSignal, Simulation};
 pub use system::{Inputs, ModelError, Outputs, StaticSummary, TetherSystem};

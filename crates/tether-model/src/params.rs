@@ -71,6 +71,16 @@ pub enum WindProfile {
     Log = 2,
 }
 
+/// The spectrum of the turbulence (docs/model.md §14.3, §14.6).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TurbulenceSpectrum {
+    /// Dryden's exact rational spectra (default).
+    Dryden = 1,
+    /// Von Kármán's spectra through MIL-HDBK-1797's rational approximations (second-order
+    /// longitudinal, third-order vertical filters).
+    VonKarman = 2,
+}
+
 /// All parameters of the tethered-UAV system. Construct with [`Parameters::default`] (Table 1) or a
 /// [`Preset`], change fields, then call [`Parameters::validate`].
 #[derive(Debug, Clone, PartialEq)]
@@ -161,6 +171,8 @@ pub struct Parameters {
     pub turbulence_vertical_ratio: f64,
     /// Period Δ of the turbulence's time grid (s). Default 0.05 s.
     pub turbulence_sample_period: f64,
+    /// The turbulence spectrum (docs/model.md §14.6). Default Dryden.
+    pub turbulence_spectrum: TurbulenceSpectrum,
     /// The time integrator (docs/model.md §7). Default: automatic.
     pub integrator: IntegratorKind,
     /// Relative tolerance of the adaptive integrators' local error (docs/model.md §7.4); the
@@ -213,6 +225,7 @@ impl Default for Parameters {
             turbulence_seed: 1,
             turbulence_vertical_ratio: 0.5,
             turbulence_sample_period: 0.05,
+            turbulence_spectrum: TurbulenceSpectrum::Dryden,
             integrator: IntegratorKind::Automatic,
             relative_tolerance: DEFAULT_RELATIVE_TOLERANCE,
         }
@@ -480,6 +493,22 @@ const WIND_PROFILE_ITEMS: &[(&str, &str)] = &[
     ("log", "log law ln(z/z0)/ln(z_ref/z0)"),
 ];
 
+const TURBULENCE_SPECTRUM_ITEMS: &[(&str, &str)] = &[
+    ("dryden", "Dryden, exact rational filters"),
+    (
+        "von_karman",
+        "von Karman, MIL-HDBK-1797 rational approximations (docs/model.md section 14.6)",
+    ),
+];
+
+fn turbulence_spectrum_from(v: f64) -> TurbulenceSpectrum {
+    if v == 2.0 {
+        TurbulenceSpectrum::VonKarman
+    } else {
+        TurbulenceSpectrum::Dryden
+    }
+}
+
 fn wind_profile_from(v: f64) -> WindProfile {
     if v == 2.0 {
         WindProfile::Log
@@ -637,7 +666,7 @@ pub static PARAMETERS: &[ParamSpec] = &[
     real!(wind_reference_height, "z_ref", "m", 0.0, true, 1e4, false, "Height above the anchor at which wind_speed is the mean wind"),
     real!(wind_roughness_length, "z_0", "m", 0.0, true, 10.0, false, "Roughness length of the log law (must be below wind_reference_height)"),
     real!(turbulence_intensity, "I", "1", 0.0, false, 2.0, false, "Turbulence intensity sigma_u/|wind_speed| at the start; 0 = no turbulence"),
-    real!(turbulence_length_scale, "L_u", "m", 1.0, false, 1e5, false, "Dryden longitudinal length scale; vertical L_w = L_u/2; also the coherence decay length between heights (at least 1 m: the height channels are L_u/4 apart)"),
+    real!(turbulence_length_scale, "L_u", "m", 1.0, false, 1e5, false, "Longitudinal length scale of the turbulence spectrum; vertical L_w = L_u/2; also the coherence decay length between heights (at least 1 m: the height channels are L_u/4 apart)"),
     ParamSpec {
         name: "turbulence_seed",
         symbol: "",
@@ -654,6 +683,7 @@ pub static PARAMETERS: &[ParamSpec] = &[
     real!(turbulence_sample_period, "Delta", "s", 1e-3, false, 10.0, false, "Period of the turbulence's own time grid (independent of the communication step); at least 1 ms (the samples are generated from t = 0) and at most L_u/(20*|wind_speed|)"),
     enumeration!(integrator, "Integrator", INTEGRATOR_ITEMS, 0, false, integrator_from, "Time integrator; with rk4 solver_step is the fixed step, with the adaptive ones the first step tried"),
     real!(relative_tolerance, "", "1", 1e-12, false, 1e-2, false, "Relative local-error tolerance of the adaptive integrators (absolute: the same number in each state value's unit)"),
+    enumeration!(turbulence_spectrum, "TurbulenceSpectrum", TURBULENCE_SPECTRUM_ITEMS, 1, false, turbulence_spectrum_from, "Spectrum of the turbulence (docs/model.md sections 14.3 and 14.6)"),
 ];
 
 /// Looks a parameter's description up by name.

@@ -6,8 +6,9 @@
 //! - `turbulence_stats.csv`: the pooled statistics over every seed after `--transient`: mean, σ,
 //!   min, max, the mean of the per-run maxima and the probabilities of exceeding mean + 1, 2, 3 σ;
 //! - `turbulence_spectra.csv`: Welch power spectral densities (Hann, half overlap) averaged over the
-//!   seeds, of the wind at the UAV beside the tension and the displacements;
-//! - `turbulence.png`: those spectra on log–log axes.
+//!   seeds, of the wind at the UAV beside the tension and the displacements, and the target
+//!   spectra of the turbulence (`--spectrum`: Dryden or von Kármán, docs/model.md §14.6);
+//! - `turbulence.png`: those spectra on log–log axes, the wind's beside its target.
 
 use crate::case::{Case, CaseArgs};
 use crate::csv::{CsvWriter, Field};
@@ -21,7 +22,8 @@ use rayon::prelude::*;
 use rustfft::{num_complex::Complex, FftPlanner};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
-use tether_model::output_index;
+use tether_model::wind::target_spectrum;
+use tether_model::{output_index, Parameters, TurbulenceSpectrum};
 
 /// The signals studied: the wind at the UAV, then the responses.
 pub const SIGNALS: [&str; 5] = [
@@ -48,6 +50,9 @@ pub struct TurbulenceArgs {
     /// Longitudinal length scale L_u in m (default: the case's `turbulence_length_scale`).
     #[arg(long)]
     pub length_scale: Option<f64>,
+    /// Turbulence spectrum (overrides `--set turbulence_spectrum`; default: the case's, Dryden).
+    #[arg(long, value_enum)]
+    pub spectrum: Option<SpectrumArg>,
     /// Number of seeds.
     #[arg(long, default_value_t = 8)]
     pub seeds: usize,
@@ -71,6 +76,25 @@ pub struct TurbulenceArgs {
     pub no_plots: bool,
 }
 
+/// The `--spectrum` choices: the items of `turbulence_spectrum`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum SpectrumArg {
+    /// Dryden, exact rational filters.
+    Dryden,
+    /// Von Kármán, MIL-HDBK-1797's rational approximations.
+    #[value(name = "von_karman")]
+    VonKarman,
+}
+
+impl SpectrumArg {
+    fn spectrum(self) -> TurbulenceSpectrum {
+        match self {
+            SpectrumArg::Dryden => TurbulenceSpectrum::Dryden,
+            SpectrumArg::VonKarman => TurbulenceSpectrum::VonKarman,
+        }
+    }
+}
+
 /// The case of every seed, checked once.
 fn base_case(args: &TurbulenceArgs) -> Result<Case, CliError> {
     let mut case = Case::from_args(&args.case)?;
@@ -85,6 +109,9 @@ fn base_case(args: &TurbulenceArgs) -> Result<Case, CliError> {
     case.set("turbulence_intensity", args.intensity)?;
     if let Some(l) = args.length_scale {
         case.set("turbulence_length_scale", l)?;
+    }
+    if let Some(s) = args.spectrum {
+        case.set("turbulence_spectrum", s.spectrum() as i64 as f64)?;
     }
     if args.intensity == 0.0 {
         return Err(CliError::Usage(
@@ -242,9 +269,10 @@ pub fn run(args: &TurbulenceArgs) -> Result<(), CliError> {
             (freqs, mean)
         })
         .collect();
-    write_spectra(&args.out.join("turbulence_spectra.csv"), &spectra)?;
+    let targets = target_spectra(&base.params, base.op.wind_speed, &spectra[0].0);
+    write_spectra(&args.out.join("turbulence_spectra.csv"), &spectra, &targets)?;
     if !args.no_plots && spectra[0].0.len() > 2 {
-        plot_spectra(&args.out.join("turbulence.png"), &spectra)?;
+        plot_spectra(&args.out.join("turbulence.png"), &spectra, &targets)?;
     }
     let failed = runs.len() - ok.len();
     println!(
@@ -329,21 +357,53 @@ fn write_stats(path: &Path, runs: &[&Vec<Vec<f64>>]) -> Result<(), CliError> {
     w.finish()
 }
 
-fn write_spectra(path: &Path, spectra: &[(Vec<f64>, Vec<f64>)]) -> Result<(), CliError> {
+/// The target point spectra of u' and w' (longitudinal, vertical) at the frequencies `freqs`:
+/// σ_u = I |V̄|, σ_w = `turbulence_vertical_ratio` σ_u, convected at |V̄|.
+fn target_spectra(p: &Parameters, mean_wind: f64, freqs: &[f64]) -> [Vec<f64>; 2] {
+    let sigma_u = p.turbulence_intensity * mean_wind.abs();
+    let sigma = [sigma_u, p.turbulence_vertical_ratio * sigma_u];
+    [false, true].map(|vertical| {
+        freqs
+            .iter()
+            .map(|&f| {
+                target_spectrum(
+                    p.turbulence_spectrum,
+                    vertical,
+                    sigma[vertical as usize],
+                    p.turbulence_length_scale,
+                    mean_wind,
+                    f,
+                )
+            })
+            .collect()
+    })
+}
+
+fn write_spectra(
+    path: &Path,
+    spectra: &[(Vec<f64>, Vec<f64>)],
+    targets: &[Vec<f64>; 2],
+) -> Result<(), CliError> {
     let header: Vec<String> = std::iter::once("frequency_hz".to_string())
         .chain(SIGNALS.iter().map(|s| format!("{s}_psd")))
+        .chain(["target_longitudinal_psd", "target_vertical_psd"].map(String::from))
         .collect();
     let mut w = CsvWriter::create(path, &header)?;
     for k in 0..spectra[0].0.len() {
         let mut row = vec![Field::Number(spectra[0].0[k])];
         row.extend(spectra.iter().map(|(_, p)| Field::Number(p[k])));
+        row.extend(targets.iter().map(|t| Field::Number(t[k])));
         w.row(&row)?;
     }
     w.finish()
 }
 
 /// Log–log PSDs, one panel per signal, the wind's first.
-fn plot_spectra(path: &Path, spectra: &[(Vec<f64>, Vec<f64>)]) -> Result<(), CliError> {
+fn plot_spectra(
+    path: &Path,
+    spectra: &[(Vec<f64>, Vec<f64>)],
+    targets: &[Vec<f64>; 2],
+) -> Result<(), CliError> {
     draw_png(
         path,
         (1200, 300 * SIGNALS.len() as u32),
@@ -380,7 +440,34 @@ fn plot_spectra(path: &Path, spectra: &[(Vec<f64>, Vec<f64>)]) -> Result<(), Cli
                     .y_desc(axis_label("PSD", &format!("({unit})2/Hz")))
                     .label_style(("sans-serif", 14))
                     .draw()?;
-                chart.draw_series(LineSeries::new(points, &BLUE))?;
+                chart
+                    .draw_series(LineSeries::new(points, &BLUE))?
+                    .label("Welch, mean over seeds")
+                    .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLUE));
+                // the wind signals beside the turbulence's target spectrum
+                let target = match name {
+                    "total_wind_speed" => Some(&targets[0]),
+                    "uav_vertical_wind" => Some(&targets[1]),
+                    _ => None,
+                };
+                if let Some(target) = target {
+                    let line: Vec<(f64, f64)> = f
+                        .iter()
+                        .zip(target)
+                        .skip(1)
+                        .filter(|(_, &v)| v > 0.0 && v.is_finite())
+                        .map(|(&a, &b)| (a, b))
+                        .collect();
+                    chart
+                        .draw_series(LineSeries::new(line, &RED))?
+                        .label("target spectrum of the turbulence")
+                        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], RED));
+                    chart
+                        .configure_series_labels()
+                        .background_style(WHITE.mix(0.8))
+                        .border_style(BLACK)
+                        .draw()?;
+                }
             }
             Ok(())
         },

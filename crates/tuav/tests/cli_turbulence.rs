@@ -97,3 +97,34 @@ fn bad_study_arguments_are_named() {
         assert!(err.contains(needle), "{args:?}: {err}");
     }
 }
+
+/// `--spectrum von_karman`: the study runs the von Kármán turbulence and writes its target beside
+/// the Welch spectra: above the corner the target falls like f^(-5/3) (Dryden's like f^(-2)), and
+/// the same seed gives another wind than Dryden's.
+#[test]
+fn von_karman_studies_write_their_target_spectrum() {
+    let mut psd = Vec::new();
+    for spectrum in ["dryden", "von_karman"] {
+        let dir = tempfile::tempdir().unwrap();
+        tuav()
+            .arg("turbulence")
+            .args(CASE)
+            .args(STUDY)
+            .args(["--seeds", "1", "--intensity", "0.2", "--length-scale", "60"])
+            .args(["--spectrum", spectrum, "--jobs", "1"])
+            .arg("--out")
+            .arg(dir.path())
+            .assert()
+            .success();
+        assert_png(&dir.path().join("turbulence.png"));
+        let spectra = Csv::read(&dir.path().join("turbulence_spectra.csv"));
+        let target = spectra.column("target_longitudinal_psd");
+        // bins 20 and 80 (1.6 and 6.3 Hz) are far above the corner V/(2π L_u) (below 0.05 Hz)
+        let slope = (target[20] / target[80]).log(4.0);
+        let expected = if spectrum == "dryden" { 2.0 } else { 5.0 / 3.0 };
+        assert!((slope - expected).abs() < 0.02, "{spectrum}: slope {slope}");
+        assert!(spectra.column("target_vertical_psd")[1] > 0.0);
+        psd.push(spectra.column("total_wind_speed_psd"));
+    }
+    assert_ne!(psd[0], psd[1], "the spectrum changes the wind");
+}

@@ -5,6 +5,7 @@
 //! The field is a function of (t, height) only, evaluated wherever a model needs it: at every
 //! node (lumped), at every quadrature point of the reference shape (Galerkin), at the UAV.
 
+pub mod rational;
 pub mod rng;
 pub mod turbulence;
 
@@ -124,6 +125,7 @@ impl WindField {
                 convection_speed: mean_wind.abs(),
                 sample_period: p.turbulence_sample_period,
                 top_height: p.cable_length,
+                spectrum: p.turbulence_spectrum,
             }))
         });
         WindField {
@@ -173,5 +175,32 @@ impl WindField {
     }
 }
 
+/// The target one-sided point spectrum of the turbulence (m²/s² per Hz) at frequency `f` (Hz):
+/// the longitudinal (`vertical` false, length scale L_u) or vertical (L_w = L_u/2) component of
+/// standard deviation `sigma`, convected at `speed` (docs/model.md §14.3, §14.6). Dryden's is its
+/// filters' spectrum; von Kármán's is the exact spectrum the rational filters approximate.
+pub fn target_spectrum(
+    spectrum: crate::params::TurbulenceSpectrum,
+    vertical: bool,
+    sigma: f64,
+    length_scale: f64,
+    speed: f64,
+    f: f64,
+) -> f64 {
+    use core::f64::consts::PI;
+    let tau = if vertical { 0.5 } else { 1.0 } * length_scale / speed.abs();
+    let x = 2.0 * PI * f * tau;
+    let per_x = match spectrum {
+        crate::params::TurbulenceSpectrum::Dryden if vertical => {
+            (1.0 + 3.0 * x * x) / (PI * (1.0 + x * x) * (1.0 + x * x))
+        }
+        crate::params::TurbulenceSpectrum::Dryden => 2.0 / (PI * (1.0 + x * x)),
+        crate::params::TurbulenceSpectrum::VonKarman => rational::von_karman_exact(vertical, x),
+    };
+    sigma * sigma * 2.0 * PI * tau * per_x
+}
+
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod von_karman_tests;

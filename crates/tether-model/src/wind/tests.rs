@@ -154,7 +154,7 @@ fn turbulence_has_the_requested_intensity() {
 
 /// Welch's estimate (Hann window, half overlap) of the cross-spectral density of x and y
 /// (one-sided, per Hz), averaged over the segments; returns (S_xx, S_yy, S_xy re, S_xy im).
-fn welch(x: &[f64], y: &[f64], segment: usize, dt: f64) -> Vec<[f64; 4]> {
+pub(super) fn welch(x: &[f64], y: &[f64], segment: usize, dt: f64) -> Vec<[f64; 4]> {
     let window: Vec<f64> = (0..segment)
         .map(|i| 0.5 - 0.5 * (2.0 * std::f64::consts::PI * i as f64 / segment as f64).cos())
         .collect();
@@ -204,6 +204,7 @@ fn spectra_and_coherence_match_the_model() {
         convection_speed: 10.0,
         sample_period: 0.1,
         top_height: 40.0,
+        spectrum: crate::params::TurbulenceSpectrum::Dryden,
     };
     let (segment, n) = (256, 256 * 40);
     let mut acc = vec![[0.0; 4]; segment / 2];
@@ -259,10 +260,20 @@ fn spectra_and_coherence_match_the_model() {
 
 /// C65: the turbulent run reproduces bit for bit: a clone taken at 10 s (an FMU state) and a fresh
 /// simulation given only the time and state vector (a deserialized FMU state) both continue to
-/// 20 s with the bits of the original, and a different seed does not.
+/// 20 s with the bits of the original, and a different seed does not; with either spectrum.
 #[test]
 fn turbulent_runs_replay_from_states() {
+    for spectrum in [
+        crate::params::TurbulenceSpectrum::Dryden,
+        crate::params::TurbulenceSpectrum::VonKarman,
+    ] {
+        replay_from_states(spectrum);
+    }
+}
+
+fn replay_from_states(spectrum: crate::params::TurbulenceSpectrum) {
     let (mut p, op) = Preset::Suspended.build();
+    p.turbulence_spectrum = spectrum;
     p.turbulence_intensity = 0.2;
     p.wind_shear_exponent = 0.14;
     p.gust_amplitude = 0.0;

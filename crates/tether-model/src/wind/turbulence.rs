@@ -1,4 +1,5 @@
-//! Seeded Dryden turbulence on a fixed time grid, correlated between heights (docs/model.md §14.3).
+//! Seeded Dryden or von Kármán turbulence on a fixed time grid, correlated between heights
+//! (docs/model.md §14.3, §14.6).
 //!
 //! * **Filters.** The longitudinal component is Dryden's first-order filter
 //!   H_u(s) = σ_u √(2L_u/(πV)) / (1 + (L_u/V) s), the vertical one Dryden's second-order filter
@@ -6,7 +7,8 @@
 //!   noise. Both are sampled **exactly** on the grid t_k = k Δ: a filter state x obeys
 //!   x_{k+1} = Φ x_k + G n_k with Φ = e^{AΔ} and G Gᵀ = P − Φ P Φᵀ (P the stationary covariance), so
 //!   the samples have the filter's autocovariance whatever Δ, and the first state is drawn from P
-//!   (no start-up transient).
+//!   (no start-up transient). Von Kármán's approximations (second-order longitudinal, third-order
+//!   vertical) are sampled the same way by [`super::rational`].
 //! * **Heights.** K channels at heights z_j = j Δz from the anchor to the cable length; the white
 //!   noise of channel j is ρ_j n_{j−1} + √(1 − ρ_j²) η_j with ρ_j = exp(−Δz/L_u), so every pair of
 //!   channels has the frequency-independent coherence γ = exp(−|z_i − z_j| / L_u).
@@ -15,7 +17,9 @@
 //!   function of the seed, the parameters, t and z, so any integrator stage, any communication step
 //!   and any restored FMU state see the same wind.
 
+use super::rational::{DiscreteRational, VON_KARMAN_U, VON_KARMAN_W};
 use super::rng::standard_normal;
+use crate::params::TurbulenceSpectrum;
 
 /// Samples per block of the cache (each block is computed from the filter states at its start).
 pub const BLOCK: usize = 512;
@@ -23,8 +27,18 @@ pub const BLOCK: usize = 512;
 /// The most channels: heights closer than L_u/4 add nothing but cost.
 pub const MAX_CHANNELS: usize = 65;
 
-/// Filter states of one channel: x_u (first-order), x_w1, x_w2 (second-order).
-type ChannelState = [f64; 3];
+/// Filter states of one channel. Dryden: x_u (first-order), x_w1, x_w2 (second-order), the rest
+/// unused; von Kármán: x_u1, x_u2 (second-order), x_w1 … x_w3 (third-order).
+type ChannelState = [f64; 5];
+
+/// The discrete filters of the selected spectrum.
+#[derive(Debug, Clone, PartialEq)]
+enum Filters {
+    Dryden(DiscreteDryden),
+    /// The longitudinal and the vertical filter; the noise streams of u are 0 … n_u − 1, those of
+    /// w follow.
+    Rational(Box<[DiscreteRational; 2]>),
+}
 
 /// The exact discrete Dryden filters of one (σ, L, V, Δ).
 #[derive(Debug, Clone, PartialEq)]
@@ -97,7 +111,7 @@ pub struct Turbulence {
     dt: f64,
     sigma_u: f64,
     sigma_w: f64,
-    filters: DiscreteDryden,
+    filters: Filters,
     /// Channel heights z_j (m), equally spaced from 0.
     spacing: f64,
     channels: usize,
@@ -127,6 +141,8 @@ pub struct TurbulenceSpec {
     pub sample_period: f64,
     /// The highest channel (m): the cable length.
     pub top_height: f64,
+    /// The spectrum (docs/model.md §14.3, §14.6).
+    pub spectrum: TurbulenceSpectrum,
 }
 
 impl Turbulence {
@@ -142,7 +158,15 @@ impl Turbulence {
             dt: spec.sample_period,
             sigma_u: spec.sigma_u,
             sigma_w: spec.sigma_w,
-            filters: DiscreteDryden::new(tau_u, 0.5 * tau_u, spec.sample_period),
+            filters: match spec.spectrum {
+                TurbulenceSpectrum::Dryden => {
+                    Filters::Dryden(DiscreteDryden::new(tau_u, 0.5 * tau_u, spec.sample_period))
+                }
+                TurbulenceSpectrum::VonKarman => Filters::Rational(Box::new([
+                    DiscreteRational::new(&VON_KARMAN_U, tau_u, spec.sample_period),
+                    DiscreteRational::new(&VON_KARMAN_W, 0.5 * tau_u, spec.sample_period),
+                ])),
+            },
             spacing,
             channels,
             rho,
@@ -174,30 +198,68 @@ impl Turbulence {
         }
     }
 
-    fn first_states(&self) -> Vec<ChannelState> {
-        let k = self.channels;
-        let mut n = [vec![0.0; k], vec![0.0; k], vec![0.0; k]];
-        for (c, v) in n.iter_mut().enumerate() {
-            self.noise(0, c as u64, v);
-        }
-        let p = &self.filters.p_w;
-        (0..k)
-            .map(|j| {
-                [
-                    n[0][j],
-                    p[0][0] * n[1][j],
-                    p[1][0] * n[1][j] + p[1][1] * n[2][j],
-                ]
+    /// The noise of `streams` components of sample `index` for every channel.
+    fn noises(&self, index: u64, streams: usize) -> Vec<Vec<f64>> {
+        (0..streams)
+            .map(|c| {
+                let mut v = vec![0.0; self.channels];
+                self.noise(index, c as u64, &mut v);
+                v
             })
             .collect()
     }
 
+    fn first_states(&self) -> Vec<ChannelState> {
+        let k = self.channels;
+        match &self.filters {
+            Filters::Dryden(f) => {
+                let n = self.noises(0, 3);
+                let p = &f.p_w;
+                (0..k)
+                    .map(|j| {
+                        [
+                            n[0][j],
+                            p[0][0] * n[1][j],
+                            p[1][0] * n[1][j] + p[1][1] * n[2][j],
+                            0.0,
+                            0.0,
+                        ]
+                    })
+                    .collect()
+            }
+            Filters::Rational(f) => {
+                let n = self.noises(0, f[0].order + f[1].order);
+                (0..k)
+                    .map(|j| {
+                        let mut x = [0.0; 5];
+                        rational_draw(&f[0], &f[0].p_chol, &n, 0, j, &mut x[..f[0].order]);
+                        let (o, rest) = (f[0].order, f[1].order);
+                        rational_draw(&f[1], &f[1].p_chol, &n, o, j, &mut x[o..o + rest]);
+                        x
+                    })
+                    .collect()
+            }
+        }
+    }
+
     fn output(&self, x: &ChannelState) -> [f64; 2] {
-        let c = &self.filters.c_w;
-        [
-            self.sigma_u * x[0],
-            self.sigma_w * (c[0] * x[1] + c[1] * x[2]),
-        ]
+        match &self.filters {
+            Filters::Dryden(f) => {
+                let c = &f.c_w;
+                [
+                    self.sigma_u * x[0],
+                    self.sigma_w * (c[0] * x[1] + c[1] * x[2]),
+                ]
+            }
+            Filters::Rational(f) => {
+                let (nu, nw) = (f[0].order, f[1].order);
+                let dot = |c: &[f64], x: &[f64]| c.iter().zip(x).map(|(c, x)| c * x).sum::<f64>();
+                [
+                    self.sigma_u * dot(&f[0].c[..nu], &x[..nu]),
+                    self.sigma_w * dot(&f[1].c[..nw], &x[nu..nu + nw]),
+                ]
+            }
+        }
     }
 
     /// Computes block `b` (its samples and the checkpoint of block b + 1), generating the blocks
@@ -216,24 +278,39 @@ impl Turbulence {
 
     fn run_block(&mut self, b: usize) -> Vec<[f64; 2]> {
         let k = self.channels;
-        let f = self.filters.clone();
+        let filters = self.filters.clone();
         let mut state = self.checkpoints[b].clone();
         let mut samples = Vec::with_capacity((BLOCK + 1) * k);
         samples.extend(state.iter().map(|x| self.output(x)));
-        let mut n = [vec![0.0; k], vec![0.0; k], vec![0.0; k]];
+        let streams = match &filters {
+            Filters::Dryden(_) => 3,
+            Filters::Rational(f) => f[0].order + f[1].order,
+        };
+        let mut n = vec![vec![0.0; k]; streams];
         for i in 1..=BLOCK {
             let index = (b * BLOCK + i) as u64;
             for (c, v) in n.iter_mut().enumerate() {
                 self.noise(index, c as u64, v);
             }
-            for (j, x) in state.iter_mut().enumerate() {
-                let (w1, w2) = (x[1], x[2]);
-                x[0] = f.a_u * x[0] + f.b_u * n[0][j];
-                x[1] = f.phi_w[0][0] * w1 + f.g_w[0][0] * n[1][j];
-                x[2] = f.phi_w[1][0] * w1
-                    + f.phi_w[1][1] * w2
-                    + f.g_w[1][0] * n[1][j]
-                    + f.g_w[1][1] * n[2][j];
+            match &filters {
+                Filters::Dryden(f) => {
+                    for (j, x) in state.iter_mut().enumerate() {
+                        let (w1, w2) = (x[1], x[2]);
+                        x[0] = f.a_u * x[0] + f.b_u * n[0][j];
+                        x[1] = f.phi_w[0][0] * w1 + f.g_w[0][0] * n[1][j];
+                        x[2] = f.phi_w[1][0] * w1
+                            + f.phi_w[1][1] * w2
+                            + f.g_w[1][0] * n[1][j]
+                            + f.g_w[1][1] * n[2][j];
+                    }
+                }
+                Filters::Rational(f) => {
+                    let (nu, nw) = (f[0].order, f[1].order);
+                    for (j, x) in state.iter_mut().enumerate() {
+                        rational_step(&f[0], &n, 0, j, &mut x[..nu]);
+                        rational_step(&f[1], &n, nu, j, &mut x[nu..nu + nw]);
+                    }
+                }
             }
             samples.extend(state.iter().map(|x| self.output(x)));
         }
@@ -298,6 +375,39 @@ impl Turbulence {
     }
 }
 
+/// x = L n: a state drawn with the covariance L Lᵀ from the noise streams `first` … of channel `j`.
+fn rational_draw(
+    f: &DiscreteRational,
+    l: &[[f64; 3]; 3],
+    n: &[Vec<f64>],
+    first: usize,
+    j: usize,
+    x: &mut [f64],
+) {
+    for (i, xi) in x.iter_mut().enumerate().take(f.order) {
+        *xi = (0..=i).map(|k| l[i][k] * n[first + k][j]).sum();
+    }
+}
+
+/// x ← Φ x + G n, with the noise streams `first` … of channel `j`.
+fn rational_step(f: &DiscreteRational, n: &[Vec<f64>], first: usize, j: usize, x: &mut [f64]) {
+    let old = [
+        x[0],
+        x.get(1).copied().unwrap_or(0.0),
+        x.get(2).copied().unwrap_or(0.0),
+    ];
+    for (i, xi) in x.iter_mut().enumerate().take(f.order) {
+        let mut s = 0.0;
+        for (k, o) in old.iter().enumerate().take(f.order) {
+            s += f.phi[i][k] * o;
+        }
+        for k in 0..=i {
+            s += f.g[i][k] * n[first + k][j];
+        }
+        *xi = s;
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -311,6 +421,7 @@ mod tests {
             convection_speed: 10.0,
             sample_period: 0.1,
             top_height: 200.0,
+            spectrum: TurbulenceSpectrum::Dryden,
         }
     }
 
