@@ -1,4 +1,5 @@
-"""The lumped-mass tether against MoorDyn-C on the issue's two cases (N = 20, default dt, 120 s).
+"""The lumped-mass tether against MoorDyn-C on the issue's two cases (N = 20, default dt, 120 s), and
+Table 1 as printed in a sheared wind (issue 17).
 
 Runs `cargo run --release -p tether-model --example lumped_case` and MoorDyn through validation/moordyn/compare.py
 (about 10-20 s per case) and checks the issue's targets: static top-segment tension within 0.1 %,
@@ -32,4 +33,30 @@ def test_lumped_model_agrees_with_moordyn(preset):
     # the gust moves the UAV by metres: the comparison is not of two resting systems
     assert r["md"]["u2_peak"] > 1.0 and r["md"]["T_max"] > 1.2 * r["md"]["T_min"], r["md"]
     for key in ["T_min", "T_max", "u1_peak", "u2_peak"]:
+        assert compare.rel(r["rust"][key], r["md"][key]) < 1e-2, (key, r["rust"], r["md"])
+
+
+def test_sheared_lumped_model_agrees_with_moordyn():
+    """Table 1 as printed (partly on the ground) in a power-law profile, α = 0.14: MoorDyn gets the
+    profile at every node's height (docs/model.md §14.1), the UAV loads the wind at the UAV's height.
+    The static state and the gust response agree within 1 %: tension at both ends, UAV position and
+    displacement, extremes over the gust."""
+    shear = "wind_shear_exponent=0.14"
+    with tempfile.TemporaryDirectory() as tmp:
+        r = compare.run_case("paper-base", 20, 0.0025, 120.0, 0.0025, Path(tmp), (shear,))
+    a, b = r["rust_static"], r["md_static"]
+    assert r["relax"][1] < 1e-6, r["relax"]
+    # the shear is on, and the harness's profile is the model's: the wind at the static UAV
+    p = r["meta"]["parameters"]
+    assert p["wind_shear_exponent"] == 0.14
+    loads = compare.Loads(p, r["meta"]["rotor_speeds"])
+    expected = loads.profile(a["uav_y"]) * r["meta"]["wind_speed"]
+    assert abs(r["rust_wind"][0] - expected) < 1e-9, (r["rust_wind"][0], expected)
+    assert expected > 1.3 * r["meta"]["wind_speed"]
+    for key in ["top_segment", "bottom_tension"]:
+        assert compare.rel(a[key], b[key]) < 1e-3, (key, a, b)
+    assert math.hypot(a["uav_x"] - b["uav_x"], a["uav_y"] - b["uav_y"]) < 0.05, (a, b)
+    assert abs(a["on_ground"] - b["on_ground"]) < 0.5, (a, b)
+    assert r["md"]["u2_peak"] > 1.0 and r["md"]["T_max"] > 1.2 * r["md"]["T_min"], r["md"]
+    for key in ["T_min", "T_max", "B_min", "B_max", "u1_peak", "u2_peak", "y_max", "x_min"]:
         assert compare.rel(r["rust"][key], r["md"][key]) < 1e-2, (key, r["rust"], r["md"])

@@ -9,8 +9,10 @@ For each case the script
    mass, no tangential drag), the seabed as the ground (kBot = k_g/d, cBot = c_g/d, anchor on the
    seabed), the UAV as a *coupled* point; MoorDyn's buoyancy rho_f*A*g per length, which our model does
    not have, is cancelled by raising the line's mass per length by rho_f*A (its inertia is then 0.09 %
-   higher). The wind V(t) = mean + gust is MoorDyn's external "wave" kinematics (WaveKin = 1) at every
-   node; MoorDyn's RK4 (tScheme RK4) integrates the line with dtM = dt;
+   higher). The wind V(t, z) = f(z) mean + gust(t) (f the shear profile of docs/model.md §14.1, 1 when
+   wind_shear_exponent = 0) is MoorDyn's external "wave" kinematics (WaveKin = 1), set at every node's
+   height at the start of each MoorDyn step; MoorDyn's RK4 (tScheme RK4) integrates the line with
+   dtM = dt;
 3. integrates the UAV in this script (velocity Verlet, the coupled point moving with the half-step
    velocity during each MoorDyn step) with the same lift, drag and weight as crates/tether-model/src/loads.rs
    (eqs 14-16, re-implemented below), the UAV mass plus MoorDyn's top-node mass;
@@ -36,7 +38,6 @@ import numpy as np
 
 REPO = Path(__file__).resolve().parents[2]
 DEPTH = 1000.0  # MoorDyn "water" depth: the anchor sits on the seabed at z = -DEPTH, all nodes stay submerged
-BEGIN, END = "<!-- moordyn:begin -->", "<!-- moordyn:end -->"
 
 
 # ---------------------------------------------------------------- loads (mirror of crates/tether-model/src/loads.rs)
@@ -46,6 +47,19 @@ class Loads:
     def __init__(self, p, rotor_speeds):
         self.p = p
         self.rotor_speeds = rotor_speeds
+
+    def profile(self, z):
+        """The shear factor f(z) of docs/model.md §14.1 (crates/tether-model/src/wind/mod.rs)."""
+        p = self.p
+        if int(p["wind_profile"]) == 2:
+            z0 = p["wind_roughness_length"]
+            return math.log(max(z, z0) / z0) / math.log(p["wind_reference_height"] / z0)
+        if p["wind_shear_exponent"] == 0.0:
+            return 1.0
+        return (max(z, 0.0) / p["wind_reference_height"]) ** p["wind_shear_exponent"]
+
+    def uniform(self):
+        return int(self.p["wind_profile"]) == 1 and self.p["wind_shear_exponent"] == 0.0
 
     def gust(self, t):
         p = self.p
@@ -119,12 +133,14 @@ def ground_length(pos, l0):
 
 
 # ---------------------------------------------------------------- the Rust model
-def run_rust(preset, segments, dt, t_end, sample, work):
-    tag = f"{preset}_N{segments}_dt{dt:g}"
+def run_rust(preset, segments, dt, t_end, sample, work, settings=()):
+    tag = f"{preset}_N{segments}_dt{dt:g}_{len(settings)}"
     csv, js = work / f"rust_{tag}.csv", work / f"rust_{tag}.json"
     cmd = ["cargo", "run", "--release", "--quiet", "-p", "tether-model", "--example", "lumped_case", "--",
            "--preset", preset, "--segments", str(segments), "--dt", repr(dt), "--t-end", repr(t_end),
            "--sample", repr(sample), "--csv", str(csv), "--json", str(js)]
+    for setting in settings:
+        cmd += ["--set", setting]
     subprocess.run(cmd, cwd=REPO, check=True)
     meta = json.loads(js.read_text())
     data = np.genfromtxt(csv, delimiter=",", names=True)
@@ -206,17 +222,27 @@ class MoorDynCase:
     def _x3(r):
         return [r[0], 0.0, r[1] - DEPTH]
 
-    def set_wind(self, wind):
-        self.md.ExternalWaveKinSet(self.system, [[wind, 0.0, 0.0]] * self.nkin, self.zero_kin, self.t)
+    def wind(self, t, z, gust=True):
+        """The horizontal wind at time t and height z: f(z) mean + gust(t)."""
+        return self.loads.profile(z) * self.mean_wind + (self.loads.gust(t) if gust else 0.0)
 
-    def step(self, wind_now, wind_mid, wind_next, dashpot=0.0):
-        """One velocity-Verlet step of the UAV around one MoorDyn step; returns the UAV acceleration."""
+    def set_wind(self, t, gust):
+        if self.loads.uniform():
+            speeds = [[self.wind(t, 0.0, gust), 0.0, 0.0]] * self.nkin
+        else:
+            coords = self.md.ExternalWaveKinGetCoordinates(self.system)
+            speeds = [[self.wind(t, c[2] + DEPTH, gust), 0.0, 0.0] for c in coords]
+        self.md.ExternalWaveKinSet(self.system, speeds, self.zero_kin, self.t)
+
+    def step(self, t, dashpot=0.0, gust=True):
+        """One velocity-Verlet step of the UAV around one MoorDyn step from time t (the wind at the
+        UAV's height at both ends, the nodes' at the midpoint); returns the UAV acceleration."""
         dt = self.dt
-        _, _, fx, fy = self.loads.uav(wind_now, self.v)
+        _, _, fx, fy = self.loads.uav(self.wind(t, self.r[1], gust), self.v)
         a = [(self.f_line[0] + fx - dashpot * self.v[0]) / self.mass,
              (self.f_line[1] + fy - dashpot * self.v[1]) / self.mass]
         vh = [self.v[0] + 0.5 * dt * a[0], self.v[1] + 0.5 * dt * a[1]]
-        self.set_wind(wind_mid)
+        self.set_wind(t + 0.5 * dt, gust)
         start = time.thread_time()
         f = self.md.Step(self.system, self._x3(self.r), [vh[0], 0.0, vh[1]], self.t, dt)
         self.step_seconds += time.thread_time() - start
@@ -224,7 +250,7 @@ class MoorDynCase:
         self.f_line = [f[0], f[2]]
         self.r = [self.r[0] + dt * vh[0], self.r[1] + dt * vh[1]]
         vp = [vh[0] + 0.5 * dt * a[0], vh[1] + 0.5 * dt * a[1]]
-        _, _, fx, fy = self.loads.uav(wind_next, vp)
+        _, _, fx, fy = self.loads.uav(self.wind(t + dt, self.r[1], gust), vp)
         a = [(self.f_line[0] + fx - dashpot * vp[0]) / self.mass,
              (self.f_line[1] + fy - dashpot * vp[1]) / self.mass]
         self.v = [vh[0] + 0.5 * dt * a[0], vh[1] + 0.5 * dt * a[1]]
@@ -243,14 +269,13 @@ class MoorDynCase:
     def relax(self, t_max=900.0):
         """Dynamic relaxation at the mean wind until the UAV and every node are at rest."""
         dashpot = 2.0 * self.mass * 0.15  # about critical for the slow pendulum-like mode
-        w = self.mean_wind
         residual = math.inf
         while self.t < t_max:
             for _ in range(int(round(1.0 / self.dt))):
-                self.step(w, w, w, dashpot)
+                self.step(0.0, dashpot, gust=False)
             _, vel = self.nodes()
             vmax = max(math.hypot(*v) for v in vel)
-            _, _, fx, fy = self.loads.uav(w, self.v)
+            _, _, fx, fy = self.loads.uav(self.wind(0.0, self.r[1], gust=False), self.v)
             residual = math.hypot(self.f_line[0] + fx, self.f_line[1] + fy)
             if vmax < 1e-8 and residual < 1e-7:
                 break
@@ -271,7 +296,8 @@ class MoorDynCase:
         half = 0.5 * self.l0
         if not (self.p["ground_contact"] and pos[1][1] <= 0.0):
             fy -= self.p["cable_linear_density"] * self.p["gravity"] * half
-        wind = self.mean_wind + self.loads.gust(self.t_gust if hasattr(self, "t_gust") else 0.0)
+        # the anchor node's wind: the profile at height 0 (0 for a power law) plus the gust
+        wind = self.wind(self.t_gust if hasattr(self, "t_gust") else 0.0, 0.0)
         wt = wind * u[0]
         wn = (wind - wt * u[0], -wt * u[1])
         k = 0.5 * self.p["air_density"] * self.p["cable_normal_drag_coefficient"] * self.p["cable_diameter"] * math.hypot(*wn)
@@ -280,18 +306,17 @@ class MoorDynCase:
     def run_gust(self, t_end, sample):
         """The gust from the relaxed state; returns columns like the Rust CSV."""
         p = self.p
-        e1 = np.array(self.loads.uav(self.mean_wind, (0.0, 0.0))[2:])
+        e1 = np.array(self.loads.uav(self.wind(0.0, self.r[1], gust=False), (0.0, 0.0))[2:])
         e1 /= np.linalg.norm(e1)
         self.step_seconds, self.steps = 0.0, 0
         rows = []
         every = int(round(sample / self.dt))
         total = int(round(t_end / self.dt))
         a = [0.0, 0.0]
-        wind = lambda t: self.mean_wind + self.loads.gust(t)
 
         def record(tg, a):
             self.t_gust = tg
-            _, _, fx, fy = self.loads.uav(wind(tg), self.v)
+            _, _, fx, fy = self.loads.uav(self.wind(tg, self.r[1]), self.v)
             m = p["uav_mass"]
             top = math.hypot(m * a[0] - fx, m * a[1] - fy)
             pos, vel = self.nodes()
@@ -299,11 +324,11 @@ class MoorDynCase:
             rows.append((tg, top, self.anchor_force(pos, vel), d @ e1, -d[0] * e1[1] + d[1] * e1[0],
                          self.r[0], self.r[1]))
 
-        _, _, fx, fy = self.loads.uav(self.mean_wind, self.v)
+        _, _, fx, fy = self.loads.uav(self.wind(0.0, self.r[1], gust=False), self.v)
         record(0.0, [(self.f_line[0] + fx) / self.mass, (self.f_line[1] + fy) / self.mass])
         for k in range(total):
             tg = k * self.dt
-            a = self.step(wind(tg), wind(tg + 0.5 * self.dt), wind(tg + self.dt))
+            a = self.step(tg)
             if (k + 1) % every == 0:
                 record((k + 1) * self.dt, a)
         self.gust_us_per_step = 1e6 * self.step_seconds / max(self.steps, 1)
@@ -326,6 +351,7 @@ def rel(a, b):
 
 def extremes(d):
     return {"T_min": float(np.min(d["top_tension"])), "T_max": float(np.max(d["top_tension"])),
+            "B_min": float(np.min(d["bottom_tension"])), "B_max": float(np.max(d["bottom_tension"])),
             "u1_peak": float(np.max(np.abs(d["u1"]))), "u2_peak": float(np.max(np.abs(d["u2"]))),
             "x_min": float(np.min(d["uav_x"])), "x_max": float(np.max(d["uav_x"])),
             "y_min": float(np.min(d["uav_y"])), "y_max": float(np.max(d["uav_y"]))}
@@ -341,13 +367,15 @@ def rust_static_summary(meta):
             "bottom_tension": s["bottom_tension"], "on_ground": s["on_ground_length"]}
 
 
-def run_case(preset, segments, dt, t_end, sample, work):
-    meta, rust = run_rust(preset, segments, dt, t_end, sample, work)
+def run_case(preset, segments, dt, t_end, sample, work, settings=()):
+    """One comparison; `settings` are `name=value` parameter settings of both models (the shear)."""
+    meta, rust = run_rust(preset, segments, dt, t_end, sample, work, settings)
     md = MoorDynCase(meta, dt, work)
     md_static = md.relax()
     md_series = md.run_gust(t_end, sample)
     rust_series = {k: rust[k] for k in ["t", "top_tension", "bottom_tension", "u1", "u2", "uav_x", "uav_y"]}
-    return {"preset": preset, "segments": segments, "dt": dt, "meta": meta,
+    return {"preset": preset + "".join(f", {s}" for s in settings), "segments": segments, "dt": dt,
+            "meta": meta, "rust_wind": rust["wind"],
             "rust_static": rust_static_summary(meta), "md_static": md_static,
             "rust": extremes(rust_series), "md": extremes(md_series),
             "rust_series": rust_series, "md_series": md_series,
@@ -387,7 +415,10 @@ def fmt_table(results, bench_lines, bench_cpu, command):
         lines.append(f"| {name} | {r['segments']} | UAV position (m) | ({a['uav_x']:.4f}, {a['uav_y']:.4f}) | ({b['uav_x']:.4f}, {b['uav_y']:.4f}) | {dpos:.2e} m |")
         lines.append(f"| {name} | {r['segments']} | cable on the ground (m) | {a['on_ground']:.3f} | {b['on_ground']:.3f} | {abs(a['on_ground'] - b['on_ground']):.2e} m |")
     lines.append("")
-    lines.append("The force-method top tension at rest is the UAV's net load in both (13.39 N / 30.89 N by eq 16), so")
+    if "," in results[0]["preset"]:  # a case with settings: the uniform wind's numbers do not apply
+        lines.append("The force-method top tension at rest is the UAV's net load in both, so the static comparison")
+    else:
+        lines.append("The force-method top tension at rest is the UAV's net load in both (13.39 N / 30.89 N by eq 16), so")
     lines.append("the static comparison uses the top *segment* (half a segment below the UAV) instead.\n")
     lines.append("### Gust response (top tension by the force method, displacements along the static top tangent/normal)\n")
     lines.append("| case | N | dt (s) | quantity | this model | MoorDyn | difference |")
@@ -395,11 +426,13 @@ def fmt_table(results, bench_lines, bench_cpu, command):
     for r in results:
         a, b = r["rust"], r["md"]
         for key, label in [("T_min", "top tension min (N)"), ("T_max", "top tension max (N)"),
+                           ("B_min", "anchor force min (N)"), ("B_max", "anchor force max (N)"),
                            ("u1_peak", "max abs u1 (m)"), ("u2_peak", "max abs u2 (m)"),
                            ("y_min", "UAV y min (m)"), ("y_max", "UAV y max (m)"),
                            ("x_min", "UAV x min (m)"), ("x_max", "UAV x max (m)")]:
             lines.append(f"| {r['preset']} | {r['segments']} | {r['dt']:g} | {label} | {a[key]:.4f} | {b[key]:.4f} | {100 * rel(a[key], b[key]):.3f} % |")
     lines.append("")
+    convergence_at = len(lines)
     lines.append("### Convergence (this model)\n")
     lines.append("| case | change | top tension max | top tension min | max abs u1 | max abs u2 |")
     lines.append("|---|---|---|---|---|---|")
@@ -413,7 +446,11 @@ def fmt_table(results, bench_lines, bench_cpu, command):
             a, b = base[who], r[who]
             label = "this model" if who == "rust" else "MoorDyn"
             lines.append(f"| {r['preset']} ({label}) | {change} | {100 * rel(a['T_max'], b['T_max']):.3f} % | {100 * rel(a['T_min'], b['T_min']):.3f} % | {100 * rel(a['u1_peak'], b['u1_peak']):.3f} % | {100 * rel(a['u2_peak'], b['u2_peak']):.3f} % |")
+    if len(lines) == convergence_at + 3:  # no second N or dt: no convergence table
+        del lines[convergence_at:]
     lines.append("")
+    if not bench_cpu:
+        return "\n".join(lines) + "\n"
     lines.append("### CPU time per step (same machine, same run)\n")
     lines.append("CPU time of the integrating thread per RK4 step at dt = 0.0025 s (a shared 2-core machine; the")
     lines.append("ratio is what matters). This model: `cargo bench -p tether-model --bench lumped` (120 s of the gust, pure")
@@ -434,10 +471,11 @@ def fmt_table(results, bench_lines, bench_cpu, command):
     return "\n".join(lines) + "\n"
 
 
-def write_doc(section):
+def write_doc(section, marker="moordyn"):
     doc = REPO / "docs" / "validation.md"
     text = doc.read_text()
-    start, end = text.index(BEGIN) + len(BEGIN), text.index(END)
+    begin, end_mark = f"<!-- {marker}:begin -->", f"<!-- {marker}:end -->"
+    start, end = text.index(begin) + len(begin), text.index(end_mark)
     doc.write_text(text[:start] + "\n" + section + text[end:])
 
 
@@ -452,23 +490,32 @@ def main():
     ap.add_argument("--bench", action="store_true", help="also run cargo bench -p tether-model --bench lumped")
     ap.add_argument("--write-doc", action="store_true", help="replace the MoorDyn section of docs/validation.md")
     ap.add_argument("--json", help="write the summary numbers to this file")
+    ap.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                    help="a parameter of both models, e.g. wind_shear_exponent=0.14 (repeatable)")
+    ap.add_argument("--section", default="moordyn",
+                    help="the marker of the docs/validation.md section --write-doc replaces")
     args = ap.parse_args()
     results = []
     with tempfile.TemporaryDirectory() as tmp:
         work = Path(tmp)
         for preset in args.cases.split(","):
             for n in [int(s) for s in args.segments.split(",")]:
-                results.append(run_case(preset, n, args.dt, args.t_end, args.sample or args.dt, work))
+                results.append(run_case(preset, n, args.dt, args.t_end, args.sample or args.dt, work,
+                                        tuple(args.set)))
                 print(f"done {preset} N={n} dt={args.dt}", file=sys.stderr)
             if args.halve_dt:
-                results.append(run_case(preset, 20, args.dt / 2, args.t_end, args.sample or args.dt / 2, work))
+                results.append(run_case(preset, 20, args.dt / 2, args.t_end, args.sample or args.dt / 2, work,
+                                        tuple(args.set)))
                 print(f"done {preset} N=20 dt={args.dt / 2}", file=sys.stderr)
     bench_lines, bench_cpu = bench() if args.bench else ([], {})
     command = "validation/moordyn/run.sh"
+    if args.section != "moordyn":
+        command = (f".venv/bin/python validation/moordyn/compare.py --cases {args.cases} --segments {args.segments}"
+                   + "".join(f" --set {x}" for x in args.set) + f" --write-doc --section {args.section}")
     section = fmt_table(results, bench_lines, bench_cpu, command)
     print(section)
     if args.write_doc:
-        write_doc(section)
+        write_doc(section, args.section)
     if args.json:
         slim = [{k: v for k, v in r.items() if k not in ("rust_series", "md_series", "meta")} for r in results]
         Path(args.json).write_text(json.dumps(slim, indent=1))
