@@ -13,6 +13,16 @@ against rustfft) and the ``status`` text of a failed run (the FMU reports its ow
     python examples/dask_sweep.py --param cable_length=100:280:10 --model galerkin \\
         --set allow_unphysical_statics=1 --out sweep.csv
 
+``turbulence`` as the first argument runs ``tuav turbulence``'s Monte Carlo over seeds instead: one
+FMU co-simulation per turbulence seed on the workers, the per-seed mean, σ, min and max of the wind
+at the UAV, the top tension and the displacements after ``--transient``, in the columns and format
+of ``tuav turbulence``'s ``turbulence_runs.csv``, and the pooled statistics (mean, σ, extremes, the
+mean of the per-run maxima, P(exceed mean + kσ)) of its ``turbulence_stats.csv`` (without the unit
+column):
+
+    python examples/dask_sweep.py turbulence --preset suspended --set wind_shear_exponent=0.14 \\
+        --intensity 0.15 --spectrum von_karman --seeds 16 --t-end 600 --out turbulence_runs.csv
+
 The metrics repeat ``crates/tuav/src/metrics.rs`` and ``spectrum.rs``: min, max, mean, range and the
 dominant frequency (Hann window, one-sided amplitude spectrum, parabolic peak refinement) of the
 outputs sampled every ``--output-step`` seconds from t = 0 to ``--t-end``, and the static state
@@ -185,6 +195,16 @@ _EXTRACTED: dict[str, str] = {}
 def simulate_point(fmu_path: str, settings: dict[str, float], t_end: float, output_step: float,
                    metrics: list[str]) -> tuple[str, list[float]]:
     """Simulates the FMU at `settings` (parameters and inputs by name); returns (status, metrics)."""
+    status, statics, series = simulate_series(fmu_path, settings, t_end, output_step)
+    if status != "ok":
+        return status, [math.nan] * len(metrics)
+    return "ok", [metric_value(m, series, statics, output_step) for m in metrics]
+
+
+def simulate_series(fmu_path: str, settings: dict[str, float], t_end: float, output_step: float
+                    ) -> tuple[str, dict[str, float], dict[str, np.ndarray]]:
+    """Simulates the FMU at `settings`; returns (status, the static state, the output series with
+    the sample times under "time")."""
     from fmpy import extract, read_model_description
     from fmpy.fmi2 import FMU2Slave
 
@@ -197,7 +217,6 @@ def simulate_point(fmu_path: str, settings: dict[str, float], t_end: float, outp
     boolean_outputs = [v for v in outputs if v.type == "Boolean"]
     fmu = FMU2Slave(guid=md.guid, unzipDirectory=_EXTRACTED[fmu_path],
                     modelIdentifier=md.coSimulation.modelIdentifier, instanceName="sweep")
-    nan_row = [math.nan] * len(metrics)
     try:
         fmu.instantiate()
         fmu.setupExperiment(startTime=0.0)
@@ -213,7 +232,7 @@ def simulate_point(fmu_path: str, settings: dict[str, float], t_end: float, outp
             fmu.enterInitializationMode()
             fmu.exitInitializationMode()
         except Exception as e:  # the model refused the case (statics, range)
-            return f"refused by the FMU: {e}", nan_row
+            return f"refused by the FMU: {e}", {}, {}
         statics = {}
         for v in static_variables:
             statics[v.name] = (float(fmu.getBoolean([v.valueReference])[0])
@@ -229,16 +248,17 @@ def simulate_point(fmu_path: str, settings: dict[str, float], t_end: float, outp
                 try:
                     fmu.doStep(currentCommunicationPoint=t_prev, communicationStepSize=t - t_prev)
                 except Exception as e:
-                    return f"simulation failed at t = {t_prev} s: {e}", nan_row
-            values = list(fmu.getReal(reals)) + [float(b) for b in fmu.getBoolean(booleans)]
+                    return f"simulation failed at t = {t_prev} s: {e}", {}, {}
+            values = [t] + list(fmu.getReal(reals)) + [float(b) for b in fmu.getBoolean(booleans)]
             rows.append(values)
             t_prev = t
         fmu.terminate()
     finally:
         fmu.freeInstance()
     table = np.array(rows)
-    series = {v.name: table[:, i] for i, v in enumerate(real_outputs + boolean_outputs)}
-    return "ok", [metric_value(m, series, statics, output_step) for m in metrics]
+    series = {v.name: table[:, i + 1] for i, v in enumerate(real_outputs + boolean_outputs)}
+    series["time"] = table[:, 0]
+    return "ok", statics, series
 
 
 # ----------------------------------------------------------------------------------------------
@@ -287,7 +307,124 @@ def write_csv(path: Path, axes, metrics: list[str], rows) -> None:
             f.write(",".join(fields) + "\n")
 
 
+# ----------------------------------------------------------------------------------------------
+# The Monte Carlo over turbulence seeds (crates/tuav/src/turbulence.rs)
+# ----------------------------------------------------------------------------------------------
+
+#: ``tuav turbulence``'s signals (crates/tuav/src/turbulence.rs, SIGNALS).
+TURBULENCE_SIGNALS = ["total_wind_speed", "top_tension", "uav_tangential_displacement",
+                      "uav_normal_displacement", "uav_vertical_wind"]
+SPECTRA = {"dryden": 1.0, "von_karman": 2.0}
+
+
+def moments(x) -> list[float]:
+    """mean, σ (population), min, max in tuav's summation order."""
+    n = max(len(x), 1)
+    mean = sequential_sum(x) / n
+    variance = sequential_sum((float(v) - mean) * (float(v) - mean) for v in x) / n
+    return [mean, math.sqrt(variance), float(min(x)), float(max(x))]
+
+
+def simulate_seed(fmu_path: str, settings: dict[str, float], t_end: float, output_step: float,
+                  transient: float) -> tuple[str, list[list[float]]]:
+    """One seed: (status, the signals after the transient)."""
+    status, _, series = simulate_series(fmu_path, settings, t_end, output_step)
+    if status != "ok":
+        return status, []
+    times = series["time"]
+    start = next((i for i, t in enumerate(times) if t >= transient), 0)
+    return "ok", [[float(v) for v in series[s][start:]] for s in TURBULENCE_SIGNALS]
+
+
+def pooled_statistics(runs: list[list[list[float]]]) -> list[list[float]]:
+    """Per signal: mean, σ, min, max, mean of the per-run maxima, P(> mean + kσ), k = 1, 2, 3."""
+    rows = []
+    for i, _ in enumerate(TURBULENCE_SIGNALS):
+        pooled = [v for run in runs for v in run[i]]
+        mean, sigma, lo, hi = moments(pooled)
+        mean_max = sequential_sum(moments(run[i])[3] for run in runs) / len(runs)
+        exceed = [sum(1 for v in pooled if v > mean + k * sigma) / len(pooled) for k in (1.0, 2.0, 3.0)]
+        rows.append([mean, sigma, lo, hi, mean_max, *exceed])
+    return rows
+
+
+def main_turbulence(argv: list[str]) -> int:
+    parser = argparse.ArgumentParser(description="tuav turbulence's Monte Carlo over seeds on Dask")
+    parser.add_argument("--fmu", default="target/fmu/TetheredUAV.fmu")
+    parser.add_argument("--set", action="append", default=[], metavar="NAME=VALUE")
+    parser.add_argument("--preset", choices=sorted(PRESETS), default="paper-base")
+    parser.add_argument("--model", choices=["lumped", "galerkin"])
+    parser.add_argument("--intensity", type=float, default=0.15)
+    parser.add_argument("--length-scale", type=float)
+    parser.add_argument("--spectrum", choices=sorted(SPECTRA))
+    parser.add_argument("--seeds", type=int, default=8)
+    parser.add_argument("--first-seed", type=int, default=1)
+    parser.add_argument("--transient", type=float, default=30.0)
+    parser.add_argument("--t-end", type=float, default=300.0)
+    parser.add_argument("--output-step", type=float, default=0.05)
+    parser.add_argument("--scheduler")
+    parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--out", type=Path, default=Path("turbulence_runs.csv"),
+                        help="per-seed rows; the pooled statistics go beside it (*_stats.csv)")
+    args = parser.parse_args(argv)
+    if not os.path.exists(args.fmu):
+        raise SystemExit(f"{args.fmu} not found: build it with scripts/build-fmu.sh")
+    if not args.intensity > 0:
+        raise SystemExit(f"--intensity = {args.intensity} is out of range: allowed > 0 and <= 2")
+    if not 0 <= args.transient < args.t_end:
+        raise SystemExit(f"--transient = {args.transient} is out of range: allowed >= 0 and < --t-end")
+    if args.seeds < 1:
+        raise SystemExit(f"--seeds = {args.seeds} is out of range: allowed >= 1")
+    base = base_settings(args.preset, args.set, args.model)
+    # as tuav turbulence: the gust off unless asked for
+    if not any(t.split("=")[0].strip() == "gust_amplitude" for t in args.set):
+        base["gust_amplitude"] = 0.0
+    base["turbulence_intensity"] = args.intensity
+    if args.length_scale is not None:
+        base["turbulence_length_scale"] = args.length_scale
+    if args.spectrum is not None:
+        base["turbulence_spectrum"] = SPECTRA[args.spectrum]
+    seeds = list(range(args.first_seed, args.first_seed + args.seeds))
+    fmu = str(Path(args.fmu).resolve())
+
+    from dask.distributed import Client, LocalCluster
+
+    if args.scheduler:
+        client, cluster = Client(args.scheduler), None
+    else:
+        cluster = LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True,
+                               dashboard_address=None)
+        client = Client(cluster)
+    try:
+        jobs = [client.submit(simulate_seed, fmu, {**base, "turbulence_seed": float(seed)}, args.t_end,
+                              args.output_step, args.transient, pure=False) for seed in seeds]
+        results = client.gather(jobs)
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+    with open(args.out, "w", newline="") as f:
+        header = ["seed", "status"] + [f"{s}_{m}" for s in TURBULENCE_SIGNALS for m in ("mean", "sigma", "min", "max")]
+        f.write(",".join(header) + "\n")
+        for seed, (status, signals) in zip(seeds, results):
+            values = [v for x in signals for v in moments(x)] if status == "ok" else [math.nan] * 4 * len(TURBULENCE_SIGNALS)
+            f.write(",".join([rust_float(seed), csv_field(status if status == "ok" else f"failed: {status}")]
+                             + [rust_float(v) for v in values]) + "\n")
+    ok = [signals for status, signals in results if status == "ok"]
+    stats_path = args.out.with_name(args.out.stem + "_stats.csv")
+    if ok:
+        with open(stats_path, "w", newline="") as f:
+            f.write("signal,mean,sigma,min,max,mean_run_max,p_exceed_1sigma,p_exceed_2sigma,p_exceed_3sigma\n")
+            for name, row in zip(TURBULENCE_SIGNALS, pooled_statistics(ok)):
+                f.write(",".join([name] + [rust_float(v) for v in row]) + "\n")
+    print(f"{len(seeds)} seeds ({len(seeds) - len(ok)} failed); wrote {args.out} and {stats_path}")
+    return 0 if ok else 1
+
+
 def main(argv: list[str] | None = None) -> int:
+    argv = sys.argv[1:] if argv is None else argv
+    if argv[:1] == ["turbulence"]:
+        return main_turbulence(argv[1:])
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--fmu", default="target/fmu/TetheredUAV.fmu",
                         help="the FMU (scripts/build-fmu.sh builds it)")

@@ -416,7 +416,7 @@ def fmt_table(results, bench_lines, bench_cpu, command):
         lines.append(f"| {name} | {r['segments']} | cable on the ground (m) | {a['on_ground']:.3f} | {b['on_ground']:.3f} | {abs(a['on_ground'] - b['on_ground']):.2e} m |")
     lines.append("")
     if "," in results[0]["preset"]:  # a case with settings: the uniform wind's numbers do not apply
-        lines.append("The force-method top tension at rest is the UAV's net load in both, so the static comparison")
+        lines.append("The force-method top tension at rest is the UAV's net load in both, so")
     else:
         lines.append("The force-method top tension at rest is the UAV's net load in both (13.39 N / 30.89 N by eq 16), so")
     lines.append("the static comparison uses the top *segment* (half a segment below the UAV) instead.\n")
