@@ -92,3 +92,37 @@ def test_dask_sweep_on_a_running_scheduler(built, tmp_path):
     time_domain = [i for i, name in enumerate(header) if not name.endswith("_freq")]
     # Outside the spectra (numpy's FFT against rustfft) the values are the same to the bit.
     assert [dask_rows[0][i] for i in time_domain] == [rows[0][i] for i in time_domain]
+
+
+def test_dask_turbulence_monte_carlo_equals_tuav_turbulence(built, tmp_path):
+    """`dask_sweep.py turbulence`: the Monte Carlo over seeds of `tuav turbulence`, one FMU run per
+    seed on 2 Dask workers, gives tuav's per-seed rows (von Kármán, sheared, 3 seeds × 40 s)."""
+    fmu, tuav = built
+    case = ["--preset", "suspended", "--set", "wind_shear_exponent=0.14"]
+    study = ["--intensity", "0.2", "--length-scale", "60", "--spectrum", "von_karman",
+             "--seeds", "3", "--transient", "10", "--t-end", "40", "--output-step", "0.05"]
+    subprocess.run([str(tuav), "turbulence", *case, *study, "--segment", "256", "--no-plots",
+                    "--out", str(tmp_path / "tuav")], check=True, stdout=subprocess.DEVNULL)
+    out = tmp_path / "dask_runs.csv"
+    assert dask_sweep.main(["turbulence", "--fmu", str(fmu), *case, *study, "--workers", "2",
+                            "--out", str(out)]) == 0
+    header, rows = read_csv(tmp_path / "tuav" / "turbulence_runs.csv")
+    dask_header, dask_rows = read_csv(out)
+    assert dask_header == header
+    assert [r[:2] for r in dask_rows] == [r[:2] for r in rows] == [["1.0", "ok"], ["2.0", "ok"], ["3.0", "ok"]]
+    for row, dask_row in zip(rows, dask_rows):
+        for name, a, b in zip(header[2:], row[2:], dask_row[2:]):
+            assert float(b) == pytest.approx(float(a), rel=1e-9, abs=1e-9), (name, row[0], a, b)
+    # the seeds gave different winds, and the pooled statistics are those of the rows
+    sigma = header.index("total_wind_speed_sigma")
+    assert len({r[sigma] for r in dask_rows}) == 3
+    stats_header, stats = read_csv(tmp_path / "dask_runs_stats.csv")
+    tension = next(r for r in stats if r[0] == "top_tension")
+    run_max = [float(r[header.index("top_tension_max")]) for r in dask_rows]
+    assert float(tension[stats_header.index("max")]) == max(run_max)
+    assert float(tension[stats_header.index("mean_run_max")]) == pytest.approx(sum(run_max) / 3, rel=1e-12)
+    tuav_header, tuav_stats = read_csv(tmp_path / "tuav" / "turbulence_stats.csv")
+    tuav_tension = next(r for r in tuav_stats if r[0] == "top_tension")
+    for name in ["mean", "sigma", "p_exceed_1sigma"]:
+        assert float(tension[stats_header.index(name)]) == pytest.approx(
+            float(tuav_tension[tuav_header.index(name)]), rel=1e-9, abs=1e-12), name
