@@ -5,11 +5,49 @@
 //! RK4 steps. Each step is four evaluations of the right-hand side. The checksum (the sum of node
 //! 1's x at the 2400 communication points, printed to all 17 digits) identifies the trajectory: a
 //! change that is meant to leave the physics bit for bit unchanged must leave it unchanged.
+//!
+//! Each case runs [`REPEATS`] times with the uniform-wind fast path of the force kernel (the
+//! default) and as many times without it (the uniform wind written into the per-node arrays, as a
+//! sheared field is; docs/model.md §14.7), alternately, and reports the fastest run of each: the
+//! second line per case (`per-node wind arrays`) is the cost the fast path saves, measured side by
+//! side in one run.
 
 mod common;
 
 use tether_model::lumped::LumpedSystem;
 use tether_model::{InputSignal, Inputs, IntegratorKind, Parameters, Preset, Simulation};
+
+/// Runs per variant and case; the fastest counts (the others met a busy machine).
+const REPEATS: usize = 5;
+
+/// One 120 s run: (CPU seconds, wall seconds, clock name, checksum), or the error text.
+fn run(
+    p: &Parameters,
+    op: &tether_model::OperatingPoint,
+    fast_path: bool,
+) -> Result<(common::Timing, f64), String> {
+    let t_end = 120.0;
+    let input = InputSignal::constant(Inputs {
+        wind_speed: op.wind_speed,
+        rotor_speeds: op.rotor_speeds,
+        ..Default::default()
+    });
+    let mut system = LumpedSystem::new(p, op).map_err(|e| format!("cannot build: {e}"))?;
+    system.set_uniform_fast_path(fast_path);
+    let mut sim = Simulation::new(system, 0.0);
+    let mut checksum = 0.0;
+    let mut failure = None;
+    let timing = common::time_of(|| {
+        for k in 1..=2400 {
+            if let Err(e) = sim.advance(k as f64 * t_end / 2400.0, &input) {
+                failure = Some(format!("failed: {e}"));
+                break;
+            }
+            checksum += sim.state()[0];
+        }
+    });
+    failure.map_or(Ok((timing, checksum)), Err)
+}
 
 fn main() {
     let t_end = 120.0;
@@ -24,37 +62,49 @@ fn main() {
                 integrator: IntegratorKind::Rk4,
                 ..p
             };
-            let input = InputSignal::constant(Inputs {
-                wind_speed: op.wind_speed,
-                rotor_speeds: op.rotor_speeds,
-                ..Default::default()
-            });
-            let system = match LumpedSystem::new(&p, &op) {
-                Ok(s) => s,
-                Err(e) => {
-                    println!("lumped {label} N={segments}: cannot build: {e}");
-                    continue;
-                }
-            };
-            let mut sim = Simulation::new(system, 0.0);
             let steps = (t_end / p.solver_step).round();
-            let mut checksum = 0.0;
-            let timing = common::time_of(|| {
-                for k in 1..=2400 {
-                    if let Err(e) = sim.advance(k as f64 * t_end / 2400.0, &input) {
-                        println!("lumped {label} N={segments}: failed: {e}");
-                        break;
+            let mut best: [Option<(common::Timing, f64)>; 2] = [None, None];
+            let mut error = None;
+            'repeats: for _ in 0..REPEATS {
+                for (variant, fast_path) in [(0, true), (1, false)] {
+                    match run(&p, &op, fast_path) {
+                        Ok((timing, checksum)) => {
+                            if !best[variant].is_some_and(|(b, _)| timing.seconds >= b.seconds) {
+                                best[variant] = Some((timing, checksum));
+                            }
+                        }
+                        Err(e) => {
+                            error = Some(e);
+                            break 'repeats;
+                        }
                     }
-                    checksum += sim.state()[0];
                 }
-            });
+            }
+            if let Some(e) = error {
+                println!("lumped {label} N={segments}: {e}");
+                continue;
+            }
+            let [Some((fast, checksum)), Some((arrays, arrays_checksum))] = best else {
+                continue;
+            };
             println!(
                 "lumped {label} N={segments} dt={}: {:.3} us/step {} ({:.3} us wall), {} steps, checksum {checksum:.16e}",
                 p.solver_step,
-                1e6 * timing.seconds / steps,
-                timing.clock,
-                1e6 * timing.wall / steps,
+                1e6 * fast.seconds / steps,
+                fast.clock,
+                1e6 * fast.wall / steps,
                 steps
+            );
+            println!(
+                "  per-node wind arrays (fast path off): {:.3} us/step {} ({:+.1} %), checksum {arrays_checksum:.16e}{}",
+                1e6 * arrays.seconds / steps,
+                arrays.clock,
+                100.0 * (arrays.seconds / fast.seconds - 1.0),
+                if arrays_checksum.to_bits() == checksum.to_bits() {
+                    " (the same bits)"
+                } else {
+                    " (DIFFERENT BITS)"
+                }
             );
         }
     }

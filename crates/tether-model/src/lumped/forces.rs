@@ -100,9 +100,15 @@ pub(crate) struct ForceScratch {
     vx: Vec<f64>,
     vy: Vec<f64>,
     /// The wind (horizontal, vertical) at nodes 0..=N (m/s), set by the caller before
-    /// [`node_forces`] ([`ForceScratch::set_uniform_wind`], [`ForceScratch::wind_mut`]).
+    /// [`node_forces`] ([`ForceScratch::wind_mut`]); not read while `uniform_wind` is set.
     wx: Vec<f64>,
     wy: Vec<f64>,
+    /// The one wind at every node ([`ForceScratch::set_uniform_wind`]): the kernel then reads this
+    /// pair instead of the arrays (the paper's field, docs/model.md §14.2).
+    uniform_wind: Option<[f64; 2]>,
+    /// Whether [`ForceScratch::set_uniform_wind`] takes the fast path above (default) or fills the
+    /// arrays like a sheared field (for the benchmark that compares the two).
+    uniform_fast_path: bool,
     /// Unit vector (ux, uy) of segments 0..N from the lower to the upper node (segment j joins
     /// nodes j and j+1; zero for a zero-length segment).
     ux: Vec<f64>,
@@ -143,6 +149,8 @@ impl ForceScratch {
             vy: nodes.clone(),
             wx: nodes.clone(),
             wy: nodes.clone(),
+            uniform_wind: None,
+            uniform_fast_path: true,
             ux: segs.clone(),
             uy: segs.clone(),
             length: segs.clone(),
@@ -181,19 +189,31 @@ impl ForceScratch {
 
     /// The same wind `wind` (horizontal, vertical) at every node (m/s).
     pub fn set_uniform_wind(&mut self, wind: [f64; 2]) {
-        self.wx.iter_mut().for_each(|v| *v = wind[0]);
-        self.wy.iter_mut().for_each(|v| *v = wind[1]);
+        if self.uniform_fast_path {
+            self.uniform_wind = Some(wind);
+        } else {
+            self.wx.iter_mut().for_each(|v| *v = wind[0]);
+            self.wy.iter_mut().for_each(|v| *v = wind[1]);
+            self.uniform_wind = None;
+        }
     }
 
     /// The wind (horizontal, vertical) at nodes 0..=N, to be written (m/s).
     pub fn wind_mut(&mut self) -> (&mut [f64], &mut [f64]) {
         let n = self.n;
+        self.uniform_wind = None;
         (&mut self.wx[..=n], &mut self.wy[..=n])
     }
 
     /// The wind (horizontal, vertical) at node `i` (0..=N) (m/s).
     pub fn wind(&self, i: usize) -> [f64; 2] {
-        [self.wx[..=self.n][i], self.wy[..=self.n][i]]
+        self.uniform_wind
+            .unwrap_or_else(|| [self.wx[..=self.n][i], self.wy[..=self.n][i]])
+    }
+
+    /// Switches the uniform-wind fast path on (default) or off; the results are the same bits.
+    pub fn set_uniform_fast_path(&mut self, on: bool) {
+        self.uniform_fast_path = on;
     }
 
     /// Chooses the AVX2 build (`true`, if the CPU has AVX2) or the portable one (`false`).
@@ -369,17 +389,89 @@ unsafe fn node_forces_avx2(
 /// length, slack, ground) are selects, not branches, so both loops vectorise without remainder.
 #[inline(always)]
 fn node_forces_impl(c: &CableConstants, p: &Parameters, uav_force: [f64; 2], s: &mut ForceScratch) {
+    match s.uniform_wind {
+        Some(wind) => node_forces_in(c, p, uav_force, s, UniformWind(wind)),
+        None => {
+            // moved out for the call (no allocation), so the kernel can borrow `s` mutably
+            let (wx, wy) = (std::mem::take(&mut s.wx), std::mem::take(&mut s.wy));
+            let len = padded_node_count(c.segments);
+            let wind = PerNodeWind {
+                wx: &wx[..len],
+                wy: &wy[..len],
+            };
+            node_forces_in(c, p, uav_force, s, wind);
+            (s.wx, s.wy) = (wx, wy);
+        }
+    }
+}
+
+/// The node arrays' length the loops read: nodes 0..=max(S, M + 1).
+fn padded_node_count(n: usize) -> usize {
+    let (m_seg, m_node) = padded_counts(n);
+    m_seg.max(m_node + 1) + 1
+}
+
+/// The wind at the nodes as the kernel reads it: one pair everywhere, or one per node.
+trait NodeWind: Copy {
+    /// (horizontal, vertical) at node `i`.
+    fn at(&self, i: usize) -> [f64; 2];
+    /// The same wind read at nodes 0..`len` only (slices of that length, so that a loop below
+    /// `len` has no bounds checks).
+    fn first(self, len: usize) -> Self;
+}
+
+#[derive(Clone, Copy)]
+struct UniformWind([f64; 2]);
+
+impl NodeWind for UniformWind {
+    #[inline(always)]
+    fn at(&self, _: usize) -> [f64; 2] {
+        self.0
+    }
+    #[inline(always)]
+    fn first(self, _: usize) -> Self {
+        self
+    }
+}
+
+#[derive(Clone, Copy)]
+struct PerNodeWind<'a> {
+    wx: &'a [f64],
+    wy: &'a [f64],
+}
+
+impl NodeWind for PerNodeWind<'_> {
+    #[inline(always)]
+    fn at(&self, i: usize) -> [f64; 2] {
+        [self.wx[i], self.wy[i]]
+    }
+    #[inline(always)]
+    fn first(self, len: usize) -> Self {
+        PerNodeWind {
+            wx: &self.wx[..len],
+            wy: &self.wy[..len],
+        }
+    }
+}
+
+#[inline(always)]
+fn node_forces_in<W: NodeWind>(
+    c: &CableConstants,
+    p: &Parameters,
+    uav_force: [f64; 2],
+    s: &mut ForceScratch,
+    wind: W,
+) {
     let n = c.segments;
     debug_assert_eq!(n, s.n);
     let (m_seg, m_node) = padded_counts(n);
     // Slices of exactly the lengths the loops use, so the compiler drops the bounds checks.
+    let len = padded_node_count(n);
     let nodes = Nodes {
-        x: &s.x[..m_seg.max(m_node + 1) + 1],
-        y: &s.y[..m_seg.max(m_node + 1) + 1],
-        vx: &s.vx[..m_seg.max(m_node + 1) + 1],
-        vy: &s.vy[..m_seg.max(m_node + 1) + 1],
-        wx: &s.wx[..m_seg.max(m_node + 1) + 1],
-        wy: &s.wy[..m_seg.max(m_node + 1) + 1],
+        x: &s.x[..len],
+        y: &s.y[..len],
+        vx: &s.vx[..len],
+        vy: &s.vy[..len],
     };
     segment_loop(
         c,
@@ -394,6 +486,7 @@ fn node_forces_impl(c: &CableConstants, p: &Parameters, uav_force: [f64; 2], s: 
         c,
         p,
         &nodes,
+        wind,
         segments,
         &mut s.fx[..=m_node],
         &mut s.fy[..=m_node],
@@ -411,8 +504,8 @@ fn node_forces_impl(c: &CableConstants, p: &Parameters, uav_force: [f64; 2], s: 
     let (ex, ey, t) = (ux[n - 1], uy[n - 1], force[n - 1]);
     let mut f = [uav_force[0] - t * ex, uav_force[1] - t * ey];
     f[1] -= c.weight_per_length * half;
-    let (wx, wy) = (&s.wx[..=n], &s.wy[..=n]);
-    let drag = cable_drag_per_length(p, [ex, ey], [wx[n] - vx[n], -(vy[n] - wy[n])]);
+    let [wx, wy] = wind.at(n);
+    let drag = cable_drag_per_length(p, [ex, ey], [wx - vx[n], -(vy[n] - wy)]);
     f[0] += drag[0] * half;
     f[1] += drag[1] * half;
     if ground && y[n] < 0.0 {
@@ -428,8 +521,6 @@ struct Nodes<'a> {
     y: &'a [f64],
     vx: &'a [f64],
     vy: &'a [f64],
-    wx: &'a [f64],
-    wy: &'a [f64],
 }
 
 /// Segments 0..S (S = `ux.len()`): unit vector, length and axial force. The outputs are separate
@@ -474,10 +565,11 @@ fn segment_loop(
 /// tangent through the two neighbours (MoorDyn's q_i) and the ground. `segments` holds the unit
 /// vector components and axial forces of segments 0..=M.
 #[inline(always)]
-fn node_loop(
+fn node_loop<W: NodeWind>(
     c: &CableConstants,
     p: &Parameters,
     nodes: &Nodes,
+    wind: W,
     segments: [&[f64]; 3],
     fx: &mut [f64],
     fy: &mut [f64],
@@ -485,7 +577,7 @@ fn node_loop(
     let m = fx.len() - 1;
     let (x, y) = (&nodes.x[..m + 2], &nodes.y[..m + 2]);
     let (vx, vy) = (&nodes.vx[..m + 2], &nodes.vy[..m + 2]);
-    let (wx, wy) = (&nodes.wx[..m + 2], &nodes.wy[..m + 2]);
+    let wind = wind.first(m + 2);
     let [ux, uy, force] = segments.map(|a| &a[..=m]);
     let fy = &mut fy[..=m];
     let (stiffness, damping) = c.ground.unwrap_or((0.0, 0.0));
@@ -507,7 +599,8 @@ fn node_loop(
         };
         f[1] -= weight;
         // −(v_y − w_y) rather than w_y − v_y: the same bits as −v_y when w_y = 0, whatever v_y
-        let drag = cable_drag_per_length(p, tangent, [wx[i] - vx[i], -(vy[i] - wy[i])]);
+        let [wx, wy] = wind.at(i);
+        let drag = cable_drag_per_length(p, tangent, [wx - vx[i], -(vy[i] - wy)]);
         f[0] += drag[0] * l0;
         f[1] += drag[1] * l0;
         let contact = f[1] + (-stiffness * y[i] - damping * vy[i]) * l0;

@@ -220,6 +220,14 @@ impl LumpedSystem {
         self.cable.static_residual
     }
 
+    /// Switches the uniform-wind fast path of the force kernel on (default) or off (docs/model.md
+    /// §14.7): off, a uniform wind is written into the per-node wind arrays as a sheared one is.
+    /// The results are the same bits; `cargo bench -p tether-model --bench lumped` compares the
+    /// two costs.
+    pub fn set_uniform_fast_path(&mut self, on: bool) {
+        self.cable.scratch.set_uniform_fast_path(on);
+    }
+
     /// Mass of node `i` (1..=N): ρ L0 inside, m + ρ L0/2 at the top (kg).
     pub fn node_mass(&self, i: usize) -> f64 {
         self.cable.constants.mass(i)

@@ -376,3 +376,37 @@ fn bad_turbulence_settings_are_named() {
     p.turbulence_intensity = 0.0;
     crate::AnyTether::new(&p, &op).unwrap();
 }
+
+/// C80: the lumped kernel's uniform-wind fast path (docs/model.md §14.7) gives the bits of the
+/// per-node wind arrays: Table 1 as printed (on the ground), the paper's gust and a vertical wind,
+/// 30 s of RK4, every state value and output the same bits with the fast path on and off.
+#[test]
+fn uniform_fast_path_gives_the_same_bits() {
+    use crate::lumped::LumpedSystem;
+    use crate::Simulation;
+    let (mut p, op) = Preset::PaperBase.build();
+    p.integrator = crate::params::IntegratorKind::Rk4;
+    p.gust_start = 1.0;
+    let u = InputSignal::constant(Inputs {
+        vertical_wind_speed: 0.5,
+        ..at_rest(&op)
+    });
+    let runs: Vec<(Vec<u64>, Vec<u64>)> = [true, false]
+        .into_iter()
+        .map(|fast_path| {
+            let mut system = LumpedSystem::new(&p, &op).unwrap();
+            system.set_uniform_fast_path(fast_path);
+            let mut sim = Simulation::new(system, 0.0);
+            sim.advance(30.0, &u).unwrap();
+            let out = crate::output_array(&sim.outputs(&u));
+            (
+                sim.state().iter().map(|v| v.to_bits()).collect(),
+                out.iter().map(|v| v.to_bits()).collect(),
+            )
+        })
+        .collect();
+    assert_eq!(runs[0], runs[1]);
+    let moved = (0..runs[0].0.len())
+        .any(|i| f64::from_bits(runs[0].0[i]) != 0.0 && i >= runs[0].0.len() / 2);
+    assert!(moved, "the gust moves the nodes");
+}
