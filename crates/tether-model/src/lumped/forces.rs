@@ -7,6 +7,7 @@
 //! mass, weight, drag and ground contact; the drag at an interior node uses the tangent through its
 //! two neighbours, at the top node the direction of the top segment.
 
+use super::node_wind::{NodeWind, PerNodeWind, UniformWind};
 use crate::loads::cable_drag_per_length;
 use crate::params::Parameters;
 
@@ -409,49 +410,6 @@ fn node_forces_impl(c: &CableConstants, p: &Parameters, uav_force: [f64; 2], s: 
 fn padded_node_count(n: usize) -> usize {
     let (m_seg, m_node) = padded_counts(n);
     m_seg.max(m_node + 1) + 1
-}
-
-/// The wind at the nodes as the kernel reads it: one pair everywhere, or one per node.
-trait NodeWind: Copy {
-    /// (horizontal, vertical) at node `i`.
-    fn at(&self, i: usize) -> [f64; 2];
-    /// The same wind read at nodes 0..`len` only (slices of that length, so that a loop below
-    /// `len` has no bounds checks).
-    fn first(self, len: usize) -> Self;
-}
-
-#[derive(Clone, Copy)]
-struct UniformWind([f64; 2]);
-
-impl NodeWind for UniformWind {
-    #[inline(always)]
-    fn at(&self, _: usize) -> [f64; 2] {
-        self.0
-    }
-    #[inline(always)]
-    fn first(self, _: usize) -> Self {
-        self
-    }
-}
-
-#[derive(Clone, Copy)]
-struct PerNodeWind<'a> {
-    wx: &'a [f64],
-    wy: &'a [f64],
-}
-
-impl NodeWind for PerNodeWind<'_> {
-    #[inline(always)]
-    fn at(&self, i: usize) -> [f64; 2] {
-        [self.wx[i], self.wy[i]]
-    }
-    #[inline(always)]
-    fn first(self, len: usize) -> Self {
-        PerNodeWind {
-            wx: &self.wx[..len],
-            wy: &self.wy[..len],
-        }
-    }
 }
 
 #[inline(always)]

@@ -26,6 +26,7 @@
 
 mod advice;
 pub(crate) mod forces;
+mod node_wind;
 #[cfg(test)]
 pub(crate) mod reference;
 pub(crate) mod statics;
