@@ -41,6 +41,30 @@ def test_fmi3_fmu_validates(path):
     assert not any(n.startswith("binaries/linux64") for n in names), "FMI 3.0 folder names only"
 
 
+@pytest.mark.parametrize("fmi2,fmi3", [(FMU, FMU3), (CONTROLLER_FMU, CONTROLLER_FMU3)],
+                         ids=["TetheredUAV", "TetherController"])
+def test_fmi3_units_are_declared_types_with_the_fmi2_units(fmi2, fmi3):
+    """Units come through <Float64Type name=".." unit=".."> and declaredType (docs/model.md §13.4):
+    fmpy reports each Float64's unit as the FMI 2.0 description's, the type's name is its unit, and
+    no variable carries a unit attribute of its own (which fmi-sim 0.7.0 refuses)."""
+    two = {v.name: v for v in read_model_description(str(fmi2)).modelVariables}
+    md = read_model_description(str(fmi3))
+    assert {t.name: t.unit for t in md.typeDefinitions} == {t.unit: t.unit for t in md.typeDefinitions}
+    checked = 0
+    for v in md.modelVariables:
+        if v.type != "Float64":
+            continue
+        assert v.unit is None, v.name
+        unit = v.declaredType.unit if v.declaredType is not None else None
+        if v.name in two:
+            assert unit == two[v.name].unit, v.name
+            checked += 1
+    assert checked > 5
+    assert next(v for v in md.modelVariables if v.name == "time").declaredType.unit == "s"
+    if fmi3 == FMU3:
+        assert next(v for v in md.modelVariables if v.name == "cable_x").declaredType.unit == "m"
+
+
 @pytest.mark.parametrize("start", [{}, GALERKIN], ids=["lumped", "galerkin"])
 def test_fmi3_gives_the_fmi2_trajectories(start):
     names = scalar_outputs(FMU)

@@ -4,6 +4,11 @@
 //! `Int32`, `UInt64`, `Boolean`) instead of `ScalarVariable`, arrays with `<Dimension>`, the
 //! `structuralParameter` causality, `ModelStructure` by value reference, `instantiationToken` for
 //! `guid`, and the capability flags of FMI 3.0 Co-Simulation (docs/model.md §13).
+//!
+//! A unit is declared through a type, `<Float64Type name="m" unit="m"/>` and `declaredType="m"` on
+//! the variable, not as a `unit` attribute on the variable: both are valid FMI 3.0, but fmi-sim
+//! 0.7.0's parser refuses the attribute on `<Float64>` (docs/model.md §13.4). Each type is named
+//! after its unit, the one fact the variable table holds about it.
 
 use crate::logging::LOG_CATEGORIES;
 use crate::model_description::{xml_escape, xml_real};
@@ -82,7 +87,7 @@ fn variable_element<K>(variables: &[Variable<K>], v: &Variable<K>) -> String {
             ..
         } => {
             if let Some(u) = unit {
-                let _ = write!(s, " unit=\"{}\"", xml_escape(u));
+                let _ = write!(s, " declaredType=\"{}\"", xml_escape(u));
             }
             if min.is_finite() {
                 let _ = write!(s, " min=\"{}\"", xml_real(*min));
@@ -96,7 +101,7 @@ fn variable_element<K>(variables: &[Variable<K>], v: &Variable<K>) -> String {
         }
         VariableType::RealArray { unit, dimension: d } => {
             if let Some(u) = unit {
-                let _ = write!(s, " unit=\"{}\"", xml_escape(u));
+                let _ = write!(s, " declaredType=\"{}\"", xml_escape(u));
             }
             dimension = Some(value_reference_of(variables, d));
         }
@@ -183,7 +188,15 @@ fn description_with_token<K>(info: &ModelInfo, variables: &[Variable<K>], token:
             base_unit_attributes(exps)
         );
     }
-    x.push_str("  </UnitDefinitions>\n  <LogCategories>\n");
+    x.push_str("  </UnitDefinitions>\n  <TypeDefinitions>\n");
+    for unit in units_used(variables) {
+        let _ = writeln!(
+            x,
+            "    <Float64Type name=\"{0}\" unit=\"{0}\"/>",
+            xml_escape(unit)
+        );
+    }
+    x.push_str("  </TypeDefinitions>\n  <LogCategories>\n");
     for (name, desc) in LOG_CATEGORIES {
         let _ = writeln!(
             x,
@@ -208,7 +221,7 @@ fn description_with_token<K>(info: &ModelInfo, variables: &[Variable<K>], token:
     );
     let _ = writeln!(
         x,
-        "    <Float64 name=\"time\" valueReference=\"{TIME_VALUE_REFERENCE}\" description=\"Simulation time\" causality=\"independent\" variability=\"continuous\" unit=\"s\"/>"
+        "    <Float64 name=\"time\" valueReference=\"{TIME_VALUE_REFERENCE}\" description=\"Simulation time\" causality=\"independent\" variability=\"continuous\" declaredType=\"s\"/>"
     );
     for v in variables {
         x.push_str(&variable_element(variables, v));
