@@ -2,7 +2,8 @@
 //! small FMI 3.0 host of `fmi2_host::fmi3`: the FMI 3.0 instance steps to the same bits as the FMI
 //! 2.0 one; FMU states and their serialization round-trip; bad requests are refused with a message
 //! that names the thing and its allowed values, the fix then works and the instance stays usable;
-//! adjoint and directional derivatives agree.
+//! adjoint and directional derivatives agree; an instance refuses the other standard's functions
+//! (C75). The shared whole-FMU checks on this front are in `tests/fmu_checks.rs` (C74).
 
 mod common;
 
@@ -314,4 +315,45 @@ fn controller_fmi3_steps_to_the_fmi2_bits() {
         moved = moved.max((a[0] - a[1]).abs().max((a[0] - 482.0).abs()));
     }
     assert!(moved > 1.0, "the controller acted: {moved}");
+}
+
+/// C75: an instance answers only its own standard's functions. An FMI 2.0 handle passed to fmi3
+/// functions (and an FMI 3.0 handle to fmi2 ones) is refused with fmi*Error and a message through
+/// that instance's logger saying what it is and what to call; the wrong front's free does not free
+/// it, and it then runs through its own front as if nothing had happened.
+#[test]
+fn an_instance_refuses_the_other_standards_functions() {
+    let fmu2 = common::uav_fmu();
+    let fmu = fmu3();
+    let two = Instance::new(&fmu2, "uav2", guid());
+    // SAFETY: a live instance of this library; the functions only read its tag, then refuse.
+    let status = unsafe { (fmu.f.fmi3EnterInitializationMode)(two.c, 0, 0.0, 0.0, 0, 0.0) };
+    assert_eq!(status, ERROR);
+    let expected = "fmi3EnterInitializationMode: this is an FMI 2.0 instance (from fmi2Instantiate), \
+                    not an FMI 3.0 instance (from fmi3InstantiateCoSimulation): call the fmi2* functions on it";
+    assert!(two.logged(expected), "{:?}", two.take_log());
+    // SAFETY: as above; the refusal leaves the instance allocated (freed by `two`'s drop).
+    unsafe { (fmu.f.fmi3FreeInstance)(two.c) };
+    assert!(two.logged("fmi3FreeInstance: this is an FMI 2.0 instance"));
+    assert_eq!(two.setup(0.0, None), OK);
+    assert_eq!((two.enter_init(), two.exit_init()), (OK, OK));
+    assert_eq!(two.do_step(0.0, 0.05), OK);
+
+    let three = instance3(&fmu);
+    // SAFETY: a live instance of this library, as above.
+    let status = unsafe { (fmu2.f.fmi2EnterInitializationMode)(three.c) };
+    assert_eq!(status, ERROR);
+    assert!(
+        three.logged("fmi2EnterInitializationMode: this is an FMI 3.0 instance (from fmi3InstantiateCoSimulation), not an FMI 2.0 instance (from fmi2Instantiate): call the fmi3* functions on it"),
+        "{:?}",
+        three.take_log()
+    );
+    // SAFETY: as above.
+    unsafe { (fmu2.f.fmi2FreeInstance)(three.c) };
+    assert!(three.logged("fmi2FreeInstance: this is an FMI 3.0 instance"));
+    assert_eq!((three.enter_init(0.0, None), three.exit_init()), (OK, OK));
+    assert_eq!(three.do_step(0.0, 0.05).0, OK);
+    let mut y2 = two.get_real(&[vr("uav_y")]).1;
+    y2.extend(three.get_float64(&[vr("uav_y")], 1).1);
+    assert_eq!(y2[0].to_bits(), y2[1].to_bits(), "both ran the same step");
 }

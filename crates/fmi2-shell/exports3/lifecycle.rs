@@ -1,12 +1,12 @@
 //! Version, logging, instantiation, Configuration and Initialization Mode, termination, reset.
 
 use super::Model;
-use fmi2_shell::boundary::{c_str, free_instance, input_slice};
+use fmi2_shell::boundary::{c_str, free_instance_as, input_slice};
 use fmi2_shell::fmi3::boundary::{call3, unsupported};
 use fmi2_shell::fmi3::lifecycle::{instantiate_co_simulation, CoSimulationRequest};
 use fmi2_shell::fmi3::state_machine::allowed;
 use fmi2_shell::fmi3::types::*;
-use fmi2_shell::instance::{CallError, Instance};
+use fmi2_shell::instance::{CallError, Instance, Standard};
 use fmi2_shell::logging::{Category, Logger};
 use fmi2_shell::types::fmi2Status;
 
@@ -142,11 +142,11 @@ pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
     )
 }
 
-/// Frees an instance and every FMU state it holds; NULL is ignored.
+/// Frees an instance and every FMU state it holds; NULL is ignored, an FMI 2.0 instance refused.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3FreeInstance(instance: fmi3Instance) {
     // SAFETY: an instance from fmi3InstantiateCoSimulation, freed once (FMI contract).
-    unsafe { free_instance::<Model>(instance) }
+    unsafe { free_instance_as::<Model>(instance, Standard::Fmi3, "fmi3FreeInstance") }
 }
 
 /// Enters Configuration Mode, where the structural parameters (array sizes) are set.

@@ -1,7 +1,9 @@
 //! The one way into the FMU from C: every `extern "C"` function of the `exports` templates calls
 //! [`call`] (or [`instantiate`]/[`free_instance`]), which
 //!
-//! 1. refuses a NULL or foreign instance pointer with `fmi2Error`,
+//! 1. refuses a NULL or foreign instance pointer with `fmi2Error`, and an instance of the other
+//!    standard's front (an FMI 2.0 handle passed to an `fmi3*` function, or the reverse) with
+//!    `fmi2Error` and a message through its logger,
 //! 2. checks the call against the state machine and logs "illegal call sequence" naming the
 //!    function and the state,
 //! 3. runs the function's own logic inside `catch_unwind`: a panic never unwinds into C, it turns the
@@ -11,7 +13,7 @@
 //! The helpers [`input_slice`], [`output_slice`] and [`c_str`] turn the master's pointers into
 //! checked Rust values (NULL with a non-zero length is `fmi2Error`).
 
-use crate::instance::{CallError, CallResult, Description, Instance, INSTANCE_MAGIC};
+use crate::instance::{CallError, CallResult, Description, Instance, Standard, INSTANCE_MAGIC};
 use crate::logging::{Category, Logger};
 use crate::model_interface::FmuModel;
 use crate::resource::resource_path;
@@ -73,9 +75,48 @@ pub unsafe fn call<M: FmuModel>(
     body: impl FnOnce(&mut Instance<M>) -> CallResult,
 ) -> fmi2Status {
     // SAFETY: per this function's contract.
+    unsafe { call_as::<M>(component, Standard::Fmi2, function, allowed, body) }
+}
+
+/// Refuses (logging why, through the instance's own logger) an instance created by the other
+/// standard's instantiation function: `function` belongs to `standard`'s front.
+fn refuse_other_standard<M: FmuModel>(
+    instance: &Instance<M>,
+    standard: Standard,
+    function: &str,
+) -> Result<(), ()> {
+    if instance.standard == standard {
+        return Ok(());
+    }
+    let error = CallError::error(format!(
+        "this is {}, not {}: call the {}* functions on it, or create the instance with the \
+         standard you call",
+        instance.standard.describe(),
+        standard.describe(),
+        instance.standard.prefix()
+    ));
+    report(instance, function, &error);
+    Err(())
+}
+
+/// [`call`] for the front of `standard`: an instance of the other standard is refused.
+///
+/// # Safety
+/// As for [`call`].
+pub unsafe fn call_as<M: FmuModel>(
+    component: fmi2Component,
+    standard: Standard,
+    function: &'static str,
+    allowed: StateSet,
+    body: impl FnOnce(&mut Instance<M>) -> CallResult,
+) -> fmi2Status {
+    // SAFETY: per this function's contract.
     let Some(instance) = (unsafe { instance_mut::<M>(component) }) else {
         return fmi2Status::fmi2Error;
     };
+    if refuse_other_standard(instance, standard, function).is_err() {
+        return fmi2Status::fmi2Error;
+    }
     let state = instance.state();
     if !allowed.contains(state) {
         let error = CallError::error(format!(
@@ -271,9 +312,26 @@ pub unsafe fn instantiate<M: FmuModel>(
 /// As for [`call`]: NULL or a live instance of `M`; the pointer is invalid afterwards.
 pub unsafe fn free_instance<M: FmuModel>(component: fmi2Component) {
     // SAFETY: per the contract.
+    unsafe { free_instance_as::<M>(component, Standard::Fmi2, "fmi2FreeInstance") }
+}
+
+/// [`free_instance`] for the front of `standard`: an instance of the other standard is not freed
+/// (the call is logged as refused; the instance stays valid for its own standard's free).
+///
+/// # Safety
+/// As for [`free_instance`].
+pub unsafe fn free_instance_as<M: FmuModel>(
+    component: fmi2Component,
+    standard: Standard,
+    function: &'static str,
+) {
+    // SAFETY: per the contract.
     let Some(instance) = (unsafe { instance_mut::<M>(component) }) else {
         return;
     };
+    if refuse_other_standard(instance, standard, function).is_err() {
+        return;
+    }
     instance.event("freed");
     instance.magic = 0;
     // SAFETY: created by Box::into_raw in `instantiate` and, per the contract, freed only once.

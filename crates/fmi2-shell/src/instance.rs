@@ -92,9 +92,39 @@ impl<K> Description<K> {
     }
 }
 
+/// The FMI standard whose instantiation function created an instance: its calls come through that
+/// standard's functions only (both fronts share one library and one instance type, so without the
+/// tag an FMI 2.0 handle passed to an `fmi3*` function would be served, with the wrong table).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Standard {
+    /// Created by `fmi2Instantiate`.
+    Fmi2,
+    /// Created by `fmi3InstantiateCoSimulation`.
+    Fmi3,
+}
+
+impl Standard {
+    /// The standard's name and the function that creates its instances, for messages.
+    pub fn describe(self) -> &'static str {
+        match self {
+            Standard::Fmi2 => "an FMI 2.0 instance (from fmi2Instantiate)",
+            Standard::Fmi3 => "an FMI 3.0 instance (from fmi3InstantiateCoSimulation)",
+        }
+    }
+    /// The prefix of the functions of the standard.
+    pub fn prefix(self) -> &'static str {
+        match self {
+            Standard::Fmi2 => "fmi2",
+            Standard::Fmi3 => "fmi3",
+        }
+    }
+}
+
 /// One instance of the FMU of model `M`.
 pub struct Instance<M: FmuModel> {
     pub(crate) magic: u64,
+    /// The standard it was created by (FMI 2.0 unless [`Instance::for_standard`] says otherwise).
+    pub(crate) standard: Standard,
     /// The variable table and GUID (shared, immutable).
     pub description: Arc<Description<M::Key>>,
     /// The master's logger and the debug-logging settings.
@@ -116,12 +146,24 @@ impl<M: FmuModel> Instance<M> {
     ) -> Self {
         Instance {
             magic: INSTANCE_MAGIC,
+            standard: Standard::Fmi2,
             description,
             logger,
             resources,
             core: Core::fresh(model),
             snapshots: HashMap::new(),
         }
+    }
+
+    /// The instance tagged as created by `standard`'s instantiation function.
+    pub fn for_standard(mut self, standard: Standard) -> Self {
+        self.standard = standard;
+        self
+    }
+
+    /// The standard the instance was created by.
+    pub fn standard(&self) -> Standard {
+        self.standard
     }
 
     /// The current state-machine state.

@@ -291,7 +291,7 @@ fmi3Instance fmi3InstantiateScheduledExecution(fmi3String instanceName,
                                                fmi3UnlockPreemptionCallback unlockPreemption);
 
 /*
- Frees an instance and every FMU state it holds; NULL is ignored.
+ Frees an instance and every FMU state it holds; NULL is ignored, an FMI 2.0 instance refused.
  */
 void fmi3FreeInstance(fmi3Instance instance);
 

@@ -2,13 +2,14 @@
 //! refusal for every function of a feature the FMU does not declare (Event Mode, clocks, Model
 //! Exchange, Scheduled Execution): `fmi3Error` with the reason and the flag that says so.
 
-use crate::boundary::call;
+use crate::boundary::call_as;
 use crate::fmi3::types::{fmi3Instance, fmi3Status};
-use crate::instance::{CallError, CallResult, Instance};
+use crate::instance::{CallError, CallResult, Instance, Standard};
 use crate::model_interface::FmuModel;
 use crate::state_machine::StateSet;
 
-/// [`crate::boundary::call`] returning `fmi3Status`.
+/// [`crate::boundary::call`] for the FMI 3.0 front (an FMI 2.0 instance is refused), returning
+/// `fmi3Status`.
 ///
 /// # Safety
 /// As for [`crate::boundary::call`]: `instance` is NULL or a live instance of `M` from
@@ -20,7 +21,7 @@ pub unsafe fn call3<M: FmuModel>(
     body: impl FnOnce(&mut Instance<M>) -> CallResult,
 ) -> fmi3Status {
     // SAFETY: per this function's contract.
-    unsafe { call::<M>(instance, function, allowed, body) }.into()
+    unsafe { call_as::<M>(instance, Standard::Fmi3, function, allowed, body) }.into()
 }
 
 /// Refuses `function` in every state but Fatal with `fmi3Error` and `reason` in the log.

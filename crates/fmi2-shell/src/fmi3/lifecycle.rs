@@ -4,7 +4,7 @@
 
 use crate::fmi3::model_description::instantiation_token;
 use crate::fmi3::types::{fmi3Instance, fmi3InstanceEnvironment, fmi3LogMessageCallback};
-use crate::instance::{CallResult, Description, Instance};
+use crate::instance::{CallResult, Description, Instance, Standard};
 use crate::logging::{Category, Logger};
 use crate::model_interface::FmuModel;
 use crate::state_machine::MachineState;
@@ -90,7 +90,8 @@ pub fn instantiate_co_simulation<M: FmuModel>(
             .map(PathBuf::from);
         match M::instantiate(resources.clone()) {
             Ok(model) => {
-                let instance = Instance::new(description, logger, resources, model);
+                let instance = Instance::new(description, logger, resources, model)
+                    .for_standard(Standard::Fmi3);
                 instance.event("instantiated (FMI 3.0 Co-Simulation)");
                 Box::into_raw(Box::new(instance)) as fmi3Instance
             }
