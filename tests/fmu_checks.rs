@@ -6,7 +6,8 @@
 mod common;
 
 use common::uav::vr;
-use common::{checks, fuzz, Instance, OK};
+use common::{checks, fuzz, OK};
+use fmi2_host::Host;
 use fuzz::{Configuration, Preset, StepOutcome};
 use std::collections::HashMap;
 use std::sync::{Mutex, OnceLock};
@@ -15,13 +16,13 @@ use tethered_uav_fmu::MAX_SOLVER_STEPS_PER_CALL;
 
 /// [`common::uav::diverging_case`]: the Galerkin model in a 95 m/s headwind gust leaves its validity
 /// domain about 5.5 s in, so the step to 8 s is discarded.
-fn diverging(inst: &Instance) {
+fn diverging(inst: &dyn Host) {
     common::uav::diverging_case().apply(inst);
 }
 
 /// The Galerkin model at the paper's Table 1 rotor speeds cannot lift its cable: initialization
 /// fails (state error).
-fn galerkin_at_table_1(inst: &Instance) {
+fn galerkin_at_table_1(inst: &dyn Host) {
     assert_eq!(inst.set_integer(&[vr("tether_model")], &[2]), OK);
 }
 
@@ -140,3 +141,22 @@ fn tethered_uav() -> checks::FmuUnderTest {
 
 fmi2_host::whole_fmu_checks!(tethered_uav);
 fmi2_host::whole_fmu_fuzzing!(tethered_uav);
+
+/// The shared checks on the FMI 3.0 front of the same library (docs/model.md §13.5, check C74):
+/// the same descriptor with the FMI 3.0 token and table (its scalar rows; the arrays and
+/// `cable_points` are tests/fmu_fmi3.rs's).
+mod fmi3 {
+    use fmi2_host::checks;
+    use fmi2_shell::FmuModel;
+    use tethered_uav_fmu::TetheredUav;
+
+    fn tethered_uav_fmi3() -> checks::FmuUnderTest {
+        checks::FmuUnderTest {
+            guid: fmi2_shell::fmi3::lifecycle::description::<TetheredUav>().guid,
+            variables: checks::scalar_variables_of(&TetheredUav::fmi3_variables()),
+            ..super::tethered_uav()
+        }
+    }
+
+    fmi2_host::whole_fmu_checks_fmi3!(tethered_uav_fmi3);
+}

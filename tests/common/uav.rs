@@ -104,7 +104,7 @@ pub const DIVERGING_STEP: f64 = 8.0;
 
 impl Case {
     /// Writes the case's parameters (those differing from the defaults) and inputs.
-    pub fn apply(&self, inst: &Instance) {
+    pub fn apply<H: fmi2_host::Host + ?Sized>(&self, inst: &H) {
         let defaults = Parameters::default();
         if self.params.tether_model != defaults.tether_model {
             assert_eq!(

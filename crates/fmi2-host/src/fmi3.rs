@@ -12,6 +12,8 @@ use std::ffi::{c_char, c_void, CStr, CString};
 use std::path::Path;
 use std::sync::{Arc, Mutex};
 
+pub use fmi2_shell::fmi3::model_description::TIME_VALUE_REFERENCE;
+
 pub type Instance3 = *mut c_void;
 type Vr = u32;
 type LogMessage = unsafe extern "C" fn(*mut c_void, Status, *const c_char, *const c_char);
@@ -41,20 +43,9 @@ unsafe extern "C" fn log_message(
     });
 }
 
-macro_rules! functions3 {
-    ($($name:ident : $ty:ty),* $(,)?) => {
-        /// The fmi3 functions this host calls.
-        pub struct Functions3 { $(pub $name: $ty,)* }
-        impl Functions3 {
-            unsafe fn load(lib: &Library) -> Result<Self, String> {
-                Ok(Functions3 { $($name: *unsafe { lib.get::<$ty>(stringify!($name).as_bytes()) }
-                    .map_err(|e| format!("missing symbol {}: {e}", stringify!($name)))?,)* })
-            }
-        }
-    };
-}
-
-functions3! {
+crate::function_table! {
+    /// The fmi3 functions this host calls.
+    Functions3 {
     fmi3GetVersion: unsafe extern "C" fn() -> *const c_char,
     fmi3InstantiateCoSimulation: unsafe extern "C" fn(*const c_char, *const c_char, *const c_char, u8, u8, u8, u8, *const Vr, usize, *mut c_void, Option<LogMessage>, *const c_void) -> Instance3,
     fmi3InstantiateModelExchange: unsafe extern "C" fn(*const c_char, *const c_char, *const c_char, u8, u8, *mut c_void, Option<LogMessage>) -> Instance3,
@@ -72,6 +63,7 @@ functions3! {
     fmi3GetInt32: unsafe extern "C" fn(Instance3, *const Vr, usize, *mut i32, usize) -> Status,
     fmi3SetInt32: unsafe extern "C" fn(Instance3, *const Vr, usize, *const i32, usize) -> Status,
     fmi3GetBoolean: unsafe extern "C" fn(Instance3, *const Vr, usize, *mut u8, usize) -> Status,
+    fmi3SetBoolean: unsafe extern "C" fn(Instance3, *const Vr, usize, *const u8, usize) -> Status,
     fmi3GetUInt64: unsafe extern "C" fn(Instance3, *const Vr, usize, *mut u64, usize) -> Status,
     fmi3SetUInt64: unsafe extern "C" fn(Instance3, *const Vr, usize, *const u64, usize) -> Status,
     fmi3DoStep: unsafe extern "C" fn(Instance3, f64, f64, u8, *mut u8, *mut u8, *mut u8, *mut f64) -> Status,
@@ -85,6 +77,7 @@ functions3! {
     fmi3GetAdjointDerivative: unsafe extern "C" fn(Instance3, *const Vr, usize, *const Vr, usize, *const f64, usize, *mut f64, usize) -> Status,
     fmi3GetOutputDerivatives: unsafe extern "C" fn(Instance3, *const Vr, usize, *const i32, *mut f64, usize) -> Status,
     fmi3GetNumberOfVariableDependencies: unsafe extern "C" fn(Instance3, Vr, *mut usize) -> Status,
+    }
 }
 
 /// A loaded FMI 3.0 FMU library.
@@ -96,9 +89,7 @@ pub struct Fmu3 {
 impl Fmu3 {
     /// Loads the library at `path` and the fmi3 functions of [`Functions3`].
     pub fn load(path: &Path) -> Result<Arc<Fmu3>, String> {
-        // SAFETY: loading our own cdylib runs no initialisers beyond Rust's std.
-        let lib = unsafe { Library::new(path) }
-            .map_err(|e| format!("cannot load {}: {e}", path.display()))?;
+        let lib = crate::open_library(path)?;
         // SAFETY: the symbols have the FMI 3.0 signatures declared above.
         let f = unsafe { Functions3::load(&lib)? };
         Ok(Arc::new(Fmu3 { f, _lib: lib }))
@@ -243,6 +234,9 @@ impl Instance3Handle {
             (self.fmu.f.fmi3GetBoolean)(self.c, vr.as_ptr(), vr.len(), v.as_mut_ptr(), v.len())
         };
         (s, v)
+    }
+    pub fn set_boolean(&self, vr: &[u32], v: &[u8]) -> Status {
+        unsafe { (self.fmu.f.fmi3SetBoolean)(self.c, vr.as_ptr(), vr.len(), v.as_ptr(), v.len()) }
     }
     pub fn get_uint64(&self, vr: &[u32]) -> (Status, Vec<u64>) {
         let mut v = vec![0; vr.len()];

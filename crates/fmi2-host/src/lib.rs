@@ -22,8 +22,11 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::sync::Mutex;
 
+pub use front::{Front, Host};
+
 pub mod checks;
 pub mod fmi3;
+pub mod front;
 pub mod fuzz;
 pub mod standard_headers;
 pub mod standard_headers_fmi3;
@@ -105,22 +108,36 @@ pub struct CallbackFunctions {
 
 type Vr = c_uint;
 
-macro_rules! functions {
-    ($($name:ident : $ty:ty),* $(,)?) => {
-        /// Every fmi2 function of the library.
-        pub struct Functions { $(pub $name: $ty,)* }
-        impl Functions {
-            unsafe fn load(lib: &Library) -> Result<Self, String> {
-                Ok(Functions { $($name: *unsafe { lib.get::<$ty>(stringify!($name).as_bytes()) }
+/// A struct `$table` of function pointers, one per `$name: $ty`, loaded by name from a library,
+/// and `$table::NAMES`; the FMI 2.0 table here and the FMI 3.0 one of [`fmi3`] are both declared
+/// with it.
+#[macro_export]
+#[doc(hidden)]
+macro_rules! function_table {
+    ($(#[$doc:meta])* $table:ident { $($name:ident : $ty:ty),* $(,)? }) => {
+        $(#[$doc])*
+        pub struct $table { $(pub $name: $ty,)* }
+        impl $table {
+            /// The names of all functions of the table.
+            pub const NAMES: &'static [&'static str] = &[$(stringify!($name)),*];
+            unsafe fn load(lib: &libloading::Library) -> Result<Self, String> {
+                // SAFETY: per this function's contract, each symbol has the declared signature.
+                Ok($table { $($name: *unsafe { lib.get::<$ty>(stringify!($name).as_bytes()) }
                     .map_err(|e| format!("missing symbol {}: {e}", stringify!($name)))?,)* })
             }
         }
-        /// The names of all functions loaded.
-        pub const FUNCTION_NAMES: &[&str] = &[$(stringify!($name)),*];
     };
 }
 
-functions! {
+/// Opens the shared library at `path` (both hosts load the same workspace cdylibs).
+pub(crate) fn open_library(path: &Path) -> Result<Library, String> {
+    // SAFETY: loading our own cdylib runs no initialisers beyond Rust's std.
+    unsafe { Library::new(path) }.map_err(|e| format!("cannot load {}: {e}", path.display()))
+}
+
+function_table! {
+    /// Every fmi2 function of the library.
+    Functions {
     fmi2GetTypesPlatform: unsafe extern "C" fn() -> *const c_char,
     fmi2GetVersion: unsafe extern "C" fn() -> *const c_char,
     fmi2SetDebugLogging: unsafe extern "C" fn(Component, c_int, usize, *const *const c_char) -> Status,
@@ -155,7 +172,11 @@ functions! {
     fmi2GetIntegerStatus: unsafe extern "C" fn(Component, c_int, *mut c_int) -> Status,
     fmi2GetBooleanStatus: unsafe extern "C" fn(Component, c_int, *mut c_int) -> Status,
     fmi2GetStringStatus: unsafe extern "C" fn(Component, c_int, *mut *const c_char) -> Status,
+    }
 }
+
+/// The names of all fmi2 functions loaded.
+pub const FUNCTION_NAMES: &[&str] = Functions::NAMES;
 
 /// A loaded FMU library.
 pub struct Fmu {
@@ -166,9 +187,7 @@ pub struct Fmu {
 impl Fmu {
     /// Loads the library at `path` and every fmi2 function.
     pub fn load(path: &Path) -> Result<Arc<Fmu>, String> {
-        // SAFETY: loading our own cdylib runs no initialisers beyond Rust's std.
-        let lib = unsafe { Library::new(path) }
-            .map_err(|e| format!("cannot load {}: {e}", path.display()))?;
+        let lib = open_library(path)?;
         // SAFETY: the symbols have the FMI 2.0 signatures declared above.
         let f = unsafe { Functions::load(&lib)? };
         Ok(Arc::new(Fmu { f, _lib: lib }))

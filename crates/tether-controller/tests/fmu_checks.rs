@@ -2,7 +2,7 @@
 //! passes), for TetherController.
 
 use fmi2_host::fuzz::{Configuration, Fuzzing, Preset, StepOutcome};
-use fmi2_host::{checks, Instance, OK};
+use fmi2_host::{checks, Host, OK};
 use tether_controller::fmu::MAX_SAMPLES_PER_CALL;
 
 /// The value reference of the controller variable `name`.
@@ -16,13 +16,13 @@ fn vr(name: &str) -> u32 {
 
 /// hover_rotor_speed above rotor_speed_max: in its own range, refused at
 /// fmi2ExitInitializationMode (state error).
-fn hover_above_maximum(inst: &Instance) {
+fn hover_above_maximum(inst: &dyn Host) {
     assert_eq!(inst.set_real(&[vr("hover_rotor_speed")], &[1e5]), OK);
 }
 
 /// rotor_speed_min above rotor_speed_max: each in its range, the pair refused at
 /// fmi2ExitInitializationMode.
-fn minimum_above_maximum(inst: &Instance) {
+fn minimum_above_maximum(inst: &dyn Host) {
     assert_eq!(inst.set_real(&[vr("rotor_speed_min")], &[1e5]), OK);
 }
 
@@ -88,4 +88,21 @@ fn state_error_after_minimum_above_maximum_has_no_panic() {
     };
     checks::every_function_in_every_state_follows_the_fmi2_state_table(&fut);
     checks::set_and_get_follow_causality_and_variability_in_every_state(&fut);
+}
+
+/// The shared checks on the FMI 3.0 front of the same library (docs/model.md §13.5, check C74).
+mod fmi3 {
+    use fmi2_host::checks;
+    use fmi2_shell::FmuModel;
+    use tether_controller::fmu::TetherControllerFmu as Controller;
+
+    fn tether_controller_fmi3() -> checks::FmuUnderTest {
+        checks::FmuUnderTest {
+            guid: fmi2_shell::fmi3::lifecycle::description::<Controller>().guid,
+            variables: checks::scalar_variables_of(&Controller::fmi3_variables()),
+            ..super::tether_controller()
+        }
+    }
+
+    fmi2_host::whole_fmu_checks_fmi3!(tether_controller_fmi3);
 }

@@ -1,15 +1,16 @@
 //! Instance life cycles: reset, FMU states (save, restore, serialize, deserialize, forged
-//! handles), instances that failed, and instances on several threads.
+//! handles), instances that failed, and instances on several threads. Each check runs on either
+//! front ([`Front`]: FMI 2.0 or FMI 3.0), where the two standards agree.
 
 use super::values::{get_value, set_value};
 use super::{FmuUnderTest, VariableInfo};
-use crate::{Fmu, Instance, ERROR, OK};
+use crate::{Front, Host, ERROR, OK};
 use std::ffi::c_void;
 use std::ptr::null_mut;
 use std::sync::Arc;
 
 /// The serialized current state of an instance (the snapshot is freed again).
-pub fn serialized_now(inst: &Instance) -> Vec<u8> {
+pub fn serialized_now<H: Host>(inst: &H) -> Vec<u8> {
     let mut s: *mut c_void = null_mut();
     assert_eq!(inst.get_fmu_state(&mut s), OK);
     let (status, bytes) = inst.serialize(s);
@@ -19,7 +20,12 @@ pub fn serialized_now(inst: &Instance) -> Vec<u8> {
 }
 
 /// A new instance of `fut` restored from serialized bytes.
-pub fn restored(fut: &FmuUnderTest, fmu: &Arc<Fmu>, name: &str, bytes: &[u8]) -> Instance {
+pub fn restored<F: Front>(
+    fut: &FmuUnderTest,
+    fmu: &Arc<F>,
+    name: &str,
+    bytes: &[u8],
+) -> F::Instance {
     let inst = fut.instance(fmu, name);
     let mut s: *mut c_void = null_mut();
     assert_eq!(inst.deserialize(bytes, &mut s), OK, "{:?}", inst.take_log());
@@ -37,11 +43,10 @@ fn settable_with_other(fut: &FmuUnderTest) -> impl Iterator<Item = (&VariableInf
 /// Reset after changing every settable variable (and the experiment) brings back an instantiated
 /// instance with every start value; a run after reset (from changed inputs and tunable
 /// parameters) equals a fresh instance's run bit for bit.
-pub fn reset_returns_to_the_start_values_and_reruns_identically(fut: &FmuUnderTest) {
-    let fmu = fut.load();
+pub fn reset_returns_to_the_start_values_and_reruns_identically<F: Front>(fut: &FmuUnderTest) {
+    let fmu = fut.load_front::<F>();
     let inst = fut.instance(&fmu, "reset");
-    assert_eq!(inst.setup(3.0, Some(10.0)), OK);
-    assert_eq!(inst.enter_init(), OK);
+    assert_eq!(inst.enter_init_at(3.0, Some(10.0)), OK);
     let mut changed = 0;
     for (v, other) in settable_with_other(fut) {
         assert_eq!(set_value(&inst, v, other), OK, "{}", v.name);
@@ -76,16 +81,15 @@ pub fn reset_returns_to_the_start_values_and_reruns_identically(fut: &FmuUnderTe
     }
     fut.run(&reused, 5);
     assert_eq!(reused.reset(), OK);
-    assert_eq!(reused.setup(0.0, None), OK);
-    assert_eq!(reused.enter_init(), OK);
+    assert_eq!(reused.enter_init_at(0.0, None), OK);
     assert_eq!(reused.exit_init(), OK);
     assert_eq!(fut.run(&reused, 10), fresh);
 }
 
 /// FMU states taken before initialization bring back values and the machine state, in the same
 /// instance (one of many snapshots) and, serialized, in another.
-pub fn fmu_states_before_initialization_save_restore_and_serialize(fut: &FmuUnderTest) {
-    let fmu = fut.load();
+pub fn fmu_states_before_initialization_save_restore_and_serialize<F: Front>(fut: &FmuUnderTest) {
+    let fmu = fut.load_front::<F>();
     let (v, other) = settable_with_other(fut)
         .find(|(v, _)| v.is_real())
         .expect("a settable Real");
@@ -117,6 +121,7 @@ pub fn fmu_states_before_initialization_save_restore_and_serialize(fut: &FmuUnde
 
     let (status, bytes) = a.serialize(saved);
     assert_eq!(status, OK);
+    // The frame both fronts share (docs/model.md §12); each front refuses the other's.
     assert_eq!(&bytes[..8], b"FMI2STAT");
     let b = fut.instance(&fmu, "b");
     let mut restored = null_mut();
@@ -131,8 +136,8 @@ pub fn fmu_states_before_initialization_save_restore_and_serialize(fut: &FmuUnde
 /// After steps: a saved state restored in the same instance, and serialized into a fresh instance
 /// that was never initialized, continues bit for bit, down to the serialized state at the end; a
 /// reused handle is overwritten in place.
-pub fn fmu_states_after_steps_continue_bit_for_bit_across_instances(fut: &FmuUnderTest) {
-    let fmu = fut.load();
+pub fn fmu_states_after_steps_continue_bit_for_bit_across_instances<F: Front>(fut: &FmuUnderTest) {
+    let fmu = fut.load_front::<F>();
     let a = fut.initialized(&fmu, "a");
     fut.set_inputs(&a, 2);
     fut.run(&a, 10);
@@ -162,8 +167,8 @@ pub fn fmu_states_after_steps_continue_bit_for_bit_across_instances(fut: &FmuUnd
 
 /// Truncated, corrupted and foreign buffers are refused; a handle of another instance, or a freed
 /// one, is refused, never dereferenced.
-pub fn corrupted_and_foreign_fmu_states_are_refused(fut: &FmuUnderTest) {
-    let fmu = fut.load();
+pub fn corrupted_and_foreign_fmu_states_are_refused<F: Front>(fut: &FmuUnderTest) {
+    let fmu = fut.load_front::<F>();
     let a = fut.initialized(&fmu, "a");
     fut.run(&a, 3);
     let mut saved: *mut c_void = null_mut();
@@ -203,8 +208,10 @@ pub fn corrupted_and_foreign_fmu_states_are_refused(fut: &FmuUnderTest) {
 /// Instances that returned fmi2Error (refused calls; a failed initialization or a discarded step
 /// where the FMU has them) are freed in whatever state they are in, and an instance running
 /// beside them is untouched: its run equals one made alone.
-pub fn an_instance_that_reported_an_error_is_freed_and_others_are_untouched(fut: &FmuUnderTest) {
-    let fmu = fut.load();
+pub fn an_instance_that_reported_an_error_is_freed_and_others_are_untouched<F: Front>(
+    fut: &FmuUnderTest,
+) {
+    let fmu = fut.load_front::<F>();
     let alone = fut.run(&fut.initialized(&fmu, "alone"), 20);
     let a = fut.initialized(&fmu, "a");
     let mut rows = fut.run(&a, 10);
@@ -255,8 +262,8 @@ pub fn an_instance_that_reported_an_error_is_freed_and_others_are_untouched(fut:
 /// Several instances with different inputs on several threads at once, each rewinding itself with
 /// an FMU state and handing its serialized state to a new instance on another thread: every
 /// trajectory equals its single-threaded run.
-pub fn instances_on_several_threads_equal_their_single_threaded_runs(fut: &FmuUnderTest) {
-    let fmu = fut.load();
+pub fn instances_on_several_threads_equal_their_single_threaded_runs<F: Front>(fut: &FmuUnderTest) {
+    let fmu = fut.load_front::<F>();
     let n = 4;
     let start = |k: usize| {
         let inst = fut.initialized(&fmu, "run");

@@ -29,7 +29,7 @@ pub use lifecycle::*;
 pub use state_table::*;
 pub use values::*;
 
-use crate::{Fmu, Instance, OK};
+use crate::{Fmu, Front, Host, OK};
 use fmi2_shell::variables::{Causality, Variability, Variable, VariableType};
 use fmi2_shell::ModelInfo;
 use std::path::PathBuf;
@@ -169,8 +169,28 @@ pub fn assert_no_panic(status: crate::Status, log: &[crate::LogRecord], context:
 
 /// Converts rows of a model's variable table (the single source of truth) to the checks' list.
 pub fn variables_of<K>(table: &[Variable<K>]) -> Vec<VariableInfo> {
+    variables_where(table, |_| true)
+}
+
+/// The rows of a model's FMI 3.0 table that the shared checks drive: all but the FMI 3.0-only
+/// structural parameters and arrays (UInt64, Float64 with a `<Dimension>`), which the FMI 3.0
+/// tests of each FMU cover.
+pub fn scalar_variables_of<K>(table: &[Variable<K>]) -> Vec<VariableInfo> {
+    variables_where(table, |v| {
+        !matches!(
+            v.kind,
+            VariableType::UInt64 { .. } | VariableType::RealArray { .. }
+        )
+    })
+}
+
+fn variables_where<K>(
+    table: &[Variable<K>],
+    keep: impl Fn(&Variable<K>) -> bool,
+) -> Vec<VariableInfo> {
     table
         .iter()
+        .filter(|v| keep(v))
         .map(|v| VariableInfo {
             name: v.name.to_string(),
             value_reference: v.value_reference,
@@ -232,8 +252,9 @@ impl Capabilities {
     }
 }
 
-/// Settings written to an instance (before `fmi2EnterInitializationMode`) to provoke a failure.
-pub type Prepare = fn(&Instance);
+/// Settings written to an instance (before it enters Initialization Mode) to provoke a failure;
+/// through [`Host`], so that one preparation serves the FMI 2.0 and the FMI 3.0 front.
+pub type Prepare = fn(&dyn Host);
 
 /// A way to make `fmi2DoStep` return `fmi2Discard` (a numerical failure): `prepare` the instance
 /// before initialization, then one step of `step` from the start time is discarded.
@@ -248,7 +269,7 @@ pub struct Discard {
 pub struct FmuUnderTest {
     /// The FMU's shared library.
     pub library: PathBuf,
-    /// The GUID of its model description.
+    /// The GUID of its model description (FMI 3.0: the instantiation token).
     pub guid: String,
     /// Every variable, in table order.
     pub variables: Vec<VariableInfo>,
@@ -265,19 +286,22 @@ pub struct FmuUnderTest {
 }
 
 impl FmuUnderTest {
-    /// Loads the library.
+    /// Loads the library (its FMI 2.0 functions).
     pub fn load(&self) -> Arc<Fmu> {
         Fmu::load(&self.library).unwrap()
     }
+    /// Loads the library through the front `F`.
+    pub fn load_front<F: Front>(&self) -> Arc<F> {
+        F::load(&self.library).unwrap()
+    }
     /// A new instance (with logger) of `fmu`.
-    pub fn instance(&self, fmu: &Arc<Fmu>, name: &str) -> Instance {
-        Instance::new(fmu, name, &self.guid)
+    pub fn instance<F: Front>(&self, fmu: &Arc<F>, name: &str) -> F::Instance {
+        F::instantiate(fmu, name, &self.guid)
     }
     /// A new instance initialized at time 0 with the default start values.
-    pub fn initialized(&self, fmu: &Arc<Fmu>, name: &str) -> Instance {
+    pub fn initialized<F: Front>(&self, fmu: &Arc<F>, name: &str) -> F::Instance {
         let inst = self.instance(fmu, name);
-        assert_eq!(inst.setup(0.0, None), OK);
-        assert_eq!(inst.enter_init(), OK);
+        assert_eq!(inst.enter_init_at(0.0, None), OK);
         assert_eq!(inst.exit_init(), OK, "{:?}", inst.take_log());
         inst
     }
@@ -316,7 +340,7 @@ impl FmuUnderTest {
         )
     }
     /// Every output of an instance now, as bits (Reals by `to_bits`).
-    pub fn output_bits(&self, inst: &Instance) -> Vec<u64> {
+    pub fn output_bits<H: Host>(&self, inst: &H) -> Vec<u64> {
         let (reals, ints, bools) = self.outputs();
         let (s, r) = inst.get_real(&reals);
         assert_eq!(s, OK, "{:?}", inst.take_log());
@@ -331,8 +355,8 @@ impl FmuUnderTest {
     }
     /// `steps` steps of [`FmuUnderTest::step`] from the instance's last successful time: the
     /// outputs (bits) after each.
-    pub fn run(&self, inst: &Instance, steps: usize) -> Vec<Vec<u64>> {
-        let (status, mut t) = inst.real_status(crate::LAST_SUCCESSFUL_TIME);
+    pub fn run<H: Host>(&self, inst: &H, steps: usize) -> Vec<Vec<u64>> {
+        let (status, mut t) = inst.current_time();
         assert_eq!(status, OK);
         (0..steps)
             .map(|_| {
@@ -344,7 +368,7 @@ impl FmuUnderTest {
     }
     /// Sets every Real input to a legal value depending on `k` (k = 0: the start values) and
     /// asserts it was accepted.
-    pub fn set_inputs(&self, inst: &Instance, k: usize) {
+    pub fn set_inputs<H: Host>(&self, inst: &H, k: usize) {
         for v in self.with_causality(Causality::Input) {
             if let (Kind::Real { min, max, .. }, Some(start)) = (&v.kind, v.start()) {
                 let scale = start.abs().max(1.0) * 0.01 * k as f64;
@@ -365,10 +389,36 @@ impl FmuUnderTest {
     }
 }
 
+/// The checks that run on either front (`$crate::Front`), where FMI 2.0 and FMI 3.0 agree.
+#[macro_export]
+#[doc(hidden)]
+macro_rules! shared_fmu_checks {
+    ($fut:path, $front:ty) => {
+        $crate::shared_fmu_checks!(@each $fut, $front;
+            out_of_range_and_mistyped_values_are_refused_named_and_change_nothing,
+            reset_returns_to_the_start_values_and_reruns_identically,
+            fmu_states_before_initialization_save_restore_and_serialize,
+            fmu_states_after_steps_continue_bit_for_bit_across_instances,
+            corrupted_and_foreign_fmu_states_are_refused,
+            an_instance_that_reported_an_error_is_freed_and_others_are_untouched,
+            instances_on_several_threads_equal_their_single_threaded_runs,
+        );
+    };
+    (@each $fut:path, $front:ty; $($check:ident),* $(,)?) => {
+        $(
+            #[test]
+            fn $check() {
+                $crate::checks::$check::<$front>(&$fut());
+            }
+        )*
+    };
+}
+
 /// One `#[test]` per whole-FMU check, each calling `$fut()` for the FMU's descriptor.
 #[macro_export]
 macro_rules! whole_fmu_checks {
     ($fut:path) => {
+        $crate::shared_fmu_checks!($fut, $crate::Fmu);
         $crate::whole_fmu_checks!(@each $fut;
             all_34_functions_are_exported_and_report_the_version,
             bad_instantiations_are_refused_and_a_good_one_works_afterwards,
@@ -379,13 +429,6 @@ macro_rules! whole_fmu_checks {
             every_function_in_every_state_follows_the_fmi2_state_table,
             illegal_call_sequences_name_function_and_state_and_change_nothing,
             set_and_get_follow_causality_and_variability_in_every_state,
-            out_of_range_and_mistyped_values_are_refused_named_and_change_nothing,
-            reset_returns_to_the_start_values_and_reruns_identically,
-            fmu_states_before_initialization_save_restore_and_serialize,
-            fmu_states_after_steps_continue_bit_for_bit_across_instances,
-            corrupted_and_foreign_fmu_states_are_refused,
-            an_instance_that_reported_an_error_is_freed_and_others_are_untouched,
-            instances_on_several_threads_equal_their_single_threaded_runs,
             declared_capabilities_are_honoured,
         );
     };
@@ -408,5 +451,16 @@ macro_rules! whole_fmu_checks {
                 $crate::checks::$check(&$fut());
             }
         )*
+    };
+}
+
+/// The whole-FMU checks of the FMI 3.0 front: the shared ones ([`crate::shared_fmu_checks`]) on
+/// [`crate::fmi3::Fmu3`], with `$fut()` describing the FMU by its FMI 3.0 token and
+/// [`scalar_variables_of`] its FMI 3.0 table, and the FMI 3.0 front's own
+/// ([`crate::checks::fmi3`]).
+#[macro_export]
+macro_rules! whole_fmu_checks_fmi3 {
+    ($fut:path) => {
+        $crate::shared_fmu_checks!($fut, $crate::fmi3::Fmu3);
     };
 }

@@ -4,11 +4,11 @@
 
 use super::state_table::{instance_in, reachable_states, State};
 use super::{FmuUnderTest, Kind, VariableInfo};
-use crate::{Instance, Status, ERROR, OK};
+use crate::{Front, Host, Status, ERROR, OK};
 use fmi2_shell::variables::{Causality, Variability};
 
 /// Sets `v` to `value` (Booleans 0/1) with the function of its type.
-pub fn set_value(inst: &Instance, v: &VariableInfo, value: f64) -> Status {
+pub fn set_value<H: Host + ?Sized>(inst: &H, v: &VariableInfo, value: f64) -> Status {
     let vr = [v.value_reference];
     match v.kind {
         Kind::Real { .. } => inst.set_real(&vr, &[value]),
@@ -18,7 +18,7 @@ pub fn set_value(inst: &Instance, v: &VariableInfo, value: f64) -> Status {
 }
 
 /// Reads `v` with the function of its type: status and value (Booleans 0/1).
-pub fn get_value(inst: &Instance, v: &VariableInfo) -> (Status, f64) {
+pub fn get_value<H: Host + ?Sized>(inst: &H, v: &VariableInfo) -> (Status, f64) {
     let vr = [v.value_reference];
     match v.kind {
         Kind::Real { .. } => {
@@ -183,17 +183,23 @@ fn bad_values(v: &VariableInfo) -> Vec<(f64, Vec<String>)> {
 }
 
 /// In initialization mode every settable variable refuses every out-of-range, non-finite or
-/// non-Boolean value with fmi2Error and a message naming the variable, the value and the range,
+/// non-Boolean value (FMI 2.0; FMI 3.0's C `bool` has none) with an error and a message naming
+/// the variable, the value and the range,
 /// and keeps its value; a set of several is all or nothing; wrong types and unknown references
 /// are refused.
-pub fn out_of_range_and_mistyped_values_are_refused_named_and_change_nothing(fut: &FmuUnderTest) {
-    let fmu = fut.load();
+pub fn out_of_range_and_mistyped_values_are_refused_named_and_change_nothing<F: Front>(
+    fut: &FmuUnderTest,
+) {
+    let fmu = fut.load_front::<F>();
     let inst = fut.instance(&fmu, "values");
     assert_eq!(inst.enter_init(), OK);
     let mut refused = 0;
     for v in fut.variables.iter().filter(|v| v.settable_before_init()) {
         let before = get_value(&inst, v);
         assert_eq!(before.0, OK);
+        if v.is_boolean() && !F::BOOLEAN_HAS_ILLEGAL_VALUES {
+            continue;
+        }
         for (bad, texts) in bad_values(v) {
             assert_eq!(set_value(&inst, v, bad), ERROR, "{} = {bad}", v.name);
             let log = inst.take_log();
