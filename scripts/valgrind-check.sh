@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs the C callers of tests/c/ (among them closed_loop.c, which couples both FMUs of the
 # workspace through dlopen) and the Rust harness (the memcheck_workload test of
-# tests/fmu_valgrind.rs) under valgrind memcheck; fails on any invalid access, use of uninitialised
+# tests/fmu_valgrind.rs, and memcheck_workload_fmi3 for the FMI 3.0 front of both FMUs) under
+# valgrind memcheck; fails on any invalid access, use of uninitialised
 # memory, or leak (definite, indirect or possible).
 #
 # Usage: scripts/valgrind-check.sh [LIB_DIR HARNESS_EXE]
@@ -86,3 +87,4 @@ memcheck "closed loop, both FMUs" "$work/closed_loop" "$lib_dir/libtethered_uav_
   "$(vrs_in "$md" rotor_speed_1 rotor_speed_2 rotor_speed_3 rotor_speed_4 uav_y top_tension gust_start)" \
   "$(vrs_in "$controller_md" uav_height top_tension height_setpoint rotor_speed_1 rotor_speed_2 rotor_speed_3 rotor_speed_4)"
 memcheck "rust harness" "$harness" --exact memcheck_workload --test-threads=1
+memcheck "rust harness, FMI 3.0" "$harness" --exact memcheck_workload_fmi3 --test-threads=1

@@ -2,6 +2,8 @@
 //! binary's [`memcheck_workload`] under `valgrind --error-exitcode=1 --leak-check=full`, failing on
 //! any invalid read or write, use of uninitialised memory, or leak.
 //!
+//! [`memcheck_workload_fmi3`] does the same, shorter, for the FMI 3.0 front of both FMUs.
+//!
 //! [`memcheck_workload`] is an ordinary test as well: it drives every part of the API a master can
 //! reach, the hostile parts included, and checks each status.
 
@@ -178,6 +180,82 @@ fn memcheck_workload() {
     }
 }
 
+/// The `instantiationToken` of a committed FMI 3.0 description (path from the repository root).
+fn fmi3_token(description: &str) -> String {
+    let xml = std::fs::read_to_string(PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(description))
+        .unwrap();
+    let start = xml.find("instantiationToken=\"").unwrap() + "instantiationToken=\"".len();
+    xml[start..start + xml[start..].find('"').unwrap()].to_string()
+}
+
+/// The FMI 3.0 front of both FMUs, as [`memcheck_workload`] drives the FMI 2.0 one (docs/model.md
+/// §13.5, check C76): refused and good instantiations, Configuration Mode and the cable-shape
+/// arrays, steps, FMU states and their serialization (a corrupted one refused), bad requests, an
+/// FMI 2.0 handle refused by an fmi3 function, reset, and instances freed with states alive.
+#[test]
+fn memcheck_workload_fmi3() {
+    use fmi2_host::fmi3::{Fmu3, Instance3Handle};
+    use tethered_uav_fmu::variables_fmi3::{CABLE_POINTS_VR, CABLE_X_VR};
+    let fmu = Fmu3::load(&library_path()).unwrap();
+    let token = fmi3_token("modelDescription/fmi3/modelDescription.xml");
+    assert!(Instance3Handle::new(&fmu, "u", "{wrong %s}", false)
+        .0
+        .is_none());
+    assert!(Instance3Handle::new(&fmu, "u", &token, true).0.is_none());
+    let uav = Instance3Handle::new(&fmu, "%s%n", &token, false).0.unwrap();
+    assert_eq!(uav.enter_configuration(), OK);
+    assert_eq!(uav.set_uint64(&[CABLE_POINTS_VR], &[5]), OK);
+    assert_eq!(uav.exit_configuration(), OK);
+    assert_eq!(uav.enter_init(0.0, Some(10.0)), OK);
+    assert_eq!(uav.exit_init(), OK);
+    for k in 0..20 {
+        assert_eq!(uav.do_step(k as f64 * 0.05, 0.05).0, OK);
+    }
+    let (s, shape) = uav.get_float64(&[CABLE_X_VR, CABLE_X_VR + 1], 10);
+    assert_eq!(s, OK);
+    assert!(shape.iter().all(|x| x.is_finite()));
+    assert_eq!(uav.get_float64(&[CABLE_X_VR], 21).0, ERROR);
+    let mut state = null_mut();
+    assert_eq!(uav.get_fmu_state(&mut state), OK);
+    let (s, bytes) = uav.serialize(state);
+    assert_eq!(s, OK);
+    let mut copy = null_mut();
+    assert_eq!(uav.deserialize(&bytes, &mut copy), OK);
+    let mut corrupted = bytes.clone();
+    let middle = corrupted.len() / 2;
+    corrupted[middle] ^= 0xff;
+    let mut refused = null_mut();
+    assert_eq!(uav.deserialize(&corrupted, &mut refused), ERROR);
+    assert_eq!(uav.do_step(1.0, 0.05).0, OK);
+    assert_eq!(uav.set_fmu_state(copy), OK);
+    assert_eq!(uav.do_step(1.0, -1.0).0, ERROR);
+    assert_eq!(uav.free_fmu_state(&mut state), OK);
+    let two = Instance::new(&uav_fmu(), "uav2", guid());
+    // SAFETY: a live instance of this library; the fmi3 function refuses it by its tag.
+    assert_eq!(unsafe { (fmu.f.fmi3Terminate)(two.c) }, ERROR);
+    assert_eq!(uav.terminate(), OK);
+    assert_eq!(uav.reset(), OK);
+    assert_eq!(uav.enter_init(0.0, None), OK);
+    assert_eq!(uav.exit_init(), OK);
+    assert_eq!(uav.do_step(0.0, 0.05).0, OK);
+    drop(uav); // frees `copy`, still alive
+
+    let controller = Fmu3::load(&fmi2_host::cdylib_beside_executable("tether_controller")).unwrap();
+    let token = fmi3_token("crates/tether-controller/modelDescription/fmi3/modelDescription.xml");
+    let c = Instance3Handle::new(&controller, "c", &token, false)
+        .0
+        .unwrap();
+    assert_eq!(c.enter_init(0.0, None), OK);
+    assert_eq!(c.exit_init(), OK);
+    for k in 0..20 {
+        assert_eq!(c.do_step(k as f64 * 0.01, 0.01).0, OK);
+    }
+    let mut held = null_mut();
+    assert_eq!(c.get_fmu_state(&mut held), OK);
+    assert_eq!(c.serialize(held).0, OK);
+    drop(c);
+}
+
 /// Runs `scripts/valgrind-check.sh` on this build: the C callers and [`memcheck_workload`] under
 /// memcheck (the script installs valgrind with apt-get where it is missing).
 #[test]
@@ -201,7 +279,8 @@ fn c_callers_and_rust_harness_are_clean_under_valgrind_memcheck() {
         text.contains("memcheck clean: simulate_default")
             && text.contains("memcheck clean: hardening")
             && text.contains("memcheck clean: closed loop, both FMUs")
-            && text.contains("memcheck clean: rust harness"),
+            && text.contains("memcheck clean: rust harness")
+            && text.contains("memcheck clean: rust harness, FMI 3.0"),
         "{text}"
     );
 }
