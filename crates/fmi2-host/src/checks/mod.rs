@@ -18,12 +18,14 @@
 //! [`FmuUnderTest::step`] is a step that works.
 
 mod api;
+mod fmi3_front;
 mod heap;
 mod lifecycle;
 mod state_table;
 mod values;
 
 pub use api::*;
+pub use fmi3_front::*;
 pub use heap::*;
 pub use lifecycle::*;
 pub use state_table::*;
@@ -457,10 +459,22 @@ macro_rules! whole_fmu_checks {
 /// The whole-FMU checks of the FMI 3.0 front: the shared ones ([`crate::shared_fmu_checks`]) on
 /// [`crate::fmi3::Fmu3`], with `$fut()` describing the FMU by its FMI 3.0 token and
 /// [`scalar_variables_of`] its FMI 3.0 table, and the FMI 3.0 front's own
-/// ([`crate::checks::fmi3`]).
+/// (`fmi3_*` in [`crate::checks`]).
 #[macro_export]
 macro_rules! whole_fmu_checks_fmi3 {
     ($fut:path) => {
         $crate::shared_fmu_checks!($fut, $crate::fmi3::Fmu3);
+        $crate::whole_fmu_checks_fmi3!(@each $fut;
+            fmi3_null_instance_and_null_arrays_return_error_without_crashing,
+            fmi3_illegal_call_sequences_name_function_and_state_and_change_nothing,
+        );
+    };
+    (@each $fut:path; $($check:ident),* $(,)?) => {
+        $(
+            #[test]
+            fn $check() {
+                $crate::checks::$check(&$fut());
+            }
+        )*
     };
 }
