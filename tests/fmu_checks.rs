@@ -159,4 +159,5 @@ mod fmi3 {
     }
 
     fmi2_host::whole_fmu_checks_fmi3!(tethered_uav_fmi3);
+    fmi2_host::whole_fmu_fuzzing_fmi3!(tethered_uav_fmi3);
 }

@@ -105,4 +105,5 @@ mod fmi3 {
     }
 
     fmi2_host::whole_fmu_checks_fmi3!(tether_controller_fmi3);
+    fmi2_host::whole_fmu_fuzzing_fmi3!(tether_controller_fmi3);
 }

@@ -126,7 +126,7 @@ pub fn set_and_get_follow_causality_and_variability_in_every_state(fut: &FmuUnde
 }
 
 /// Values outside a variable's type that must be refused, with a text the message must contain.
-fn bad_values(v: &VariableInfo) -> Vec<(f64, Vec<String>)> {
+pub fn bad_values(v: &VariableInfo) -> Vec<(f64, Vec<String>)> {
     match &v.kind {
         Kind::Real {
             min,

@@ -28,6 +28,7 @@
 //! [`whole_fmu_fuzzing!`](crate::whole_fmu_fuzzing)`(descriptor)`.
 
 mod forged;
+mod host_sequences;
 mod lifecycle_calls;
 mod null_calls;
 mod ops;
@@ -38,6 +39,9 @@ mod state_calls;
 mod subject;
 mod variable_calls;
 
+pub use host_sequences::{
+    random_call_sequences_keep_their_promises, the_sequence_checks_notice_what_they_claim,
+};
 pub use rules::{Configuration, Fuzzing, Preset, StepOutcome};
 
 use crate::checks::{set_value, FmuUnderTest, State};
@@ -177,6 +181,25 @@ macro_rules! whole_fmu_fuzzing {
             #[test]
             fn $test() {
                 $crate::fuzz::$test(&$fut());
+            }
+        )*
+    };
+}
+
+/// The random call sequences of [`host_sequences`] for `$fut()` on the FMI 3.0 front.
+#[macro_export]
+macro_rules! whole_fmu_fuzzing_fmi3 {
+    ($fut:path) => {
+        $crate::whole_fmu_fuzzing_fmi3!(@each $fut;
+            random_call_sequences_keep_their_promises,
+            the_sequence_checks_notice_what_they_claim,
+        );
+    };
+    (@each $fut:path; $($test:ident),* $(,)?) => {
+        $(
+            #[test]
+            fn $test() {
+                $crate::fuzz::$test::<$crate::fmi3::Fmu3>(&$fut());
             }
         )*
     };
