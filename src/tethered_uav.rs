@@ -23,7 +23,7 @@ use std::path::PathBuf;
 use std::sync::OnceLock;
 use tether_model::{
     build_simulation, output_array, InputSignal, Inputs, ModelError, OperatingPoint, Parameters,
-    TetherSimulation, TetherSystem, OUTPUT_COUNT, PARAMETERS,
+    TetherSimulation, TetherSystem, OUTPUTS, OUTPUT_COUNT, PARAMETERS,
 };
 
 /// The facts of the tethered-UAV FMU for its model description.
@@ -337,7 +337,16 @@ impl FmuModel for TetheredUav {
             return Err(key_error(key, "output"));
         };
         let (sim, signal) = self.ensure_built()?;
-        Ok(sim.output_derivatives(&signal)[i])
+        let derivative = sim.output_derivatives(&signal)[i];
+        if derivative.is_finite() {
+            return Ok(derivative);
+        }
+        // Unreachable with the shell's bound on input rates; refused rather than returned.
+        Err(format!(
+            "the derivative of {} is not finite ({derivative}) with the input rates {:?}: set smaller input derivatives",
+            OUTPUTS[i].name,
+            self.input_rates.to_array()
+        ))
     }
 
     fn directional_derivative(

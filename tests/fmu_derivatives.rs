@@ -276,3 +276,58 @@ fn input_derivatives_accept_order_1_for_inputs_only_and_finite_values() {
     );
     assert!(inst.logged("cable_length is not an input"));
 }
+
+/// An input rate beyond 1e6 times the input's scale per second is refused, naming the input, its
+/// value and the accepted range (a rate of 1e300 gave NaN output derivatives); a rate inside that
+/// range is accepted, and the output derivatives stay linear in it all the way to its bound: the
+/// input part of the probe is evaluated near the inputs' values, not 1e2 m/s away from them.
+#[test]
+fn input_rates_beyond_the_range_are_refused_and_output_derivatives_stay_linear_up_to_it() {
+    let Some(case) = runnable_case() else { return };
+    let fmu = uav_fmu();
+    let inst = case.initialized(&fmu, "rates", 0.0, None);
+    let wind = vr("wind_speed");
+    assert_eq!(inst.set_input_derivatives(&[wind], &[1], &[1e300]), ERROR);
+    let log = inst.take_log();
+    let refusal = log
+        .iter()
+        .find(|r| r.message.contains("input derivative of wind_speed = 1e300"))
+        .unwrap_or_else(|| panic!("{log:?}"));
+    let (min, max) = match variable_table().iter().find(|v| v.name == "wind_speed") {
+        Some(v) => match v.kind {
+            fmi2_shell::variables::VariableType::Real { min, max, .. } => (min, max),
+            _ => unreachable!("wind_speed is Real"),
+        },
+        None => panic!("no wind_speed"),
+    };
+    let largest = fmi2_shell::variables::largest_input_rate(min, max);
+    assert!(
+        refusal
+            .message
+            .contains(&number_text::number(largest).to_string()),
+        "{}",
+        refusal.message
+    );
+    let outs = real_outputs();
+    let vrs: Vec<u32> = outs.iter().map(|(v, _)| *v).collect();
+    let derivatives_at = |rate: f64| {
+        assert_eq!(inst.set_input_derivatives(&[wind], &[1], &[rate]), OK);
+        let (s, d) = inst.output_derivatives(&vrs, &vec![1; vrs.len()]);
+        assert_eq!(s, OK, "{:?}", inst.take_log());
+        d
+    };
+    let at_rest = derivatives_at(0.0);
+    let slow = derivatives_at(1.0);
+    // The named fix: the bound itself is accepted.
+    let fastest = derivatives_at(largest);
+    for (k, (_, name)) in outs.iter().enumerate() {
+        let per_unit_rate = slow[k] - at_rest[k];
+        let predicted = at_rest[k] + largest * per_unit_rate;
+        assert!(fastest[k].is_finite(), "{name}: {}", fastest[k]);
+        assert!(
+            (fastest[k] - predicted).abs() <= 1e-3 * predicted.abs().max(largest * 1e-6),
+            "{name}: d/dt at the largest rate {:e}, linear prediction {predicted:e}",
+            fastest[k]
+        );
+    }
+}

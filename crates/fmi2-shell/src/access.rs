@@ -8,7 +8,11 @@ use crate::instance::{CallError, CallResult, Description, Instance};
 use crate::model_interface::FmuModel;
 use crate::state_machine::MachineState;
 use crate::types::{fmi2Status, fmi2ValueReference};
-use crate::variables::{Causality, Variability, Variable, VariableType};
+use crate::variables::{
+    largest_input_rate, Causality, Variability, Variable, VariableType,
+    INPUT_RATE_SCALES_PER_SECOND,
+};
+use number_text::number;
 use std::sync::Arc;
 
 /// The base type a function reads or writes.
@@ -242,6 +246,19 @@ impl<M: FmuModel> Instance<M> {
                     "input derivative of {} = {value} is not finite",
                     v.name
                 )));
+            }
+            if let VariableType::Real { min, max, .. } = v.kind {
+                let largest = largest_input_rate(min, max);
+                if value.abs() > largest {
+                    return Err(CallError::error(format!(
+                        "input derivative of {} = {} is outside [{}, {}] per second ({} times the input's scale per second): set a rate within that range, or set the input at each communication point instead",
+                        v.name,
+                        number(*value),
+                        number(-largest),
+                        number(largest),
+                        number(INPUT_RATE_SCALES_PER_SECOND)
+                    )));
+                }
             }
             checked.push((v, *value));
         }

@@ -79,6 +79,22 @@ impl Initial {
     }
 }
 
+/// How many times its scale an input may change per second through `fmi2SetRealInputDerivatives`.
+pub const INPUT_RATE_SCALES_PER_SECOND: f64 = 1e6;
+
+/// The largest |rate| an input with range [`min`, `max`] accepts: [`INPUT_RATE_SCALES_PER_SECOND`]
+/// times its scale max(1, |min|, |max|) over the finite bounds. A rate beyond it would carry the input
+/// across its range in microseconds, which no physical signal does, and only overflows what is
+/// computed from it (1e300 gave NaN output derivatives); the shell refuses it, and the host's
+/// fuzzer predicts the refusal from the same function.
+pub fn largest_input_rate(min: f64, max: f64) -> f64 {
+    let scale = [min, max]
+        .iter()
+        .filter(|b| b.is_finite())
+        .fold(1.0_f64, |s, b| s.max(b.abs()));
+    INPUT_RATE_SCALES_PER_SECOND * scale
+}
+
 /// The base type, with its type-specific attributes.
 #[derive(Debug, Clone, PartialEq)]
 pub enum VariableType {

@@ -42,6 +42,24 @@ impl InputSignal {
     }
 }
 
+/// The largest relative change of an input that the output-derivative probe may make
+/// ([`Simulation::output_derivatives`]).
+pub const INPUT_PROBE: f64 = 1e-6;
+
+/// The probe step for the input part of an output derivative: `h`, unless some input rate would then
+/// move its input by more than [`INPUT_PROBE`]·(1 + |u|).
+fn input_probe_step(inputs: &InputSignal, t: f64, h: f64) -> f64 {
+    let (u, r) = (inputs.at(t).to_array(), inputs.rate.to_array());
+    u.iter().zip(r.iter()).fold(h, |step, (u, r)| {
+        let bound = INPUT_PROBE * (1.0 + u.abs());
+        if r.abs() * step > bound {
+            bound / r.abs()
+        } else {
+            step
+        }
+    })
+}
+
 /// A tether model with its state, time and the integrator's state and scratch space.
 #[derive(Debug, Clone)]
 pub struct Simulation<S: TetherSystem> {
@@ -502,23 +520,37 @@ impl<S: TetherSystem> Simulation<S> {
     /// Time derivatives of the outputs at the current point, along the model's own state derivative
     /// ẋ = f(t, x, u) and the input rates: a central difference of the output map in the direction
     /// (ẋ, 1, u̇) with a step relative to the solver step. Booleans are reported as 0.
+    ///
+    /// When an input rate is so large that this step would carry the input by more than
+    /// [`INPUT_PROBE`] of its magnitude (a rate of 1e300 would evaluate the model at an input of
+    /// 1e294), the input part is differenced on its own with a step scaled down to that bound, and
+    /// the two parts are added: the result stays the directional derivative, evaluated where the
+    /// model is valid. It may still overflow to ±∞ for an absurd rate; the caller refuses that.
     pub fn output_derivatives(&mut self, inputs: &InputSignal) -> [f64; OUTPUT_COUNT] {
         let t = self.time;
         let n = self.state.len();
         let mut f = vec![0.0; n];
-        self.system
-            .derivative(t, &self.state, &inputs.at(t), &mut f);
+        let u = inputs.at(t);
+        self.system.derivative(t, &self.state, &u, &mut f);
         let h = self.system.parameters().solver_step * 1e-3;
+        let h_input = input_probe_step(inputs, t, h);
         let plus: Vec<f64> = (0..n).map(|i| self.state[i] + h * f[i]).collect();
         let minus: Vec<f64> = (0..n).map(|i| self.state[i] - h * f[i]).collect();
-        let yp = output_array(&self.system.outputs(t + h, &plus, &inputs.at(t + h)));
-        let ym = output_array(&self.system.outputs(t - h, &minus, &inputs.at(t - h)));
-        std::array::from_fn(|i| {
-            if OUTPUTS[i].is_boolean() {
-                0.0
-            } else {
-                (yp[i] - ym[i]) / (2.0 * h)
-            }
-        })
+        let boolean_as_zero = |d: [f64; OUTPUT_COUNT]| {
+            std::array::from_fn(|i| if OUTPUTS[i].is_boolean() { 0.0 } else { d[i] })
+        };
+        if h_input == h {
+            let yp = output_array(&self.system.outputs(t + h, &plus, &inputs.at(t + h)));
+            let ym = output_array(&self.system.outputs(t - h, &minus, &inputs.at(t - h)));
+            return boolean_as_zero(std::array::from_fn(|i| (yp[i] - ym[i]) / (2.0 * h)));
+        }
+        // The state and time part with the inputs held at u, the input part on its own.
+        let yp = output_array(&self.system.outputs(t + h, &plus, &u));
+        let ym = output_array(&self.system.outputs(t - h, &minus, &u));
+        let up = output_array(&self.system.outputs(t, &self.state, &inputs.at(t + h_input)));
+        let um = output_array(&self.system.outputs(t, &self.state, &inputs.at(t - h_input)));
+        boolean_as_zero(std::array::from_fn(|i| {
+            (yp[i] - ym[i]) / (2.0 * h) + (up[i] - um[i]) / (2.0 * h_input)
+        }))
     }
 }

@@ -8,7 +8,7 @@ use super::rules::Preset;
 use super::run::Run;
 use super::subject::Subject;
 use crate::checks::{State, VariableInfo};
-use fmi2_shell::variables::Causality;
+use fmi2_shell::variables::{largest_input_rate, Causality};
 use std::ffi::{c_char, CString};
 
 /// The three base types of the set and get functions (selectors are Integers).
@@ -217,7 +217,11 @@ impl Run<'_> {
         let ok = self.subject.fut.capabilities.can_interpolate_inputs
             && allowed("fmi2SetRealInputDerivatives", self.r.state)
             && vrs.iter().zip(orders).zip(values).all(|((vr, o), x)| {
-                self.subject.var(*vr).is_some_and(&input) && *o == 1 && x.is_finite()
+                self.subject.var(*vr).is_some_and(|v| {
+                    let (min, max) = v.range();
+                    input(v) && x.abs() <= largest_input_rate(min, max)
+                }) && *o == 1
+                    && x.is_finite()
             });
         if ok {
             for (vr, x) in vrs.iter().zip(values) {
