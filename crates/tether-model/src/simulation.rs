@@ -101,7 +101,8 @@ impl<S: TetherSystem> Simulation<S> {
     }
 
     /// The integrator's own state, part of the FMU state: the next step size of the adaptive
-    /// integrators and, for TR-BDF2, whether a Jacobian is held and its values (results after a
+    /// integrators and, for TR-BDF2, whether a Jacobian is held, the hγ its Newton matrix was
+    /// factored for, the Newton iteration's rate memory and the Jacobian's values (results after a
     /// restore then match those of the original run bit for bit). Empty for RK4.
     pub fn integrator_state(&self) -> Vec<f64> {
         match self.method {
@@ -109,10 +110,18 @@ impl<S: TetherSystem> Simulation<S> {
             Method::Dopri5 => vec![self.next_step, self.last_error],
             Method::TrBdf2 => {
                 let implicit = self.trbdf2.as_ref().expect("built with the method");
+                // the hγ of the factorization (0: none), which may differ from the next step's
+                let factored_for = implicit.jacobian.factored_for();
                 let mut v = vec![
                     self.next_step,
                     self.last_error,
                     f64::from(u8::from(implicit.jacobian_valid)),
+                    if implicit.jacobian_valid && factored_for.is_finite() {
+                        factored_for
+                    } else {
+                        0.0
+                    },
+                    implicit.newton_eta,
                 ];
                 if implicit.jacobian_valid {
                     v.extend(implicit.jacobian.values());
@@ -139,13 +148,23 @@ impl<S: TetherSystem> Simulation<S> {
                 Ok(())
             }
             Method::TrBdf2
-                if v.len() >= 3 && v[0] > 0.0 && v[1] >= 0.0 && (v[2] == 0.0 || v[2] == 1.0) =>
+                if v.len() >= 5
+                    && v[0] > 0.0
+                    && v[1] >= 0.0
+                    && (v[2] == 0.0 || v[2] == 1.0)
+                    && v[3] >= 0.0
+                    && v[4] >= 0.0 =>
             {
                 let implicit = self.trbdf2.as_mut().expect("built with the method");
-                if !implicit.jacobian.set_values(&v[3..]) {
+                if !implicit.jacobian.set_values(&v[5..]) {
                     return bad("wrong length for this cable");
                 }
                 implicit.jacobian_valid = v[2] == 1.0;
+                // the same factorization as the original run's, which it may still be reusing
+                if implicit.jacobian_valid && v[3] > 0.0 && !implicit.jacobian.factor(v[3]) {
+                    return bad("its Newton matrix is singular");
+                }
+                implicit.newton_eta = v[4];
                 self.next_step = v[0];
                 self.last_error = v[1];
                 Ok(())
@@ -439,17 +458,7 @@ impl<S: TetherSystem> Simulation<S> {
                 })
             }
             (_, Some(i)) => {
-                let stats = &mut self.stats;
-                let err = i.attempt(
-                    sys,
-                    t,
-                    x,
-                    h,
-                    inputs,
-                    tol,
-                    &mut stats.evaluations,
-                    &mut stats.jacobians,
-                )?;
+                let err = i.attempt(sys, t, x, h, inputs, tol, &mut self.stats)?;
                 Ok(if i.candidate.iter().all(|v| v.is_finite()) {
                     err
                 } else {

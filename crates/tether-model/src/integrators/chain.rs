@@ -16,6 +16,12 @@
 use crate::simulation::InputSignal;
 use crate::system::TetherSystem;
 
+/// How far (relative) hγ may move from the one the Newton matrix was factored for before it is
+/// factored again. Landing on a communication point changes the step in its last bits, and the
+/// controller's small corrections change it by a few per cent: refactoring for those costs more
+/// than the slower convergence of the iteration with the older matrix.
+pub(crate) const REFACTOR_RATIO: f64 = 0.05;
+
 /// A 2×2 block, row-major.
 type Block = [f64; 4];
 
@@ -125,6 +131,8 @@ pub(crate) struct ChainJacobian {
     multiplier: Vec<Block>,
     /// The Newton matrix's upper blocks M_{i,i+1}.
     newton_upper: Vec<Block>,
+    /// pivot_inverse_i · M_{i,i+1} (zero for the last node).
+    upper_solved: Vec<Block>,
 }
 
 impl ChainJacobian {
@@ -139,6 +147,7 @@ impl ChainJacobian {
             pivot_inverse: vec![[0.0; 4]; nodes],
             multiplier: vec![[0.0; 4]; nodes],
             newton_upper: vec![[0.0; 4]; nodes],
+            upper_solved: vec![[0.0; 4]; nodes],
         }
     }
 
@@ -197,6 +206,22 @@ impl ChainJacobian {
         evaluations
     }
 
+    /// Makes the factorization fit for hγ: keeps the present one when it was made for an hγ
+    /// within [`REFACTOR_RATIO`] of this one (a simplified Newton iteration converges to the
+    /// same solution with a slightly different matrix, only more slowly), else factors anew.
+    /// Returns whether a factorization was made, or `None` when a pivot block is singular.
+    pub fn factor_near(&mut self, hg: f64) -> Option<bool> {
+        if (hg / self.factored_for - 1.0).abs() <= REFACTOR_RATIO {
+            return Some(false);
+        }
+        self.factor(hg).then_some(true)
+    }
+
+    /// The hγ the present factorization was made for (NaN: none).
+    pub fn factored_for(&self) -> f64 {
+        self.factored_for
+    }
+
     /// Factors M = I − hγ ∂a/∂v − (hγ)² ∂a/∂r (unless already factored for this hγ); false when a
     /// pivot block is singular.
     pub fn factor(&mut self, hg: f64) -> bool {
@@ -229,7 +254,14 @@ impl ChainJacobian {
                 self.multiplier[i] = w;
             }
             match inverse(&pivot) {
-                Some(inv) => self.pivot_inverse[i] = inv,
+                Some(inv) => {
+                    self.pivot_inverse[i] = inv;
+                    self.upper_solved[i] = if i + 1 < n {
+                        mul(&inv, &self.newton_upper[i])
+                    } else {
+                        [0.0; 4]
+                    };
+                }
                 None => {
                     self.factored_for = f64::NAN;
                     return false;
@@ -240,23 +272,30 @@ impl ChainJacobian {
         true
     }
 
-    /// Solves M y = b in place (after [`ChainJacobian::factor`]).
+    /// Solves M y = b in place (after [`ChainJacobian::factor`]): forward elimination
+    /// c_i = b_i − W_i c_{i−1}, then back substitution y_i = P_i c_i − G_i y_{i+1} with
+    /// G_i = P_i U_i precomputed, so that each node's update depends on its neighbour through one
+    /// 2×2 product only (the loop is latency-bound: the solve runs once per Newton iteration).
     pub fn solve(&self, b: &mut [f64]) {
-        let n = self.nodes();
-        for i in 1..n {
-            let w = mul_vec(&self.multiplier[i], [b[2 * i - 2], b[2 * i - 1]]);
-            b[2 * i] -= w[0];
-            b[2 * i + 1] -= w[1];
+        let mut previous = [0.0; 2];
+        for (bi, w) in b.chunks_exact_mut(2).zip(&self.multiplier) {
+            // multiplier[0] is zero: node 0 has no lower neighbour
+            let e = mul_vec(w, previous);
+            previous = [bi[0] - e[0], bi[1] - e[1]];
+            bi.copy_from_slice(&previous);
         }
-        for i in (0..n).rev() {
-            let mut y = [b[2 * i], b[2 * i + 1]];
-            if i + 1 < n {
-                let u = mul_vec(&self.newton_upper[i], [b[2 * i + 2], b[2 * i + 3]]);
-                y = [y[0] - u[0], y[1] - u[1]];
-            }
-            let s = mul_vec(&self.pivot_inverse[i], y);
-            b[2 * i] = s[0];
-            b[2 * i + 1] = s[1];
+        let mut next = [0.0; 2];
+        for ((bi, p), g) in b
+            .chunks_exact_mut(2)
+            .zip(&self.pivot_inverse)
+            .zip(&self.upper_solved)
+            .rev()
+        {
+            // upper_solved of the last node is zero: it has no upper neighbour
+            let pc = mul_vec(p, [bi[0], bi[1]]);
+            let gy = mul_vec(g, next);
+            next = [pc[0] - gy[0], pc[1] - gy[1]];
+            bi.copy_from_slice(&next);
         }
     }
 

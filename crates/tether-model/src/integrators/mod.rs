@@ -107,6 +107,10 @@ pub struct IntegrationStats {
     pub evaluations: u64,
     /// Jacobian evaluations (TR-BDF2).
     pub jacobians: u64,
+    /// Factorizations of the Newton matrix (TR-BDF2).
+    pub factorizations: u64,
+    /// Newton iterations, each one evaluation of f and one block solve (TR-BDF2).
+    pub newton_iterations: u64,
 }
 
 /// Weight β of the previous error in the PI step-size controller (Hairer, Nørsett & Wanner I,

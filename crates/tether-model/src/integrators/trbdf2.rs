@@ -16,7 +16,7 @@
 //! the iteration converges too slowly.
 
 use super::chain::ChainJacobian;
-use super::Tolerance;
+use super::{IntegrationStats, Tolerance};
 use crate::simulation::InputSignal;
 use crate::system::TetherSystem;
 
@@ -58,6 +58,10 @@ pub(crate) struct TrBdf2 {
     err: Vec<f64>,
     scratch: Vec<f64>,
     first_stage_valid: bool,
+    /// The Newton iteration's last estimate of θ/(1 − θ), θ its contraction rate (Hairer &
+    /// Wanner II §IV.8): lets a stage whose first correction is already small enough stop after
+    /// one iteration, as the iteration has been contracting that fast.
+    pub newton_eta: f64,
 }
 
 impl TrBdf2 {
@@ -75,6 +79,7 @@ impl TrBdf2 {
             err: vec![0.0; len],
             scratch: vec![0.0; 2 * nodes],
             first_stage_valid: false,
+            newton_eta: 1.0,
         }
     }
 
@@ -84,8 +89,7 @@ impl TrBdf2 {
     }
 
     /// Attempts a step of `h` from (t, x). Returns the filtered error norm (≤ 1: accept with
-    /// [`TrBdf2::accept`]) or why the stages could not be solved; adds the evaluations made to
-    /// `evaluations` and the Jacobians to `jacobians`.
+    /// [`TrBdf2::accept`]) or why the stages could not be solved; counts its work in `stats`.
     #[allow(clippy::too_many_arguments)]
     pub fn attempt<S: TetherSystem>(
         &mut self,
@@ -95,18 +99,18 @@ impl TrBdf2 {
         h: f64,
         inputs: &InputSignal,
         tol: &Tolerance,
-        evaluations: &mut u64,
-        jacobians: &mut u64,
+        stats: &mut IntegrationStats,
     ) -> Result<f64, Failure> {
         if !self.first_stage_valid {
             sys.derivative(t, x, &inputs.at(t), &mut self.k[0]);
-            *evaluations += 1;
+            stats.evaluations += 1;
             self.first_stage_valid = true;
         }
         loop {
             if !self.jacobian_valid {
-                *evaluations += self.jacobian.evaluate(sys, t, x, inputs);
-                *jacobians += 1;
+                stats.evaluations += self.jacobian.evaluate(sys, t, x, inputs);
+                stats.jacobians += 1;
+                self.newton_eta = 1.0;
                 if !self.jacobian.is_finite() {
                     // the state is beyond what f can evaluate: a shorter step may not reach it
                     return Err(Failure::Singular);
@@ -114,7 +118,7 @@ impl TrBdf2 {
                 self.jacobian_valid = true;
                 self.jacobian_fresh = true;
             }
-            match self.stages(sys, t, x, h, inputs, tol, evaluations) {
+            match self.stages(sys, t, x, h, inputs, tol, stats) {
                 Ok(()) => break,
                 // A stale Jacobian may be the reason: evaluate it here and try once more.
                 Err(Failure::Newton) if !self.jacobian_fresh => self.jacobian_valid = false,
@@ -151,11 +155,12 @@ impl TrBdf2 {
         h: f64,
         inputs: &InputSignal,
         tol: &Tolerance,
-        evaluations: &mut u64,
+        stats: &mut IntegrationStats,
     ) -> Result<(), Failure> {
         let hd = h * D;
-        if !self.jacobian.factor(hd) {
-            return Err(Failure::Singular);
+        match self.jacobian.factor_near(hd) {
+            None => return Err(Failure::Singular),
+            Some(made) => stats.factorizations += u64::from(made),
         }
         // stage 2 (trapezoidal rule to t + γh): Z = x + h d K1 + hd K2
         for (b, (xi, k1)) in self.base.iter_mut().zip(x.iter().zip(&self.k[0])) {
@@ -166,7 +171,7 @@ impl TrBdf2 {
         for i in 0..n2 {
             self.candidate[n2 + i] = x[n2 + i] + GAMMA * h * self.k[0][n2 + i];
         }
-        self.newton(sys, t + GAMMA * h, hd, inputs, tol, evaluations, 1)?;
+        self.newton(sys, t + GAMMA * h, hd, inputs, tol, stats, 1)?;
         // stage 3 (BDF2 to t + h): Z = x + h w (K1 + K2) + hd K3
         for (i, b) in self.base.iter_mut().enumerate() {
             *b = x[i] + h * W * (self.k[0][i] + self.k[1][i]);
@@ -176,7 +181,7 @@ impl TrBdf2 {
             let slope = (self.candidate[n2 + i] - x[n2 + i]) / GAMMA;
             self.candidate[n2 + i] = x[n2 + i] + slope;
         }
-        self.newton(sys, t + h, hd, inputs, tol, evaluations, 2)
+        self.newton(sys, t + h, hd, inputs, tol, stats, 2)
     }
 
     /// Simplified Newton for Z = base + hd f(t_s, Z), the velocities of `candidate` as the first
@@ -189,19 +194,24 @@ impl TrBdf2 {
         hd: f64,
         inputs: &InputSignal,
         tol: &Tolerance,
-        evaluations: &mut u64,
+        stats: &mut IntegrationStats,
         stage: usize,
     ) -> Result<(), Failure> {
         let n2 = 2 * self.nodes;
         let u = inputs.at(ts);
         let mut previous = f64::INFINITY;
+        // Hairer & Wanner's carry-over, so that a fast-contracting iteration need not prove
+        // itself again at every stage; kept above 1e-3 so that one lucky stage cannot make the
+        // next stop on a large first correction.
+        let mut eta = self.newton_eta.max(1e-3).powf(0.8);
         for iteration in 0..MAX_NEWTON_ITERATIONS {
             let (r, v) = self.candidate.split_at_mut(n2);
             for ((ri, vi), bi) in r.iter_mut().zip(v.iter()).zip(&self.base[..n2]) {
                 *ri = bi + hd * vi;
             }
             sys.derivative(ts, &self.candidate, &u, &mut self.residual);
-            *evaluations += 1;
+            stats.evaluations += 1;
+            stats.newton_iterations += 1;
             // G(V) = V − B_v − hd a(R, V); the Newton correction solves M Δ = −G
             let correction = &mut self.residual[n2..];
             for ((g, vi), bi) in correction
@@ -219,17 +229,18 @@ impl TrBdf2 {
             for (vi, d) in self.candidate[n2..].iter_mut().zip(correction.iter()) {
                 *vi += d;
             }
-            let converged = if iteration == 0 {
-                size <= 1e-3 * NEWTON_KAPPA
-            } else {
+            if iteration > 0 {
                 let rate = size / previous;
                 if rate >= 0.95 {
                     return Err(Failure::Newton);
                 }
-                rate / (1.0 - rate) * size <= NEWTON_KAPPA
-            };
+                eta = rate / (1.0 - rate);
+            }
+            // the remaining error is about η times the last correction
+            let converged = eta * size <= NEWTON_KAPPA;
             previous = size;
             if converged || size == 0.0 {
+                self.newton_eta = eta;
                 let (r, v) = self.candidate.split_at_mut(n2);
                 for ((ri, vi), bi) in r.iter_mut().zip(v.iter()).zip(&self.base[..n2]) {
                     *ri = bi + hd * vi;
