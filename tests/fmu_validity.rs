@@ -141,19 +141,20 @@ fn solver_step_limits_are_accepted() {
             ("rotor_speeds", "555"),
         ],
     ] {
-        // (a 10 s first step is still held to the gust's resolution, docs/model.md §9)
-        if settings[0].0 != "solver_step" {
-            let (inst, status, log) = initialize(&fmu, &config(&settings));
-            assert_eq!(
-                status, OK,
-                "{settings:?} with the default integrator: {log}"
-            );
-            drop(inst);
-        }
+        // a 10 s first step too: the gust's resolution holds RK4's fixed step only (§9.6)
+        let (inst, status, log) = initialize(&fmu, &config(&settings));
+        assert_eq!(
+            status, OK,
+            "{settings:?} with the default integrator: {log}"
+        );
+        assert_eq!(inst.do_step(0.0, 0.5), OK, "{:?}", inst.take_log());
+        drop(inst);
         let mut rk4 = settings.clone();
         rk4.push(("integrator", "rk4"));
+        // every fix named is applied, `integrator = 0` among them
         let log = refused_with_working_fixes(&fmu, &config(&rk4), "solver_step");
         assert!(!log.contains("e-3 for") || log.contains("<="), "{log}");
+        assert!(log.contains("set integrator = 0"), "{log}");
     }
 }
 
@@ -207,26 +208,45 @@ fn overstretched_static_state_is_refused() {
     assert!(inst.logged("<= 3000"), "{:?}", inst.take_log());
 }
 
-/// C41: a gust shorter than 20 solver steps is refused, naming the shortest period and the step
-/// that resolves it; both fixes work (the gust was silently lost or aliased before).
+/// C41: with `integrator = rk4` a gust shorter than 20 solver steps is refused, naming the
+/// shortest period, the step that resolves it and the automatic integrator; every fix works (the
+/// gust was silently lost or aliased before). The adaptive integrators resolve the gust
+/// themselves (docs/model.md §7.9) and refuse only a gust shorter than 1 ms, whose periodic form
+/// would take 20 steps per period for ever [C68].
 #[test]
 fn short_gust_is_refused() {
     let fmu = uav_fmu();
     for mode in ["single", "periodic"] {
-        let cfg = config(&[
+        let gust = [
             ("gust_period", "1e-3"),
             ("gust_amplitude", "100"),
             ("gust_mode", mode),
-        ]);
-        let log = refused_with_working_fixes(&fmu, &cfg, "gust_period");
+        ];
+        let mut rk4 = gust.to_vec();
+        rk4.push(("integrator", "rk4"));
+        let log = refused_with_working_fixes(&fmu, &config(&rk4), "gust_period");
         assert!(log.contains("solver_step <="), "{log}");
+        assert!(log.contains("set integrator = 0"), "{log}");
+        // the same gust under the default integrator
+        let (inst, status, log) = initialize(&fmu, &config(&gust));
+        assert_eq!(status, OK, "{log}");
+        assert_eq!(inst.do_step(0.0, 0.05), OK, "{:?}", inst.take_log());
+        let shorter = [
+            ("gust_period", "1e-4"),
+            ("gust_amplitude", "100"),
+            ("gust_mode", mode),
+        ];
+        let log = refused_with_working_fixes(&fmu, &config(&shorter), "gust_period");
+        assert!(log.contains("gust_period >= 0.001"), "{log}");
     }
-    // gust_period is tunable: the same bound holds when it changes during the run.
-    let (inst, status, log) = initialize(&fmu, &config(&[]));
-    assert_eq!(status, OK, "{log}");
-    assert_eq!(inst.set_real(&[vr("gust_period")], &[1e-3]), ERROR);
-    assert!(inst.logged("gust_period"), "{:?}", inst.take_log());
-    assert_eq!(inst.do_step(0.0, 0.05), OK, "{:?}", inst.take_log());
+    // gust_period is tunable: the same bounds hold when it changes during the run.
+    for (integrator, period) in [("rk4", 1e-3), ("automatic", 1e-4)] {
+        let (inst, status, log) = initialize(&fmu, &config(&[("integrator", integrator)]));
+        assert_eq!(status, OK, "{log}");
+        assert_eq!(inst.set_real(&[vr("gust_period")], &[period]), ERROR);
+        assert!(inst.logged("gust_period"), "{:?}", inst.take_log());
+        assert_eq!(inst.do_step(0.0, 0.05), OK, "{:?}", inst.take_log());
+    }
 }
 
 /// C42: a start time at which `f64` cannot resolve the solver step is refused naming the latest

@@ -10,7 +10,7 @@
 
 use super::galerkin::RK4_STABILITY_LIMIT;
 use super::loads::uav_loads;
-use super::params::{OperatingPoint, ParamError, Parameters};
+use super::params::{IntegratorKind, OperatingPoint, ParamError, Parameters};
 use super::system::ModelError;
 use number_text::{approx, lower_limit, number, upper_limit};
 
@@ -39,7 +39,9 @@ pub fn check_solver_step(
             name: "solver_step",
             value: p.solver_step,
             allowed: format!(
-                "> 0 and <= {} {context} (RK4 stability: rate {} 1/s; set solver_step <= {})",
+                "> 0 and <= {} {context} (RK4 stability: rate {} 1/s; set solver_step <= {}, \
+                 or set integrator = 0 for the automatic adaptive integrator, which has no \
+                 stability limit)",
                 upper_limit(dt_max),
                 approx(fastest_rate),
                 upper_limit(dt_max)
@@ -54,10 +56,15 @@ pub fn max_solver_step(fastest_rate: f64) -> f64 {
     RK4_STABILITY_LIMIT / fastest_rate
 }
 
-/// Refuses a gust whose period is shorter than [`GUST_MIN_STEPS`] solver steps (a gust of zero
-/// amplitude is never refused). Checked at initialization and whenever a tunable gust parameter
-/// changes during the run.
+/// Refuses a gust whose period is shorter than [`GUST_MIN_STEPS`] solver steps of RK4 (a gust of
+/// zero amplitude is never refused). The adaptive integrators are not held to it: `solver_step` is
+/// only their first step, and their steps stay within 1/[`GUST_MIN_STEPS`] of the gust period
+/// while it blows (docs/model.md §7.9). Checked at initialization and whenever a tunable gust
+/// parameter changes during the run.
 pub fn check_gust_resolution(p: &Parameters) -> Result<(), ModelError> {
+    if p.integrator != IntegratorKind::Rk4 {
+        return check_adaptive_gust(p);
+    }
     let shortest = GUST_MIN_STEPS * p.solver_step;
     if p.gust_amplitude != 0.0 && p.gust_period < shortest {
         return Err(ModelError::Parameter(ParamError {
@@ -65,12 +72,40 @@ pub fn check_gust_resolution(p: &Parameters) -> Result<(), ModelError> {
             value: p.gust_period,
             allowed: format!(
                 ">= {} s for solver_step = {} s (at least {} solver steps per gust period, or the \
-                 pulse is lost between the steps); set gust_period >= {}, or set solver_step <= {}",
+                 pulse is lost between the steps); set gust_period >= {}, or set solver_step <= {}, \
+                 or set integrator = 0 for the automatic adaptive integrator, which resolves the \
+                 gust itself",
                 lower_limit(shortest),
                 number(p.solver_step),
                 GUST_MIN_STEPS,
                 lower_limit(shortest),
                 upper_limit(p.gust_period / GUST_MIN_STEPS)
+            ),
+        }));
+    }
+    Ok(())
+}
+
+/// The shortest gust period the adaptive integrators accept (s). Their steps stay within
+/// 1/[`GUST_MIN_STEPS`] of the period while the gust blows, for ever with a periodic one: a
+/// period of 1e-9 s would take 2e10 steps per simulated second (an fmi2DoStep that never
+/// returns). 1 ms keeps a periodic gust at 20 000 steps per second, the cost of RK4 at 5e-5 s,
+/// like the shortest `turbulence_sample_period`.
+pub const ADAPTIVE_SHORTEST_GUST: f64 = 1e-3;
+
+/// The gust bound of the adaptive integrators ([`ADAPTIVE_SHORTEST_GUST`]).
+fn check_adaptive_gust(p: &Parameters) -> Result<(), ModelError> {
+    if p.gust_amplitude != 0.0 && p.gust_period < ADAPTIVE_SHORTEST_GUST {
+        return Err(ModelError::Parameter(ParamError {
+            name: "gust_period",
+            value: p.gust_period,
+            allowed: format!(
+                ">= {} s with the adaptive integrators (their steps stay within 1/{} of the gust \
+                 period while it blows, docs/model.md §7.9); set gust_period >= {}, or set \
+                 gust_amplitude = 0",
+                number(ADAPTIVE_SHORTEST_GUST),
+                GUST_MIN_STEPS,
+                number(ADAPTIVE_SHORTEST_GUST)
             ),
         }));
     }
@@ -260,6 +295,35 @@ mod tests {
         assert!(check_time_resolution(4.0 * t, dt).is_err());
         assert!(check_time_resolution(1e17, dt).is_err());
         assert!(check_time_resolution(1e9, dt).is_ok());
+    }
+
+    /// The gust bound holds RK4's fixed step only; the adaptive integrators need no solver_step
+    /// for it (a 10 s first step is fine) and refuse only a gust under 1 ms [C68].
+    #[test]
+    fn gust_resolution_binds_rk4_and_the_adaptive_floor_binds_the_others() {
+        let gusty = |integrator, solver_step, gust_period| Parameters {
+            integrator,
+            solver_step,
+            gust_period,
+            gust_amplitude: 6.0,
+            ..Parameters::default()
+        };
+        let rk4 = check_gust_resolution(&gusty(IntegratorKind::Rk4, 10.0, 6.0)).unwrap_err();
+        assert!(rk4.to_string().contains("set integrator = 0"), "{rk4}");
+        for adaptive in [
+            IntegratorKind::Automatic,
+            IntegratorKind::Dopri5,
+            IntegratorKind::TrBdf2,
+        ] {
+            assert!(check_gust_resolution(&gusty(adaptive, 10.0, 6.0)).is_ok());
+            assert!(check_gust_resolution(&gusty(adaptive, 2.5e-3, 1e-3)).is_ok());
+            let e = check_gust_resolution(&gusty(adaptive, 2.5e-3, 0.999e-3)).unwrap_err();
+            let fixes = suggested_fixes(&e.to_string());
+            assert!(
+                fixes.contains(&vec![("gust_period".into(), "0.001".into())]),
+                "{e}"
+            );
+        }
     }
 
     #[test]
