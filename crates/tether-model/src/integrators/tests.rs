@@ -1,6 +1,7 @@
 //! Checks of the integrators' parts: the coloured Jacobian against a dense one, the block
 //! solver against its matrix, tolerance proportionality, independence of the communication grid,
-//! and bit-for-bit continuation from a saved integrator state (docs/model.md checks C46–C48, C53).
+//! bit-for-bit continuation from a saved integrator state and the Newton work (docs/model.md checks
+//! C46–C48, C53, C69).
 
 use super::chain::ChainJacobian;
 use crate::lumped::LumpedSystem;
@@ -192,6 +193,14 @@ fn integrator_state_restores_the_run_bit_for_bit() {
             original.advance(t, &inputs(&op)).unwrap();
             copy.advance(t, &inputs(&op)).unwrap();
         }
+        if model == TetherKind::Lumped {
+            // the case C69 needs: the factorization kept is not the one the next step would make
+            let (next, factored_for) = (saved[0], saved[3]);
+            assert!(
+                factored_for > 0.0 && factored_for != next * super::trbdf2::D,
+                "{saved:?}"
+            );
+        }
         let bits = |s: &[f64]| s.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
         assert_eq!(bits(original.state()), bits(copy.state()), "{model:?}");
         // a state of the wrong shape is refused, naming what is wrong
@@ -243,4 +252,56 @@ fn a_short_gust_inside_one_long_step_is_not_stepped_over() {
             norm(&reference)
         );
     }
+}
+
+/// C69: TR-BDF2's Newton iteration does little more than it must. With the contraction estimate
+/// carried from stage to stage (Hairer & Wanner), a stage whose first correction is already small
+/// stops there; with the matrix kept while hγ moves by less than 5 %, steps that land on a
+/// communication point do not refactor it. On the closed loop's cable (N = 20, 0.01 s exchanges,
+/// one step each, 60 s) that is under 1.5 iterations per stage and a handful of factorizations; each
+/// stage converging to the same solution, the result stays within the tolerance of RK4 at a
+/// small step.
+#[test]
+fn newton_iterations_and_factorizations_stay_few() {
+    let (mut p, op) = Preset::Suspended.build();
+    p.lumped_segments = 20;
+    let run = |p: &Parameters| {
+        let mut sim = build_simulation(p, &op, 0.0).unwrap();
+        let mut uav_y = Vec::new();
+        for k in 1..=6000 {
+            sim.advance(k as f64 * 0.01, &inputs(&op)).unwrap();
+            uav_y.push(sim.outputs(&inputs(&op)).uav_y);
+        }
+        (uav_y, sim.stats())
+    };
+    let (adaptive, stats) = run(&p);
+    assert!((6000..6010).contains(&stats.accepted_steps), "{stats:?}");
+    // Without the carried estimate a stage stopped after one iteration only if its first
+    // correction was below 3e-5 of the tolerance, so nearly every stage took two or more (2.0
+    // per stage on this run); now 1.23.
+    let stages = 2 * (stats.accepted_steps + stats.rejected_steps);
+    assert!(
+        (stats.newton_iterations as f64) < 1.5 * stages as f64,
+        "{stats:?}"
+    );
+    assert!(stats.factorizations <= 5, "{stats:?}");
+    let reference = run(&Parameters {
+        integrator: IntegratorKind::Rk4,
+        solver_step: 2.5e-4,
+        ..p.clone()
+    })
+    .0;
+    let worst = adaptive
+        .iter()
+        .zip(&reference)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    let motion = reference
+        .iter()
+        .fold(0.0_f64, |m, y| m.max((y - reference[0]).abs()));
+    assert!(motion > 0.1, "the gust moves the UAV: {motion}");
+    assert!(
+        worst < 1e-3 * motion,
+        "{worst:e} against a motion of {motion}"
+    );
 }

@@ -21,7 +21,7 @@ use crate::simulation::InputSignal;
 use crate::system::TetherSystem;
 
 const GAMMA: f64 = 2.0 - std::f64::consts::SQRT_2;
-const D: f64 = GAMMA / 2.0;
+pub(crate) const D: f64 = GAMMA / 2.0;
 const W: f64 = std::f64::consts::SQRT_2 / 4.0;
 const E: [f64; 3] = [W - (1.0 - W) / 3.0, W - (3.0 * W + 1.0) / 3.0, D - D / 3.0];
 
