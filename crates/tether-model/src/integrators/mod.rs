@@ -114,18 +114,9 @@ pub struct IntegrationStats {
 }
 
 /// Weight β of the previous error in the PI step-size controller (Hairer, Nørsett & Wanner I,
-/// §IV.2; Gustafsson 1991): it damps the oscillation of the step between accepted and rejected
-/// where stability, not accuracy, limits the step. Dormand–Prince on the Galerkin model sits at
-/// its stability edge: with DOPRI5's default 0.04 a fifth of its attempts were rejected (1 049 of
-/// 6 013 in 300 s of the paper's case), with 0.08 (Gustafsson's 0.4/k, k = 5) 86 of 5 443, 9 %
-/// fewer evaluations. TR-BDF2 has no stability edge and took 7 % more steps with 0.08: it keeps
-/// 0.04.
-fn pi_beta(method: Method) -> f64 {
-    match method {
-        Method::Dopri5 => 0.08,
-        Method::Rk4 | Method::TrBdf2 => 0.04,
-    }
-}
+/// §IV.2; DOPRI5's default): it damps the oscillation of the step between accepted and rejected
+/// where stability, not accuracy, limits the step.
+const PI_BETA: f64 = 0.04;
 
 /// The step-size controller: the factor to multiply h by after an attempt with error norm `err`
 /// (≤ 1 accepted), `previous` the error norm of the last accepted step:
@@ -135,9 +126,8 @@ pub(crate) fn step_factor(err: f64, previous: f64, method: Method) -> f64 {
     if !err.is_finite() {
         return 0.2;
     }
-    let beta = pi_beta(method);
-    let exponent = -1.0 / (method.estimate_order() + 1.0) + 0.75 * beta;
-    (0.9 * err.max(1e-10).powf(exponent) * previous.max(1e-4).powf(beta)).clamp(0.2, 5.0)
+    let exponent = -1.0 / (method.estimate_order() + 1.0) + 0.75 * PI_BETA;
+    (0.9 * err.max(1e-10).powf(exponent) * previous.max(1e-4).powf(PI_BETA)).clamp(0.2, 5.0)
 }
 
 #[cfg(test)]
