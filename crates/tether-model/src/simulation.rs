@@ -13,6 +13,31 @@ use super::system::{Inputs, ModelError, Outputs, TetherSystem};
 /// state, so results that stay inside the domain are unchanged to the bit.
 pub const VALIDITY_CHECK_INTERVAL: f64 = 0.05;
 
+/// Attempts an adaptive integrator may always make in one call of [`Simulation::advance`].
+pub const ADAPTIVE_ATTEMPTS_PER_CALL: u64 = 10_000;
+
+/// Attempts it may make in addition per [`VALIDITY_CHECK_INTERVAL`] of the call's span: an average
+/// step of 5e-6 s, ten times below the shortest the forcing imposes (1/20 of the shortest gust
+/// period accepted, 1 ms: docs/model.md §7.9).
+pub const ADAPTIVE_ATTEMPTS_PER_INTERVAL: u64 = 10_000;
+
+/// The attempts an adaptive call over `span` seconds may make before it is refused. RK4's work is
+/// bounded up front by the number of its fixed steps; an adaptive step may instead shrink to the
+/// scale of whatever the state does, and a state that changes fast but finitely (a restored state
+/// whose cable moves at hundreds of m/s) made a 0.05 s step crawl for more than ten minutes.
+pub fn adaptive_attempt_budget(span: f64) -> u64 {
+    attempt_budget(
+        span,
+        ADAPTIVE_ATTEMPTS_PER_CALL,
+        ADAPTIVE_ATTEMPTS_PER_INTERVAL,
+    )
+}
+
+fn attempt_budget(span: f64, per_call: u64, per_interval: u64) -> u64 {
+    let intervals = (span / VALIDITY_CHECK_INTERVAL).ceil().max(0.0);
+    per_call.saturating_add((intervals.min(1e15) as u64).saturating_mul(per_interval))
+}
+
 /// Inputs over a communication step: u(t) = value + rate · (t − t0) (FMI input interpolation, order 1).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct InputSignal {
@@ -78,6 +103,8 @@ pub struct Simulation<S: TetherSystem> {
     dopri: Option<Box<Dopri>>,
     trbdf2: Option<Box<TrBdf2>>,
     stats: IntegrationStats,
+    /// [`ADAPTIVE_ATTEMPTS_PER_CALL`] and [`ADAPTIVE_ATTEMPTS_PER_INTERVAL`] (lowered by tests only).
+    attempt_limits: (u64, u64),
 }
 
 impl<S: TetherSystem> Simulation<S> {
@@ -105,12 +132,19 @@ impl<S: TetherSystem> Simulation<S> {
             dopri,
             trbdf2,
             stats: IntegrationStats::default(),
+            attempt_limits: (ADAPTIVE_ATTEMPTS_PER_CALL, ADAPTIVE_ATTEMPTS_PER_INTERVAL),
         }
     }
 
     /// The integrator this simulation runs (`integrator = automatic` resolved, docs/model.md §7.7).
     pub fn method(&self) -> Method {
         self.method
+    }
+
+    /// Lowers the attempt budget of [`adaptive_attempt_budget`], so a test reaches it quickly.
+    #[cfg(test)]
+    pub(crate) fn limit_attempts(&mut self, per_call: u64, per_interval: u64) {
+        self.attempt_limits = (per_call, per_interval);
     }
 
     /// Steps, rejections and evaluations of f so far.
@@ -365,7 +399,30 @@ impl<S: TetherSystem> Simulation<S> {
         // below this the tolerance cannot be met in floating point: the state changes too fast
         let min_step = 1e-12 * start.abs().max(t_end.abs()).max(1.0);
         let mut checks_done: u64 = 0;
+        let (per_call, per_interval) = self.attempt_limits;
+        let budget = attempt_budget(t_end - start, per_call, per_interval);
+        let mut attempts: u64 = 0;
         while self.time < t_end {
+            attempts += 1;
+            if attempts > budget {
+                let err = ModelError::OutOfDomain {
+                    time: self.time,
+                    reason: format!(
+                        "the {} integrator made {budget} attempts between t = {start} s and t = {} s \
+                         without reaching t = {t_end} s (its step is {:e} s): the state changes \
+                         faster than an average step of {:e} s follows. The step is refused and the \
+                         state restored; shorter communication steps ({per_call} attempts each at \
+                         least) go on where the state allows it",
+                        self.method.name(),
+                        self.time,
+                        self.next_step,
+                        VALIDITY_CHECK_INTERVAL / per_interval as f64
+                    ),
+                };
+                self.restore(start);
+                (self.next_step, self.last_error) = (saved_step, saved_error);
+                return Err(err);
+            }
             let remaining = t_end - self.time;
             let proposal = crate::integrators::forcing::forcing_step_limit(
                 self.system.parameters(),

@@ -305,3 +305,36 @@ fn newton_iterations_and_factorizations_stay_few() {
         "{worst:e} against a motion of {motion}"
     );
 }
+
+/// docs/model.md §7.4: an adaptive call has a bounded budget of attempts. A restored state that
+/// changes fast but finitely made one 0.05 s step of the fuzzer crawl for more than ten minutes;
+/// the budget refuses such a call with the state restored, and the named fix, shorter
+/// communication steps (each with its own budget), goes on.
+#[test]
+fn a_state_that_changes_too_fast_exhausts_the_attempt_budget_and_is_restored() {
+    let (p, op) = Preset::Suspended.build();
+    assert_eq!(p.tether_model, TetherKind::Lumped);
+    let mut sim = build_simulation(&p, &op, 0.0).unwrap();
+    let mut wild = sim.state().to_vec();
+    let half = wild.len() / 2;
+    for (k, v) in wild[half..].iter_mut().enumerate() {
+        *v += if k % 2 == 0 { 400.0 } else { -400.0 };
+    }
+    sim.set_state(0.0, &wild).unwrap();
+    // about 630 attempts reach t = 0.05 s from this state: a budget of 10 + 100 per 0.05 s does not
+    sim.limit_attempts(10, 100);
+    let err = sim.advance(0.05, &inputs(&op)).unwrap_err().to_string();
+    assert!(err.contains("made 110 attempts"), "{err}");
+    let stats = sim.stats();
+    assert_eq!(stats.accepted_steps + stats.rejected_steps, 110, "{err}");
+    let bits = |s: &[f64]| s.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+    assert_eq!(bits(sim.state()), bits(&wild), "the state is restored");
+    assert_eq!(sim.time(), 0.0);
+    let mut t = 0.0;
+    while t < 0.05 - 1e-12 {
+        t += 0.001;
+        sim.advance(t, &inputs(&op))
+            .unwrap_or_else(|e| panic!("at {t}: {e}"));
+    }
+    assert!(sim.state().iter().all(|v| v.is_finite()));
+}
