@@ -51,6 +51,9 @@ pub enum IntegratorKind {
     /// TR-BDF2, implicit and L-stable, Newton on the block-tridiagonal Jacobian of the lumped chain
     /// (docs/model.md §7.6); the lumped model only.
     TrBdf2 = 3,
+    /// ESDIRK4(3)6L[2]SA, implicit, L-stable, fourth order, Newton on the chain's block-tridiagonal
+    /// Jacobian (lumped) or a dense one (Galerkin) (docs/model.md §7.11).
+    Esdirk = 4,
 }
 
 /// Shape of the gust in time (docs/model.md §2.4).
@@ -482,6 +485,10 @@ const INTEGRATOR_ITEMS: &[(&str, &str)] = &[
         "trbdf2",
         "TR-BDF2, implicit, adaptive step (lumped model only)",
     ),
+    (
+        "esdirk",
+        "ESDIRK4(3)6L[2]SA, implicit, fourth order, adaptive step",
+    ),
 ];
 const GUST_ITEMS: &[(&str, &str)] = &[
     ("single", "one 1-cos pulse"),
@@ -543,6 +550,7 @@ fn integrator_from(v: f64) -> IntegratorKind {
         1 => IntegratorKind::Rk4,
         2 => IntegratorKind::Dopri5,
         3 => IntegratorKind::TrBdf2,
+        4 => IntegratorKind::Esdirk,
         _ => IntegratorKind::Automatic,
     }
 }

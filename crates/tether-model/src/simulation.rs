@@ -2,7 +2,9 @@
 //! RK4 or one of the adaptive integrators of [`crate::integrators`] (docs/model.md §7).
 
 use super::integrators::dopri::Dopri;
-use super::integrators::trbdf2::{Failure, TrBdf2};
+use super::integrators::esdirk::Esdirk;
+use super::integrators::newton::{Failure, ImplicitStages};
+use super::integrators::trbdf2::TrBdf2;
 use super::integrators::{step_factor, IntegrationStats, Method, Tolerance};
 use super::outputs::{output_array, OUTPUTS, OUTPUT_COUNT};
 use super::system::{Inputs, ModelError, Outputs, TetherSystem};
@@ -102,6 +104,7 @@ pub struct Simulation<S: TetherSystem> {
     last_error: f64,
     dopri: Option<Box<Dopri>>,
     trbdf2: Option<Box<TrBdf2>>,
+    esdirk: Option<Box<Esdirk>>,
     stats: IntegrationStats,
     /// [`ADAPTIVE_ATTEMPTS_PER_CALL`] and [`ADAPTIVE_ATTEMPTS_PER_INTERVAL`] (lowered by tests only).
     attempt_limits: (u64, u64),
@@ -115,10 +118,8 @@ impl<S: TetherSystem> Simulation<S> {
         system.initial_state(&mut state);
         let method = Method::resolve(system.parameters().integrator, &system);
         let dopri = (method == Method::Dopri5).then(|| Box::new(Dopri::new(n)));
-        let trbdf2 = match (method, system.chain_nodes()) {
-            (Method::TrBdf2, Some(nodes)) => Some(Box::new(TrBdf2::new(nodes))),
-            _ => None,
-        };
+        let trbdf2 = (method == Method::TrBdf2).then(|| Box::new(TrBdf2::new(&system)));
+        let esdirk = (method == Method::Esdirk).then(|| Box::new(Esdirk::new(&system)));
         Simulation {
             next_step: system.parameters().solver_step,
             last_error: 1.0,
@@ -131,6 +132,7 @@ impl<S: TetherSystem> Simulation<S> {
             method,
             dopri,
             trbdf2,
+            esdirk,
             stats: IntegrationStats::default(),
             attempt_limits: (ADAPTIVE_ATTEMPTS_PER_CALL, ADAPTIVE_ATTEMPTS_PER_INTERVAL),
         }
@@ -160,29 +162,24 @@ impl<S: TetherSystem> Simulation<S> {
         match self.method {
             Method::Rk4 => Vec::new(),
             Method::Dopri5 => vec![self.next_step, self.last_error],
-            Method::TrBdf2 => {
-                let implicit = self.trbdf2.as_ref().expect("built with the method");
-                // the hγ of the factorization (0: none), which may differ from the next step's
-                let factored_for = implicit.jacobian.factored_for();
-                let mut v = vec![
-                    self.next_step,
-                    self.last_error,
-                    f64::from(u8::from(implicit.jacobian_valid)),
-                    if implicit.jacobian_valid && factored_for.is_finite() {
-                        factored_for
-                    } else {
-                        0.0
-                    },
-                    implicit.newton_eta,
-                ];
-                if implicit.jacobian_valid {
-                    v.extend(implicit.jacobian.values());
-                } else {
-                    // nothing to keep (and what the buffers hold may be a failed evaluation's)
-                    v.extend(std::iter::repeat(0.0).take(implicit.jacobian.values().len()));
-                }
+            Method::TrBdf2 | Method::Esdirk => {
+                let mut v = vec![self.next_step, self.last_error];
+                v.extend(
+                    self.implicit_stages()
+                        .expect("built with the method")
+                        .state_values(),
+                );
                 v
             }
+        }
+    }
+
+    /// The Newton workspace of the implicit method this simulation runs, if it runs one.
+    fn implicit_stages(&self) -> Option<&ImplicitStages> {
+        match (self.trbdf2.as_ref(), self.esdirk.as_ref()) {
+            (Some(i), _) => Some(&i.implicit),
+            (_, Some(e)) => Some(&e.implicit),
+            _ => None,
         }
     }
 
@@ -199,24 +196,13 @@ impl<S: TetherSystem> Simulation<S> {
                 self.last_error = v[1];
                 Ok(())
             }
-            Method::TrBdf2
-                if v.len() >= 5
-                    && v[0] > 0.0
-                    && v[1] >= 0.0
-                    && (v[2] == 0.0 || v[2] == 1.0)
-                    && v[3] >= 0.0
-                    && v[4] >= 0.0 =>
-            {
-                let implicit = self.trbdf2.as_mut().expect("built with the method");
-                if !implicit.jacobian.set_values(&v[5..]) {
-                    return bad("wrong length for this cable");
-                }
-                implicit.jacobian_valid = v[2] == 1.0;
-                // the same factorization as the original run's, which it may still be reusing
-                if implicit.jacobian_valid && v[3] > 0.0 && !implicit.jacobian.factor(v[3]) {
-                    return bad("its Newton matrix is singular");
-                }
-                implicit.newton_eta = v[4];
+            Method::TrBdf2 | Method::Esdirk if v.len() >= 2 && v[0] > 0.0 && v[1] >= 0.0 => {
+                let implicit = match (self.trbdf2.as_mut(), self.esdirk.as_mut()) {
+                    (Some(i), _) => &mut i.implicit,
+                    (_, Some(e)) => &mut e.implicit,
+                    _ => unreachable!("an implicit method has its workspace"),
+                };
+                implicit.set_state_values(&v[2..]).or_else(bad)?;
                 self.next_step = v[0];
                 self.last_error = v[1];
                 Ok(())
@@ -236,6 +222,9 @@ impl<S: TetherSystem> Simulation<S> {
         }
         if let Some(i) = self.trbdf2.as_mut() {
             i.invalidate();
+        }
+        if let Some(e) = self.esdirk.as_mut() {
+            e.invalidate();
         }
     }
 
@@ -326,7 +315,9 @@ impl<S: TetherSystem> Simulation<S> {
         crate::validity::check_time_resolution(t_end, self.system.parameters().solver_step)?;
         match self.method {
             Method::Rk4 => self.advance_fixed(t_end, inputs),
-            Method::Dopri5 | Method::TrBdf2 => self.advance_adaptive(t_end, inputs),
+            Method::Dopri5 | Method::TrBdf2 | Method::Esdirk => {
+                self.advance_adaptive(t_end, inputs)
+            }
         }
     }
 
@@ -522,35 +513,44 @@ impl<S: TetherSystem> Simulation<S> {
     /// One attempted adaptive step of `h`: the error norm, or why the implicit stages failed.
     fn attempt(&mut self, h: f64, inputs: &InputSignal, tol: &Tolerance) -> Result<f64, Failure> {
         let (t, x, sys) = (self.time, &self.state, &mut self.system);
-        match (self.dopri.as_mut(), self.trbdf2.as_mut()) {
-            (Some(d), _) => {
+        let implicit = match (
+            self.dopri.as_mut(),
+            self.trbdf2.as_mut(),
+            self.esdirk.as_mut(),
+        ) {
+            (Some(d), _, _) => {
                 let (err, evaluations) = d.attempt(sys, t, x, h, inputs, tol);
                 self.stats.evaluations += evaluations;
-                Ok(if d.candidate.iter().all(|v| v.is_finite()) {
-                    err
-                } else {
-                    f64::INFINITY
-                })
+                Ok((err, &d.candidate[..]))
             }
-            (_, Some(i)) => {
-                let err = i.attempt(sys, t, x, h, inputs, tol, &mut self.stats)?;
-                Ok(if i.candidate.iter().all(|v| v.is_finite()) {
-                    err
-                } else {
-                    f64::INFINITY
-                })
-            }
+            (_, Some(i), _) => i
+                .attempt(sys, t, x, h, inputs, tol, &mut self.stats)
+                .map(|err| (err, i.candidate())),
+            (_, _, Some(e)) => e
+                .attempt(sys, t, x, h, inputs, tol, &mut self.stats)
+                .map(|err| (err, e.candidate())),
             _ => unreachable!("an adaptive method has its workspace"),
-        }
+        };
+        let (err, candidate) = implicit?;
+        Ok(if candidate.iter().all(|v| v.is_finite()) {
+            err
+        } else {
+            f64::INFINITY
+        })
     }
 
     /// The state at θ ∈ [0, 1] of the attempted step of `h` (before it is accepted): the cubic
     /// Hermite interpolant of both ends' states and derivatives, written into the RK4 scratch
     /// `stage` (unused by the adaptive methods).
     fn interpolate(&mut self, theta: f64, h: f64) {
-        let (x1, f0, f1) = match (self.dopri.as_ref(), self.trbdf2.as_ref()) {
-            (Some(d), _) => d.ends(),
-            (_, Some(i)) => i.ends(),
+        let (x1, f0, f1) = match (
+            self.dopri.as_ref(),
+            self.trbdf2.as_ref(),
+            self.esdirk.as_ref(),
+        ) {
+            (Some(d), _, _) => d.ends(),
+            (_, Some(i), _) => i.ends(),
+            (_, _, Some(e)) => e.ends(),
             _ => unreachable!("an adaptive method has its workspace"),
         };
         let (t2, t3) = (theta * theta, theta * theta * theta);
@@ -568,6 +568,8 @@ impl<S: TetherSystem> Simulation<S> {
             d.accept(&mut self.state);
         } else if let Some(i) = self.trbdf2.as_mut() {
             i.accept(&mut self.state);
+        } else if let Some(e) = self.esdirk.as_mut() {
+            e.accept(&mut self.state);
         }
     }
 

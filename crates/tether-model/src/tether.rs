@@ -30,9 +30,11 @@ impl AnyTether {
             return Err(ModelError::Parameter(ParamError {
                 name: "integrator",
                 value: params.integrator as i64 as f64,
-                allowed: "0 (automatic), 1 (rk4) or 2 (dopri5) with the Galerkin model: trbdf2 \
-                          needs the lumped chain's block-tridiagonal Jacobian; set integrator = 0"
-                    .into(),
+                allowed:
+                    "0 (automatic), 1 (rk4), 2 (dopri5) or 4 (esdirk) with the Galerkin model: \
+                          trbdf2 needs the lumped chain's block-tridiagonal Jacobian; set \
+                          integrator = 0"
+                        .into(),
             }));
         }
         let (system, strain_bound, name) = match params.tether_model {

@@ -314,6 +314,7 @@ mod tests {
             IntegratorKind::Automatic,
             IntegratorKind::Dopri5,
             IntegratorKind::TrBdf2,
+            IntegratorKind::Esdirk,
         ] {
             assert!(check_gust_resolution(&gusty(adaptive, 10.0, 6.0)).is_ok());
             assert!(check_gust_resolution(&gusty(adaptive, 2.5e-3, 1e-3)).is_ok());

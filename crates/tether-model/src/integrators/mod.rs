@@ -6,12 +6,18 @@
 //!
 //! - [`dopri`]: Dormand–Prince 5(4), explicit, for the non-stiff Galerkin model;
 //! - [`trbdf2`]: TR-BDF2, implicit and L-stable, for the stiff lumped chain, with a simplified
-//!   Newton iteration on the chain's block-tridiagonal Jacobian ([`chain`]), O(N) per iteration.
+//!   Newton iteration on the chain's block-tridiagonal Jacobian ([`chain`]), O(N) per iteration;
+//! - [`esdirk`]: ESDIRK4(3)6L[2]SA, implicit, L-stable and of fourth order, with the same Newton
+//!   iteration ([`newton`]) on the chain's Jacobian or on a dense one ([`dense`]) for the Galerkin
+//!   modes.
 
 pub(crate) mod chain;
 pub mod comparison;
+pub(crate) mod dense;
 pub(crate) mod dopri;
+pub(crate) mod esdirk;
 pub(crate) mod forcing;
+pub(crate) mod newton;
 pub(crate) mod trbdf2;
 
 use super::params::{IntegratorKind, Parameters};
@@ -26,6 +32,8 @@ pub enum Method {
     Dopri5,
     /// TR-BDF2 with error control, Newton on the block-tridiagonal chain Jacobian.
     TrBdf2,
+    /// ESDIRK4(3)6L[2]SA with error control, Newton on the chain's or a dense Jacobian.
+    Esdirk,
 }
 
 impl Method {
@@ -39,6 +47,7 @@ impl Method {
             IntegratorKind::Rk4 => Method::Rk4,
             IntegratorKind::Dopri5 => Method::Dopri5,
             IntegratorKind::TrBdf2 => Method::TrBdf2,
+            IntegratorKind::Esdirk => Method::Esdirk,
             IntegratorKind::Automatic => {
                 if system.chain_nodes().is_some() {
                     Method::TrBdf2
@@ -55,6 +64,7 @@ impl Method {
             Method::Rk4 => 4.0,
             Method::Dopri5 => 4.0,
             Method::TrBdf2 => 2.0,
+            Method::Esdirk => 3.0,
         }
     }
 
@@ -64,6 +74,7 @@ impl Method {
             Method::Rk4 => "rk4",
             Method::Dopri5 => "dopri5",
             Method::TrBdf2 => "trbdf2",
+            Method::Esdirk => "esdirk",
         }
     }
 }
@@ -105,11 +116,11 @@ pub struct IntegrationStats {
     pub rejected_steps: u64,
     /// Evaluations of the right-hand side f(t, x, u), Jacobian columns included.
     pub evaluations: u64,
-    /// Jacobian evaluations (TR-BDF2).
+    /// Jacobian evaluations (TR-BDF2, ESDIRK).
     pub jacobians: u64,
-    /// Factorizations of the Newton matrix (TR-BDF2).
+    /// Factorizations of the Newton matrix (TR-BDF2, ESDIRK).
     pub factorizations: u64,
-    /// Newton iterations, each one evaluation of f and one block solve (TR-BDF2).
+    /// Newton iterations, each one evaluation of f and one solve of the Newton matrix (TR-BDF2, ESDIRK).
     pub newton_iterations: u64,
 }
 

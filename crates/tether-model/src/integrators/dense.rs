@@ -1,0 +1,156 @@
+//! The dense Jacobian of a second-order system without chain structure (the Galerkin model,
+//! 4n states: modal amplitudes q then their rates q̇, with q̇ the derivative of q exactly) and
+//! its Newton matrix M = I − hγ ∂a/∂v − (hγ)² ∂a/∂q, factored by LU (docs/model.md §7.11).
+//!
+//! The state is tiny (8 values for the paper's n = 2), so forward differences of every column
+//! (4n + 1 evaluations of f) and a dense LU cost far less than the stages they serve.
+
+use super::chain::REFACTOR_RATIO;
+use crate::simulation::InputSignal;
+use crate::system::TetherSystem;
+use nalgebra::{DMatrix, DVector, LU};
+
+/// ∂a/∂q, ∂a/∂v (a the accelerations, the second half of f) and the factored Newton matrix.
+#[derive(Debug, Clone)]
+pub(crate) struct DenseJacobian {
+    /// ∂a/∂q, row-major over the accelerations.
+    positions: DMatrix<f64>,
+    /// ∂a/∂v.
+    velocities: DMatrix<f64>,
+    f0: Vec<f64>,
+    f1: Vec<f64>,
+    perturbed: Vec<f64>,
+    rhs: DVector<f64>,
+    /// The hγ the factorization belongs to (NaN: none).
+    factored_for: f64,
+    lu: Option<LU<f64, nalgebra::Dyn, nalgebra::Dyn>>,
+}
+
+impl DenseJacobian {
+    /// For a state of `2 · half` values: `half` positions, then `half` velocities.
+    pub fn new(half: usize) -> Self {
+        DenseJacobian {
+            positions: DMatrix::zeros(half, half),
+            velocities: DMatrix::zeros(half, half),
+            f0: vec![0.0; 2 * half],
+            f1: vec![0.0; 2 * half],
+            perturbed: vec![0.0; 2 * half],
+            rhs: DVector::zeros(half),
+            factored_for: f64::NAN,
+            lu: None,
+        }
+    }
+
+    fn half(&self) -> usize {
+        self.rhs.len()
+    }
+
+    /// Evaluates both blocks at (t, x) by forward differences, one column at a time: 4n + 1
+    /// evaluations of f (returned).
+    pub fn evaluate<S: TetherSystem>(
+        &mut self,
+        sys: &mut S,
+        t: f64,
+        x: &[f64],
+        inputs: &InputSignal,
+    ) -> u64 {
+        let half = self.half();
+        let u = inputs.at(t);
+        sys.derivative(t, x, &u, &mut self.f0);
+        for k in 0..2 * half {
+            self.perturbed.copy_from_slice(x);
+            // √ε relative, at least √ε in the value's unit, as the chain's Jacobian
+            self.perturbed[k] = x[k] + 1.5e-8 * x[k].abs().max(1.0);
+            let step = self.perturbed[k] - x[k];
+            sys.derivative(t, &self.perturbed, &u, &mut self.f1);
+            let (target, column) = if k < half {
+                (&mut self.positions, k)
+            } else {
+                (&mut self.velocities, k - half)
+            };
+            for row in 0..half {
+                target[(row, column)] = (self.f1[half + row] - self.f0[half + row]) / step;
+            }
+        }
+        self.factored_for = f64::NAN;
+        self.lu = None;
+        2 * half as u64 + 1
+    }
+
+    /// As [`super::chain::ChainJacobian::factor_near`].
+    pub fn factor_near(&mut self, hg: f64) -> Option<bool> {
+        if (hg / self.factored_for - 1.0).abs() <= REFACTOR_RATIO {
+            return Some(false);
+        }
+        self.factor(hg).then_some(true)
+    }
+
+    /// The hγ the present factorization was made for (NaN: none).
+    pub fn factored_for(&self) -> f64 {
+        self.factored_for
+    }
+
+    /// Factors M = I − hγ ∂a/∂v − (hγ)² ∂a/∂q; false when M is singular.
+    pub fn factor(&mut self, hg: f64) -> bool {
+        if self.factored_for == hg {
+            return true;
+        }
+        let half = self.half();
+        let m = DMatrix::identity(half, half) - &self.velocities * hg - &self.positions * (hg * hg);
+        let lu = m.lu();
+        if !lu.is_invertible() || lu.u().iter().any(|v| !v.is_finite()) {
+            self.lu = None;
+            self.factored_for = f64::NAN;
+            return false;
+        }
+        self.lu = Some(lu);
+        self.factored_for = hg;
+        true
+    }
+
+    /// Solves M y = b in place (after [`DenseJacobian::factor`]).
+    pub fn solve(&mut self, b: &mut [f64]) {
+        let lu = self.lu.as_ref().expect("factored before solving");
+        self.rhs.as_mut_slice().copy_from_slice(b);
+        // cannot fail: is_invertible was checked when factoring
+        lu.solve_mut(&mut self.rhs);
+        b.copy_from_slice(self.rhs.as_slice());
+    }
+
+    /// y = (∂a/∂q) x.
+    pub fn apply_positions(&self, x: &[f64], y: &mut [f64]) {
+        for (row, out) in y.iter_mut().enumerate() {
+            *out = (0..x.len()).fold(0.0, |s, k| s + self.positions[(row, k)] * x[k]);
+        }
+    }
+
+    /// Whether every entry is finite.
+    pub fn is_finite(&self) -> bool {
+        self.positions
+            .iter()
+            .chain(self.velocities.iter())
+            .all(|v| v.is_finite())
+    }
+
+    /// Both blocks' values (column-major), for FMU-state serialization.
+    pub fn values(&self) -> Vec<f64> {
+        self.positions
+            .iter()
+            .chain(self.velocities.iter())
+            .copied()
+            .collect()
+    }
+
+    /// Restores [`DenseJacobian::values`]; false on a wrong length.
+    pub fn set_values(&mut self, v: &[f64]) -> bool {
+        let n = self.half() * self.half();
+        if v.len() != 2 * n {
+            return false;
+        }
+        self.positions.as_mut_slice().copy_from_slice(&v[..n]);
+        self.velocities.as_mut_slice().copy_from_slice(&v[n..]);
+        self.factored_for = f64::NAN;
+        self.lu = None;
+        true
+    }
+}
