@@ -1,6 +1,7 @@
 //! The issue-14 rows: the default (automatic) integrator against today's RK4, each row measured
 //! side by side in one run, with the deviation of the extremes (top tension, u1, u2 at the
-//! communication points) from RK4 at a small step.
+//! communication points) from RK4 at a small step, and ESDIRK4(3) (`integrator = 4`, docs/model.md
+//! §7.11) on the same rows in the same run, so the automatic rule can be judged from one table.
 //!
 //! `cargo bench -p tether-model --bench integrators` prints a Markdown table (README's speed
 //! section and docs/validation.md carry the figures). CPU time is the thread's
@@ -100,8 +101,8 @@ fn main() {
         "(times: {} time of the integrating thread)",
         run(&rows[0].params, 1.0, 1.0).2
     );
-    println!("| case | RK4 step | RK4 CPU | default CPU | CPU ratio | default × real time | deviation from RK4 at its step | deviation from fine RK4 |");
-    println!("|---|---|---|---|---|---|---|---|");
+    println!("| case | RK4 step | RK4 CPU | default CPU | CPU ratio | default × real time | deviation from RK4 at its step | deviation from fine RK4 | esdirk CPU | esdirk CPU ratio | esdirk deviation from fine RK4 |");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|");
     for row in &rows {
         let t_end = (row.t_end * shorten).max(row.step);
         let rk4_t = (row.rk4_timed * shorten).max(row.step).min(t_end);
@@ -117,25 +118,36 @@ fn main() {
         } else {
             "(RK4 timed over the first {rk4_t} s only)".replace("{rk4_t}", &rk4_t.to_string())
         };
-        let fine = if row.reference_step > 0.0 {
+        let esdirk_params = Parameters {
+            integrator: IntegratorKind::Esdirk,
+            ..row.params.clone()
+        };
+        let (esdirk, esdirk_cpu, _) = run(&esdirk_params, t_end, row.step);
+        let (fine, esdirk_fine) = if row.reference_step > 0.0 {
             let (reference, _, _) = run(
                 &with(&row.params, IntegratorKind::Rk4, row.reference_step),
                 t_end,
                 row.step,
             );
             let (d, output) = fast.deviation_from(&reference);
-            format!("{d:.2e} ({output})")
+            let (e, e_output) = esdirk.deviation_from(&reference);
+            (
+                format!("{d:.2e} ({output})"),
+                format!("{e:.2e} ({e_output})"),
+            )
         } else {
-            "-".into()
+            ("-".into(), "-".into())
         };
         println!(
-            "| {} | {:.3e} s | {:.3} s | {:.4} s | {:.1}× | {:.0}× | {today} | {fine} |",
+            "| {} | {:.3e} s | {:.3} s | {:.4} s | {:.1}× | {:.0}× | {today} | {fine} | {:.4} s | {:.1}× | {esdirk_fine} |",
             row.name,
             row.rk4_step,
             rk4_cpu,
             cpu,
             rk4_cpu / cpu,
             t_end / cpu,
+            esdirk_cpu,
+            rk4_cpu / esdirk_cpu,
         );
     }
     if !bench {

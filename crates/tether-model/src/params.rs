@@ -40,7 +40,7 @@ pub enum UavDragProjection {
 /// How the tether's equations of motion are integrated in time (docs/model.md §7).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum IntegratorKind {
-    /// The model's own choice (docs/model.md §7.7): [`IntegratorKind::Dopri5`] for the Galerkin
+    /// The model's own choice (docs/model.md §7.7): [`IntegratorKind::Esdirk`] for the Galerkin
     /// model, [`IntegratorKind::TrBdf2`] for the lumped one.
     Automatic = 0,
     /// Classical RK4 at the fixed step `solver_step` (docs/model.md §7.1), refused beyond its
@@ -477,7 +477,7 @@ const PROJECTION_ITEMS: &[(&str, &str)] = &[
 const INTEGRATOR_ITEMS: &[(&str, &str)] = &[
     (
         "automatic",
-        "dopri5 for the Galerkin model, trbdf2 for the lumped one",
+        "esdirk for the Galerkin model, trbdf2 for the lumped one",
     ),
     ("rk4", "classical RK4 at the fixed step solver_step"),
     ("dopri5", "Dormand-Prince 5(4), explicit, adaptive step"),

@@ -10,12 +10,23 @@ use tether_model::{IntegratorKind, Preset, TetherKind};
 /// Runs `p` with the default integrator and with RK4 at `reference_step`, asserts the deviation of
 /// the extremes is below `limit` and returns it.
 fn compare(p: tether_model::Parameters, t_end: f64, step: f64, reference_step: f64, limit: f64) {
-    let op = Preset::Suspended.build().1;
     assert_eq!(
         p.integrator,
         IntegratorKind::Automatic,
         "the default is tested"
     );
+    compare_integrator(p, t_end, step, reference_step, limit);
+}
+
+/// [`compare`] for the integrator `p` selects.
+fn compare_integrator(
+    p: tether_model::Parameters,
+    t_end: f64,
+    step: f64,
+    reference_step: f64,
+    limit: f64,
+) {
+    let op = Preset::Suspended.build().1;
     let (fast, stats) = run_extremes(&p, &op, t_end, step).unwrap();
     let reference_params = tether_model::Parameters {
         integrator: IntegratorKind::Rk4,
@@ -25,8 +36,12 @@ fn compare(p: tether_model::Parameters, t_end: f64, step: f64, reference_step: f
     let (reference, reference_stats) = run_extremes(&reference_params, &op, t_end, step).unwrap();
     let (deviation, output) = fast.deviation_from(&reference);
     println!(
-        "{:?} N = {}: deviation {deviation:.2e} ({output}), {} evaluations against {}",
-        p.tether_model, p.lumped_segments, stats.evaluations, reference_stats.evaluations
+        "{:?} {:?} N = {}: deviation {deviation:.2e} ({output}), {} evaluations against {}",
+        p.tether_model,
+        p.integrator,
+        p.lumped_segments,
+        stats.evaluations,
+        reference_stats.evaluations
     );
     assert!(
         deviation < limit,
@@ -77,4 +92,16 @@ fn lumped_2000_segments_run_at_the_default_settings() {
         "{extremes:?}"
     );
     assert!(stats.accepted_steps < 2000, "{stats:?}");
+}
+
+/// C86: ESDIRK4(3) (`integrator = 4`) on the lumped chain, 20 segments, the paper's gust: within
+/// 0.5 % of RK4 at 2.5e-4 s and cheaper than RK4 at its default step. (On the Galerkin model it is
+/// the default, which C49 checks.)
+#[test]
+fn lumped_20_esdirk_matches_fine_rk4() {
+    let p = tether_model::Parameters {
+        integrator: IntegratorKind::Esdirk,
+        ..Preset::Suspended.build().0
+    };
+    compare_integrator(p, 60.0, 0.05, 2.5e-4, 5e-3);
 }

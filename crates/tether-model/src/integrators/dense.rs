@@ -154,3 +154,79 @@ impl DenseJacobian {
         true
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::galerkin::GalerkinSystem;
+    use crate::params::{IntegratorKind, Preset, TetherKind};
+    use crate::simulation::Simulation;
+    use crate::system::Inputs;
+
+    /// C84: on a moving Galerkin state (the gust blowing, 2 modes: 4 positions, 4 velocities) the
+    /// forward differences give ∂a/∂q and ∂a/∂v to within their truncation error of a central
+    /// difference, and the LU solves M y = b to rounding with hγ large enough that M is far from I.
+    #[test]
+    fn dense_jacobian_and_its_lu_solve_the_newton_matrix() {
+        let (mut p, op) = Preset::Suspended.build();
+        p.tether_model = TetherKind::Galerkin;
+        p.integrator = IntegratorKind::Rk4;
+        let mut sys = GalerkinSystem::new(&p, &op).unwrap();
+        let inputs = InputSignal::constant(Inputs {
+            wind_speed: op.wind_speed,
+            rotor_speeds: op.rotor_speeds,
+            ..Default::default()
+        });
+        let mut sim = Simulation::new(sys.clone(), 0.0);
+        sim.advance(3.0, &inputs).unwrap();
+        let (t, x) = (3.0, sim.state().to_vec());
+        let half = x.len() / 2;
+        let mut jac = DenseJacobian::new(half);
+        assert_eq!(jac.evaluate(&mut sys, t, &x, &inputs), 2 * half as u64 + 1);
+        let (mut fp, mut fm) = (vec![0.0; 2 * half], vec![0.0; 2 * half]);
+        let (mut worst, mut scale) = (0.0f64, 0.0f64);
+        for k in 0..2 * half {
+            let h = 1e-5 * x[k].abs().max(1.0);
+            let (mut xp, mut xm) = (x.clone(), x.clone());
+            xp[k] += h;
+            xm[k] -= h;
+            sys.derivative(t, &xp, &inputs.at(t), &mut fp);
+            sys.derivative(t, &xm, &inputs.at(t), &mut fm);
+            for row in 0..half {
+                let central = (fp[half + row] - fm[half + row]) / (2.0 * h);
+                let forward = if k < half {
+                    jac.positions[(row, k)]
+                } else {
+                    jac.velocities[(row, k - half)]
+                };
+                worst = worst.max((central - forward).abs());
+                scale = scale.max(central.abs());
+            }
+        }
+        assert!(scale > 1.0, "the modes are coupled: {scale}");
+        assert!(
+            worst <= 1e-5 * scale,
+            "forward vs central: {worst} of {scale}"
+        );
+        let hg = 0.25;
+        assert!(jac.factor(hg));
+        let b: Vec<f64> = (0..half).map(|i| i as f64 - 1.5).collect();
+        let mut y = b.clone();
+        jac.solve(&mut y);
+        let mv = &jac.velocities * DVector::from_column_slice(&y);
+        let mut ar = vec![0.0; half];
+        jac.apply_positions(&y, &mut ar);
+        let size = ar.iter().fold(0.0f64, |m, v| m.max((hg * hg * v).abs()));
+        let residual = (0..half)
+            .map(|i| (y[i] - hg * mv[i] - hg * hg * ar[i] - b[i]).abs())
+            .fold(0.0, f64::max);
+        assert!(size > 0.5, "the matrix is far from the identity: {size}");
+        assert!(residual < 1e-12 * size.max(1.0), "residual {residual}");
+        // the FMU state's copy refactors to the same solution
+        let mut restored = DenseJacobian::new(half);
+        assert!(restored.set_values(&jac.values()) && restored.factor(hg));
+        let mut z = b.clone();
+        restored.solve(&mut z);
+        assert_eq!(y, z);
+    }
+}

@@ -37,11 +37,12 @@ pub enum Method {
 }
 
 impl Method {
-    /// The automatic rule (docs/model.md §7.7): a chain of point masses (the lumped model) is
-    /// stiff — its axial modes and ground contact are far faster than anything a user looks at —
-    /// and gets the implicit TR-BDF2; the Galerkin model's fastest mode is a structural one whose
-    /// period is resolved at the accuracy the tolerance asks for, so it gets the explicit
-    /// Dormand–Prince pair, cheaper per step and of higher order.
+    /// The automatic rule (docs/model.md §7.7, from the measurements of §7.11): a chain of point
+    /// masses (the lumped model) is stiff — its axial modes and ground contact are far faster
+    /// than anything a user looks at — and gets the implicit TR-BDF2, the cheapest there at the
+    /// accuracy asked for; the Galerkin model, whose explicit step is pinned by the stability of its
+    /// fastest structural mode, gets the fourth-order L-stable ESDIRK on its dense Jacobian, whose
+    /// step only accuracy sets (3× less CPU than Dormand–Prince at the default tolerance).
     pub fn resolve<S: TetherSystem>(kind: IntegratorKind, system: &S) -> Method {
         match kind {
             IntegratorKind::Rk4 => Method::Rk4,
@@ -52,7 +53,7 @@ impl Method {
                 if system.chain_nodes().is_some() {
                     Method::TrBdf2
                 } else {
-                    Method::Dopri5
+                    Method::Esdirk
                 }
             }
         }

@@ -125,6 +125,8 @@ fn error_falls_with_the_tolerance() {
     for (model, method) in [
         (TetherKind::Galerkin, IntegratorKind::Dopri5),
         (TetherKind::Lumped, IntegratorKind::TrBdf2),
+        (TetherKind::Galerkin, IntegratorKind::Esdirk),
+        (TetherKind::Lumped, IntegratorKind::Esdirk),
     ] {
         let base = Parameters {
             tether_model: model,
@@ -175,12 +177,20 @@ fn results_do_not_depend_on_the_communication_grid() {
 }
 
 /// C53: a simulation rebuilt from the state and the integrator state continues bit for bit like
-/// the original (what FMU-state serialization relies on), for both adaptive integrators.
+/// the original (what FMU-state serialization relies on), for every adaptive integrator (the
+/// automatic rule gives the Galerkin model ESDIRK, the lumped one TR-BDF2; C85: ESDIRK on the chain
+/// too, and Dormand–Prince).
 #[test]
 fn integrator_state_restores_the_run_bit_for_bit() {
-    for model in [TetherKind::Galerkin, TetherKind::Lumped] {
+    for (model, integrator) in [
+        (TetherKind::Galerkin, IntegratorKind::Automatic),
+        (TetherKind::Lumped, IntegratorKind::Automatic),
+        (TetherKind::Galerkin, IntegratorKind::Dopri5),
+        (TetherKind::Lumped, IntegratorKind::Esdirk),
+    ] {
         let (mut p, op) = Preset::Suspended.build();
         p.tether_model = model;
+        p.integrator = integrator;
         let mut original = build_simulation(&p, &op, 0.0).unwrap();
         original.advance(4.0, &inputs(&op)).unwrap();
         let saved = original.integrator_state();
@@ -193,7 +203,7 @@ fn integrator_state_restores_the_run_bit_for_bit() {
             original.advance(t, &inputs(&op)).unwrap();
             copy.advance(t, &inputs(&op)).unwrap();
         }
-        if model == TetherKind::Lumped {
+        if (model, integrator) == (TetherKind::Lumped, IntegratorKind::Automatic) {
             // the case C69 needs: the factorization kept is not the one the next step would make
             let (next, factored_for) = (saved[0], saved[3]);
             assert!(
@@ -202,7 +212,11 @@ fn integrator_state_restores_the_run_bit_for_bit() {
             );
         }
         let bits = |s: &[f64]| s.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
-        assert_eq!(bits(original.state()), bits(copy.state()), "{model:?}");
+        assert_eq!(
+            bits(original.state()),
+            bits(copy.state()),
+            "{model:?} {integrator:?}"
+        );
         // a state of the wrong shape is refused, naming what is wrong
         let err = copy.set_integrator_state(&saved[..1]).unwrap_err();
         assert!(err.to_string().contains("integrator state"), "{err}");
@@ -217,6 +231,8 @@ fn a_short_gust_inside_one_long_step_is_not_stepped_over() {
     for (model, integrator) in [
         (TetherKind::Galerkin, IntegratorKind::Dopri5),
         (TetherKind::Lumped, IntegratorKind::TrBdf2),
+        (TetherKind::Galerkin, IntegratorKind::Esdirk),
+        (TetherKind::Lumped, IntegratorKind::Esdirk),
     ] {
         let (mut p, op) = Preset::Suspended.build();
         p.tether_model = model;
