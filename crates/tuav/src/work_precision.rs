@@ -65,6 +65,7 @@ fn cases() -> Vec<Case> {
                     vec![1e-2, 5e-3, 2.5e-3, 1.25e-3],
                 ),
                 ("dopri5", IntegratorKind::Dopri5, tolerances.clone()),
+                ("esdirk", IntegratorKind::Esdirk, tolerances.clone()),
             ],
         },
         Case {
@@ -79,7 +80,8 @@ fn cases() -> Vec<Case> {
                     vec![3.4e-3, 2.5e-3, 1.25e-3, 6.25e-4],
                 ),
                 ("dopri5", IntegratorKind::Dopri5, tolerances.clone()),
-                ("trbdf2", IntegratorKind::TrBdf2, tolerances),
+                ("trbdf2", IntegratorKind::TrBdf2, tolerances.clone()),
+                ("esdirk", IntegratorKind::Esdirk, tolerances),
             ],
         },
     ]
@@ -171,8 +173,14 @@ fn draw(path: &std::path::Path, measured: &Measured) -> Result<(), CliError> {
                 .y_label_formatter(&|v| format!("{v:.0e}"))
                 .label_style(("sans-serif", 13))
                 .draw()?;
-            let colours = [BLACK, BLUE, RED];
-            for ((label, points), colour) in series.iter().zip(colours) {
+            for (label, points) in series.iter() {
+                // one colour per integrator across the panels
+                let colour = match *label {
+                    "rk4" => BLACK,
+                    "dopri5" => BLUE,
+                    "trbdf2" => RED,
+                    _ => GREEN,
+                };
                 let xy: Vec<(f64, f64)> = points
                     .iter()
                     .map(|p| (p.evaluations, positive(p.deviation)))
