@@ -177,8 +177,8 @@ impl<S: TetherSystem> Simulation<S> {
     /// The Newton workspace of the implicit method this simulation runs, if it runs one.
     fn implicit_stages(&self) -> Option<&ImplicitStages> {
         match (self.trbdf2.as_ref(), self.esdirk.as_ref()) {
-            (Some(i), _) => Some(&i.implicit),
-            (_, Some(e)) => Some(&e.implicit),
+            (Some(i), _) => Some(&i.steps.implicit),
+            (_, Some(e)) => Some(&e.steps.implicit),
             _ => None,
         }
     }
@@ -198,8 +198,8 @@ impl<S: TetherSystem> Simulation<S> {
             }
             Method::TrBdf2 | Method::Esdirk if v.len() >= 2 && v[0] > 0.0 && v[1] >= 0.0 => {
                 let implicit = match (self.trbdf2.as_mut(), self.esdirk.as_mut()) {
-                    (Some(i), _) => &mut i.implicit,
-                    (_, Some(e)) => &mut e.implicit,
+                    (Some(i), _) => &mut i.steps.implicit,
+                    (_, Some(e)) => &mut e.steps.implicit,
                     _ => unreachable!("an implicit method has its workspace"),
                 };
                 implicit.set_state_values(&v[2..]).or_else(bad)?;
@@ -221,10 +221,10 @@ impl<S: TetherSystem> Simulation<S> {
             d.invalidate();
         }
         if let Some(i) = self.trbdf2.as_mut() {
-            i.invalidate();
+            i.steps.invalidate();
         }
         if let Some(e) = self.esdirk.as_mut() {
-            e.invalidate();
+            e.steps.invalidate();
         }
     }
 
@@ -525,10 +525,10 @@ impl<S: TetherSystem> Simulation<S> {
             }
             (_, Some(i), _) => i
                 .attempt(sys, t, x, h, inputs, tol, &mut self.stats)
-                .map(|err| (err, i.candidate())),
+                .map(|err| (err, i.steps.candidate())),
             (_, _, Some(e)) => e
                 .attempt(sys, t, x, h, inputs, tol, &mut self.stats)
-                .map(|err| (err, e.candidate())),
+                .map(|err| (err, e.steps.candidate())),
             _ => unreachable!("an adaptive method has its workspace"),
         };
         let (err, candidate) = implicit?;
@@ -549,8 +549,8 @@ impl<S: TetherSystem> Simulation<S> {
             self.esdirk.as_ref(),
         ) {
             (Some(d), _, _) => d.ends(),
-            (_, Some(i), _) => i.ends(),
-            (_, _, Some(e)) => e.ends(),
+            (_, Some(i), _) => i.steps.ends(),
+            (_, _, Some(e)) => e.steps.ends(),
             _ => unreachable!("an adaptive method has its workspace"),
         };
         let (t2, t3) = (theta * theta, theta * theta * theta);
@@ -567,9 +567,9 @@ impl<S: TetherSystem> Simulation<S> {
         if let Some(d) = self.dopri.as_mut() {
             d.accept(&mut self.state);
         } else if let Some(i) = self.trbdf2.as_mut() {
-            i.accept(&mut self.state);
+            i.steps.accept(&mut self.state);
         } else if let Some(e) = self.esdirk.as_mut() {
-            e.accept(&mut self.state);
+            e.steps.accept(&mut self.state);
         }
     }
 

@@ -206,17 +206,6 @@ impl ChainJacobian {
         evaluations
     }
 
-    /// Makes the factorization fit for hγ: keeps the present one when it was made for an hγ
-    /// within [`REFACTOR_RATIO`] of this one (a simplified Newton iteration converges to the
-    /// same solution with a slightly different matrix, only more slowly), else factors anew.
-    /// Returns whether a factorization was made, or `None` when a pivot block is singular.
-    pub fn factor_near(&mut self, hg: f64) -> Option<bool> {
-        if (hg / self.factored_for - 1.0).abs() <= REFACTOR_RATIO {
-            return Some(false);
-        }
-        self.factor(hg).then_some(true)
-    }
-
     /// The hγ the present factorization was made for (NaN: none).
     pub fn factored_for(&self) -> f64 {
         self.factored_for

@@ -5,7 +5,6 @@
 //! The state is tiny (8 values for the paper's n = 2), so forward differences of every column
 //! (4n + 1 evaluations of f) and a dense LU cost far less than the stages they serve.
 
-use super::chain::REFACTOR_RATIO;
 use crate::simulation::InputSignal;
 use crate::system::TetherSystem;
 use nalgebra::{DMatrix, DVector, LU};
@@ -75,14 +74,6 @@ impl DenseJacobian {
         self.factored_for = f64::NAN;
         self.lu = None;
         2 * half as u64 + 1
-    }
-
-    /// As [`super::chain::ChainJacobian::factor_near`].
-    pub fn factor_near(&mut self, hg: f64) -> Option<bool> {
-        if (hg / self.factored_for - 1.0).abs() <= REFACTOR_RATIO {
-            return Some(false);
-        }
-        self.factor(hg).then_some(true)
     }
 
     /// The hγ the present factorization was made for (NaN: none).

@@ -8,7 +8,8 @@
 //! on the chain's block-tridiagonal Jacobian for the lumped model and a dense one for the
 //! Galerkin modes.
 
-use super::newton::{Failure, ImplicitStages, StageJacobian};
+use super::newton::{Failure, ImplicitStages};
+use super::stiff::StiffStages;
 use super::{IntegrationStats, Tolerance};
 use crate::simulation::InputSignal;
 use crate::system::TetherSystem;
@@ -45,38 +46,23 @@ pub(crate) fn weights() -> [f64; S] {
 /// Workspace of ESDIRK4(3) on a state of positions and velocities.
 #[derive(Debug, Clone)]
 pub(crate) struct Esdirk {
-    /// The Jacobian, Newton matrix and iteration shared with TR-BDF2.
-    pub implicit: ImplicitStages,
-    k: [Vec<f64>; S],
-    first_stage_valid: bool,
+    /// Its six stages and the Newton workspace shared with TR-BDF2.
+    pub steps: StiffStages<S>,
     /// b − b̂.
     error_weights: [f64; S],
 }
 
 impl Esdirk {
     pub fn new<Sys: TetherSystem>(system: &Sys) -> Self {
-        let len = system.state_len();
         let b = weights();
         Esdirk {
-            implicit: ImplicitStages::new(StageJacobian::for_system(system), len),
-            k: std::array::from_fn(|_| vec![0.0; len]),
-            first_stage_valid: false,
+            steps: StiffStages::new(system),
             error_weights: std::array::from_fn(|j| b[j] - B_HAT[j]),
         }
     }
 
-    /// Forgets the stored first stage (state, time or inputs changed outside a step).
-    pub fn invalidate(&mut self) {
-        self.first_stage_valid = false;
-    }
-
-    /// The candidate state x(t + h) of the last attempt.
-    pub fn candidate(&self) -> &[f64] {
-        &self.implicit.candidate
-    }
-
     /// Attempts a step of `h` from (t, x): the filtered error norm (≤ 1: accept with
-    /// [`Esdirk::accept`]) or why the stages could not be solved; counts its work in `stats`.
+    /// [`StiffStages::accept`]) or why the stages could not be solved; counts its work in `stats`.
     #[allow(clippy::too_many_arguments)]
     pub fn attempt<Sys: TetherSystem>(
         &mut self,
@@ -88,21 +74,20 @@ impl Esdirk {
         tol: &Tolerance,
         stats: &mut IntegrationStats,
     ) -> Result<f64, Failure> {
-        if !self.first_stage_valid {
-            sys.derivative(t, x, &inputs.at(t), &mut self.k[0]);
-            stats.evaluations += 1;
-            self.first_stage_valid = true;
-        }
-        let k = &mut self.k;
-        self.implicit
-            .solve_stages(sys, t, x, inputs, stats, |implicit, sys, stats| {
+        self.steps.attempt(
+            sys,
+            t,
+            x,
+            h,
+            inputs,
+            tol,
+            stats,
+            h * GAMMA,
+            &self.error_weights,
+            &mut |implicit, k, sys, stats| {
                 Self::stages(implicit, k, sys, t, x, h, inputs, tol, stats)
-            })?;
-        let e = &self.error_weights;
-        for (i, err) in self.implicit.err.iter_mut().enumerate() {
-            *err = h * (0..S).fold(0.0, |acc, j| acc + e[j] * self.k[j][i]);
-        }
-        Ok(self.implicit.filtered_error_norm(h * GAMMA, x, tol))
+            },
+        )
     }
 
     /// Solves the five implicit stages; on success `candidate` = x(t + h) (the last stage).
@@ -135,19 +120,6 @@ impl Esdirk {
             implicit.newton(sys, t + C[s] * h, hg, inputs, tol, stats, &mut rest[0])?;
         }
         Ok(())
-    }
-
-    /// The last attempt's end state and the derivatives at both ends (for interpolation).
-    pub fn ends(&self) -> (&[f64], &[f64], &[f64]) {
-        (&self.implicit.candidate, &self.k[0], &self.k[S - 1])
-    }
-
-    /// Takes the last attempt: the state is its last stage, whose derivative starts the next step
-    /// (stiffly accurate); the Jacobian is kept but no longer fresh.
-    pub fn accept(&mut self, x: &mut [f64]) {
-        x.copy_from_slice(&self.implicit.candidate);
-        self.k.swap(0, S - 1);
-        self.implicit.accepted();
     }
 }
 

@@ -18,6 +18,7 @@ pub(crate) mod dopri;
 pub(crate) mod esdirk;
 pub(crate) mod forcing;
 pub(crate) mod newton;
+pub(crate) mod stiff;
 pub(crate) mod trbdf2;
 
 use super::params::{IntegratorKind, Parameters};

@@ -8,7 +8,7 @@
 //! Newton matrix M = I − hγ ∂a/∂v − (hγ)² ∂a/∂r, block-tridiagonal for the lumped chain
 //! ([`ChainJacobian`]), dense for the Galerkin modes ([`DenseJacobian`]).
 
-use super::chain::ChainJacobian;
+use super::chain::{ChainJacobian, REFACTOR_RATIO};
 use super::dense::DenseJacobian;
 use super::{IntegrationStats, Tolerance};
 use crate::simulation::InputSignal;
@@ -67,11 +67,15 @@ impl StageJacobian {
         }
     }
 
+    /// Makes the factorization fit for hγ: keeps the present one when it was made for an hγ
+    /// within [`REFACTOR_RATIO`] of this one (a simplified Newton iteration converges to the
+    /// same solution with a slightly different matrix, only more slowly), else factors anew.
+    /// Returns whether a factorization was made, or `None` when the matrix is singular.
     fn factor_near(&mut self, hg: f64) -> Option<bool> {
-        match self {
-            StageJacobian::Chain(j) => j.factor_near(hg),
-            StageJacobian::Dense(j) => j.factor_near(hg),
+        if (hg / self.factored_for() - 1.0).abs() <= REFACTOR_RATIO {
+            return Some(false);
         }
+        self.factor(hg).then_some(true)
     }
 
     fn factor(&mut self, hg: f64) -> bool {

@@ -15,7 +15,8 @@
 //! block-tridiagonal Jacobian ([`super::chain`]), kept across steps and re-evaluated only when
 //! the iteration converges too slowly.
 
-use super::newton::{Failure, ImplicitStages, StageJacobian};
+use super::newton::{Failure, ImplicitStages};
+use super::stiff::StiffStages;
 use super::{IntegrationStats, Tolerance};
 use crate::simulation::InputSignal;
 use crate::system::TetherSystem;
@@ -25,37 +26,22 @@ pub(crate) const D: f64 = GAMMA / 2.0;
 const W: f64 = std::f64::consts::SQRT_2 / 4.0;
 const E: [f64; 3] = [W - (1.0 - W) / 3.0, W - (3.0 * W + 1.0) / 3.0, D - D / 3.0];
 
-/// Workspace of TR-BDF2 on a chain of `n` nodes.
+/// Workspace of TR-BDF2.
 #[derive(Debug, Clone)]
 pub(crate) struct TrBdf2 {
-    /// The Jacobian, Newton matrix and iteration shared with ESDIRK4(3).
-    pub implicit: ImplicitStages,
-    k: [Vec<f64>; 3],
-    first_stage_valid: bool,
+    /// Its three stages and the Newton workspace shared with ESDIRK4(3).
+    pub steps: StiffStages<3>,
 }
 
 impl TrBdf2 {
     pub fn new<S: TetherSystem>(system: &S) -> Self {
-        let len = system.state_len();
         TrBdf2 {
-            implicit: ImplicitStages::new(StageJacobian::for_system(system), len),
-            k: std::array::from_fn(|_| vec![0.0; len]),
-            first_stage_valid: false,
+            steps: StiffStages::new(system),
         }
     }
 
-    /// Forgets the stored first stage (state, time or inputs changed outside a step).
-    pub fn invalidate(&mut self) {
-        self.first_stage_valid = false;
-    }
-
-    /// The candidate state x(t + h) of the last attempt.
-    pub fn candidate(&self) -> &[f64] {
-        &self.implicit.candidate
-    }
-
     /// Attempts a step of `h` from (t, x). Returns the filtered error norm (≤ 1: accept with
-    /// [`TrBdf2::accept`]) or why the stages could not be solved; counts its work in `stats`.
+    /// [`StiffStages::accept`]) or why the stages could not be solved; counts its work in `stats`.
     #[allow(clippy::too_many_arguments)]
     pub fn attempt<S: TetherSystem>(
         &mut self,
@@ -67,20 +53,20 @@ impl TrBdf2 {
         tol: &Tolerance,
         stats: &mut IntegrationStats,
     ) -> Result<f64, Failure> {
-        if !self.first_stage_valid {
-            sys.derivative(t, x, &inputs.at(t), &mut self.k[0]);
-            stats.evaluations += 1;
-            self.first_stage_valid = true;
-        }
-        let k = &mut self.k;
-        self.implicit
-            .solve_stages(sys, t, x, inputs, stats, |implicit, sys, stats| {
+        self.steps.attempt(
+            sys,
+            t,
+            x,
+            h,
+            inputs,
+            tol,
+            stats,
+            h * D,
+            &E,
+            &mut |implicit, k, sys, stats| {
                 Self::stages(implicit, k, sys, t, x, h, inputs, tol, stats)
-            })?;
-        for (i, e) in self.implicit.err.iter_mut().enumerate() {
-            *e = h * (E[0] * self.k[0][i] + E[1] * self.k[1][i] + E[2] * self.k[2][i]);
-        }
-        Ok(self.implicit.filtered_error_norm(h * D, x, tol))
+            },
+        )
     }
 
     /// Solves both implicit stages; on success `candidate` = x(t + h) and k holds the stages.
@@ -119,18 +105,5 @@ impl TrBdf2 {
             implicit.candidate[n2 + i] = x[n2 + i] + slope;
         }
         implicit.newton(sys, t + h, hd, inputs, tol, stats, k2)
-    }
-
-    /// The last attempt's end state and the derivatives at both ends (for interpolation).
-    pub fn ends(&self) -> (&[f64], &[f64], &[f64]) {
-        (&self.implicit.candidate, &self.k[0], &self.k[2])
-    }
-
-    /// Takes the last attempt: the state is its last stage, whose derivative starts the next step
-    /// (the method is stiffly accurate); the Jacobian is kept but no longer fresh.
-    pub fn accept(&mut self, x: &mut [f64]) {
-        x.copy_from_slice(&self.implicit.candidate);
-        self.k.swap(0, 2);
-        self.implicit.accepted();
     }
 }
