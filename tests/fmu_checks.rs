@@ -63,12 +63,20 @@ fn accepts_while_running(c: &Configuration) -> bool {
     tether_model::validity::check_gust_resolution(&params).is_ok()
 }
 
-/// A step of more than [`MAX_SOLVER_STEPS_PER_CALL`] solver steps is refused; one may be
+/// A step of more than [`MAX_SOLVER_STEPS_PER_CALL`] solver steps, or to a time beyond the
+/// turbulence's horizon (docs/model.md §14.3), is refused; one may be
 /// discarded after an extreme setting, with input derivatives that take an input out of range,
 /// or with fast input ramps.
 fn step(c: &Configuration, t_end: f64) -> StepOutcome {
     let solver_steps = (t_end - c.time) / c.value("solver_step");
-    if solver_steps.is_nan() || solver_steps > MAX_SOLVER_STEPS_PER_CALL {
+    let mut params = Parameters::default();
+    for spec in PARAMETERS {
+        (spec.set)(&mut params, c.value(spec.name));
+    }
+    if solver_steps.is_nan()
+        || solver_steps > MAX_SOLVER_STEPS_PER_CALL
+        || tether_model::validity::check_turbulence_horizon(t_end, &params).is_err()
+    {
         StepOutcome::Refused
     } else if c.extreme
         || c.inputs_may_leave_their_range_by(t_end)

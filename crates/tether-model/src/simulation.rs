@@ -261,6 +261,7 @@ impl<S: TetherSystem> Simulation<S> {
         if !time.is_finite() || state.iter().any(|v| !v.is_finite()) {
             return Err(ModelError::BadState("non-finite value".into()));
         }
+        crate::validity::check_turbulence_horizon(time, self.system.parameters())?;
         self.time = time;
         self.state.copy_from_slice(state);
         self.invalidate_stages();
@@ -313,6 +314,7 @@ impl<S: TetherSystem> Simulation<S> {
             )));
         }
         crate::validity::check_time_resolution(t_end, self.system.parameters().solver_step)?;
+        crate::validity::check_turbulence_horizon(t_end, self.system.parameters())?;
         match self.method {
             Method::Rk4 => self.advance_fixed(t_end, inputs),
             Method::Dopri5 | Method::TrBdf2 | Method::Esdirk => {

@@ -133,6 +133,7 @@ pub fn build_simulation(
     start_time: f64,
 ) -> Result<TetherSimulation, ModelError> {
     validity::check_time_resolution(start_time, params.solver_step)?;
+    validity::check_turbulence_horizon(start_time, params)?;
     Ok(Simulation::new(AnyTether::new(params, op)?, start_time))
 }
 

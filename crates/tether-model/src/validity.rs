@@ -144,6 +144,44 @@ pub fn check_time_resolution(t: f64, solver_step: f64) -> Result<(), ModelError>
     Ok(())
 }
 
+/// The most turbulence samples (per channel, times the channels) a run may need from t = 0: the
+/// turbulence is generated from the start of its grid at t = 0 (docs/model.md §14.3), so reaching a
+/// time t costs t / Δ samples of every channel once, whatever the start time. 1e8 is a few seconds of
+/// CPU; beyond it a start time of 1e9 s made the first fmi2GetReal generate for hours.
+pub const MAX_TURBULENCE_CHANNEL_SAMPLES: f64 = 1e8;
+
+/// The latest time the turbulence of `p` can reach within [`MAX_TURBULENCE_CHANNEL_SAMPLES`]
+/// (infinite when the turbulence is off): 8.3 days at the default 0.05 s and 7 channels.
+pub fn turbulence_horizon(p: &Parameters) -> f64 {
+    if !(p.turbulence_intensity > 0.0) {
+        return f64::INFINITY;
+    }
+    let channels =
+        crate::wind::turbulence::channel_count(p.cable_length, p.turbulence_length_scale);
+    MAX_TURBULENCE_CHANNEL_SAMPLES / channels as f64 * p.turbulence_sample_period
+}
+
+/// Refuses a time beyond [`turbulence_horizon`], naming the fixes.
+pub fn check_turbulence_horizon(t: f64, p: &Parameters) -> Result<(), ModelError> {
+    let horizon = turbulence_horizon(p);
+    if t.abs() <= horizon {
+        return Ok(());
+    }
+    Err(ModelError::BadState(format!(
+        "time t = {} s is beyond the turbulence's horizon of {} s: the turbulence is generated \
+         from t = 0 in samples of turbulence_sample_period = {} s on {} heights, at most {} \
+         samples in all; keep |t| <= {} s (start the experiment near 0: the wind's statistics do \
+         not depend on the start), or raise turbulence_sample_period, or set \
+         turbulence_intensity = 0",
+        number(t),
+        approx(horizon),
+        number(p.turbulence_sample_period),
+        crate::wind::turbulence::channel_count(p.cable_length, p.turbulence_length_scale),
+        approx(MAX_TURBULENCE_CHANNEL_SAMPLES),
+        upper_limit(horizon)
+    )))
+}
+
 /// The fraction of a model's strain bound the suggested rotor speed aims at, so that the static
 /// state has room for the dynamics (the bound is checked during the steps too).
 const SUGGESTION_STRAIN_FRACTION: f64 = 0.5;
@@ -338,5 +376,43 @@ mod tests {
         let w = largest_rotor_speed_for_tension(&p, &op, target).unwrap();
         let f = uav_loads(&p, 5.0, &[w; 4], [0.0, 0.0]).force;
         assert!((f[0].hypot(f[1]) - target).abs() < 1e-6 * target, "{w}");
+    }
+}
+
+#[cfg(test)]
+mod turbulence_horizon_tests {
+    use super::*;
+    use crate::params::Preset;
+    use crate::tether::build_simulation;
+
+    /// docs/model.md §14.3: with turbulence on, a start time or a state beyond the horizon is
+    /// refused at once (a start at 1e9 s made the first output generate samples for hours), and the
+    /// named fix, a start near 0, initializes; without turbulence nothing changes.
+    #[test]
+    fn a_start_beyond_the_turbulence_horizon_is_refused_and_a_start_near_0_runs() {
+        let (mut p, op) = Preset::Suspended.build();
+        assert!(
+            build_simulation(&p, &op, 1e9).is_ok(),
+            "no turbulence, no horizon"
+        );
+        p.turbulence_intensity = 0.1;
+        let horizon = turbulence_horizon(&p);
+        let channels =
+            crate::wind::turbulence::channel_count(p.cable_length, p.turbulence_length_scale);
+        assert_eq!(
+            horizon,
+            MAX_TURBULENCE_CHANNEL_SAMPLES / channels as f64 * p.turbulence_sample_period
+        );
+        assert!(horizon > 86_400.0, "a day at the defaults: {horizon}");
+        let err = build_simulation(&p, &op, 1e9).unwrap_err().to_string();
+        assert!(
+            err.contains("horizon") && err.contains("turbulence_sample_period"),
+            "{err}"
+        );
+        let mut sim = build_simulation(&p, &op, 0.0).expect("the named fix: start near 0");
+        let state = sim.state().to_vec();
+        assert!(sim.set_state(2.0 * horizon, &state).is_err());
+        sim.set_state(1.0, &state).unwrap();
+        assert_eq!(sim.time(), 1.0);
     }
 }

@@ -27,6 +27,12 @@ pub const BLOCK: usize = 512;
 /// The most channels: heights closer than L_u/4 add nothing but cost.
 pub const MAX_CHANNELS: usize = 65;
 
+/// The number of height channels for a cable of `top_height` and a length scale L_u: at most L_u/4
+/// apart, at least 2, at most [`MAX_CHANNELS`].
+pub fn channel_count(top_height: f64, length_scale: f64) -> usize {
+    ((4.0 * top_height / length_scale).ceil() as usize + 1).clamp(2, MAX_CHANNELS)
+}
+
 /// Filter states of one channel. Dryden: x_u (first-order), x_w1, x_w2 (second-order), the rest
 /// unused; von Kármán: x_u1, x_u2 (second-order), x_w1 … x_w3 (third-order).
 type ChannelState = [f64; 5];
@@ -149,8 +155,7 @@ impl Turbulence {
     /// The generator of `spec`.
     pub fn new(spec: &TurbulenceSpec) -> Self {
         let tau_u = spec.length_scale / spec.convection_speed;
-        let channels = ((4.0 * spec.top_height / spec.length_scale).ceil() as usize + 1)
-            .clamp(2, MAX_CHANNELS);
+        let channels = channel_count(spec.top_height, spec.length_scale);
         let spacing = spec.top_height / (channels - 1) as f64;
         let rho = libm::exp(-spacing / spec.length_scale);
         Turbulence {
