@@ -153,7 +153,7 @@ pub const MAX_TURBULENCE_CHANNEL_SAMPLES: f64 = 1e8;
 /// The latest time the turbulence of `p` can reach within [`MAX_TURBULENCE_CHANNEL_SAMPLES`]
 /// (infinite when the turbulence is off): 8.3 days at the default 0.05 s and 7 channels.
 pub fn turbulence_horizon(p: &Parameters) -> f64 {
-    if !(p.turbulence_intensity > 0.0) {
+    if p.turbulence_intensity.is_nan() || p.turbulence_intensity <= 0.0 {
         return f64::INFINITY;
     }
     let channels =
