@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TetheredUAV" guid="{e74224aa-bf50-5898-57aa-3f7f4a9c20cc}" description="Tethered quadrotor UAV in transient wind: lumped-mass or Galerkin tether, 1-cos gust" version="0.1.0" generationTool="tethered-uav-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TetheredUAV" guid="{ca1db981-6635-ec6c-2128-30149dfa6252}" description="Tethered quadrotor UAV in transient wind: lumped-mass or Galerkin tether, 1-cos gust" version="0.1.0" generationTool="tethered-uav-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TetheredUAV" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -58,7 +58,7 @@
     <Category name="logFmiCalls" description="Every fmi2 function call, by name"/>
     <Category name="logAll" description="All of the above"/>
   </LogCategories>
-  <DefaultExperiment startTime="0.0" stopTime="120.0" tolerance="1e-6" stepSize="0.01"/>
+  <DefaultExperiment startTime="0.0" stopTime="120.0" tolerance="0.0001" stepSize="0.01"/>
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="wind_speed" valueReference="1" description="Mean horizontal wind at wind_reference_height, before the gust and the turbulence are added (V bar)" causality="input" variability="continuous">
@@ -301,12 +301,12 @@
       <Real unit="s" min="0.001" max="10.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="integrator" valueReference="239" description="Time integrator; with rk4 solver_step is the fixed step, with the adaptive ones the first step tried. 0 = automatic: esdirk for the Galerkin model, trbdf2 for the lumped one; 1 = rk4: classical RK4 at the fixed step solver_step; 2 = dopri5: Dormand-Prince 5(4), explicit, adaptive step; 3 = trbdf2: TR-BDF2, implicit, adaptive step (lumped model only); 4 = esdirk: ESDIRK4(3)6L[2]SA, implicit, fourth order, adaptive step" causality="parameter" variability="fixed">
-      <Integer min="0" max="4" start="0"/>
+    <ScalarVariable name="integrator" valueReference="239" description="Time integrator; with rk4 solver_step is the fixed step, with the adaptive ones the first step tried. 0 = automatic: esdirk for the Galerkin model, bdf2 for the lumped one; 1 = rk4: classical RK4 at the fixed step solver_step; 2 = dopri5: Dormand-Prince 5(4), explicit, adaptive step; 3 = trbdf2: TR-BDF2, implicit, adaptive step (lumped model only); 4 = esdirk: ESDIRK4(3)6L[2]SA, implicit, fourth order, adaptive step; 5 = bdf2: variable-step BDF2, implicit, one stage per step, adaptive step" causality="parameter" variability="fixed">
+      <Integer min="0" max="5" start="0"/>
     </ScalarVariable>
     <!-- index 62 -->
     <ScalarVariable name="relative_tolerance" valueReference="240" description="Relative local-error tolerance of the adaptive integrators (absolute: the same number in each state value&apos;s unit)" causality="parameter" variability="fixed">
-      <Real min="1e-12" max="0.01" start="1e-6"/>
+      <Real min="1e-12" max="0.01" start="0.0001"/>
     </ScalarVariable>
     <!-- index 63 -->
     <ScalarVariable name="turbulence_spectrum" valueReference="241" description="Spectrum of the turbulence (docs/model.md sections 14.3 and 14.6). 1 = dryden: Dryden, exact rational filters; 2 = von_karman: von Karman, MIL-HDBK-1797 rational approximations (docs/model.md section 14.6)" causality="parameter" variability="fixed">

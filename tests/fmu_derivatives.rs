@@ -52,7 +52,12 @@ fn max_error(a: &[[f64; 2]], b: &[[f64; 2]], i: usize) -> f64 {
 
 #[test]
 fn input_derivatives_make_coarse_steps_match_the_solver_step_run() {
-    let Some(case) = runnable_case() else { return };
+    let Some(mut case) = runnable_case() else {
+        return;
+    };
+    // the integrator's error well below the interpolation's, which is what this compares: at the
+    // default 1e-4 the tolerance alone leaves 1.7e-3 of the top tension between the two grids
+    case.params.relative_tolerance = 1e-6;
     let (duration, coarse) = (6.0, 0.5);
     let solver_step = case.params.solver_step;
     let reference = ramp_run(&case, solver_step, true, duration, coarse);

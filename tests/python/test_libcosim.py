@@ -91,7 +91,7 @@ def test_selector_meanings_are_in_the_descriptions(fmu_path, controller_path):
     assert selector_items(uav["tether_model"]) == {"lumped": 1, "galerkin": 2}
     assert selector_items(uav["cable_drag_law"]) == {"paper": 1, "reference": 2, "exact": 3}
     # the one selector whose values start at 0 (0 = automatic, docs/model.md §7.4)
-    assert selector_items(uav["integrator"]) == {"automatic": 0, "rk4": 1, "dopri5": 2, "trbdf2": 3, "esdirk": 4}
+    assert selector_items(uav["integrator"]) == {"automatic": 0, "rk4": 1, "dopri5": 2, "trbdf2": 3, "esdirk": 4, "bdf2": 5}
     ctrl = {v.name: v for v in read_model_description(controller_path).modelVariables}
     assert selector_items(ctrl["controlled_variable"]) == {"height": 1, "tension": 2}
     for v in [*uav.values(), *ctrl.values()]:

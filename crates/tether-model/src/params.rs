@@ -41,7 +41,7 @@ pub enum UavDragProjection {
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum IntegratorKind {
     /// The model's own choice (docs/model.md §7.7): [`IntegratorKind::Esdirk`] for the Galerkin
-    /// model, [`IntegratorKind::TrBdf2`] for the lumped one.
+    /// model, [`IntegratorKind::Bdf2`] for the lumped one.
     Automatic = 0,
     /// Classical RK4 at the fixed step `solver_step` (docs/model.md §7.1), refused beyond its
     /// stability limit (§7.2).
@@ -54,6 +54,9 @@ pub enum IntegratorKind {
     /// ESDIRK4(3)6L[2]SA, implicit, L-stable, fourth order, Newton on the chain's block-tridiagonal
     /// Jacobian (lumped) or a dense one (Galerkin) (docs/model.md §7.11).
     Esdirk = 4,
+    /// Variable-step BDF2, implicit, L-stable, one Newton solve per step on the same Jacobians as
+    /// TR-BDF2, which starts it (docs/model.md §7.13).
+    Bdf2 = 5,
 }
 
 /// Shape of the gust in time (docs/model.md §2.4).
@@ -184,7 +187,7 @@ pub struct Parameters {
 }
 
 /// Default of `relative_tolerance`, also the FMU's default-experiment tolerance.
-pub const DEFAULT_RELATIVE_TOLERANCE: f64 = 1e-6;
+pub const DEFAULT_RELATIVE_TOLERANCE: f64 = 1e-4;
 
 impl Default for Parameters {
     /// The paper's Table 1 with the choices of docs/model.md.
@@ -477,7 +480,7 @@ const PROJECTION_ITEMS: &[(&str, &str)] = &[
 const INTEGRATOR_ITEMS: &[(&str, &str)] = &[
     (
         "automatic",
-        "esdirk for the Galerkin model, trbdf2 for the lumped one",
+        "esdirk for the Galerkin model, bdf2 for the lumped one",
     ),
     ("rk4", "classical RK4 at the fixed step solver_step"),
     ("dopri5", "Dormand-Prince 5(4), explicit, adaptive step"),
@@ -488,6 +491,10 @@ const INTEGRATOR_ITEMS: &[(&str, &str)] = &[
     (
         "esdirk",
         "ESDIRK4(3)6L[2]SA, implicit, fourth order, adaptive step",
+    ),
+    (
+        "bdf2",
+        "variable-step BDF2, implicit, one stage per step, adaptive step",
     ),
 ];
 const GUST_ITEMS: &[(&str, &str)] = &[
@@ -551,6 +558,7 @@ fn integrator_from(v: f64) -> IntegratorKind {
         2 => IntegratorKind::Dopri5,
         3 => IntegratorKind::TrBdf2,
         4 => IntegratorKind::Esdirk,
+        5 => IntegratorKind::Bdf2,
         _ => IntegratorKind::Automatic,
     }
 }

@@ -1,6 +1,7 @@
 //! Time integration of any [`TetherSystem`], landing exactly on any requested time: fixed-step
 //! RK4 or one of the adaptive integrators of [`crate::integrators`] (docs/model.md §7).
 
+use super::integrators::bdf2::Bdf2;
 use super::integrators::dopri::Dopri;
 use super::integrators::esdirk::Esdirk;
 use super::integrators::newton::{Failure, ImplicitStages};
@@ -105,6 +106,7 @@ pub struct Simulation<S: TetherSystem> {
     dopri: Option<Box<Dopri>>,
     trbdf2: Option<Box<TrBdf2>>,
     esdirk: Option<Box<Esdirk>>,
+    bdf2: Option<Box<Bdf2>>,
     stats: IntegrationStats,
     /// [`ADAPTIVE_ATTEMPTS_PER_CALL`] and [`ADAPTIVE_ATTEMPTS_PER_INTERVAL`] (lowered by tests only).
     attempt_limits: (u64, u64),
@@ -120,6 +122,7 @@ impl<S: TetherSystem> Simulation<S> {
         let dopri = (method == Method::Dopri5).then(|| Box::new(Dopri::new(n)));
         let trbdf2 = (method == Method::TrBdf2).then(|| Box::new(TrBdf2::new(&system)));
         let esdirk = (method == Method::Esdirk).then(|| Box::new(Esdirk::new(&system)));
+        let bdf2 = (method == Method::Bdf2).then(|| Box::new(Bdf2::new(&system)));
         Simulation {
             next_step: system.parameters().solver_step,
             last_error: 1.0,
@@ -133,6 +136,7 @@ impl<S: TetherSystem> Simulation<S> {
             dopri,
             trbdf2,
             esdirk,
+            bdf2,
             stats: IntegrationStats::default(),
             attempt_limits: (ADAPTIVE_ATTEMPTS_PER_CALL, ADAPTIVE_ATTEMPTS_PER_INTERVAL),
         }
@@ -162,13 +166,16 @@ impl<S: TetherSystem> Simulation<S> {
         match self.method {
             Method::Rk4 => Vec::new(),
             Method::Dopri5 => vec![self.next_step, self.last_error],
-            Method::TrBdf2 | Method::Esdirk => {
+            Method::TrBdf2 | Method::Esdirk | Method::Bdf2 => {
                 let mut v = vec![self.next_step, self.last_error];
                 v.extend(
                     self.implicit_stages()
                         .expect("built with the method")
                         .state_values(),
                 );
+                if let Some(b) = self.bdf2.as_ref() {
+                    v.extend(b.history_values());
+                }
                 v
             }
         }
@@ -176,9 +183,14 @@ impl<S: TetherSystem> Simulation<S> {
 
     /// The Newton workspace of the implicit method this simulation runs, if it runs one.
     fn implicit_stages(&self) -> Option<&ImplicitStages> {
-        match (self.trbdf2.as_ref(), self.esdirk.as_ref()) {
-            (Some(i), _) => Some(&i.steps.implicit),
-            (_, Some(e)) => Some(&e.steps.implicit),
+        match (
+            self.trbdf2.as_ref(),
+            self.esdirk.as_ref(),
+            self.bdf2.as_ref(),
+        ) {
+            (Some(i), _, _) => Some(&i.steps.implicit),
+            (_, Some(e), _) => Some(&e.steps.implicit),
+            (_, _, Some(b)) => Some(&b.start.steps.implicit),
             _ => None,
         }
     }
@@ -196,13 +208,28 @@ impl<S: TetherSystem> Simulation<S> {
                 self.last_error = v[1];
                 Ok(())
             }
-            Method::TrBdf2 | Method::Esdirk if v.len() >= 2 && v[0] > 0.0 && v[1] >= 0.0 => {
-                let implicit = match (self.trbdf2.as_mut(), self.esdirk.as_mut()) {
-                    (Some(i), _) => &mut i.steps.implicit,
-                    (_, Some(e)) => &mut e.steps.implicit,
+            Method::TrBdf2 | Method::Esdirk | Method::Bdf2
+                if v.len() >= 2 && v[0] > 0.0 && v[1] >= 0.0 =>
+            {
+                let history = self.bdf2.as_ref().map_or(0, |b| b.history_len());
+                if v.len() < 2 + history {
+                    return bad("too few values for the BDF2 history");
+                }
+                let (stages, past) = v[2..].split_at(v.len() - 2 - history);
+                let implicit = match (
+                    self.trbdf2.as_mut(),
+                    self.esdirk.as_mut(),
+                    self.bdf2.as_mut(),
+                ) {
+                    (Some(i), _, _) => &mut i.steps.implicit,
+                    (_, Some(e), _) => &mut e.steps.implicit,
+                    (_, _, Some(b)) => {
+                        b.set_history_values(past).or_else(bad)?;
+                        &mut b.start.steps.implicit
+                    }
                     _ => unreachable!("an implicit method has its workspace"),
                 };
-                implicit.set_state_values(&v[2..]).or_else(bad)?;
+                implicit.set_state_values(stages).or_else(bad)?;
                 self.next_step = v[0];
                 self.last_error = v[1];
                 Ok(())
@@ -225,6 +252,9 @@ impl<S: TetherSystem> Simulation<S> {
         }
         if let Some(e) = self.esdirk.as_mut() {
             e.steps.invalidate();
+        }
+        if let Some(b) = self.bdf2.as_mut() {
+            b.invalidate();
         }
     }
 
@@ -265,6 +295,10 @@ impl<S: TetherSystem> Simulation<S> {
         self.time = time;
         self.state.copy_from_slice(state);
         self.invalidate_stages();
+        if let Some(b) = self.bdf2.as_mut() {
+            // the history belongs to the trajectory that led to the old state
+            b.forget_history();
+        }
         Ok(())
     }
 
@@ -317,7 +351,7 @@ impl<S: TetherSystem> Simulation<S> {
         crate::validity::check_turbulence_horizon(t_end, self.system.parameters())?;
         match self.method {
             Method::Rk4 => self.advance_fixed(t_end, inputs),
-            Method::Dopri5 | Method::TrBdf2 | Method::Esdirk => {
+            Method::Dopri5 | Method::TrBdf2 | Method::Esdirk | Method::Bdf2 => {
                 self.advance_adaptive(t_end, inputs)
             }
         }
@@ -386,6 +420,9 @@ impl<S: TetherSystem> Simulation<S> {
         let start = self.time;
         let (saved_step, saved_error) = (self.next_step, self.last_error);
         self.saved.copy_from_slice(&self.state);
+        if let Some(b) = self.bdf2.as_mut() {
+            b.save();
+        }
         let tol = Tolerance::of(self.system.parameters());
         // the inputs may have changed at the communication point: no stage carries over
         self.invalidate_stages();
@@ -450,7 +487,7 @@ impl<S: TetherSystem> Simulation<S> {
                             return Err(e);
                         }
                     }
-                    self.accept_attempt();
+                    self.accept_attempt(h);
                     self.time = t1;
                     self.stats.accepted_steps += 1;
                     let factor = step_factor(err, self.last_error, self.method);
@@ -519,18 +556,22 @@ impl<S: TetherSystem> Simulation<S> {
             self.dopri.as_mut(),
             self.trbdf2.as_mut(),
             self.esdirk.as_mut(),
+            self.bdf2.as_mut(),
         ) {
-            (Some(d), _, _) => {
+            (Some(d), _, _, _) => {
                 let (err, evaluations) = d.attempt(sys, t, x, h, inputs, tol);
                 self.stats.evaluations += evaluations;
                 Ok((err, &d.candidate[..]))
             }
-            (_, Some(i), _) => i
+            (_, Some(i), _, _) => i
                 .attempt(sys, t, x, h, inputs, tol, &mut self.stats)
                 .map(|err| (err, i.steps.candidate())),
-            (_, _, Some(e)) => e
+            (_, _, Some(e), _) => e
                 .attempt(sys, t, x, h, inputs, tol, &mut self.stats)
                 .map(|err| (err, e.steps.candidate())),
+            (_, _, _, Some(b)) => b
+                .attempt(sys, t, x, h, inputs, tol, &mut self.stats)
+                .map(|err| (err, b.candidate())),
             _ => unreachable!("an adaptive method has its workspace"),
         };
         let (err, candidate) = implicit?;
@@ -549,10 +590,12 @@ impl<S: TetherSystem> Simulation<S> {
             self.dopri.as_ref(),
             self.trbdf2.as_ref(),
             self.esdirk.as_ref(),
+            self.bdf2.as_ref(),
         ) {
-            (Some(d), _, _) => d.ends(),
-            (_, Some(i), _) => i.steps.ends(),
-            (_, _, Some(e)) => e.steps.ends(),
+            (Some(d), _, _, _) => d.ends(),
+            (_, Some(i), _, _) => i.steps.ends(),
+            (_, _, Some(e), _) => e.steps.ends(),
+            (_, _, _, Some(b)) => b.ends(),
             _ => unreachable!("an adaptive method has its workspace"),
         };
         let (t2, t3) = (theta * theta, theta * theta * theta);
@@ -565,13 +608,15 @@ impl<S: TetherSystem> Simulation<S> {
         }
     }
 
-    fn accept_attempt(&mut self) {
+    fn accept_attempt(&mut self, h: f64) {
         if let Some(d) = self.dopri.as_mut() {
             d.accept(&mut self.state);
         } else if let Some(i) = self.trbdf2.as_mut() {
             i.steps.accept(&mut self.state);
         } else if let Some(e) = self.esdirk.as_mut() {
             e.steps.accept(&mut self.state);
+        } else if let Some(b) = self.bdf2.as_mut() {
+            b.accept(&mut self.state, h);
         }
     }
 
@@ -579,6 +624,9 @@ impl<S: TetherSystem> Simulation<S> {
         self.state.copy_from_slice(&self.saved);
         self.time = time;
         self.invalidate_stages();
+        if let Some(b) = self.bdf2.as_mut() {
+            b.restore_saved();
+        }
     }
 
     /// Outputs at the current time and state, with the inputs of `inputs` at that time.

@@ -31,7 +31,7 @@ impl AnyTether {
                 name: "integrator",
                 value: params.integrator as i64 as f64,
                 allowed:
-                    "0 (automatic), 1 (rk4), 2 (dopri5) or 4 (esdirk) with the Galerkin model: \
+                    "0 (automatic), 1 (rk4), 2 (dopri5), 4 (esdirk) or 5 (bdf2) with the Galerkin model: \
                           trbdf2 needs the lumped chain's block-tridiagonal Jacobian; set \
                           integrator = 0"
                         .into(),

@@ -58,10 +58,11 @@ const CASES: &[Case] = &[
     Case { name: "wind_lumped_power_shear", preset: Preset::Suspended, changes: "wind_shear_exponent=0.14", rotor_speed: None, t_end: 20.0, step: 0.01 },
     Case { name: "wind_lumped_log_shear_turbulent", preset: Preset::Suspended, changes: "wind_profile=2,turbulence_intensity=0.15,turbulence_seed=7,gust_amplitude=0", rotor_speed: None, t_end: 20.0, step: 0.02 },
     Case { name: "wind_galerkin4_shear_turbulent", preset: Preset::Suspended, changes: "tether_model=2,galerkin_modes=4,wind_shear_exponent=0.2,turbulence_intensity=0.1,turbulence_length_scale=80", rotor_speed: None, t_end: 20.0, step: 0.01 },
-    Case { name: "galerkin2_dopri5", preset: Preset::Suspended, changes: "tether_model=2,integrator=2", rotor_speed: None, t_end: 60.0, step: 0.5 },
-    Case { name: "lumped_trbdf2_n40", preset: Preset::Suspended, changes: "lumped_segments=40,integrator=3", rotor_speed: None, t_end: 30.0, step: 0.1 },
-    Case { name: "galerkin2_esdirk", preset: Preset::Suspended, changes: "tether_model=2,integrator=4", rotor_speed: None, t_end: 60.0, step: 0.5 },
-    Case { name: "lumped_esdirk_n40", preset: Preset::Suspended, changes: "lumped_segments=40,integrator=4", rotor_speed: None, t_end: 30.0, step: 0.1 },
+    Case { name: "galerkin2_dopri5", preset: Preset::Suspended, changes: "tether_model=2,integrator=2,relative_tolerance=1e-6", rotor_speed: None, t_end: 60.0, step: 0.5 },
+    Case { name: "lumped_trbdf2_n40", preset: Preset::Suspended, changes: "lumped_segments=40,integrator=3,relative_tolerance=1e-6", rotor_speed: None, t_end: 30.0, step: 0.1 },
+    Case { name: "galerkin2_esdirk", preset: Preset::Suspended, changes: "tether_model=2,integrator=4,relative_tolerance=1e-6", rotor_speed: None, t_end: 60.0, step: 0.5 },
+    Case { name: "lumped_bdf2_n40", preset: Preset::Suspended, changes: "lumped_segments=40,integrator=5", rotor_speed: None, t_end: 30.0, step: 0.1 },
+    Case { name: "lumped_esdirk_n40", preset: Preset::Suspended, changes: "lumped_segments=40,integrator=4,relative_tolerance=1e-6", rotor_speed: None, t_end: 30.0, step: 0.1 },
 ];
 
 /// Runs a case: constant inputs over the first half, then wind and rotor 2 ramping with their

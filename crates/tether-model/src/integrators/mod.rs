@@ -9,8 +9,11 @@
 //!   Newton iteration on the chain's block-tridiagonal Jacobian ([`chain`]), O(N) per iteration;
 //! - [`esdirk`]: ESDIRK4(3)6L[2]SA, implicit, L-stable and of fourth order, with the same Newton
 //!   iteration ([`newton`]) on the chain's Jacobian or on a dense one ([`dense`]) for the Galerkin
-//!   modes.
+//!   modes;
+//! - [`bdf2`]: variable-step BDF2, one implicit stage per step on the same Jacobians, started by a
+//!   TR-BDF2 step.
 
+pub(crate) mod bdf2;
 pub(crate) mod chain;
 pub mod comparison;
 pub(crate) mod dense;
@@ -35,24 +38,28 @@ pub enum Method {
     TrBdf2,
     /// ESDIRK4(3)6L[2]SA with error control, Newton on the chain's or a dense Jacobian.
     Esdirk,
+    /// Variable-step BDF2 with error control, started by TR-BDF2, Newton on the chain's Jacobian.
+    Bdf2,
 }
 
 impl Method {
-    /// The automatic rule (docs/model.md §7.7, from the measurements of §7.11): a chain of point
-    /// masses (the lumped model) is stiff — its axial modes and ground contact are far faster
-    /// than anything a user looks at — and gets the implicit TR-BDF2, the cheapest there at the
-    /// accuracy asked for; the Galerkin model, whose explicit step is pinned by the stability of its
-    /// fastest structural mode, gets the fourth-order L-stable ESDIRK on its dense Jacobian, whose
-    /// step only accuracy sets (3× less CPU than Dormand–Prince at the default tolerance).
+    /// The automatic rule (docs/model.md §7.7, from the measurements of §7.11 and §7.13): a chain
+    /// of point masses (the lumped model) is stiff — its axial modes and ground contact are far
+    /// faster than anything a user looks at — and gets the implicit BDF2, one Newton solve per
+    /// step, the cheapest there wherever the communication points pin the step; the Galerkin
+    /// model, whose explicit step is pinned by the stability of its fastest structural mode, gets
+    /// the fourth-order L-stable ESDIRK on its dense Jacobian, whose step only accuracy sets
+    /// (3× less CPU than Dormand–Prince).
     pub fn resolve<S: TetherSystem>(kind: IntegratorKind, system: &S) -> Method {
         match kind {
             IntegratorKind::Rk4 => Method::Rk4,
             IntegratorKind::Dopri5 => Method::Dopri5,
             IntegratorKind::TrBdf2 => Method::TrBdf2,
             IntegratorKind::Esdirk => Method::Esdirk,
+            IntegratorKind::Bdf2 => Method::Bdf2,
             IntegratorKind::Automatic => {
                 if system.chain_nodes().is_some() {
-                    Method::TrBdf2
+                    Method::Bdf2
                 } else {
                     Method::Esdirk
                 }
@@ -65,7 +72,7 @@ impl Method {
         match self {
             Method::Rk4 => 4.0,
             Method::Dopri5 => 4.0,
-            Method::TrBdf2 => 2.0,
+            Method::TrBdf2 | Method::Bdf2 => 2.0,
             Method::Esdirk => 3.0,
         }
     }
@@ -77,6 +84,7 @@ impl Method {
             Method::Dopri5 => "dopri5",
             Method::TrBdf2 => "trbdf2",
             Method::Esdirk => "esdirk",
+            Method::Bdf2 => "bdf2",
         }
     }
 }
@@ -134,13 +142,18 @@ const PI_BETA: f64 = 0.04;
 /// The step-size controller: the factor to multiply h by after an attempt with error norm `err`
 /// (≤ 1 accepted), `previous` the error norm of the last accepted step:
 /// h_new = h · 0.9 · err^(−1/(q+1) + 0.75 β) · previous^β, kept within [0.2, 5] so that one odd
-/// estimate cannot collapse or explode the step.
+/// estimate cannot collapse or explode the step (BDF2: within [0.2, 2], its zero-stable ratios).
 pub(crate) fn step_factor(err: f64, previous: f64, method: Method) -> f64 {
     if !err.is_finite() {
         return 0.2;
     }
     let exponent = -1.0 / (method.estimate_order() + 1.0) + 0.75 * PI_BETA;
-    (0.9 * err.max(1e-10).powf(exponent) * previous.max(1e-4).powf(PI_BETA)).clamp(0.2, 5.0)
+    let largest = if method == Method::Bdf2 {
+        bdf2::MAX_GROWTH
+    } else {
+        5.0
+    };
+    (0.9 * err.max(1e-10).powf(exponent) * previous.max(1e-4).powf(PI_BETA)).clamp(0.2, largest)
 }
 
 #[cfg(test)]

@@ -42,6 +42,17 @@ impl<const S: usize> StiffStages<S> {
         self.first_stage_valid = false;
     }
 
+    /// K_1 = f(t, x) of the current point (valid after an accepted step).
+    pub fn first_stage(&self) -> &[f64] {
+        &self.k[0]
+    }
+
+    /// Sets K_1 = f(t, x) of the current point (from a step of another method that ended there).
+    pub fn set_first_stage(&mut self, f: &[f64]) {
+        self.k[0].copy_from_slice(f);
+        self.first_stage_valid = true;
+    }
+
     /// The candidate state x(t + h) of the last attempt.
     pub fn candidate(&self) -> &[f64] {
         &self.implicit.candidate

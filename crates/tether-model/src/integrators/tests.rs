@@ -5,7 +5,7 @@
 
 use super::chain::ChainJacobian;
 use crate::lumped::LumpedSystem;
-use crate::params::{IntegratorKind, Parameters, Preset, TetherKind};
+use crate::params::{IntegratorKind, Parameters, Preset, TetherKind, DEFAULT_RELATIVE_TOLERANCE};
 use crate::simulation::{InputSignal, Simulation};
 use crate::system::{Inputs, TetherSystem};
 use crate::tether::build_simulation;
@@ -178,8 +178,8 @@ fn results_do_not_depend_on_the_communication_grid() {
 
 /// C53: a simulation rebuilt from the state and the integrator state continues bit for bit like
 /// the original (what FMU-state serialization relies on), for every adaptive integrator (the
-/// automatic rule gives the Galerkin model ESDIRK, the lumped one TR-BDF2; C85: ESDIRK on the chain
-/// too, and Dormand–Prince).
+/// automatic rule gives the Galerkin model ESDIRK, the lumped one BDF2, whose history is part of
+/// the state; C85: ESDIRK on the chain too, and Dormand–Prince; C87: BDF2 on the modes, TR-BDF2).
 #[test]
 fn integrator_state_restores_the_run_bit_for_bit() {
     for (model, integrator) in [
@@ -187,6 +187,8 @@ fn integrator_state_restores_the_run_bit_for_bit() {
         (TetherKind::Lumped, IntegratorKind::Automatic),
         (TetherKind::Galerkin, IntegratorKind::Dopri5),
         (TetherKind::Lumped, IntegratorKind::Esdirk),
+        (TetherKind::Lumped, IntegratorKind::TrBdf2),
+        (TetherKind::Galerkin, IntegratorKind::Bdf2),
     ] {
         let (mut p, op) = Preset::Suspended.build();
         p.tether_model = model;
@@ -203,7 +205,7 @@ fn integrator_state_restores_the_run_bit_for_bit() {
             original.advance(t, &inputs(&op)).unwrap();
             copy.advance(t, &inputs(&op)).unwrap();
         }
-        if (model, integrator) == (TetherKind::Lumped, IntegratorKind::Automatic) {
+        if (model, integrator) == (TetherKind::Lumped, IntegratorKind::TrBdf2) {
             // the case C69 needs: the factorization kept is not the one the next step would make
             let (next, factored_for) = (saved[0], saved[3]);
             assert!(
@@ -224,12 +226,13 @@ fn integrator_state_restores_the_run_bit_for_bit() {
 }
 
 /// docs/model.md §7.9: a short gust after a long rest, crossed in one communication step, moves
-/// the cable under both adaptive integrators as it does under RK4 at a small step. Without the
+/// the cable under every adaptive integrator as it does under RK4 at a small step. Without the
 /// forcing's step limit the error control, seeing a cable at rest, steps over the gust.
 #[test]
 fn a_short_gust_inside_one_long_step_is_not_stepped_over() {
     for (model, integrator) in [
         (TetherKind::Galerkin, IntegratorKind::Dopri5),
+        (TetherKind::Lumped, IntegratorKind::Bdf2),
         (TetherKind::Lumped, IntegratorKind::TrBdf2),
         (TetherKind::Galerkin, IntegratorKind::Esdirk),
         (TetherKind::Lumped, IntegratorKind::Esdirk),
@@ -238,6 +241,7 @@ fn a_short_gust_inside_one_long_step_is_not_stepped_over() {
         p.tether_model = model;
         p.gust_start = 20.0;
         p.gust_period = 0.5;
+
         p.gust_amplitude = 8.0;
         let run = |integrator, solver_step| {
             let mut q = p.clone();
@@ -261,8 +265,11 @@ fn a_short_gust_inside_one_long_step_is_not_stepped_over() {
             norm(&reference) > 1e-3,
             "{model:?}: the gust moves the cable"
         );
+        // stepped over, the difference would be the whole motion; followed, it is what the
+        // default tolerance leaves after the sharp gust (2–3.4 % at 1e-4, below 1 % at 1e-5:
+        // docs/model.md §7.13)
         assert!(
-            norm(&diff) < 0.02 * norm(&reference),
+            norm(&diff) < 0.05 * norm(&reference),
             "{model:?} {integrator:?}: |adaptive - rk4| = {:.3e} against a motion of {:.3e}",
             norm(&diff),
             norm(&reference)
@@ -277,10 +284,28 @@ fn a_short_gust_inside_one_long_step_is_not_stepped_over() {
 /// one step each, 60 s) that is under 1.5 iterations per stage and a handful of factorizations; each
 /// stage converging to the same solution, the result stays within the tolerance of RK4 at a
 /// small step.
+///
+/// BDF2 (the default on the chain, at the default tolerance) has one stage per step, solved from
+/// its extrapolated predictor: under 1.2 iterations per step on the same run (1.0 measured).
 #[test]
 fn newton_iterations_and_factorizations_stay_few() {
+    for (integrator, rtol, stages_per_step) in [
+        (IntegratorKind::TrBdf2, 1e-6, 2),
+        (IntegratorKind::Bdf2, DEFAULT_RELATIVE_TOLERANCE, 1),
+    ] {
+        newton_work_on_the_closed_loop_cable(integrator, rtol, stages_per_step);
+    }
+}
+
+fn newton_work_on_the_closed_loop_cable(
+    integrator: IntegratorKind,
+    rtol: f64,
+    stages_per_step: u64,
+) {
     let (mut p, op) = Preset::Suspended.build();
     p.lumped_segments = 20;
+    p.integrator = integrator;
+    p.relative_tolerance = rtol;
     let run = |p: &Parameters| {
         let mut sim = build_simulation(p, &op, 0.0).unwrap();
         let mut uav_y = Vec::new();
@@ -295,12 +320,20 @@ fn newton_iterations_and_factorizations_stay_few() {
     // Without the carried estimate a stage stopped after one iteration only if its first
     // correction was below 3e-5 of the tolerance, so nearly every stage took two or more (2.0
     // per stage on this run); now 1.23.
-    let stages = 2 * (stats.accepted_steps + stats.rejected_steps);
+    let stages = stages_per_step * (stats.accepted_steps + stats.rejected_steps);
+    let (per_stage, factorizations) = if integrator == IntegratorKind::Bdf2 {
+        (1.2, 10)
+    } else {
+        (1.5, 5)
+    };
     assert!(
-        (stats.newton_iterations as f64) < 1.5 * stages as f64,
-        "{stats:?}"
+        (stats.newton_iterations as f64) < per_stage * stages as f64,
+        "{integrator:?} {stats:?}"
     );
-    assert!(stats.factorizations <= 5, "{stats:?}");
+    assert!(
+        stats.factorizations <= factorizations,
+        "{integrator:?} {stats:?}"
+    );
     let reference = run(&Parameters {
         integrator: IntegratorKind::Rk4,
         solver_step: 2.5e-4,
@@ -318,7 +351,7 @@ fn newton_iterations_and_factorizations_stay_few() {
     assert!(motion > 0.1, "the gust moves the UAV: {motion}");
     assert!(
         worst < 1e-3 * motion,
-        "{worst:e} against a motion of {motion}"
+        "{integrator:?}: {worst:e} against a motion of {motion}"
     );
 }
 
@@ -353,4 +386,94 @@ fn a_state_that_changes_too_fast_exhausts_the_attempt_budget_and_is_restored() {
             .unwrap_or_else(|e| panic!("at {t}: {e}"));
     }
     assert!(sim.state().iter().all(|v| v.is_finite()));
+}
+
+/// C88: BDF2's history (x_{n−1}, h_n, f_n) carries across communication points and is part of
+/// the integrator state; a call that fails returns it to the call's start with the state, so
+/// the run then goes on bit for bit as if the call had not been made; a state set from outside
+/// drops it (the next step is a TR-BDF2 step, from x_n alone).
+#[test]
+fn bdf2_history_is_restored_after_a_failed_call_and_dropped_with_a_new_state() {
+    let (mut p, op) = Preset::Suspended.build();
+    p.lumped_segments = 20;
+    p.integrator = IntegratorKind::Bdf2;
+    let mut sim = build_simulation(&p, &op, 0.0).unwrap();
+    for k in 1..=20 {
+        sim.advance(0.05 * k as f64, &inputs(&op)).unwrap();
+    }
+    let history_step = |s: &Simulation<_>| {
+        let v = s.integrator_state();
+        v[v.len() - 1 - 2 * s.state().len()]
+    };
+    assert!(
+        history_step(&sim) > 0.0,
+        "BDF2 has a history after 20 calls"
+    );
+    let mut untouched = sim.clone();
+    let before = (sim.state().to_vec(), sim.integrator_state());
+    // a budget of no attempt cannot reach the end of a call
+    sim.limit_attempts(0, 0);
+    assert!(sim.advance(1.5, &inputs(&op)).is_err());
+    let bits = |s: &[f64]| s.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+    assert_eq!(bits(sim.state()), bits(&before.0));
+    assert_eq!(bits(&sim.integrator_state()), bits(&before.1));
+    sim.limit_attempts(
+        crate::simulation::ADAPTIVE_ATTEMPTS_PER_CALL,
+        crate::simulation::ADAPTIVE_ATTEMPTS_PER_INTERVAL,
+    );
+    let mut restarted = sim.clone();
+    for k in 21..=40 {
+        sim.advance(0.05 * k as f64, &inputs(&op)).unwrap();
+        untouched.advance(0.05 * k as f64, &inputs(&op)).unwrap();
+    }
+    assert_eq!(bits(sim.state()), bits(untouched.state()));
+    // the same state set from outside: no history, a different (self-started) but close run
+    let (t, x) = (restarted.time(), restarted.state().to_vec());
+    restarted.set_state(t, &x).unwrap();
+    assert_eq!(history_step(&restarted), 0.0);
+    for k in 21..=40 {
+        restarted.advance(0.05 * k as f64, &inputs(&op)).unwrap();
+    }
+    assert_ne!(bits(restarted.state()), bits(untouched.state()));
+    let scale = untouched
+        .state()
+        .iter()
+        .fold(0.0_f64, |m, v| m.max(v.abs()));
+    let worst = restarted
+        .state()
+        .iter()
+        .zip(untouched.state())
+        .fold(0.0_f64, |m, (a, b)| m.max((a - b).abs()));
+    assert!(worst < 1e3 * p.relative_tolerance * scale, "{worst:e}");
+}
+
+/// C90: masters round the communication points differently (t = k·h, t += h, integer
+/// nanoseconds); an ulp there must not switch an adaptive method's decisions. On the closed
+/// loop's grounded cable (N = 20, 0.01 s exchanges, 60 s) BDF2 once switched between its
+/// multistep and its starting step at the ratio 2 that a halved communication step makes
+/// exactly, and the two roundings differed by 6e-4 of the top tension; every adaptive method now
+/// stays within 1e-6.
+#[test]
+fn rounding_of_the_communication_points_does_not_switch_the_method() {
+    let (mut p, mut op) = Preset::PaperBase.build();
+    op.rotor_speeds = [482.0; 4];
+    p.gust_start = 5.0;
+    for integrator in [IntegratorKind::Automatic, IntegratorKind::TrBdf2] {
+        p.integrator = integrator;
+        let mut exact = build_simulation(&p, &op, 0.0).unwrap();
+        let mut summed = build_simulation(&p, &op, 0.0).unwrap();
+        let (mut t, mut worst) = (0.0, 0.0_f64);
+        let mut rounded_apart = false;
+        for k in 1..=6000 {
+            t += 0.01;
+            rounded_apart |= t != k as f64 * 0.01;
+            exact.advance(k as f64 * 0.01, &inputs(&op)).unwrap();
+            summed.advance(t, &inputs(&op)).unwrap();
+            let a = exact.outputs(&inputs(&op)).top_tension;
+            let b = summed.outputs(&inputs(&op)).top_tension;
+            worst = worst.max(((a - b) / a).abs());
+        }
+        assert!(rounded_apart, "the two grids differ");
+        assert!(worst < 1e-6, "{integrator:?}: {worst:e}");
+    }
 }

@@ -230,6 +230,9 @@ fn energy_is_conserved_without_dissipation() {
     p.lumped_axial_damping = 0.0;
     p.ground_contact = false;
     p.gust_amplitude = 0.0;
+    // the default integrator (BDF2 on the chain) at a tolerance that resolves a drift of 1e-5 of
+    // the kinetic energy: at the default 1e-4 its numerical dissipation is 2.4e-4 of it
+    p.relative_tolerance = 1e-7;
     let sys = build(&p, &op);
     // Released at rest from the equilibrium at 5 m/s into a steady 7 m/s wind: the lift steps up
     // and stays constant, a dead load with potential −F_L·r_UAV.
