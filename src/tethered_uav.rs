@@ -131,6 +131,7 @@ impl TetheredUav {
         self.params = changed;
         if let Some((sim, _)) = self.simulation.as_mut().filter(|_| self.initialized) {
             sim.system_mut().set_tunable(&self.params);
+            sim.restart_from_current_state();
         }
         self.invalidate();
         Ok(())

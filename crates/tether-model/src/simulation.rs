@@ -269,6 +269,15 @@ impl<S: TetherSystem> Simulation<S> {
         &mut self.system
     }
 
+    /// Tells the integrator that f changed at the current time (a tunable parameter): a multistep
+    /// method starts anew from the current state (its history is of the former f).
+    pub fn restart_from_current_state(&mut self) {
+        self.invalidate_stages();
+        if let Some(b) = self.bdf2.as_mut() {
+            b.forget_history();
+        }
+    }
+
     /// Current time (s).
     pub fn time(&self) -> f64 {
         self.time

@@ -17,10 +17,14 @@
 //! leading terms are −ω²(1+ω)²/(6(1+2ω)) h_n³ x‴ and ω²(1+ω)/6 h_n³ x‴), not filtered.
 //!
 //! The history (x_{n−1}, h_n, f_n) is part of the integrator's state and of the FMU state. It
-//! carries across communication points, also when the inputs change there: a multistep method
-//! treats an input step like any other change of f, and its error estimate sees it. Where there
-//! is no history (the first step, after a state is set from outside) or the step would grow by
-//! more than [`OMEGA_MAX`], the step is a TR-BDF2 step, which starts from x_n alone.
+//! carries across communication points. Where there is no history (the first step, a state set
+//! from outside, a tunable parameter changed), where the step would grow by more than
+//! [`OMEGA_MAX`], and after a BDF2 attempt that was rejected, the step is a TR-BDF2 step, which
+//! starts from x_n alone. The last rule is for kinks of the solution, above all an input that
+//! steps at a communication point: across one the history makes BDF2 first order, and its error
+//! estimate, seeing the kink, would cut the step by orders of magnitude before the history had
+//! moved past it. It rests on the accept/reject decision every adaptive method makes, not on a
+//! comparison of input values, which masters round differently.
 
 use super::newton::Failure;
 use super::trbdf2::TrBdf2;
@@ -38,6 +42,13 @@ pub(crate) const OMEGA_MAX: f64 = 2.2;
 
 /// The step controller's largest growth factor under BDF2 (docs/model.md §7.4).
 pub(crate) const MAX_GROWTH: f64 = 2.0;
+
+/// A stage whose Newton iteration contracted slower than this has the Jacobian evaluated anew
+/// before the next step. An aged matrix otherwise ends in a stage that fails after
+/// [`super::newton`]'s eight iterations and is then re-evaluated anyway; on the N = 200 row this
+/// cuts the iterations from 2.3 to 1.4 per step and the evaluations of f by a fifth (§7.13).
+/// Only a measured rate counts: a stage that stops after one iteration measures none.
+const REFRESH_RATE: f64 = 0.1;
 
 /// The coefficients (a1, a2, β) of x_{n+1} = a1 x_n + a2 x_{n−1} + hβ f_{n+1} for ω = h/h_n.
 pub(crate) fn coefficients(omega: f64) -> (f64, f64, f64) {
@@ -76,6 +87,11 @@ pub(crate) struct Bdf2 {
     saved: History,
     /// Whether the last attempt was a BDF2 step (else a TR-BDF2 one).
     multistep: bool,
+    /// Whether the starting step's K_1 is f_n of the history (set when it is needed only).
+    first_stage_in_history: bool,
+    /// Whether the last attempt was a rejected BDF2 step: the retry is a TR-BDF2 step. Cleared by
+    /// an accepted step and at every call's start, so it is not part of the FMU state.
+    retry_one_step: bool,
     /// The last attempt's predictor, then f(x_{n+1}) of its stage.
     predicted: Vec<f64>,
     stage_derivative: Vec<f64>,
@@ -94,6 +110,8 @@ impl Bdf2 {
             saved: history.clone(),
             history,
             multistep: false,
+            first_stage_in_history: false,
+            retry_one_step: false,
             predicted: vec![0.0; len],
             stage_derivative: vec![0.0; len],
         }
@@ -114,47 +132,75 @@ impl Bdf2 {
         stats: &mut IntegrationStats,
     ) -> Result<f64, Failure> {
         let omega = h / self.history.step;
-        self.multistep = self.history.step > 0.0 && omega <= OMEGA_MAX;
+        self.multistep = !self.retry_one_step && self.history.step > 0.0 && omega <= OMEGA_MAX;
         if !self.multistep {
+            if self.first_stage_in_history {
+                // a TR-BDF2 step after BDF2 steps of this call starts from the same f_n
+                self.start.steps.set_first_stage(&self.history.derivative);
+                self.first_stage_in_history = false;
+            }
             return self.start.attempt(sys, t, x, h, inputs, tol, stats);
         }
         let (a1, a2, beta) = coefficients(omega);
         let hd = h * beta;
-        let hn = self.history.step;
+        let (hn, omega2) = (self.history.step, omega * omega);
         let History {
             previous,
             derivative,
             ..
         } = &self.history;
-        for i in 0..x.len() {
-            self.predicted[i] = x[i]
-                + h * derivative[i]
-                + omega * omega * (previous[i] - x[i] + hn * derivative[i]);
+        let implicit = &mut self.start.steps.implicit;
+        // one pass: the predictor and the stage's constant part B = a1 x_n + a2 x_{n−1}
+        for (((p, b), (xi, pi)), di) in self
+            .predicted
+            .iter_mut()
+            .zip(implicit.base.iter_mut())
+            .zip(x.iter().zip(previous))
+            .zip(derivative)
+        {
+            *p = xi + h * di + omega2 * (pi - xi + hn * di);
+            *b = a1 * xi + a2 * pi;
         }
         let (predicted, k) = (&self.predicted, &mut self.stage_derivative);
-        let implicit = &mut self.start.steps.implicit;
         implicit.solve_stages(sys, t, x, inputs, stats, |implicit, sys, stats| {
             implicit.factor_for(hd, stats)?;
             let n2 = implicit.half();
-            for (i, b) in implicit.base.iter_mut().enumerate() {
-                *b = a1 * x[i] + a2 * previous[i];
-            }
             implicit.candidate[n2..].copy_from_slice(&predicted[n2..]);
             implicit.newton(sys, t + h, hd, inputs, tol, stats, k)
         })?;
-        let c = error_factor(omega);
-        for ((e, z), p) in implicit
-            .err
-            .iter_mut()
-            .zip(&implicit.candidate)
-            .zip(predicted)
-        {
-            *e = c * (z - p);
+        if implicit.last_rate > REFRESH_RATE {
+            // the matrix has aged: evaluate it anew before the next step rather than after a
+            // stage that fails on it
+            implicit.jacobian_valid = false;
         }
-        // unfiltered: the stiff components sit on their slow manifold, where the extrapolation
-        // predicts them as well as the rest (the filter's solve would cost a sixth of the step
-        // and changes neither the steps nor the accuracy measurably, docs/model.md §7.13)
-        Ok(tol.norm(&implicit.err, x, &implicit.candidate))
+        // Milne's estimate, not filtered: the stiff components sit on their slow manifold, where
+        // the extrapolation predicts them as well as the rest (the filter's solve would cost a
+        // sixth of the step and changes neither the steps nor the accuracy measurably,
+        // docs/model.md §7.13)
+        let c = error_factor(omega);
+        // four partial sums, so that the loop vectorises (one sum is bound by its latency)
+        let mut sums = [0.0; 4];
+        let (z, p) = (&implicit.candidate[..], &predicted[..]);
+        let lanes = x.len() / 4 * 4;
+        for ((zc, pc), xc) in z[..lanes]
+            .chunks_exact(4)
+            .zip(p[..lanes].chunks_exact(4))
+            .zip(x[..lanes].chunks_exact(4))
+        {
+            for l in 0..4 {
+                let q = c * (zc[l] - pc[l]) / tol.weight(xc[l], zc[l]);
+                sums[l] += q * q;
+            }
+        }
+        for i in lanes..x.len() {
+            let q = c * (z[i] - p[i]) / tol.weight(x[i], z[i]);
+            sums[0] += q * q;
+        }
+        let sum = (sums[0] + sums[1]) + (sums[2] + sums[3]);
+        let err = (sum / x.len().max(1) as f64).sqrt();
+        // NaN (a non-finite candidate) counts as rejected too
+        self.retry_one_step = !(err <= 1.0);
+        Ok(err)
     }
 
     /// The candidate state x(t + h) of the last attempt.
@@ -177,15 +223,15 @@ impl Bdf2 {
 
     /// Takes the last attempt of `h`: x_n becomes x_{n−1}, the candidate x_n.
     pub fn accept(&mut self, x: &mut [f64], h: f64) {
+        self.retry_one_step = false;
         self.history.previous.copy_from_slice(x);
         self.history.step = h;
         if self.multistep {
             x.copy_from_slice(self.start.steps.candidate());
-            self.history
-                .derivative
-                .copy_from_slice(&self.stage_derivative);
-            // a TR-BDF2 step after this one starts from the same f_n
-            self.start.steps.set_first_stage(&self.stage_derivative);
+            // the old f_n is not needed again; the next attempt overwrites the stage's
+            std::mem::swap(&mut self.history.derivative, &mut self.stage_derivative);
+            self.start.steps.invalidate();
+            self.first_stage_in_history = true;
             self.start.steps.implicit.accepted();
         } else {
             self.start.steps.accept(x);
@@ -199,9 +245,12 @@ impl Bdf2 {
     /// the history stays.
     pub fn invalidate(&mut self) {
         self.start.steps.invalidate();
+        self.first_stage_in_history = false;
+        self.retry_one_step = false;
     }
 
-    /// Forgets the history too (the state was set from outside).
+    /// Forgets the history too (the state was set from outside, or f changed: a tunable
+    /// parameter).
     pub fn forget_history(&mut self) {
         self.invalidate();
         self.history.step = 0.0;

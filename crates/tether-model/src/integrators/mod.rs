@@ -109,11 +109,16 @@ impl Tolerance {
     /// The root mean square of err_i / (atol + rtol · max(|a_i|, |b_i|)): ≤ 1 means accepted.
     pub fn norm(&self, err: &[f64], a: &[f64], b: &[f64]) -> f64 {
         let sum = err.iter().zip(a).zip(b).fold(0.0, |s, ((e, a), b)| {
-            let w = self.atol + self.rtol * a.abs().max(b.abs());
-            let r = e / w;
+            let r = e / self.weight(*a, *b);
             s + r * r
         });
         (sum / err.len().max(1) as f64).sqrt()
+    }
+
+    /// The scale atol + rtol · max(|a|, |b|) an error in a value between a and b is measured by.
+    #[inline]
+    pub fn weight(&self, a: f64, b: f64) -> f64 {
+        self.atol + self.rtol * a.abs().max(b.abs())
     }
 }
 

@@ -144,6 +144,8 @@ pub(crate) struct ImplicitStages {
     /// Wanner II §IV.8): lets a stage whose first correction is already small enough stop after
     /// one iteration, as the iteration has been contracting that fast.
     pub newton_eta: f64,
+    /// The contraction rate the last stage measured (NaN when it stopped after one iteration).
+    pub last_rate: f64,
 }
 
 impl ImplicitStages {
@@ -159,6 +161,7 @@ impl ImplicitStages {
             err: vec![0.0; len],
             scratch: vec![0.0; len / 2],
             newton_eta: 1.0,
+            last_rate: f64::NAN,
         }
     }
 
@@ -232,11 +235,12 @@ impl ImplicitStages {
         // itself again at every stage; kept above 1e-3 so that one lucky stage cannot make the
         // next stop on a large first correction.
         let mut eta = self.newton_eta.max(1e-3).powf(0.8);
+        self.last_rate = f64::NAN;
+        let (r, v) = self.candidate.split_at_mut(n2);
+        for ((ri, vi), bi) in r.iter_mut().zip(v.iter()).zip(&self.base[..n2]) {
+            *ri = bi + hd * vi;
+        }
         for iteration in 0..MAX_NEWTON_ITERATIONS {
-            let (r, v) = self.candidate.split_at_mut(n2);
-            for ((ri, vi), bi) in r.iter_mut().zip(v.iter()).zip(&self.base[..n2]) {
-                *ri = bi + hd * vi;
-            }
             sys.derivative(ts, &self.candidate, &u, &mut self.residual);
             stats.evaluations += 1;
             stats.newton_iterations += 1;
@@ -249,13 +253,26 @@ impl ImplicitStages {
             {
                 *g = bi + hd * *g - vi;
             }
-            if correction.iter().any(|g| !g.is_finite()) {
-                return Err(Failure::Newton);
-            }
             self.jacobian.solve(correction);
-            let size = tol.norm(correction, &self.candidate[n2..], &self.candidate[n2..]);
-            for (vi, d) in self.candidate[n2..].iter_mut().zip(correction.iter()) {
+            // one pass: the correction's norm against the iterate before it (Tolerance::norm's
+            // sum in its order), the update, and the positions R = B_r + hd V of the next f
+            let (r, v) = self.candidate.split_at_mut(n2);
+            let mut sum = 0.0;
+            for (((ri, vi), d), br) in r
+                .iter_mut()
+                .zip(v.iter_mut())
+                .zip(correction.iter())
+                .zip(&self.base[..n2])
+            {
+                let q = d / tol.weight(*vi, *vi);
+                sum += q * q;
                 *vi += d;
+                *ri = br + hd * *vi;
+            }
+            let size = (sum / n2.max(1) as f64).sqrt();
+            if !size.is_finite() {
+                // f overflowed, or the solve did: the iterate is garbage, the attempt fails
+                return Err(Failure::Newton);
             }
             if iteration > 0 {
                 let rate = size / previous;
@@ -263,16 +280,13 @@ impl ImplicitStages {
                     return Err(Failure::Newton);
                 }
                 eta = rate / (1.0 - rate);
+                self.last_rate = rate;
             }
             // the remaining error is about η times the last correction
             let converged = eta * size <= NEWTON_KAPPA;
             previous = size;
             if converged || size == 0.0 {
                 self.newton_eta = eta;
-                let (r, v) = self.candidate.split_at_mut(n2);
-                for ((ri, vi), bi) in r.iter_mut().zip(v.iter()).zip(&self.base[..n2]) {
-                    *ri = bi + hd * vi;
-                }
                 for i in 0..n2 {
                     k[i] = self.candidate[n2 + i];
                     k[n2 + i] = (self.candidate[n2 + i] - self.base[n2 + i]) / hd;

@@ -477,3 +477,34 @@ fn rounding_of_the_communication_points_does_not_switch_the_method() {
         assert!(worst < 1e-6, "{integrator:?}: {worst:e}");
     }
 }
+
+/// C91: an input step at a communication point is a kink of the solution, across which BDF2's
+/// history would make it first order: its error estimate, seeing the kink, cut the step by orders
+/// of magnitude (at t = 1e9 s, where the smallest step is 1e-3 s, the fuzzer's rotor-speed jump
+/// from 482 to 555 rad/s ended the call with a domain error). Where the inputs or their rates
+/// change, the call starts with a TR-BDF2 step; where they continue, the history carries on.
+#[test]
+fn bdf2_starts_anew_where_the_inputs_jump() {
+    let (mut p, op) = (Parameters::default(), crate::OperatingPoint::default());
+    p.integrator = IntegratorKind::Bdf2;
+    let jumped = InputSignal::constant(Inputs {
+        wind_speed: op.wind_speed,
+        rotor_speeds: [555.0; 4],
+        ..Default::default()
+    });
+    for start in [0.0, 1e9] {
+        let mut sim = build_simulation(&p, &op, start).unwrap();
+        sim.advance(start + 0.03125, &inputs(&op)).unwrap();
+        let before = sim.stats();
+        sim.advance(start + 0.046875, &jumped)
+            .unwrap_or_else(|e| panic!("start {start}: {e}"));
+        let after = sim.stats();
+        let attempts = after.accepted_steps + after.rejected_steps
+            - before.accepted_steps
+            - before.rejected_steps;
+        assert!(
+            attempts <= 6,
+            "start {start}: {attempts} attempts, {after:?}"
+        );
+    }
+}

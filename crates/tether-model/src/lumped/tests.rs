@@ -461,8 +461,13 @@ fn mirrored_wind_mirrors_the_motion() {
 #[test]
 fn nearly_slack_cable_survives_a_gust() {
     let (p, op) = nearly_slack();
+    // The slack is marginal (RK4 at 2.5e-4 s sees it in 3 of the 200 samples): at the default
+    // tolerance 1e-4, whose position error of 1e-4 m is an axial force error of tenths of a
+    // newton, BDF2's least axial force is 0.013 N and no segment goes slack (TR-BDF2 at 1e-4 sees
+    // it in 2 samples, BDF2 at 1e-5 in 2). What is tested is the slack, so it is resolved here.
     let p = Parameters {
         gust_amplitude: 3.0,
+        relative_tolerance: 1e-6,
         ..p
     };
     let mut sim = Simulation::new(build(&p, &op), 0.0);
