@@ -199,7 +199,7 @@ impl Bdf2 {
         let sum = (sums[0] + sums[1]) + (sums[2] + sums[3]);
         let err = (sum / x.len().max(1) as f64).sqrt();
         // NaN (a non-finite candidate) counts as rejected too
-        self.retry_one_step = !(err <= 1.0);
+        self.retry_one_step = err.is_nan() || err > 1.0;
         Ok(err)
     }
 
