@@ -66,6 +66,7 @@ fn cases() -> Vec<Case> {
                 ),
                 ("dopri5", IntegratorKind::Dopri5, tolerances.clone()),
                 ("esdirk", IntegratorKind::Esdirk, tolerances.clone()),
+                ("bdf2", IntegratorKind::Bdf2, tolerances.clone()),
             ],
         },
         Case {
@@ -81,7 +82,8 @@ fn cases() -> Vec<Case> {
                 ),
                 ("dopri5", IntegratorKind::Dopri5, tolerances.clone()),
                 ("trbdf2", IntegratorKind::TrBdf2, tolerances.clone()),
-                ("esdirk", IntegratorKind::Esdirk, tolerances),
+                ("esdirk", IntegratorKind::Esdirk, tolerances.clone()),
+                ("bdf2", IntegratorKind::Bdf2, tolerances),
             ],
         },
     ]
@@ -179,7 +181,8 @@ fn draw(path: &std::path::Path, measured: &Measured) -> Result<(), CliError> {
                     "rk4" => BLACK,
                     "dopri5" => BLUE,
                     "trbdf2" => RED,
-                    _ => GREEN,
+                    "esdirk" => GREEN,
+                    _ => MAGENTA,
                 };
                 let xy: Vec<(f64, f64)> = points
                     .iter()
