@@ -391,7 +391,8 @@ fn a_state_that_changes_too_fast_exhausts_the_attempt_budget_and_is_restored() {
 /// C88: BDF2's history (x_{n−1}, h_n, f_n) carries across communication points and is part of
 /// the integrator state; a call that fails returns it to the call's start with the state, so
 /// the run then goes on bit for bit as if the call had not been made; a state set from outside
-/// drops it (the next step is a TR-BDF2 step, from x_n alone).
+/// or a tunable parameter set during the run drops it (the next step is a TR-BDF2 step, from x_n
+/// alone).
 #[test]
 fn bdf2_history_is_restored_after_a_failed_call_and_dropped_with_a_new_state() {
     let (mut p, op) = Preset::Suspended.build();
@@ -427,6 +428,11 @@ fn bdf2_history_is_restored_after_a_failed_call_and_dropped_with_a_new_state() {
         untouched.advance(0.05 * k as f64, &inputs(&op)).unwrap();
     }
     assert_eq!(bits(sim.state()), bits(untouched.state()));
+    // a tunable parameter changes f: the history is of the former f
+    let mut retuned = restarted.clone();
+    assert!(history_step(&retuned) > 0.0);
+    retuned.restart_from_current_state();
+    assert_eq!(history_step(&retuned), 0.0);
     // the same state set from outside: no history, a different (self-started) but close run
     let (t, x) = (restarted.time(), restarted.state().to_vec());
     restarted.set_state(t, &x).unwrap();
