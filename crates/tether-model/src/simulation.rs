@@ -1,11 +1,8 @@
 //! Time integration of any [`TetherSystem`], landing exactly on any requested time: fixed-step
 //! RK4 or one of the adaptive integrators of [`crate::integrators`] (docs/model.md §7).
 
-use super::integrators::bdf2::Bdf2;
-use super::integrators::dopri::Dopri;
-use super::integrators::esdirk::Esdirk;
-use super::integrators::newton::{Failure, ImplicitStages};
-use super::integrators::trbdf2::TrBdf2;
+use super::integrators::newton::Failure;
+use super::integrators::workspace::Workspace;
 use super::integrators::{step_factor, IntegrationStats, Method, Tolerance};
 use super::outputs::{output_array, OUTPUTS, OUTPUT_COUNT};
 use super::system::{Inputs, ModelError, Outputs, TetherSystem};
@@ -103,10 +100,7 @@ pub struct Simulation<S: TetherSystem> {
     next_step: f64,
     /// The error norm of the last accepted adaptive step (the PI controller's memory).
     last_error: f64,
-    dopri: Option<Box<Dopri>>,
-    trbdf2: Option<Box<TrBdf2>>,
-    esdirk: Option<Box<Esdirk>>,
-    bdf2: Option<Box<Bdf2>>,
+    workspace: Workspace,
     stats: IntegrationStats,
     /// [`ADAPTIVE_ATTEMPTS_PER_CALL`] and [`ADAPTIVE_ATTEMPTS_PER_INTERVAL`] (lowered by tests only).
     attempt_limits: (u64, u64),
@@ -119,10 +113,7 @@ impl<S: TetherSystem> Simulation<S> {
         let mut state = vec![0.0; n];
         system.initial_state(&mut state);
         let method = Method::resolve(system.parameters().integrator, &system);
-        let dopri = (method == Method::Dopri5).then(|| Box::new(Dopri::new(n)));
-        let trbdf2 = (method == Method::TrBdf2).then(|| Box::new(TrBdf2::new(&system)));
-        let esdirk = (method == Method::Esdirk).then(|| Box::new(Esdirk::new(&system)));
-        let bdf2 = (method == Method::Bdf2).then(|| Box::new(Bdf2::new(&system)));
+        let workspace = Workspace::new(method, &system);
         Simulation {
             next_step: system.parameters().solver_step,
             last_error: 1.0,
@@ -133,10 +124,7 @@ impl<S: TetherSystem> Simulation<S> {
             k: std::array::from_fn(|_| vec![0.0; n]),
             stage: vec![0.0; n],
             method,
-            dopri,
-            trbdf2,
-            esdirk,
-            bdf2,
+            workspace,
             stats: IntegrationStats::default(),
             attempt_limits: (ADAPTIVE_ATTEMPTS_PER_CALL, ADAPTIVE_ATTEMPTS_PER_INTERVAL),
         }
@@ -169,29 +157,16 @@ impl<S: TetherSystem> Simulation<S> {
             Method::TrBdf2 | Method::Esdirk | Method::Bdf2 => {
                 let mut v = vec![self.next_step, self.last_error];
                 v.extend(
-                    self.implicit_stages()
+                    self.workspace
+                        .implicit()
                         .expect("built with the method")
                         .state_values(),
                 );
-                if let Some(b) = self.bdf2.as_ref() {
+                if let Some(b) = self.workspace.bdf2() {
                     v.extend(b.history_values());
                 }
                 v
             }
-        }
-    }
-
-    /// The Newton workspace of the implicit method this simulation runs, if it runs one.
-    fn implicit_stages(&self) -> Option<&ImplicitStages> {
-        match (
-            self.trbdf2.as_ref(),
-            self.esdirk.as_ref(),
-            self.bdf2.as_ref(),
-        ) {
-            (Some(i), _, _) => Some(&i.steps.implicit),
-            (_, Some(e), _) => Some(&e.steps.implicit),
-            (_, _, Some(b)) => Some(&b.start.steps.implicit),
-            _ => None,
         }
     }
 
@@ -211,25 +186,19 @@ impl<S: TetherSystem> Simulation<S> {
             Method::TrBdf2 | Method::Esdirk | Method::Bdf2
                 if v.len() >= 2 && v[0] > 0.0 && v[1] >= 0.0 =>
             {
-                let history = self.bdf2.as_ref().map_or(0, |b| b.history_len());
+                let history = self.workspace.bdf2().map_or(0, |b| b.history_len());
                 if v.len() < 2 + history {
                     return bad("too few values for the BDF2 history");
                 }
                 let (stages, past) = v[2..].split_at(v.len() - 2 - history);
-                let implicit = match (
-                    self.trbdf2.as_mut(),
-                    self.esdirk.as_mut(),
-                    self.bdf2.as_mut(),
-                ) {
-                    (Some(i), _, _) => &mut i.steps.implicit,
-                    (_, Some(e), _) => &mut e.steps.implicit,
-                    (_, _, Some(b)) => {
-                        b.set_history_values(past).or_else(bad)?;
-                        &mut b.start.steps.implicit
-                    }
-                    _ => unreachable!("an implicit method has its workspace"),
-                };
-                implicit.set_state_values(stages).or_else(bad)?;
+                if let Some(b) = self.workspace.bdf2_mut() {
+                    b.set_history_values(past).or_else(bad)?;
+                }
+                self.workspace
+                    .implicit_mut()
+                    .expect("built with the method")
+                    .set_state_values(stages)
+                    .or_else(bad)?;
                 self.next_step = v[0];
                 self.last_error = v[1];
                 Ok(())
@@ -244,18 +213,7 @@ impl<S: TetherSystem> Simulation<S> {
 
     /// Forgets what the integrator derived from the current time, state or parameters.
     fn invalidate_stages(&mut self) {
-        if let Some(d) = self.dopri.as_mut() {
-            d.invalidate();
-        }
-        if let Some(i) = self.trbdf2.as_mut() {
-            i.steps.invalidate();
-        }
-        if let Some(e) = self.esdirk.as_mut() {
-            e.steps.invalidate();
-        }
-        if let Some(b) = self.bdf2.as_mut() {
-            b.invalidate();
-        }
+        self.workspace.invalidate();
     }
 
     /// The tether model.
@@ -273,7 +231,7 @@ impl<S: TetherSystem> Simulation<S> {
     /// method starts anew from the current state (its history is of the former f).
     pub fn restart_from_current_state(&mut self) {
         self.invalidate_stages();
-        if let Some(b) = self.bdf2.as_mut() {
+        if let Some(b) = self.workspace.bdf2_mut() {
             b.forget_history();
         }
     }
@@ -304,7 +262,7 @@ impl<S: TetherSystem> Simulation<S> {
         self.time = time;
         self.state.copy_from_slice(state);
         self.invalidate_stages();
-        if let Some(b) = self.bdf2.as_mut() {
+        if let Some(b) = self.workspace.bdf2_mut() {
             // the history belongs to the trajectory that led to the old state
             b.forget_history();
         }
@@ -429,7 +387,7 @@ impl<S: TetherSystem> Simulation<S> {
         let start = self.time;
         let (saved_step, saved_error) = (self.next_step, self.last_error);
         self.saved.copy_from_slice(&self.state);
-        if let Some(b) = self.bdf2.as_mut() {
+        if let Some(b) = self.workspace.bdf2_mut() {
             b.save();
         }
         let tol = Tolerance::of(self.system.parameters());
@@ -561,29 +519,9 @@ impl<S: TetherSystem> Simulation<S> {
     /// One attempted adaptive step of `h`: the error norm, or why the implicit stages failed.
     fn attempt(&mut self, h: f64, inputs: &InputSignal, tol: &Tolerance) -> Result<f64, Failure> {
         let (t, x, sys) = (self.time, &self.state, &mut self.system);
-        let implicit = match (
-            self.dopri.as_mut(),
-            self.trbdf2.as_mut(),
-            self.esdirk.as_mut(),
-            self.bdf2.as_mut(),
-        ) {
-            (Some(d), _, _, _) => {
-                let (err, evaluations) = d.attempt(sys, t, x, h, inputs, tol);
-                self.stats.evaluations += evaluations;
-                Ok((err, &d.candidate[..]))
-            }
-            (_, Some(i), _, _) => i
-                .attempt(sys, t, x, h, inputs, tol, &mut self.stats)
-                .map(|err| (err, i.steps.candidate())),
-            (_, _, Some(e), _) => e
-                .attempt(sys, t, x, h, inputs, tol, &mut self.stats)
-                .map(|err| (err, e.steps.candidate())),
-            (_, _, _, Some(b)) => b
-                .attempt(sys, t, x, h, inputs, tol, &mut self.stats)
-                .map(|err| (err, b.candidate())),
-            _ => unreachable!("an adaptive method has its workspace"),
-        };
-        let (err, candidate) = implicit?;
+        let (err, candidate) =
+            self.workspace
+                .attempt(sys, t, x, h, inputs, tol, &mut self.stats)?;
         Ok(if candidate.iter().all(|v| v.is_finite()) {
             err
         } else {
@@ -595,18 +533,7 @@ impl<S: TetherSystem> Simulation<S> {
     /// Hermite interpolant of both ends' states and derivatives, written into the RK4 scratch
     /// `stage` (unused by the adaptive methods).
     fn interpolate(&mut self, theta: f64, h: f64) {
-        let (x1, f0, f1) = match (
-            self.dopri.as_ref(),
-            self.trbdf2.as_ref(),
-            self.esdirk.as_ref(),
-            self.bdf2.as_ref(),
-        ) {
-            (Some(d), _, _, _) => d.ends(),
-            (_, Some(i), _, _) => i.steps.ends(),
-            (_, _, Some(e), _) => e.steps.ends(),
-            (_, _, _, Some(b)) => b.ends(),
-            _ => unreachable!("an adaptive method has its workspace"),
-        };
+        let (x1, f0, f1) = self.workspace.ends();
         let (t2, t3) = (theta * theta, theta * theta * theta);
         let h00 = 2.0 * t3 - 3.0 * t2 + 1.0;
         let h10 = (t3 - 2.0 * t2 + theta) * h;
@@ -618,22 +545,14 @@ impl<S: TetherSystem> Simulation<S> {
     }
 
     fn accept_attempt(&mut self, h: f64) {
-        if let Some(d) = self.dopri.as_mut() {
-            d.accept(&mut self.state);
-        } else if let Some(i) = self.trbdf2.as_mut() {
-            i.steps.accept(&mut self.state);
-        } else if let Some(e) = self.esdirk.as_mut() {
-            e.steps.accept(&mut self.state);
-        } else if let Some(b) = self.bdf2.as_mut() {
-            b.accept(&mut self.state, h);
-        }
+        self.workspace.accept(&mut self.state, h);
     }
 
     fn restore(&mut self, time: f64) {
         self.state.copy_from_slice(&self.saved);
         self.time = time;
         self.invalidate_stages();
-        if let Some(b) = self.bdf2.as_mut() {
+        if let Some(b) = self.workspace.bdf2_mut() {
             b.restore_saved();
         }
     }

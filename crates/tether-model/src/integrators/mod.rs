@@ -23,6 +23,7 @@ pub(crate) mod forcing;
 pub(crate) mod newton;
 pub(crate) mod stiff;
 pub(crate) mod trbdf2;
+pub(crate) mod workspace;
 
 use super::params::{IntegratorKind, Parameters};
 use super::system::TetherSystem;
