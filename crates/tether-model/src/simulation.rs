@@ -3,7 +3,7 @@
 
 use super::integrators::newton::Failure;
 use super::integrators::workspace::Workspace;
-use super::integrators::{step_factor, IntegrationStats, Method, Tolerance};
+use super::integrators::{step_factor, IntegrationStats, Method, Step, Tolerance};
 use super::outputs::{output_array, OUTPUTS, OUTPUT_COUNT};
 use super::system::{Inputs, ModelError, Outputs, TetherSystem};
 
@@ -518,10 +518,16 @@ impl<S: TetherSystem> Simulation<S> {
 
     /// One attempted adaptive step of `h`: the error norm, or why the implicit stages failed.
     fn attempt(&mut self, h: f64, inputs: &InputSignal, tol: &Tolerance) -> Result<f64, Failure> {
-        let (t, x, sys) = (self.time, &self.state, &mut self.system);
-        let (err, candidate) =
-            self.workspace
-                .attempt(sys, t, x, h, inputs, tol, &mut self.stats)?;
+        let step = Step {
+            t: self.time,
+            x: &self.state,
+            h,
+            inputs,
+            tol,
+        };
+        let (err, candidate) = self
+            .workspace
+            .attempt(&mut self.system, &step, &mut self.stats)?;
         Ok(if candidate.iter().all(|v| v.is_finite()) {
             err
         } else {

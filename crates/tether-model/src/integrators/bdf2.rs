@@ -28,8 +28,7 @@
 
 use super::newton::Failure;
 use super::trbdf2::TrBdf2;
-use super::{IntegrationStats, Tolerance};
-use crate::simulation::InputSignal;
+use super::{IntegrationStats, Step};
 use crate::system::TetherSystem;
 
 /// Largest ratio of one step to the previous one that a BDF2 step takes; beyond it the step is a
@@ -120,17 +119,19 @@ impl Bdf2 {
     /// Attempts a step of `h` from (t, x): a BDF2 step when the history allows it, else a TR-BDF2
     /// step. Returns the error norm (≤ 1: accept with [`Bdf2::accept`]) or why the stage
     /// could not be solved.
-    #[allow(clippy::too_many_arguments)]
     pub fn attempt<S: TetherSystem>(
         &mut self,
         sys: &mut S,
-        t: f64,
-        x: &[f64],
-        h: f64,
-        inputs: &InputSignal,
-        tol: &Tolerance,
+        step: &Step<'_>,
         stats: &mut IntegrationStats,
     ) -> Result<f64, Failure> {
+        let Step {
+            t,
+            x,
+            h,
+            inputs,
+            tol,
+        } = *step;
         let omega = h / self.history.step;
         self.multistep = !self.retry_one_step && self.history.step > 0.0 && omega <= OMEGA_MAX;
         if !self.multistep {
@@ -139,7 +140,7 @@ impl Bdf2 {
                 self.start.steps.set_first_stage(&self.history.derivative);
                 self.first_stage_in_history = false;
             }
-            return self.start.attempt(sys, t, x, h, inputs, tol, stats);
+            return self.start.attempt(sys, step, stats);
         }
         let (a1, a2, beta) = coefficients(omega);
         let hd = h * beta;

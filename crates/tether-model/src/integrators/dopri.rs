@@ -2,8 +2,7 @@
 //! seven stages, the fifth-order solution propagated, the embedded fourth-order one only for the
 //! error estimate, the last stage reused as the first of the next step (FSAL).
 
-use super::Tolerance;
-use crate::simulation::InputSignal;
+use super::Step;
 use crate::system::TetherSystem;
 
 const C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
@@ -58,15 +57,14 @@ impl Dopri {
 
     /// Attempts a step of `h` from (t, x): writes the fifth-order state into `candidate` and
     /// returns the error norm (≤ 1: accept, then call [`Dopri::accept`]) and the evaluations made.
-    pub fn attempt<S: TetherSystem>(
-        &mut self,
-        sys: &mut S,
-        t: f64,
-        x: &[f64],
-        h: f64,
-        inputs: &InputSignal,
-        tol: &Tolerance,
-    ) -> (f64, u64) {
+    pub fn attempt<S: TetherSystem>(&mut self, sys: &mut S, step: &Step<'_>) -> (f64, u64) {
+        let Step {
+            t,
+            x,
+            h,
+            inputs,
+            tol,
+        } = *step;
         let mut evaluations = 0;
         if !self.first_stage_valid {
             sys.derivative(t, x, &inputs.at(t), &mut self.k[0]);

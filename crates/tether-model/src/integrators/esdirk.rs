@@ -10,8 +10,7 @@
 
 use super::newton::{Failure, ImplicitStages};
 use super::stiff::StiffStages;
-use super::{IntegrationStats, Tolerance};
-use crate::simulation::InputSignal;
+use super::{IntegrationStats, Step};
 use crate::system::TetherSystem;
 
 /// Stages.
@@ -63,46 +62,38 @@ impl Esdirk {
 
     /// Attempts a step of `h` from (t, x): the filtered error norm (≤ 1: accept with
     /// [`StiffStages::accept`]) or why the stages could not be solved; counts its work in `stats`.
-    #[allow(clippy::too_many_arguments)]
     pub fn attempt<Sys: TetherSystem>(
         &mut self,
         sys: &mut Sys,
-        t: f64,
-        x: &[f64],
-        h: f64,
-        inputs: &InputSignal,
-        tol: &Tolerance,
+        step: &Step<'_>,
         stats: &mut IntegrationStats,
     ) -> Result<f64, Failure> {
+        let Step { h, .. } = *step;
         self.steps.attempt(
             sys,
+            step,
+            stats,
+            h * GAMMA,
+            &self.error_weights,
+            &mut |implicit, k, sys, stats| Self::stages(implicit, k, sys, step, stats),
+        )
+    }
+
+    /// Solves the five implicit stages; on success `candidate` = x(t + h) (the last stage).
+    fn stages<Sys: TetherSystem>(
+        implicit: &mut ImplicitStages,
+        k: &mut [Vec<f64>; S],
+        sys: &mut Sys,
+        step: &Step<'_>,
+        stats: &mut IntegrationStats,
+    ) -> Result<(), Failure> {
+        let Step {
             t,
             x,
             h,
             inputs,
             tol,
-            stats,
-            h * GAMMA,
-            &self.error_weights,
-            &mut |implicit, k, sys, stats| {
-                Self::stages(implicit, k, sys, t, x, h, inputs, tol, stats)
-            },
-        )
-    }
-
-    /// Solves the five implicit stages; on success `candidate` = x(t + h) (the last stage).
-    #[allow(clippy::too_many_arguments)]
-    fn stages<Sys: TetherSystem>(
-        implicit: &mut ImplicitStages,
-        k: &mut [Vec<f64>; S],
-        sys: &mut Sys,
-        t: f64,
-        x: &[f64],
-        h: f64,
-        inputs: &InputSignal,
-        tol: &Tolerance,
-        stats: &mut IntegrationStats,
-    ) -> Result<(), Failure> {
+        } = *step;
         let hg = h * GAMMA;
         implicit.factor_for(hg, stats)?;
         let n2 = implicit.half();

@@ -26,6 +26,7 @@ pub(crate) mod trbdf2;
 pub(crate) mod workspace;
 
 use super::params::{IntegratorKind, Parameters};
+use super::simulation::InputSignal;
 use super::system::TetherSystem;
 
 /// The integrator a simulation actually runs (automatic resolved).
@@ -121,6 +122,16 @@ impl Tolerance {
     pub fn weight(&self, a: f64, b: f64) -> f64 {
         self.atol + self.rtol * a.abs().max(b.abs())
     }
+}
+
+/// What one attempted step is asked: from (t, x), a step of h, under these inputs and tolerance.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Step<'a> {
+    pub t: f64,
+    pub x: &'a [f64],
+    pub h: f64,
+    pub inputs: &'a InputSignal,
+    pub tol: &'a Tolerance,
 }
 
 /// Counters of one simulation's integration, for benchmarks and the work–precision table.

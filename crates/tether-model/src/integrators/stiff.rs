@@ -5,8 +5,7 @@
 //! ([`ImplicitStages`]). Each method supplies only how its implicit stages are set up.
 
 use super::newton::{Failure, ImplicitStages, StageJacobian};
-use super::{IntegrationStats, Tolerance};
-use crate::simulation::InputSignal;
+use super::{IntegrationStats, Step};
 use crate::system::TetherSystem;
 
 /// The stages of an S-stage method and its Newton workspace.
@@ -61,20 +60,22 @@ impl<const S: usize> StiffStages<S> {
     /// Attempts a step of `h` from (t, x): K_1, then `stages` (with a Jacobian, re-evaluated once
     /// if an old one fails), then the error norm filtered with `hg` = hγ (≤ 1: accept with
     /// [`StiffStages::accept`]); counts its work in `stats`.
-    #[allow(clippy::too_many_arguments)]
     pub fn attempt<Sys: TetherSystem>(
         &mut self,
         sys: &mut Sys,
-        t: f64,
-        x: &[f64],
-        h: f64,
-        inputs: &InputSignal,
-        tol: &Tolerance,
+        step: &Step<'_>,
         stats: &mut IntegrationStats,
         hg: f64,
         error_weights: &[f64; S],
         stages: Stages<'_, S, Sys>,
     ) -> Result<f64, Failure> {
+        let Step {
+            t,
+            x,
+            h,
+            inputs,
+            tol,
+        } = *step;
         if !self.first_stage_valid {
             sys.derivative(t, x, &inputs.at(t), &mut self.k[0]);
             stats.evaluations += 1;

@@ -17,8 +17,7 @@
 
 use super::newton::{Failure, ImplicitStages};
 use super::stiff::StiffStages;
-use super::{IntegrationStats, Tolerance};
-use crate::simulation::InputSignal;
+use super::{IntegrationStats, Step};
 use crate::system::TetherSystem;
 
 const GAMMA: f64 = 2.0 - std::f64::consts::SQRT_2;
@@ -42,46 +41,38 @@ impl TrBdf2 {
 
     /// Attempts a step of `h` from (t, x). Returns the filtered error norm (≤ 1: accept with
     /// [`StiffStages::accept`]) or why the stages could not be solved; counts its work in `stats`.
-    #[allow(clippy::too_many_arguments)]
     pub fn attempt<S: TetherSystem>(
         &mut self,
         sys: &mut S,
-        t: f64,
-        x: &[f64],
-        h: f64,
-        inputs: &InputSignal,
-        tol: &Tolerance,
+        step: &Step<'_>,
         stats: &mut IntegrationStats,
     ) -> Result<f64, Failure> {
+        let Step { h, .. } = *step;
         self.steps.attempt(
             sys,
+            step,
+            stats,
+            h * D,
+            &E,
+            &mut |implicit, k, sys, stats| Self::stages(implicit, k, sys, step, stats),
+        )
+    }
+
+    /// Solves both implicit stages; on success `candidate` = x(t + h) and k holds the stages.
+    fn stages<S: TetherSystem>(
+        implicit: &mut ImplicitStages,
+        k: &mut [Vec<f64>; 3],
+        sys: &mut S,
+        step: &Step<'_>,
+        stats: &mut IntegrationStats,
+    ) -> Result<(), Failure> {
+        let Step {
             t,
             x,
             h,
             inputs,
             tol,
-            stats,
-            h * D,
-            &E,
-            &mut |implicit, k, sys, stats| {
-                Self::stages(implicit, k, sys, t, x, h, inputs, tol, stats)
-            },
-        )
-    }
-
-    /// Solves both implicit stages; on success `candidate` = x(t + h) and k holds the stages.
-    #[allow(clippy::too_many_arguments)]
-    fn stages<S: TetherSystem>(
-        implicit: &mut ImplicitStages,
-        k: &mut [Vec<f64>; 3],
-        sys: &mut S,
-        t: f64,
-        x: &[f64],
-        h: f64,
-        inputs: &InputSignal,
-        tol: &Tolerance,
-        stats: &mut IntegrationStats,
-    ) -> Result<(), Failure> {
+        } = *step;
         let hd = h * D;
         implicit.factor_for(hd, stats)?;
         // stage 2 (trapezoidal rule to t + γh): Z = x + h d K1 + hd K2

@@ -7,8 +7,7 @@ use super::dopri::Dopri;
 use super::esdirk::Esdirk;
 use super::newton::{Failure, ImplicitStages};
 use super::trbdf2::TrBdf2;
-use super::{IntegrationStats, Method, Tolerance};
-use crate::simulation::InputSignal;
+use super::{IntegrationStats, Method, Step};
 use crate::system::TetherSystem;
 
 /// One adaptive method's stages, Newton workspace and (BDF2) history; none for RK4.
@@ -83,33 +82,26 @@ impl Workspace {
 
     /// One attempted step of `h` from (t, x): the error norm (≤ 1: accept) and the candidate
     /// x(t + h), or why the implicit stages failed.
-    #[allow(clippy::too_many_arguments)]
     pub fn attempt<S: TetherSystem>(
         &mut self,
         sys: &mut S,
-        t: f64,
-        x: &[f64],
-        h: f64,
-        inputs: &InputSignal,
-        tol: &Tolerance,
+        step: &Step<'_>,
         stats: &mut IntegrationStats,
     ) -> Result<(f64, &[f64]), Failure> {
         match self {
             Workspace::Rk4 => unreachable!("RK4 does not attempt adaptive steps"),
             Workspace::Dopri(d) => {
-                let (err, evaluations) = d.attempt(sys, t, x, h, inputs, tol);
+                let (err, evaluations) = d.attempt(sys, step);
                 stats.evaluations += evaluations;
                 Ok((err, &d.candidate[..]))
             }
             Workspace::TrBdf2(i) => i
-                .attempt(sys, t, x, h, inputs, tol, stats)
+                .attempt(sys, step, stats)
                 .map(|err| (err, i.steps.candidate())),
             Workspace::Esdirk(e) => e
-                .attempt(sys, t, x, h, inputs, tol, stats)
+                .attempt(sys, step, stats)
                 .map(|err| (err, e.steps.candidate())),
-            Workspace::Bdf2(b) => b
-                .attempt(sys, t, x, h, inputs, tol, stats)
-                .map(|err| (err, b.candidate())),
+            Workspace::Bdf2(b) => b.attempt(sys, step, stats).map(|err| (err, b.candidate())),
         }
     }
 
