@@ -143,6 +143,37 @@ mod tests {
     use crate::outputs::output_array;
     use crate::PARAMETERS;
 
+    /// TR-BDF2 on the Galerkin model is refused naming `integrator` and the values that do run
+    /// there; each of them (`5 (bdf2)` among them) then builds and steps.
+    #[test]
+    fn trbdf2_on_the_galerkin_model_is_refused_and_every_named_integrator_runs() {
+        let (mut p, op) = crate::Preset::Suspended.build();
+        p.tether_model = TetherKind::Galerkin;
+        p.integrator = IntegratorKind::TrBdf2;
+        let err = build_simulation(&p, &op, 0.0)
+            .err()
+            .expect("refused")
+            .to_string();
+        assert!(err.contains("integrator"), "{err}");
+        for (named, kind) in [
+            ("0 (automatic)", IntegratorKind::Automatic),
+            ("1 (rk4)", IntegratorKind::Rk4),
+            ("2 (dopri5)", IntegratorKind::Dopri5),
+            ("4 (esdirk)", IntegratorKind::Esdirk),
+            ("5 (bdf2)", IntegratorKind::Bdf2),
+        ] {
+            assert!(err.contains(named), "{named}: {err}");
+            p.integrator = kind;
+            let mut sim = build_simulation(&p, &op, 0.0).unwrap();
+            let inputs = crate::InputSignal::constant(Inputs {
+                wind_speed: op.wind_speed,
+                rotor_speeds: op.rotor_speeds,
+                ..Default::default()
+            });
+            sim.advance(1.0, &inputs).unwrap();
+        }
+    }
+
     /// Every parameter the table flags tunable reaches the running model: after `set_tunable` the
     /// model reports the new value and computes differently with it, in both tether models.
     #[test]

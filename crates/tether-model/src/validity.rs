@@ -353,6 +353,7 @@ mod tests {
             IntegratorKind::Dopri5,
             IntegratorKind::TrBdf2,
             IntegratorKind::Esdirk,
+            IntegratorKind::Bdf2,
         ] {
             assert!(check_gust_resolution(&gusty(adaptive, 10.0, 6.0)).is_ok());
             assert!(check_gust_resolution(&gusty(adaptive, 2.5e-3, 1e-3)).is_ok());

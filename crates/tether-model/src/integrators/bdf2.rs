@@ -91,8 +91,9 @@ pub(crate) struct Bdf2 {
     /// Whether the last attempt was a rejected BDF2 step: the retry is a TR-BDF2 step. Cleared by
     /// an accepted step and at every call's start, so it is not part of the FMU state.
     retry_one_step: bool,
-    /// The last attempt's predictor, then f(x_{n+1}) of its stage.
+    /// The last attempt's predictor x̃.
     predicted: Vec<f64>,
+    /// f(t_{n+1}, x_{n+1}) of the last attempt's stage.
     stage_derivative: Vec<f64>,
 }
 
