@@ -151,8 +151,8 @@ mod tests {
         p.tether_model = TetherKind::Galerkin;
         p.integrator = IntegratorKind::TrBdf2;
         let err = build_simulation(&p, &op, 0.0)
-            .err()
-            .expect("refused")
+            .map(|_| ())
+            .expect_err("refused")
             .to_string();
         assert!(err.contains("integrator"), "{err}");
         for (named, kind) in [
