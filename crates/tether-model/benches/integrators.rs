@@ -5,7 +5,8 @@
 //!
 //! `cargo bench -p tether-model --bench integrators` prints a Markdown table (README's speed
 //! section and docs/validation.md carry the figures). CPU time is the thread's
-//! ([`common::time_of`]). Under `cargo test` (no `--bench`) it runs shortened cases as a smoke test.
+//! ([`common::time_of`]), the least of up to ten repetitions within a second of CPU (one for the
+//! runs that take longer). Under `cargo test` (no `--bench`) it runs shortened cases as a smoke test.
 
 mod common;
 
@@ -27,11 +28,27 @@ struct Row {
     rk4_timed: f64,
 }
 
+/// Most repetitions of one measurement, and the CPU they may take together: the least time of
+/// the repetitions is the figure, for every integrator alike, so that a run that met a busy
+/// neighbour or cold caches (a first run of 8 ms pays for its page faults) does not set it.
+const MAX_REPETITIONS: usize = 10;
+const REPETITION_BUDGET: f64 = 1.0;
+
 fn run(p: &Parameters, t_end: f64, step: f64) -> (Extremes, f64, &'static str) {
     let op = Preset::Suspended.build().1;
+    let repeat = std::env::args().any(|a| a == "--bench");
+    let (mut best, mut spent, mut clock) = (f64::INFINITY, 0.0, "");
     let mut result = None;
-    let timing = common::time_of(|| result = Some(run_extremes(p, &op, t_end, step).unwrap()));
-    (result.unwrap().0, timing.seconds, timing.clock)
+    for _ in 0..MAX_REPETITIONS {
+        let timing = common::time_of(|| result = Some(run_extremes(p, &op, t_end, step).unwrap()));
+        best = best.min(timing.seconds);
+        spent += timing.seconds;
+        clock = timing.clock;
+        if !repeat || spent + timing.seconds > REPETITION_BUDGET {
+            break;
+        }
+    }
+    (result.unwrap().0, best, clock)
 }
 
 fn with(p: &Parameters, integrator: IntegratorKind, step: f64) -> Parameters {
