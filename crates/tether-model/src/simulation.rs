@@ -528,7 +528,8 @@ impl<S: TetherSystem> Simulation<S> {
         let (err, candidate) = self
             .workspace
             .attempt(&mut self.system, &step, &mut self.stats)?;
-        Ok(if candidate.iter().all(|v| v.is_finite()) {
+        // without an early exit, so that the check vectorises
+        Ok(if candidate.iter().fold(true, |ok, v| ok & v.is_finite()) {
             err
         } else {
             f64::INFINITY

@@ -3,6 +3,7 @@
 //! A tether model is a first-order system ẋ = f(t, x, u) with a static-equilibrium initial state;
 //! [`crate::Simulation`] integrates any of them with the same fixed-step RK4.
 
+use super::integrators::chain::Tridiagonal;
 use super::params::{ParamError, Parameters};
 use std::fmt;
 
@@ -202,6 +203,20 @@ pub trait TetherSystem: Clone + Send {
     /// docs/model.md §7.6 needs). `None` (the default) otherwise.
     fn chain_nodes(&self) -> Option<usize> {
         None
+    }
+    /// For a chain ([`TetherSystem::chain_nodes`]): writes ∂a/∂r (`positions`) and ∂a/∂v
+    /// (`velocities`) at (t, x, u) and returns true, where the model gives them at about the cost
+    /// of one evaluation of f (docs/model.md §7.14). False (the default): the implicit integrators
+    /// difference f instead, 12 evaluations.
+    fn chain_jacobian(
+        &mut self,
+        _t: f64,
+        _x: &[f64],
+        _u: &Inputs,
+        _positions: &mut Tridiagonal,
+        _velocities: &mut Tridiagonal,
+    ) -> bool {
+        false
     }
     /// Position (x, y) of the cable point at reference arc length `s` ∈ [0, l] in state `x`.
     fn cable_position(&self, x: &[f64], s: f64) -> [f64; 2];

@@ -1,6 +1,7 @@
 //! The tether model selected by the `tether_model` parameter, behind the one [`TetherSystem`] interface.
 
 use super::galerkin::GalerkinSystem;
+use super::integrators::chain::Tridiagonal;
 use super::lumped::LumpedSystem;
 use super::params::{
     validate_operating_point, IntegratorKind, OperatingPoint, ParamError, Parameters, TetherKind,
@@ -110,6 +111,16 @@ impl TetherSystem for AnyTether {
     }
     fn chain_nodes(&self) -> Option<usize> {
         delegate!(self, m => m.chain_nodes())
+    }
+    fn chain_jacobian(
+        &mut self,
+        t: f64,
+        x: &[f64],
+        u: &Inputs,
+        positions: &mut Tridiagonal,
+        velocities: &mut Tridiagonal,
+    ) -> bool {
+        delegate!(self, m => m.chain_jacobian(t, x, u, positions, velocities))
     }
     fn cable_position(&self, x: &[f64], s: f64) -> [f64; 2] {
         delegate!(self, m => m.cable_position(x, s))

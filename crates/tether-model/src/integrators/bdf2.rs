@@ -44,10 +44,13 @@ pub(crate) const MAX_GROWTH: f64 = 2.0;
 
 /// A stage whose Newton iteration contracted slower than this has the Jacobian evaluated anew
 /// before the next step. An aged matrix otherwise ends in a stage that fails after
-/// [`super::newton`]'s eight iterations and is then re-evaluated anyway; on the N = 200 row this
-/// cuts the iterations from 2.3 to 1.4 per step and the evaluations of f by a fifth (§7.13).
-/// Only a measured rate counts: a stage that stops after one iteration measures none.
-const REFRESH_RATE: f64 = 0.1;
+/// [`super::newton`]'s eight iterations and is then re-evaluated anyway. With the lumped chain's
+/// own Jacobian (one evaluation of f, docs/model.md §7.14) a refresh is cheap: on the N = 200 row
+/// 0.01 takes 1.23 Newton iterations per step (59 Jacobians), 0.1 1.44 (44); with the 13
+/// evaluations of finite differences 0.1 was the best. Only a measured rate counts: a stage that
+/// stops after one iteration measures none (a rate of 0, refreshing after every second
+/// iteration, resets the carried rate so often that it takes 1.56).
+const REFRESH_RATE: f64 = 0.01;
 
 /// The coefficients (a1, a2, β) of x_{n+1} = a1 x_n + a2 x_{n−1} + hβ f_{n+1} for ω = h/h_n.
 pub(crate) fn coefficients(omega: f64) -> (f64, f64, f64) {

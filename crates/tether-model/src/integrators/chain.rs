@@ -47,16 +47,22 @@ fn inverse(a: &Block) -> Option<Block> {
     Some([a[3] / det, -a[1] / det, -a[2] / det, a[0] / det])
 }
 
-/// ∂a_i/∂(node j) for j = i − 1, i, i + 1 (`lower`, `diagonal`, `upper`), of positions or velocities.
+/// ∂a_i/∂(node j) for j = i − 1, i, i + 1 (`lower`, `diagonal`, `upper`), of positions or
+/// velocities, by free node i = 0..n (`lower[0]` and `upper[n − 1]` are zero): 2×2 blocks,
+/// row-major.
 #[derive(Debug, Clone, PartialEq)]
-pub(crate) struct Tridiagonal {
+pub struct Tridiagonal {
+    /// ∂a_i/∂(node i − 1).
     pub lower: Vec<Block>,
+    /// ∂a_i/∂(node i).
     pub diagonal: Vec<Block>,
+    /// ∂a_i/∂(node i + 1).
     pub upper: Vec<Block>,
 }
 
 impl Tridiagonal {
-    fn new(n: usize) -> Self {
+    /// Zero blocks for `n` nodes.
+    pub fn new(n: usize) -> Self {
         Tridiagonal {
             lower: vec![[0.0; 4]; n],
             diagonal: vec![[0.0; 4]; n],
@@ -155,9 +161,26 @@ impl ChainJacobian {
         self.pivot_inverse.len()
     }
 
-    /// Evaluates the Jacobian at (t, x) by coloured finite differences: 13 evaluations of f
-    /// (returned).
+    /// Evaluates the Jacobian at (t, x): the model's own ([`TetherSystem::chain_jacobian`], one
+    /// evaluation of f) where it has one, else by coloured finite differences (13 evaluations).
+    /// Returns the evaluations of f.
     pub fn evaluate<S: TetherSystem>(
+        &mut self,
+        sys: &mut S,
+        t: f64,
+        x: &[f64],
+        inputs: &InputSignal,
+    ) -> u64 {
+        let u = inputs.at(t);
+        self.factored_for = f64::NAN;
+        if sys.chain_jacobian(t, x, &u, &mut self.positions, &mut self.velocities) {
+            return 1;
+        }
+        self.evaluate_by_differences(sys, t, x, inputs)
+    }
+
+    /// The Jacobian at (t, x) by coloured finite differences of f: 13 evaluations (returned).
+    pub fn evaluate_by_differences<S: TetherSystem>(
         &mut self,
         sys: &mut S,
         t: f64,

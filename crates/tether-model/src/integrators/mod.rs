@@ -14,7 +14,7 @@
 //!   TR-BDF2 step.
 
 pub(crate) mod bdf2;
-pub(crate) mod chain;
+pub mod chain;
 pub mod comparison;
 pub(crate) mod dense;
 pub(crate) mod dopri;

@@ -254,21 +254,33 @@ impl ImplicitStages {
                 *g = bi + hd * *g - vi;
             }
             self.jacobian.solve(correction);
-            // one pass: the correction's norm against the iterate before it (Tolerance::norm's
-            // sum in its order), the update, and the positions R = B_r + hd V of the next f
+            // one pass: the correction's norm against the iterate before it, the update, and the
+            // positions R = B_r + hd V of the next f; the norm's sum in four partial sums, so
+            // that the loop vectorises (one sum is bound by its latency)
             let (r, v) = self.candidate.split_at_mut(n2);
-            let mut sum = 0.0;
-            for (((ri, vi), d), br) in r
-                .iter_mut()
-                .zip(v.iter_mut())
-                .zip(correction.iter())
-                .zip(&self.base[..n2])
+            let mut sums = [0.0; 4];
+            let lanes = n2 / 4 * 4;
+            let base_r = &self.base[..n2];
+            for (((rc, vc), dc), bc) in r[..lanes]
+                .chunks_exact_mut(4)
+                .zip(v[..lanes].chunks_exact_mut(4))
+                .zip(correction[..lanes].chunks_exact(4))
+                .zip(base_r[..lanes].chunks_exact(4))
             {
-                let q = d / tol.weight(*vi, *vi);
-                sum += q * q;
-                *vi += d;
-                *ri = br + hd * *vi;
+                for l in 0..4 {
+                    let q = dc[l] / tol.weight(vc[l], vc[l]);
+                    sums[l] += q * q;
+                    vc[l] += dc[l];
+                    rc[l] = bc[l] + hd * vc[l];
+                }
             }
+            for i in lanes..n2 {
+                let q = correction[i] / tol.weight(v[i], v[i]);
+                sums[0] += q * q;
+                v[i] += correction[i];
+                r[i] = base_r[i] + hd * v[i];
+            }
+            let sum = (sums[0] + sums[1]) + (sums[2] + sums[3]);
             let size = (sum / n2.max(1) as f64).sqrt();
             if !size.is_finite() {
                 // f overflowed, or the solve did: the iterate is garbage, the attempt fails

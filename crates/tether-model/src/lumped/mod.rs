@@ -26,6 +26,7 @@
 
 mod advice;
 pub(crate) mod forces;
+mod jacobian;
 mod node_wind;
 #[cfg(test)]
 pub(crate) mod reference;
@@ -34,6 +35,7 @@ pub(crate) mod statics;
 mod tests;
 
 use super::galerkin::RK4_STABILITY_LIMIT;
+use super::integrators::chain::Tridiagonal;
 use super::loads::{cable_drag_per_length, gust, uav_loads_in};
 use super::params::{OperatingPoint, Parameters};
 use super::system::{Inputs, ModelError, Outputs, StaticSummary, TetherSystem};
@@ -505,25 +507,50 @@ impl TetherSystem for LumpedSystem {
                 self.state_len()
             ));
         }
-        if let Some(k) = x.iter().position(|v| !v.is_finite()) {
+        // The check runs after every accepted adaptive step, where its early exits and a root
+        // per segment were a tenth of the step's cost: one pass without exits over squared
+        // lengths first (it vectorises), the search for the first offender only when it fails.
+        if !x.iter().fold(true, |ok, v| ok & v.is_finite()) {
+            let k = x.iter().position(|v| !v.is_finite()).unwrap_or_default();
             return out(format!("state value {k} is not finite"));
         }
         let n = self.cable.constants.segments;
         let l = self.params.cable_length;
         let l0 = self.cable.constants.segment_length;
         self.check_every_step(t, x)?;
+        let longest = l0 * (1.0 + MAX_STRAIN);
+        let longest_squared = longest * longest;
+        let lowest = if self.params.ground_contact {
+            -0.05 * l
+        } else {
+            f64::NEG_INFINITY
+        };
+        let positions = &x[..2 * n];
+        let outside =
+            |dx: f64, dy: f64, y: f64| (dx * dx + dy * dy > longest_squared) | (y < lowest);
+        let mut any = outside(positions[0], positions[1], positions[1]);
+        for (lower, upper) in positions
+            .chunks_exact(2)
+            .zip(positions[2..].chunks_exact(2))
+        {
+            any |= outside(upper[0] - lower[0], upper[1] - lower[1], upper[1]);
+        }
+        if !any {
+            return Ok(());
+        }
         let mut previous = [0.0, 0.0];
         for i in 1..=n {
             let r = self.node_position(x, i);
-            let len = (r[0] - previous[0]).hypot(r[1] - previous[1]);
-            if len > l0 * (1.0 + MAX_STRAIN) {
+            let (dx, dy) = (r[0] - previous[0], r[1] - previous[1]);
+            if dx * dx + dy * dy > longest_squared {
+                let len = dx.hypot(dy);
                 return out(format!(
                     "segment {i} is stretched by {:.1} % (more than {:.0} %)",
                     100.0 * (len / l0 - 1.0),
                     100.0 * MAX_STRAIN
                 ));
             }
-            if self.params.ground_contact && r[1] < -0.05 * l {
+            if r[1] < lowest {
                 return out(format!("node {i} is {:.3} m below the ground", -r[1]));
             }
             previous = r;
@@ -533,6 +560,28 @@ impl TetherSystem for LumpedSystem {
 
     fn chain_nodes(&self) -> Option<usize> {
         Some(self.cable.constants.segments)
+    }
+
+    fn chain_jacobian(
+        &mut self,
+        t: f64,
+        x: &[f64],
+        u: &Inputs,
+        positions: &mut Tridiagonal,
+        velocities: &mut Tridiagonal,
+    ) -> bool {
+        self.load_wind(t, x, u, true);
+        self.evaluate(x, u);
+        let cable = &*self.cable;
+        jacobian::chain_jacobian(
+            &cable.constants,
+            &self.params,
+            &cable.scratch,
+            &u.rotor_speeds,
+            positions,
+            velocities,
+        );
+        true
     }
 
     fn cable_position(&self, x: &[f64], s: f64) -> [f64; 2] {

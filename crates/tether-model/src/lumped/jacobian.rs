@@ -1,0 +1,347 @@
+//! The Jacobian ∂a/∂r, ∂a/∂v of the lumped chain (docs/model.md §7.14), from the segment data of
+//! one force evaluation: in closed form for the axial spring-dampers and the penalty ground, which
+//! set the chain's stiffness, and by differences of the local drag and UAV loads, which are cheap
+//! to evaluate on their own. It replaces the 12 evaluations of the whole f that the coloured
+//! finite differences of [`crate::integrators::chain`] need by about one: the Newton iteration
+//! uses it as its matrix, so it must be close, not exact (the solution of every stage is the same).
+//!
+//! What it leaves out: the wind's dependence on the node heights (a sheared or turbulent field);
+//! it moves the matrix by the shear times the drag's velocity derivative, a small fraction of it.
+
+use super::forces::{CableConstants, ForceScratch};
+use crate::integrators::chain::Tridiagonal;
+use crate::loads::{cable_drag_per_length, uav_loads_in};
+use crate::params::Parameters;
+
+type Block = [f64; 4];
+
+fn add(target: &mut Block, scale: f64, b: &Block) {
+    for (t, v) in target.iter_mut().zip(b) {
+        *t += scale * v;
+    }
+}
+
+/// ∂(T e)/∂d and ∂(T e)/∂ḋ of a segment with vector d from its lower to its upper node: its axial
+/// force T (elastic + damping, tension only) along its unit vector e. With P = I − e eᵀ,
+/// ∂T/∂d = (EA/L0) e + (c/L0) P ḋ/l and ∂e/∂d = P/l, so
+/// ∂(T e)/∂d = (EA/L0) e eᵀ + (c/(L0 l)) e (P ḋ)ᵀ + (T/l) P and ∂(T e)/∂ḋ = (c/L0) e eᵀ;
+/// both are zero where the segment carries nothing (slack, or the damping would push).
+fn segment_blocks(
+    c: &CableConstants,
+    e: [f64; 2],
+    length: f64,
+    force: f64,
+    rate: [f64; 2],
+) -> (Block, Block) {
+    let active = length > 0.0 && (c.bilateral || force > 0.0);
+    if !active {
+        return ([0.0; 4], [0.0; 4]);
+    }
+    let [ex, ey] = e;
+    let outer = [ex * ex, ex * ey, ey * ex, ey * ey];
+    let projector = [1.0 - outer[0], -outer[1], -outer[2], 1.0 - outer[3]];
+    let p_rate = [
+        projector[0] * rate[0] + projector[1] * rate[1],
+        projector[2] * rate[0] + projector[3] * rate[1],
+    ];
+    let (k, d) = (
+        c.axial_stiffness * c.inverse_length,
+        c.axial_damping * c.inverse_length,
+    );
+    let (g, tl) = (d / length, force / length);
+    let position = [
+        k * outer[0] + g * ex * p_rate[0] + tl * projector[0],
+        k * outer[1] + g * ex * p_rate[1] + tl * projector[1],
+        k * outer[2] + g * ey * p_rate[0] + tl * projector[2],
+        k * outer[3] + g * ey * p_rate[1] + tl * projector[3],
+    ];
+    let velocity = outer.map(|o| d * o);
+    (position, velocity)
+}
+
+/// A difference step for a value of magnitude `v` (√ε relative, at least √ε in its unit).
+fn step_for(v: f64) -> f64 {
+    1.5e-8 * v.abs().max(1.0)
+}
+
+/// ∂D/∂q and ∂D/∂v of the drag D = `length` · cable_drag_per_length(q/|q|, w − v) of a node whose
+/// tangent t is along q. In the relative flow u = w − v with normal part n = u − (u·t) t, D is
+/// c_n |n| n + c_t |u·t| (u·t) t per length, so ∂D/∂v = −`length` (c_n (|n| P + n nᵀ/|n|) +
+/// 2 c_t |u·t| t tᵀ) with P = I − t tᵀ, in closed form; ∂D/∂q by forward differences of the drag
+/// alone, where the tangent's normalisation and both kinks would make a closed form long.
+fn drag_blocks(
+    p: &Parameters,
+    q: [f64; 2],
+    w: [f64; 2],
+    v: [f64; 2],
+    length: f64,
+) -> (Block, Block) {
+    let tangent_of = |q: [f64; 2]| {
+        let norm = (q[0] * q[0] + q[1] * q[1]).sqrt();
+        if norm > 0.0 {
+            [q[0] / norm, q[1] / norm]
+        } else {
+            [0.0, 0.0]
+        }
+    };
+    let relative = [w[0] - v[0], -(v[1] - w[1])];
+    let drag = |tangent: [f64; 2]| {
+        let d = cable_drag_per_length(p, tangent, relative);
+        [d[0] * length, d[1] * length]
+    };
+    let t = tangent_of(q);
+    let base = drag(t);
+    let mut by_q = [0.0; 4];
+    for coordinate in 0..2 {
+        let mut q1 = q;
+        q1[coordinate] += step_for(q[coordinate]);
+        let h = q1[coordinate] - q[coordinate];
+        let d = drag(tangent_of(q1));
+        for row in 0..2 {
+            by_q[2 * row + coordinate] = (d[row] - base[row]) / h;
+        }
+    }
+    let normal_coefficient =
+        0.5 * p.air_density * p.cable_normal_drag_coefficient * p.cable_diameter;
+    let tangential_coefficient =
+        0.5 * p.air_density * p.cable_tangential_drag_coefficient * p.cable_diameter;
+    let along = relative[0] * t[0] + relative[1] * t[1];
+    let normal = [relative[0] - along * t[0], relative[1] - along * t[1]];
+    let speed = (normal[0] * normal[0] + normal[1] * normal[1]).sqrt();
+    let projector = [
+        1.0 - t[0] * t[0],
+        -t[0] * t[1],
+        -t[1] * t[0],
+        1.0 - t[1] * t[1],
+    ];
+    let mut by_w = [0.0; 4];
+    for row in 0..2 {
+        for col in 0..2 {
+            let k = 2 * row + col;
+            let normal_part = if speed > 0.0 {
+                speed * projector[k] + normal[row] * normal[col] / speed
+            } else {
+                0.0
+            };
+            by_w[k] = length
+                * (normal_coefficient * normal_part
+                    + 2.0 * tangential_coefficient * along.abs() * t[row] * t[col]);
+        }
+    }
+    (by_q, by_w.map(|v| -v))
+}
+
+/// Writes ∂a/∂r (`positions`) and ∂a/∂v (`velocities`) of the free nodes 1..=N, blocks indexed
+/// by free node (node i is index i − 1), from `s` after a force evaluation at the state
+/// (`node_forces`), with the wind `s` holds and the rotor speeds `rotor_speeds`.
+pub(crate) fn chain_jacobian(
+    c: &CableConstants,
+    p: &Parameters,
+    s: &ForceScratch,
+    rotor_speeds: &[f64; 4],
+    positions: &mut Tridiagonal,
+    velocities: &mut Tridiagonal,
+) {
+    let n = c.segments;
+    for t in [&mut *positions, &mut *velocities] {
+        for b in t
+            .lower
+            .iter_mut()
+            .chain(&mut t.diagonal)
+            .chain(&mut t.upper)
+        {
+            *b = [0.0; 4];
+        }
+    }
+    // the forces of the blocks, before the division by the masses
+    let (lengths, forces) = (s.lengths(), s.axial_forces());
+    for j in 0..n {
+        // segment j joins nodes j and j + 1: +T e on node j, −T e on node j + 1
+        let (va, vb) = (s.velocity(j), s.velocity(j + 1));
+        let rate = [vb[0] - va[0], vb[1] - va[1]];
+        let (kr, kv) = segment_blocks(c, s.direction(j), lengths[j], forces[j], rate);
+        let upper_node = j; // free index of node j + 1
+        add(&mut positions.diagonal[upper_node], -1.0, &kr);
+        add(&mut velocities.diagonal[upper_node], -1.0, &kv);
+        if j > 0 {
+            let lower_node = j - 1; // free index of node j
+            add(&mut positions.lower[upper_node], 1.0, &kr);
+            add(&mut velocities.lower[upper_node], 1.0, &kv);
+            add(&mut positions.diagonal[lower_node], -1.0, &kr);
+            add(&mut velocities.diagonal[lower_node], -1.0, &kv);
+            add(&mut positions.upper[lower_node], 1.0, &kr);
+            add(&mut velocities.upper[lower_node], 1.0, &kv);
+        }
+    }
+    let l0 = c.segment_length;
+    for i in 1..=n {
+        let k = i - 1;
+        let top = i == n;
+        let share = if top { 0.5 * l0 } else { l0 };
+        // drag: the tangent through the two neighbours, at the top the top segment's direction
+        let (below, above) = if top { (n - 1, n) } else { (i - 1, i + 1) };
+        let (ra, rb) = (s.position(below), s.position(above));
+        let q = [rb[0] - ra[0], rb[1] - ra[1]];
+        let (dq, dv) = drag_blocks(p, q, s.wind(i), s.velocity(i), share);
+        add(&mut velocities.diagonal[k], 1.0, &dv);
+        // q = r_above − r_below
+        if top {
+            add(&mut positions.diagonal[k], 1.0, &dq);
+            add(&mut positions.lower[k], -1.0, &dq);
+        } else {
+            add(&mut positions.upper[k], 1.0, &dq);
+            if i > 1 {
+                add(&mut positions.lower[k], -1.0, &dq);
+            }
+        }
+        if let Some((stiffness, damping)) = c.ground {
+            if s.position(i)[1] < 0.0 {
+                positions.diagonal[k][3] -= stiffness * share;
+                velocities.diagonal[k][3] -= damping * share;
+            }
+        }
+    }
+    // the UAV's drag depends on the top node's velocity
+    let (wind, v) = (s.wind(n), s.velocity(n));
+    let base = uav_loads_in(p, wind, rotor_speeds, v).force;
+    let top = n - 1;
+    for coordinate in 0..2 {
+        let mut v1 = v;
+        v1[coordinate] += step_for(v[coordinate]);
+        let h = v1[coordinate] - v[coordinate];
+        let f1 = uav_loads_in(p, wind, rotor_speeds, v1).force;
+        for row in 0..2 {
+            velocities.diagonal[top][2 * row + coordinate] += (f1[row] - base[row]) / h;
+        }
+    }
+    for k in 0..n {
+        let inverse_mass = 1.0 / c.mass(k + 1);
+        for t in [&mut *positions, &mut *velocities] {
+            for b in [&mut t.lower[k], &mut t.diagonal[k], &mut t.upper[k]] {
+                *b = b.map(|v| v * inverse_mass);
+            }
+        }
+    }
+    positions.lower[0] = [0.0; 4];
+    velocities.lower[0] = [0.0; 4];
+    positions.upper[n - 1] = [0.0; 4];
+    velocities.upper[n - 1] = [0.0; 4];
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::integrators::chain::{ChainJacobian, Tridiagonal};
+    use crate::lumped::LumpedSystem;
+    use crate::params::{OperatingPoint, Parameters, Preset};
+    use crate::simulation::InputSignal;
+    use crate::system::{Inputs, TetherSystem};
+
+    /// What the differences themselves may be off by (1/s² or 1/s): rounding of accelerations of
+    /// about g over a step of 1.5e-8, twice, and then some.
+    const NOISE: f64 = 1e-6;
+
+    /// The largest difference between the model's Jacobian and the coloured finite differences
+    /// of f beyond their [`NOISE`], each entry against the largest entry of its node's row in
+    /// either matrix.
+    fn mismatch(sys: &mut LumpedSystem, x: &[f64], u: Inputs) -> f64 {
+        let n = sys.segments();
+        let mut differences = ChainJacobian::new(n);
+        differences.evaluate_by_differences(sys, 0.0, x, &InputSignal::constant(u));
+        let (mut positions, mut velocities) = (Tridiagonal::new(n), Tridiagonal::new(n));
+        assert!(sys.chain_jacobian(0.0, x, &u, &mut positions, &mut velocities));
+        let mut worst = 0.0f64;
+        for (model, reference) in [
+            (&positions, &differences.positions),
+            (&velocities, &differences.velocities),
+        ] {
+            for i in 0..n {
+                let blocks = |t: &Tridiagonal| [t.lower[i], t.diagonal[i], t.upper[i]];
+                let (a, b) = (blocks(model), blocks(reference));
+                let scale = a
+                    .iter()
+                    .chain(&b)
+                    .flatten()
+                    .fold(0.0f64, |m, v| m.max(v.abs()));
+                assert!(scale > 0.0, "row {i} is zero");
+                for (ab, bb) in a.iter().zip(&b) {
+                    for (p, q) in ab.iter().zip(bb) {
+                        worst = worst.max(((p - q).abs() - NOISE).max(0.0) / scale);
+                    }
+                }
+            }
+        }
+        worst
+    }
+
+    /// Deterministic values in [−1, 1].
+    fn pseudo_random(k: usize) -> f64 {
+        let v = (k as f64 * 12.9898).sin() * 43758.5453;
+        2.0 * (v - v.floor()) - 1.0
+    }
+
+    fn inputs(op: &OperatingPoint) -> Inputs {
+        Inputs {
+            wind_speed: op.wind_speed,
+            rotor_speeds: op.rotor_speeds,
+            ..Default::default()
+        }
+    }
+
+    /// A taut cable in motion: the axial stiffness, the damping of a segment whose stretch rate
+    /// turns it (the e (P ḋ)ᵀ term), the drag in both directions and the UAV's drag.
+    #[test]
+    fn the_taut_chains_jacobian_matches_finite_differences() {
+        let (p, op) = Preset::Suspended.build();
+        let p = Parameters {
+            lumped_segments: 20,
+            cable_tangential_drag_coefficient: 0.2,
+            ..p
+        };
+        let mut sys = LumpedSystem::new(&p, &op).unwrap();
+        let mut x = vec![0.0; sys.state_len()];
+        sys.initial_state(&mut x);
+        let half = x.len() / 2;
+        for (k, v) in x[half..].iter_mut().enumerate() {
+            *v = 0.3 * pseudo_random(k);
+        }
+        let u = inputs(&op);
+        // away from the kinks of the tension-only law, where differences are not derivatives
+        let forces = sys.segment_forces(0.0, &x, &u);
+        assert!(forces.iter().all(|&f| f > 1.0), "{forces:?}");
+        let worst = mismatch(&mut sys, &x, u);
+        assert!(worst < 1e-5, "worst relative mismatch {worst:e}");
+    }
+
+    /// A slack cable partly under the ground: no axial force, so the drag, the ground's stiffness
+    /// and damping and the UAV's loads are all that is left, and must be right on their own.
+    #[test]
+    fn the_slack_chains_jacobian_matches_finite_differences() {
+        let (p, op) = Preset::Suspended.build();
+        let p = Parameters {
+            lumped_segments: 12,
+            cable_tangential_drag_coefficient: 0.2,
+            ..p
+        };
+        let mut sys = LumpedSystem::new(&p, &op).unwrap();
+        let mut x = vec![0.0; sys.state_len()];
+        sys.initial_state(&mut x);
+        let half = x.len() / 2;
+        let l0 = p.cable_length / 12.0;
+        for i in 0..half / 2 {
+            // a zigzag at 45°, every segment 70 % of its length, the lower four nodes under the
+            // ground
+            let along = 0.7 * l0 * std::f64::consts::FRAC_1_SQRT_2;
+            x[2 * i] = along * (i + 1) as f64;
+            let up = if i % 2 == 0 { along } else { 0.0 };
+            x[2 * i + 1] = if i < 4 { -0.05 - 0.01 * i as f64 } else { up };
+        }
+        for (k, v) in x[half..].iter_mut().enumerate() {
+            *v = 0.5 * pseudo_random(k + 7);
+        }
+        let u = inputs(&op);
+        let forces = sys.segment_forces(0.0, &x, &u);
+        assert!(forces.iter().all(|&f| f == 0.0), "{forces:?}");
+        let worst = mismatch(&mut sys, &x, u);
+        assert!(worst < 1e-5, "worst relative mismatch {worst:e}");
+    }
+}
