@@ -30,21 +30,41 @@ fn moving_lumped(segments: usize) -> (LumpedSystem, Vec<f64>, InputSignal) {
 }
 
 /// C46: the coloured finite differences give the dense Jacobian of the accelerations, and the
-/// dense one has nothing outside the block tridiagonal (the structure TR-BDF2 relies on).
+/// dense one has nothing outside the block tridiagonal (the structure TR-BDF2 relies on). C92 on
+/// the same moving cable: so does the lumped model's own Jacobian, which `evaluate` takes.
 #[test]
 fn coloured_jacobian_is_the_dense_one_and_block_tridiagonal() {
     let n = 8;
     let (mut sys, x, u) = moving_lumped(n);
     let t = 3.0;
-    let mut jac = ChainJacobian::new(n);
-    jac.evaluate(&mut sys, t, &x, &u);
+    let mut coloured = ChainJacobian::new(n);
+    assert_eq!(coloured.evaluate_by_differences(&mut sys, t, &x, &u), 13);
+    let mut own = ChainJacobian::new(n);
+    assert_eq!(
+        own.evaluate(&mut sys, t, &x, &u),
+        1,
+        "the model's own Jacobian"
+    );
+    for jac in [&coloured, &own] {
+        dense_comparison(&mut sys, jac, t, &x, &u);
+    }
+}
+
+fn dense_comparison(
+    sys: &mut LumpedSystem,
+    jac: &ChainJacobian,
+    t: f64,
+    x: &[f64],
+    u: &InputSignal,
+) {
+    let n = jac.positions.diagonal.len();
     let mut f0 = vec![0.0; 4 * n];
     let mut f1 = vec![0.0; 4 * n];
-    sys.derivative(t, &x, &u.at(t), &mut f0);
+    sys.derivative(t, x, &u.at(t), &mut f0);
     let mut worst = 0.0f64;
     let mut scale = 0.0f64;
     for col in 0..4 * n {
-        let mut xp = x.clone();
+        let mut xp = x.to_vec();
         let h = 1.5e-8 * x[col].abs().max(1.0);
         xp[col] += h;
         let h = xp[col] - x[col];

@@ -1,16 +1,16 @@
 //! The Jacobian ∂a/∂r, ∂a/∂v of the lumped chain (docs/model.md §7.14), from the segment data of
-//! one force evaluation: in closed form for the axial spring-dampers and the penalty ground, which
-//! set the chain's stiffness, and by differences of the local drag and UAV loads, which are cheap
-//! to evaluate on their own. It replaces the 12 evaluations of the whole f that the coloured
-//! finite differences of [`crate::integrators::chain`] need by about one: the Newton iteration
-//! uses it as its matrix, so it must be close, not exact (the solution of every stage is the same).
+//! one force evaluation: in closed form for the axial spring-dampers, the penalty ground and the
+//! drag, and by differences of the UAV loads alone for the top node's velocity. It replaces the
+//! 12 evaluations of the whole f that the coloured finite differences of
+//! [`crate::integrators::chain`] need: the Newton iteration uses it as its matrix, so it must be
+//! close, not exact (the solution of every stage is the same).
 //!
 //! What it leaves out: the wind's dependence on the node heights (a sheared or turbulent field);
-//! it moves the matrix by the shear times the drag's velocity derivative, a small fraction of it.
+//! it would add the shear times the drag's velocity derivative, a small part of the matrix.
 
 use super::forces::{CableConstants, ForceScratch};
 use crate::integrators::chain::Tridiagonal;
-use crate::loads::{cable_drag_per_length, uav_loads_in};
+use crate::loads::uav_loads_in;
 use crate::params::Parameters;
 
 type Block = [f64; 4];
@@ -65,10 +65,17 @@ fn step_for(v: f64) -> f64 {
 }
 
 /// ∂D/∂q and ∂D/∂v of the drag D = `length` · cable_drag_per_length(q/|q|, w − v) of a node whose
-/// tangent t is along q. In the relative flow u = w − v with normal part n = u − (u·t) t, D is
-/// c_n |n| n + c_t |u·t| (u·t) t per length, so ∂D/∂v = −`length` (c_n (|n| P + n nᵀ/|n|) +
-/// 2 c_t |u·t| t tᵀ) with P = I − t tᵀ, in closed form; ∂D/∂q by forward differences of the drag
-/// alone, where the tangent's normalisation and both kinks would make a closed form long.
+/// tangent t is along q, in closed form. In the relative flow u = w − v, with a = u·t and
+/// n = u − a t its normal part, D is c_n |n| n + c_t |a| a t per length, so
+///
+/// ```text
+/// ∂D/∂u = c_n (|n| P + n nᵀ/|n|) + 2 c_t |a| t tᵀ                  (∂D/∂v = −∂D/∂u)
+/// ∂D/∂t = −c_n (a n nᵀ/|n| + |n| t uᵀ + |n| a I) + c_t (2 |a| t uᵀ + |a| a I)
+/// ∂D/∂q = ∂D/∂t · P / |q|
+/// ```
+///
+/// times `length`, with P = I − t tᵀ (the n nᵀ/|n| terms vanish with n; a zero q, whose tangent
+/// the kernel takes as zero, gives zero blocks for q).
 fn drag_blocks(
     p: &Parameters,
     q: [f64; 2],
@@ -76,59 +83,46 @@ fn drag_blocks(
     v: [f64; 2],
     length: f64,
 ) -> (Block, Block) {
-    let tangent_of = |q: [f64; 2]| {
-        let norm = (q[0] * q[0] + q[1] * q[1]).sqrt();
-        if norm > 0.0 {
-            [q[0] / norm, q[1] / norm]
-        } else {
-            [0.0, 0.0]
-        }
+    let norm = (q[0] * q[0] + q[1] * q[1]).sqrt();
+    let t = if norm > 0.0 {
+        [q[0] / norm, q[1] / norm]
+    } else {
+        [0.0, 0.0]
     };
-    let relative = [w[0] - v[0], -(v[1] - w[1])];
-    let drag = |tangent: [f64; 2]| {
-        let d = cable_drag_per_length(p, tangent, relative);
-        [d[0] * length, d[1] * length]
-    };
-    let t = tangent_of(q);
-    let base = drag(t);
-    let mut by_q = [0.0; 4];
-    for coordinate in 0..2 {
-        let mut q1 = q;
-        q1[coordinate] += step_for(q[coordinate]);
-        let h = q1[coordinate] - q[coordinate];
-        let d = drag(tangent_of(q1));
-        for row in 0..2 {
-            by_q[2 * row + coordinate] = (d[row] - base[row]) / h;
-        }
-    }
-    let normal_coefficient =
-        0.5 * p.air_density * p.cable_normal_drag_coefficient * p.cable_diameter;
-    let tangential_coefficient =
-        0.5 * p.air_density * p.cable_tangential_drag_coefficient * p.cable_diameter;
-    let along = relative[0] * t[0] + relative[1] * t[1];
-    let normal = [relative[0] - along * t[0], relative[1] - along * t[1]];
-    let speed = (normal[0] * normal[0] + normal[1] * normal[1]).sqrt();
+    let cn = 0.5 * p.air_density * p.cable_normal_drag_coefficient * p.cable_diameter * length;
+    let ct = 0.5 * p.air_density * p.cable_tangential_drag_coefficient * p.cable_diameter * length;
+    let u = [w[0] - v[0], -(v[1] - w[1])];
+    let a = u[0] * t[0] + u[1] * t[1];
+    let n = [u[0] - a * t[0], u[1] - a * t[1]];
+    let speed = (n[0] * n[0] + n[1] * n[1]).sqrt();
+    let inverse_speed = if speed > 0.0 { 1.0 / speed } else { 0.0 };
     let projector = [
         1.0 - t[0] * t[0],
         -t[0] * t[1],
         -t[1] * t[0],
         1.0 - t[1] * t[1],
     ];
-    let mut by_w = [0.0; 4];
+    let identity = [1.0, 0.0, 0.0, 1.0];
+    let mut by_u = [0.0; 4];
+    let mut by_t = [0.0; 4];
     for row in 0..2 {
         for col in 0..2 {
             let k = 2 * row + col;
-            let normal_part = if speed > 0.0 {
-                speed * projector[k] + normal[row] * normal[col] / speed
-            } else {
-                0.0
-            };
-            by_w[k] = length
-                * (normal_coefficient * normal_part
-                    + 2.0 * tangential_coefficient * along.abs() * t[row] * t[col]);
+            let nn = n[row] * n[col] * inverse_speed;
+            by_u[k] = cn * (speed * projector[k] + nn) + 2.0 * ct * a.abs() * t[row] * t[col];
+            by_t[k] = -cn * (a * nn + speed * t[row] * u[col] + speed * a * identity[k])
+                + ct * (2.0 * a.abs() * t[row] * u[col] + a.abs() * a * identity[k]);
         }
     }
-    (by_q, by_w.map(|v| -v))
+    let inverse_norm = if norm > 0.0 { 1.0 / norm } else { 0.0 };
+    let mut by_q = [0.0; 4];
+    for row in 0..2 {
+        for col in 0..2 {
+            by_q[2 * row + col] = inverse_norm
+                * (by_t[2 * row] * projector[col] + by_t[2 * row + 1] * projector[2 + col]);
+        }
+    }
+    (by_q, by_u.map(|v| -v))
 }
 
 /// Writes ∂a/∂r (`positions`) and ∂a/∂v (`velocities`) of the free nodes 1..=N, blocks indexed
