@@ -28,7 +28,7 @@ mod common;
 #[path = "../examples/closed_loop/coupling.rs"]
 mod coupling;
 
-use coupling::{Hold, ModelDescription, Participant, Run, Scenario};
+use coupling::{Hold, ModelDescription, Participant, Run, Scenario, Setting};
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
@@ -345,4 +345,48 @@ fn tension_mode_cuts_the_peak_tension() {
         closed_error < 0.5 * open_error,
         "tension error after {SETTLED_FROM} s: {closed_error} N against {open_error} N open loop"
     );
+}
+
+/// `--uav-set` (`coupling::run_with`): a setting reaches the UAV instance (RK4 instead of the
+/// automatic integrator moves the closed loop, by millimetres), and a bad one ends the run with a
+/// message that names it: an unknown name, a fraction for an Integer variable, a value the FMU
+/// refuses (with the FMU's own message), text that is not `name=value`.
+#[test]
+fn uav_settings_reach_the_fmu_and_bad_ones_are_refused() {
+    let (u, c) = (uav(), controller());
+    let short = Scenario {
+        stop: 10.0,
+        ..SCENARIO
+    };
+    let setting = |text: &str| text.parse::<Setting>();
+    let default = coupling::run(&u, Some((&c, &[])), &short).expect("default runs");
+    let rk4 = coupling::run_with(
+        &u,
+        &[setting("integrator=1").unwrap()],
+        Some((&c, &[])),
+        &short,
+    )
+    .expect("rk4 runs");
+    let moved = default
+        .rows
+        .iter()
+        .zip(&rk4.rows)
+        .map(|(a, b)| (a.uav_y - b.uav_y).abs())
+        .fold(0.0, f64::max);
+    assert!(moved > 0.0, "integrator = 1 did not reach the FMU");
+    assert!(moved < 0.01, "RK4 and the default differ by {moved} m");
+    let refused = |text: &str| {
+        coupling::run_with(&u, &[setting(text).unwrap()], Some((&c, &[])), &short).expect_err(text)
+    };
+    assert!(refused("no_such_variable=1").contains("no variable named no_such_variable"));
+    assert!(refused("integrator=1.5").contains("whole number"));
+    let out_of_range = refused("integrator=9");
+    assert!(
+        out_of_range.contains("fmi2SetInteger(integrator)") && out_of_range.contains("integrator"),
+        "{out_of_range}"
+    );
+    assert!(setting("integrator").unwrap_err().contains("name=value"));
+    assert!(setting("integrator=fast")
+        .unwrap_err()
+        .contains("not a number"));
 }

@@ -8,8 +8,8 @@
 //! `C.rotor_speed_i -> UAV.rotor_speed_i` (i = 1..4).
 //!
 //! Initialization (as the Ecos engine does it):
-//! 1. instantiate both; set the controller parameters given by the caller and its
-//!    `controlled_variable` ([`Hold`]);
+//! 1. instantiate both; set the UAV variables given by the caller ([`run_with`], `--uav-set`), the
+//!    controller parameters given by the caller and its `controlled_variable` ([`Hold`]);
 //! 2. `fmi2SetupExperiment(start, stop)` on both, `fmi2EnterInitializationMode` on both;
 //! 3. set `UAV.gust_start`;
 //! 4. still in initialization mode, two rounds of exchange: read `C.rotor_speed_1..4` and set them
@@ -51,6 +51,54 @@ pub struct ModelDescription {
     /// The `modelIdentifier` of `<CoSimulation>` (the binary is `<id>.so`).
     pub model_identifier: String,
     value_references: HashMap<String, u32>,
+    kinds: HashMap<String, Kind>,
+}
+
+/// How a variable is set: `fmi2SetReal`/`fmi3SetFloat64`, or `fmi2SetInteger`/`fmi3SetInt32`
+/// (FMI 2.0 `Integer` and `Enumeration`, FMI 3.0 `Int32`); other types are not settable here.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    Real,
+    Integer,
+    Other,
+}
+
+/// A start value for a UAV variable before initialization (`--uav-set name=value`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Setting {
+    pub name: String,
+    pub value: f64,
+}
+
+impl std::str::FromStr for Setting {
+    type Err = String;
+    fn from_str(text: &str) -> Result<Setting, String> {
+        let (name, value) = text
+            .split_once('=')
+            .ok_or_else(|| format!("{text:?}: expected name=value, e.g. integrator=1"))?;
+        let value = value
+            .trim()
+            .parse::<f64>()
+            .map_err(|_| format!("{text:?}: {value:?} is not a number"))?;
+        Ok(Setting {
+            name: name.trim().to_string(),
+            value,
+        })
+    }
+}
+
+/// The FMI 2.0 type element of a `<ScalarVariable>` that starts at `rest` (its first child).
+fn scalar_kind(rest: &str) -> Kind {
+    let body = &rest[..rest.find("</ScalarVariable>").unwrap_or(rest.len())];
+    let first = ["<Real", "<Integer", "<Enumeration", "<Boolean", "<String"]
+        .iter()
+        .filter_map(|t| body.find(t).map(|at| (at, *t)))
+        .min();
+    match first {
+        Some((_, "<Real")) => Kind::Real,
+        Some((_, "<Integer" | "<Enumeration")) => Kind::Integer,
+        _ => Kind::Other,
+    }
 }
 
 /// The tags `<name ...>` of `xml`, each as the text between `<name` and its closing `>` (a `>` in
@@ -108,26 +156,49 @@ impl ModelDescription {
             .ok_or("no <CoSimulation> element: not a co-simulation FMU")?;
         let model_identifier = attribute(cs, "modelIdentifier").ok_or("no modelIdentifier")?;
         let mut value_references = HashMap::new();
+        let mut kinds = HashMap::new();
         let elements: &[&str] = if fmi3 {
             &["Float64", "Int32", "UInt64", "Boolean"]
         } else {
             &["ScalarVariable"]
         };
-        for tag in elements.iter().flat_map(|e| tags(xml, e)) {
-            let name = attribute(tag, "name").ok_or("a ScalarVariable without name")?;
-            let vr = attribute(tag, "valueReference")
-                .ok_or_else(|| format!("{name}: no valueReference"))?;
-            let vr = vr
-                .parse()
-                .map_err(|e| format!("{name}: valueReference {vr:?}: {e}"))?;
-            value_references.insert(name.to_string(), vr);
+        for element in elements {
+            for tag in tags(xml, element) {
+                let name = attribute(tag, "name").ok_or("a ScalarVariable without name")?;
+                let vr = attribute(tag, "valueReference")
+                    .ok_or_else(|| format!("{name}: no valueReference"))?;
+                let vr = vr
+                    .parse()
+                    .map_err(|e| format!("{name}: valueReference {vr:?}: {e}"))?;
+                value_references.insert(name.to_string(), vr);
+                let kind = match *element {
+                    "Float64" => Kind::Real,
+                    "Int32" => Kind::Integer,
+                    "ScalarVariable" => {
+                        // the tag is a slice of `xml`: its children follow it
+                        let end = tag.as_ptr() as usize - xml.as_ptr() as usize + tag.len();
+                        scalar_kind(&xml[end..])
+                    }
+                    _ => Kind::Other,
+                };
+                kinds.insert(name.to_string(), kind);
+            }
         }
         Ok(ModelDescription {
             guid: guid.to_string(),
             fmi3,
             model_identifier: model_identifier.to_string(),
             value_references,
+            kinds,
         })
+    }
+
+    /// How the variable `name` is set.
+    pub fn kind(&self, name: &str) -> Result<Kind, String> {
+        self.kinds
+            .get(name)
+            .copied()
+            .ok_or_else(|| format!("{}: no variable named {name}", self.model_identifier))
     }
 
     /// The value reference of the variable `name`.
@@ -362,6 +433,44 @@ pub fn run(
     controller: Option<(&Participant, &[(&str, f64)])>,
     scenario: &Scenario,
 ) -> Result<Run, String> {
+    run_with(uav, &[], controller, scenario)
+}
+
+/// Sets `settings` on the UAV instance: Real variables with `fmi2SetReal`, Integer and
+/// Enumeration ones with `fmi2SetInteger` (the value must then be a whole number).
+fn apply_settings(u: &Fmi, d: &ModelDescription, settings: &[Setting]) -> Result<(), String> {
+    for Setting { name, value } in settings {
+        let vr = d.vr(name)?;
+        match d.kind(name)? {
+            Kind::Real => u.set(&[vr], &[*value], &format!("fmi2SetReal({name})"))?,
+            Kind::Integer => {
+                let whole = value.fract() == 0.0 && value.abs() <= f64::from(i32::MAX);
+                if !whole {
+                    return Err(format!(
+                        "--uav-set {name}={value}: {name} is an Integer variable, give a whole number"
+                    ));
+                }
+                let status = u.instance.set_integer(&[vr], &[*value as i32]);
+                u.check(status, &format!("fmi2SetInteger({name})"))?;
+            }
+            Kind::Other => {
+                return Err(format!(
+                    "--uav-set {name}: only Real and Integer variables can be set here"
+                ))
+            }
+        }
+    }
+    Ok(())
+}
+
+/// [`run`] with `uav_settings` set on the UAV after its instantiation (step 1 of the module
+/// documentation), before `fmi2SetupExperiment`.
+pub fn run_with(
+    uav: &Participant,
+    uav_settings: &[Setting],
+    controller: Option<(&Participant, &[(&str, f64)])>,
+    scenario: &Scenario,
+) -> Result<Run, String> {
     let n = scenario.steps()?;
     let (start, h) = (scenario.start, scenario.step);
     let ud = &uav.description;
@@ -371,6 +480,7 @@ pub fn run(
         gust_start: ud.vr("gust_start")?,
     };
     let u = Fmi::new(uav, "uav")?;
+    apply_settings(&u, ud, uav_settings)?;
     let c = match controller {
         None => None,
         Some((p, parameters)) => {

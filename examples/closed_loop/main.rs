@@ -5,7 +5,8 @@
 //! scripts/build-fmu.sh
 //! cargo run --release --example closed_loop -- \
 //!     --uav target/fmu/TetheredUAV.fmu --controller target/fmu/TetherController.fmu \
-//!     [--step 0.01] [--stop 60] [--gust-start 5] [--open-loop] --out out/closed_loop.csv
+//!     [--step 0.01] [--stop 60] [--gust-start 5] [--open-loop] [--uav-set name=value ...] \
+//!     --out out/closed_loop.csv
 //! ```
 //!
 //! Each `.fmu` is unpacked into a temporary directory (removed at exit); the master reads the GUID,
@@ -51,6 +52,10 @@ struct Args {
     /// The UAV alone, rotor speeds at their start values.
     #[arg(long)]
     open_loop: bool,
+    /// Sets a UAV variable after instantiation, e.g. `--uav-set integrator=1` (RK4) or
+    /// `--uav-set lumped_segments=40` (Real, Integer and Enumeration variables; repeatable).
+    #[arg(long = "uav-set", value_name = "NAME=VALUE")]
+    uav_set: Vec<coupling::Setting>,
     /// The CSV file to write.
     #[arg(long)]
     out: PathBuf,
@@ -131,11 +136,11 @@ fn main_result(args: Args) -> Result<String, String> {
     };
     let (uav, _uav_dir) = unpack(&args.uav)?;
     let run = if args.open_loop {
-        coupling::run(&uav, None, &scenario)?
+        coupling::run_with(&uav, &args.uav_set, None, &scenario)?
     } else {
         let path = args.controller.as_ref().expect("required by clap");
         let (controller, _controller_dir) = unpack(path)?;
-        coupling::run(&uav, Some((&controller, &[])), &scenario)?
+        coupling::run_with(&uav, &args.uav_set, Some((&controller, &[])), &scenario)?
     };
     if let Some(parent) = args.out.parent() {
         std::fs::create_dir_all(parent).map_err(|e| format!("{}: {e}", parent.display()))?;
