@@ -226,9 +226,10 @@ pub(crate) fn chain_jacobian(
 mod tests {
     use crate::integrators::chain::{ChainJacobian, Tridiagonal};
     use crate::lumped::LumpedSystem;
+    use crate::params::PARAMETERS;
     use crate::params::{OperatingPoint, Parameters, Preset};
-    use crate::simulation::InputSignal;
-    use crate::system::{Inputs, TetherSystem};
+    use crate::simulation::{InputSignal, Simulation};
+    use crate::system::{Inputs, ModelError, Outputs, StaticSummary, TetherSystem};
 
     /// What the differences themselves may be off by (1/s² or 1/s): rounding of accelerations of
     /// about g over a step of 1.5e-8, twice, and then some.
@@ -337,5 +338,101 @@ mod tests {
         assert!(forces.iter().all(|&f| f == 0.0), "{forces:?}");
         let worst = mismatch(&mut sys, &x, u);
         assert!(worst < 1e-5, "worst relative mismatch {worst:e}");
+    }
+
+    /// The lumped model without its own Jacobian: the integrators difference f (§7.6).
+    #[derive(Debug, Clone)]
+    struct Differenced(LumpedSystem);
+
+    impl TetherSystem for Differenced {
+        fn state_len(&self) -> usize {
+            self.0.state_len()
+        }
+        fn initial_state(&self, x: &mut [f64]) {
+            self.0.initial_state(x)
+        }
+        fn derivative(&mut self, t: f64, x: &[f64], u: &Inputs, dx: &mut [f64]) {
+            self.0.derivative(t, x, u, dx)
+        }
+        fn outputs(&mut self, t: f64, x: &[f64], u: &Inputs) -> Outputs {
+            self.0.outputs(t, x, u)
+        }
+        fn statics(&self) -> &StaticSummary {
+            self.0.statics()
+        }
+        fn parameters(&self) -> &Parameters {
+            self.0.parameters()
+        }
+        fn set_tunable(&mut self, p: &Parameters) {
+            self.0.set_tunable(p)
+        }
+        fn check_state(&self, t: f64, x: &[f64]) -> Result<(), ModelError> {
+            self.0.check_state(t, x)
+        }
+        fn check_every_step(&self, t: f64, x: &[f64]) -> Result<(), ModelError> {
+            self.0.check_every_step(t, x)
+        }
+        fn chain_nodes(&self) -> Option<usize> {
+            self.0.chain_nodes()
+        }
+        fn cable_position(&self, x: &[f64], s: f64) -> [f64; 2] {
+            self.0.cable_position(x, s)
+        }
+        fn cable_displacement(&self, x: &[f64], s: f64) -> [f64; 2] {
+            self.0.cable_displacement(x, s)
+        }
+    }
+
+    /// What the model's Jacobian leaves out, the wind's dependence on height, costs nothing: in a
+    /// strongly sheared field and in a sheared turbulent one (N = 40, the default BDF2, 30 s at
+    /// 0.05 s), the Newton iterations and Jacobians are those of the differences (1.128 and 1.137
+    /// iterations per step measured under the shear, the same 36 Jacobians under turbulence) and
+    /// the top-tension extremes agree within 1e-6 relative (1e-8 measured), at fewer evaluations.
+    #[test]
+    fn in_sheared_and_turbulent_wind_the_models_jacobian_works_as_well_as_differences() {
+        let (p, op) = Preset::Suspended.build();
+        for changes in [
+            &[("wind_shear_exponent", 0.3)][..],
+            &[
+                ("wind_profile", 2.0),
+                ("turbulence_intensity", 0.15),
+                ("turbulence_seed", 7.0),
+            ][..],
+        ] {
+            let mut p = Parameters {
+                lumped_segments: 40,
+                ..p.clone()
+            };
+            for (name, value) in changes {
+                let spec = PARAMETERS.iter().find(|s| s.name == *name).unwrap();
+                (spec.set)(&mut p, *value);
+            }
+            let signal = InputSignal::constant(inputs(&op));
+            let system = LumpedSystem::new(&p, &op).unwrap();
+            let mut own = Simulation::new(system.clone(), 0.0);
+            let mut differenced = Simulation::new(Differenced(system), 0.0);
+            let (mut most_own, mut most_differenced) = (0.0f64, 0.0f64);
+            for k in 1..=600 {
+                let t = k as f64 * 0.05;
+                own.advance(t, &signal).unwrap();
+                differenced.advance(t, &signal).unwrap();
+                most_own = most_own.max(own.outputs(&signal).top_tension);
+                most_differenced = most_differenced.max(differenced.outputs(&signal).top_tension);
+            }
+            let (a, b) = (own.stats(), differenced.stats());
+            let per_step = |s: &crate::integrators::IntegrationStats| {
+                s.newton_iterations as f64 / s.accepted_steps as f64
+            };
+            assert!(
+                per_step(&a) <= 1.02 * per_step(&b) && a.jacobians <= b.jacobians + 2,
+                "{changes:?}: own {a:?}, differences {b:?}"
+            );
+            assert!(a.evaluations < b.evaluations, "{a:?} {b:?}");
+            let off = (most_own - most_differenced).abs() / most_differenced;
+            assert!(
+                off < 1e-6,
+                "{changes:?}: {most_own} against {most_differenced}"
+            );
+        }
     }
 }
