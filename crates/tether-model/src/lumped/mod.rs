@@ -25,9 +25,11 @@
 //!   the basis is the Galerkin model's).
 
 mod advice;
+mod domain;
 pub(crate) mod forces;
 mod jacobian;
 mod node_wind;
+mod outputs;
 #[cfg(test)]
 pub(crate) mod reference;
 pub(crate) mod statics;
@@ -36,7 +38,7 @@ mod tests;
 
 use super::galerkin::RK4_STABILITY_LIMIT;
 use super::integrators::chain::Tridiagonal;
-use super::loads::{cable_drag_per_length, gust, uav_loads_in};
+use super::loads::{gust, uav_loads_in};
 use super::params::{OperatingPoint, Parameters};
 use super::system::{Inputs, ModelError, Outputs, StaticSummary, TetherSystem};
 use super::wind::WindField;
@@ -303,116 +305,6 @@ impl LumpedSystem {
         self.cable.scratch.axial_forces().to_vec()
     }
 
-    /// Length of cable resting on the ground: segments between grounded nodes count fully; in a
-    /// segment where the cable lifts off, the touch-down point is placed where the parabola
-    /// y ∝ (s − s_td)² through the next two lifted nodes meets the ground (the cable leaves a
-    /// frictionless ground tangentially).
-    fn ground_length(&self) -> f64 {
-        if !self.params.ground_contact {
-            return 0.0;
-        }
-        let n = self.cable.constants.segments;
-        let l0 = self.cable.constants.segment_length;
-        let grounded = |i: usize| i == 0 || self.cable.scratch.heights()[i] <= 0.0;
-        let mut total = 0.0;
-        for j in 0..n {
-            match (grounded(j), grounded(j + 1)) {
-                (true, true) => total += l0,
-                (false, false) => {}
-                (lo, _) => {
-                    // lift-off between j and j+1; the lifted side continues to `far`
-                    let (near, far) = if lo {
-                        (j + 1, (j + 2 <= n).then_some(j + 2))
-                    } else {
-                        (j, j.checked_sub(1))
-                    };
-                    let mut fraction = 0.5;
-                    if let Some(far) = far {
-                        let (y1, y2) = (
-                            self.cable.scratch.heights()[near],
-                            self.cable.scratch.heights()[far],
-                        );
-                        if y1 > 0.0 && y2 > y1 {
-                            // sqrt(y) linear in s: s_td = s1 - L0 sqrt(y1)/(sqrt(y2) - sqrt(y1))
-                            let back = l0 * y1.sqrt() / (y2.sqrt() - y1.sqrt());
-                            fraction = (1.0 - back / l0).clamp(0.0, 1.0);
-                        }
-                    }
-                    total += fraction * l0;
-                }
-            }
-        }
-        total
-    }
-
-    fn evaluate_outputs(&mut self, t: f64, x: &[f64], u: &Inputs, with_gust: bool) -> Outputs {
-        self.load_wind(t, x, u, with_gust);
-        let uav = self.evaluate(x, u);
-        let n = self.cable.constants.segments;
-        let scratch = &self.cable.scratch;
-        let uav_position = scratch.position(n);
-        let st = self.cable.static_positions[n];
-        let e1 = self.cable.static_tangents[n];
-        let d = [uav_position[0] - st[0], uav_position[1] - st[1]];
-        let lowest = scratch
-            .heights()
-            .iter()
-            .fold(f64::INFINITY, |m, &y| m.min(y));
-        let min_force = scratch
-            .axial_forces()
-            .iter()
-            .fold(f64::INFINITY, |m, &f| m.min(f));
-        // Force method (docs/model.md §8.1): the UAV (mass m) rides on the top node (mass
-        // m + ρL0/2), so the cable force it feels is m·a_N − F_uav.
-        let m = self.params.uav_mass;
-        let a_top = [
-            scratch.node_force(n)[0] / self.cable.constants.top_mass,
-            scratch.node_force(n)[1] / self.cable.constants.top_mass,
-        ];
-        let uav_velocity = scratch.velocity(n);
-        let l0 = self.cable.constants.segment_length;
-        let slack = scratch.lengths().iter().any(|&len| len <= l0);
-        let top = [m * a_top[0] - uav.force[0], m * a_top[1] - uav.force[1]];
-        let bottom = self.anchor_force();
-        let uav_wind = scratch.wind(n);
-        Outputs {
-            top_tension: top[0].hypot(top[1]),
-            bottom_tension: bottom[0].hypot(bottom[1]),
-            uav_tangential_displacement: d[0] * e1[0] + d[1] * e1[1],
-            uav_normal_displacement: -d[0] * e1[1] + d[1] * e1[0],
-            uav_x: uav_position[0],
-            uav_y: uav_position[1],
-            uav_vx: uav_velocity[0],
-            uav_vy: uav_velocity[1],
-            lift: uav.lift,
-            uav_drag: uav.drag,
-            total_wind_speed: uav_wind[0],
-            cable_on_ground_length: self.ground_length(),
-            cable_lowest_height: lowest,
-            cable_slack: slack,
-            min_axial_force: min_force,
-            uav_vertical_wind: uav_wind[1],
-        }
-    }
-
-    /// Force of the cable on the anchor after [`Self::evaluate`]: the anchor segment's force plus
-    /// the weight and drag of the half segment the anchor node owns (MoorDyn's anchor force); when
-    /// that half segment rests on the ground (node 1 grounded) the ground carries its weight.
-    fn anchor_force(&self) -> [f64; 2] {
-        let scratch = &self.cable.scratch;
-        let (force, direction) = (scratch.axial_forces()[0], scratch.direction(0));
-        let half = 0.5 * self.cable.constants.segment_length;
-        let mut f = [force * direction[0], force * direction[1]];
-        let grounded = self.params.ground_contact && scratch.heights()[1] <= 0.0;
-        if !grounded {
-            f[1] -= self.cable.constants.weight_per_length * half;
-        }
-        let drag = cable_drag_per_length(&self.params, direction, scratch.wind(0));
-        f[0] += drag[0] * half;
-        f[1] += drag[1] * half;
-        f
-    }
-
     /// Fractional node index of reference arc length `s` (clamped to [0, l]).
     fn locate(&self, s: f64) -> (usize, f64) {
         let n = self.cable.constants.segments;
@@ -474,88 +366,11 @@ impl TetherSystem for LumpedSystem {
     }
 
     fn check_every_step(&self, t: f64, x: &[f64]) -> Result<(), ModelError> {
-        let n = self.cable.constants.segments;
-        if x.len() != self.state_len() {
-            return Ok(()); // check_state names the wrong length
-        }
-        // The UAV rides on the top node, which the penalty ground would throw back up like a
-        // spring: a landing is outside the model (docs/model.md §9.9), so a step that reaches the
-        // ground is discarded. Checked at every fixed step: a bounce can be shorter than the
-        // checks every 0.05 s.
-        let uav = self.node_position(x, n);
-        if self.params.ground_contact && uav[1] < 0.0 {
-            let vy = x[2 * n + 2 * (n - 1) + 1];
-            return Err(ModelError::OutOfDomain {
-                time: t,
-                reason: format!(
-                    "the UAV reached the ground (y = {} m, vertical speed {} m/s): the lumped \
-                     model has no landing; keep the rotor speeds high enough to hover",
-                    number_text::approx(uav[1]),
-                    number_text::approx(vy)
-                ),
-            });
-        }
-        Ok(())
+        self.uav_above_ground(t, x)
     }
 
     fn check_state(&self, t: f64, x: &[f64]) -> Result<(), ModelError> {
-        let out = |reason: String| Err(ModelError::OutOfDomain { time: t, reason });
-        if x.len() != self.state_len() {
-            return out(format!(
-                "state has {} values, expected {}",
-                x.len(),
-                self.state_len()
-            ));
-        }
-        // The check runs after every accepted adaptive step, where its early exits and a root
-        // per segment were a tenth of the step's cost: one pass without exits over squared
-        // lengths first (it vectorises), the search for the first offender only when it fails.
-        if !x.iter().fold(true, |ok, v| ok & v.is_finite()) {
-            let k = x.iter().position(|v| !v.is_finite()).unwrap_or_default();
-            return out(format!("state value {k} is not finite"));
-        }
-        let n = self.cable.constants.segments;
-        let l = self.params.cable_length;
-        let l0 = self.cable.constants.segment_length;
-        self.check_every_step(t, x)?;
-        let longest = l0 * (1.0 + MAX_STRAIN);
-        let longest_squared = longest * longest;
-        let lowest = if self.params.ground_contact {
-            -0.05 * l
-        } else {
-            f64::NEG_INFINITY
-        };
-        let positions = &x[..2 * n];
-        let outside =
-            |dx: f64, dy: f64, y: f64| (dx * dx + dy * dy > longest_squared) | (y < lowest);
-        let mut any = outside(positions[0], positions[1], positions[1]);
-        for (lower, upper) in positions
-            .chunks_exact(2)
-            .zip(positions[2..].chunks_exact(2))
-        {
-            any |= outside(upper[0] - lower[0], upper[1] - lower[1], upper[1]);
-        }
-        if !any {
-            return Ok(());
-        }
-        let mut previous = [0.0, 0.0];
-        for i in 1..=n {
-            let r = self.node_position(x, i);
-            let (dx, dy) = (r[0] - previous[0], r[1] - previous[1]);
-            if dx * dx + dy * dy > longest_squared {
-                let len = dx.hypot(dy);
-                return out(format!(
-                    "segment {i} is stretched by {:.1} % (more than {:.0} %)",
-                    100.0 * (len / l0 - 1.0),
-                    100.0 * MAX_STRAIN
-                ));
-            }
-            if r[1] < lowest {
-                return out(format!("node {i} is {:.3} m below the ground", -r[1]));
-            }
-            previous = r;
-        }
-        Ok(())
+        self.inside_domain(t, x)
     }
 
     fn chain_nodes(&self) -> Option<usize> {
