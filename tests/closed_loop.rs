@@ -348,9 +348,10 @@ fn tension_mode_cuts_the_peak_tension() {
 }
 
 /// `--uav-set` (`coupling::run_with`): a setting reaches the UAV instance (RK4 instead of the
-/// automatic integrator moves the closed loop, by millimetres), and a bad one ends the run with a
-/// message that names it: an unknown name, a fraction for an Integer variable, a value the FMU
-/// refuses (with the FMU's own message), text that is not `name=value`.
+/// automatic integrator moves the closed loop, by millimetres; a Boolean switches the ground off),
+/// and a bad one ends the run with a message that names it: an unknown name, a fraction for an
+/// Integer variable, 2 for a Boolean, a value the FMU refuses (with the FMU's own message, whose
+/// named fix then runs), text that is not `name=value`.
 #[test]
 fn uav_settings_reach_the_fmu_and_bad_ones_are_refused() {
     let (u, c) = (uav(), controller());
@@ -389,4 +390,17 @@ fn uav_settings_reach_the_fmu_and_bad_ones_are_refused() {
     assert!(setting("integrator=fast")
         .unwrap_err()
         .contains("not a number"));
+    // Booleans: without the ground the paper's cable would hang below its anchor, which the FMU
+    // refuses naming allow_unphysical_statics; with it the loop runs
+    assert!(refused("ground_contact=2").contains("give 0 or 1"));
+    let grounded = refused("ground_contact=false");
+    assert!(grounded.contains("allow_unphysical_statics"), "{grounded}");
+    let fixed =
+        ["ground_contact=false", "allow_unphysical_statics=true"].map(|t| setting(t).unwrap());
+    let run = coupling::run_with(&u, &fixed, Some((&c, &[])), &short).expect("the named fix runs");
+    assert!(
+        run.rows[0].uav_y < 0.0,
+        "below the anchor: {}",
+        run.rows[0].uav_y
+    );
 }

@@ -54,12 +54,14 @@ pub struct ModelDescription {
     kinds: HashMap<String, Kind>,
 }
 
-/// How a variable is set: `fmi2SetReal`/`fmi3SetFloat64`, or `fmi2SetInteger`/`fmi3SetInt32`
-/// (FMI 2.0 `Integer` and `Enumeration`, FMI 3.0 `Int32`); other types are not settable here.
+/// How a variable is set: `fmi2SetReal`/`fmi3SetFloat64`, `fmi2SetInteger`/`fmi3SetInt32`
+/// (FMI 2.0 `Integer` and `Enumeration`, FMI 3.0 `Int32`) or `fmi2SetBoolean`/`fmi3SetBoolean`;
+/// other types (strings, FMI 3.0 `UInt64`) are not settable here.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Kind {
     Real,
     Integer,
+    Boolean,
     Other,
 }
 
@@ -76,10 +78,13 @@ impl std::str::FromStr for Setting {
         let (name, value) = text
             .split_once('=')
             .ok_or_else(|| format!("{text:?}: expected name=value, e.g. integrator=1"))?;
-        let value = value
-            .trim()
-            .parse::<f64>()
-            .map_err(|_| format!("{text:?}: {value:?} is not a number"))?;
+        let value = match value.trim() {
+            "true" => 1.0,
+            "false" => 0.0,
+            number => number.parse::<f64>().map_err(|_| {
+                format!("{text:?}: {value:?} is not a number (or true/false for a Boolean)")
+            })?,
+        };
         Ok(Setting {
             name: name.trim().to_string(),
             value,
@@ -97,6 +102,7 @@ fn scalar_kind(rest: &str) -> Kind {
     match first {
         Some((_, "<Real")) => Kind::Real,
         Some((_, "<Integer" | "<Enumeration")) => Kind::Integer,
+        Some((_, "<Boolean")) => Kind::Boolean,
         _ => Kind::Other,
     }
 }
@@ -174,6 +180,7 @@ impl ModelDescription {
                 let kind = match *element {
                     "Float64" => Kind::Real,
                     "Int32" => Kind::Integer,
+                    "Boolean" => Kind::Boolean,
                     "ScalarVariable" => {
                         // the tag is a slice of `xml`: its children follow it
                         let end = tag.as_ptr() as usize - xml.as_ptr() as usize + tag.len();
@@ -437,7 +444,8 @@ pub fn run(
 }
 
 /// Sets `settings` on the UAV instance: Real variables with `fmi2SetReal`, Integer and
-/// Enumeration ones with `fmi2SetInteger` (the value must then be a whole number).
+/// Enumeration ones with `fmi2SetInteger` (the value must then be a whole number), Boolean ones
+/// with `fmi2SetBoolean` (the value must be 0 or 1, `false` or `true`).
 fn apply_settings(u: &Fmi, d: &ModelDescription, settings: &[Setting]) -> Result<(), String> {
     for Setting { name, value } in settings {
         let vr = d.vr(name)?;
@@ -453,9 +461,19 @@ fn apply_settings(u: &Fmi, d: &ModelDescription, settings: &[Setting]) -> Result
                 let status = u.instance.set_integer(&[vr], &[*value as i32]);
                 u.check(status, &format!("fmi2SetInteger({name})"))?;
             }
+            Kind::Boolean => {
+                if *value != 0.0 && *value != 1.0 {
+                    return Err(format!(
+                        "--uav-set {name}={value}: {name} is a Boolean variable, give 0 or 1 \
+                         (false or true)"
+                    ));
+                }
+                let status = u.instance.set_boolean(&[vr], &[*value == 1.0]);
+                u.check(status, &format!("fmi2SetBoolean({name})"))?;
+            }
             Kind::Other => {
                 return Err(format!(
-                    "--uav-set {name}: only Real and Integer variables can be set here"
+                    "--uav-set {name}: only Real, Integer and Boolean variables can be set here"
                 ))
             }
         }

@@ -130,6 +130,15 @@ impl Any {
         }
     }
     /// Booleans as 0/1.
+    pub fn set_boolean(&self, vr: &[u32], v: &[bool]) -> Status {
+        match self {
+            Any::Fmi2(i) => i.set_boolean(vr, &v.iter().map(|&b| i32::from(b)).collect::<Vec<_>>()),
+            Any::Fmi3 { instance, .. } => {
+                instance.set_boolean(vr, &v.iter().map(|&b| u8::from(b)).collect::<Vec<_>>())
+            }
+        }
+    }
+    /// Booleans as 0/1.
     pub fn get_boolean(&self, vr: &[u32]) -> (Status, Vec<i32>) {
         match self {
             Any::Fmi2(i) => i.get_boolean(vr),

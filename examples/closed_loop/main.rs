@@ -52,8 +52,9 @@ struct Args {
     /// The UAV alone, rotor speeds at their start values.
     #[arg(long)]
     open_loop: bool,
-    /// Sets a UAV variable after instantiation, e.g. `--uav-set integrator=1` (RK4) or
-    /// `--uav-set lumped_segments=40` (Real, Integer and Enumeration variables; repeatable).
+    /// Sets a UAV variable after instantiation, e.g. `--uav-set integrator=1` (RK4),
+    /// `--uav-set lumped_segments=40` or `--uav-set ground_contact=true` (Real, Integer,
+    /// Enumeration and Boolean variables; repeatable).
     #[arg(long = "uav-set", value_name = "NAME=VALUE")]
     uav_set: Vec<coupling::Setting>,
     /// The CSV file to write.
