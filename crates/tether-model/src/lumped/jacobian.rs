@@ -282,13 +282,18 @@ mod tests {
         }
     }
 
-    /// A taut cable in motion: the axial stiffness, the damping of a segment whose stretch rate
-    /// turns it (the e (P ḋ)ᵀ term), the drag in both directions and the UAV's drag.
-    #[test]
-    fn the_taut_chains_jacobian_matches_finite_differences() {
+    /// The suspended case with `segments` and tangential drag, in its static state with node
+    /// velocities of `speed` (m/s) in pseudo-random directions (`seed`), positions as `shape`
+    /// leaves them; the segment forces there.
+    fn moving_case(
+        segments: usize,
+        speed: f64,
+        seed: usize,
+        shape: impl Fn(&mut [f64], f64),
+    ) -> (LumpedSystem, Vec<f64>, Inputs, Vec<f64>) {
         let (p, op) = Preset::Suspended.build();
         let p = Parameters {
-            lumped_segments: 20,
+            lumped_segments: segments,
             cable_tangential_drag_coefficient: 0.2,
             ..p
         };
@@ -296,12 +301,21 @@ mod tests {
         let mut x = vec![0.0; sys.state_len()];
         sys.initial_state(&mut x);
         let half = x.len() / 2;
+        shape(&mut x[..half], p.cable_length / segments as f64);
         for (k, v) in x[half..].iter_mut().enumerate() {
-            *v = 0.3 * pseudo_random(k);
+            *v = speed * pseudo_random(k + seed);
         }
         let u = inputs(&op);
-        // away from the kinks of the tension-only law, where differences are not derivatives
         let forces = sys.segment_forces(0.0, &x, &u);
+        (sys, x, u, forces)
+    }
+
+    /// A taut cable in motion: the axial stiffness, the damping of a segment whose stretch rate
+    /// turns it (the e (P ḋ)ᵀ term), the drag in both directions and the UAV's drag.
+    #[test]
+    fn the_taut_chains_jacobian_matches_finite_differences() {
+        let (mut sys, x, u, forces) = moving_case(20, 0.3, 0, |_, _| {});
+        // away from the kinks of the tension-only law, where differences are not derivatives
         assert!(forces.iter().all(|&f| f > 1.0), "{forces:?}");
         let worst = mismatch(&mut sys, &x, u);
         assert!(worst < 1e-5, "worst relative mismatch {worst:e}");
@@ -311,30 +325,16 @@ mod tests {
     /// and damping and the UAV's loads are all that is left, and must be right on their own.
     #[test]
     fn the_slack_chains_jacobian_matches_finite_differences() {
-        let (p, op) = Preset::Suspended.build();
-        let p = Parameters {
-            lumped_segments: 12,
-            cable_tangential_drag_coefficient: 0.2,
-            ..p
-        };
-        let mut sys = LumpedSystem::new(&p, &op).unwrap();
-        let mut x = vec![0.0; sys.state_len()];
-        sys.initial_state(&mut x);
-        let half = x.len() / 2;
-        let l0 = p.cable_length / 12.0;
-        for i in 0..half / 2 {
-            // a zigzag at 45°, every segment 70 % of its length, the lower four nodes under the
-            // ground
+        let zigzag = |r: &mut [f64], l0: f64| {
+            // at 45°, every segment 70 % of its length, the lower four nodes under the ground
             let along = 0.7 * l0 * std::f64::consts::FRAC_1_SQRT_2;
-            x[2 * i] = along * (i + 1) as f64;
-            let up = if i % 2 == 0 { along } else { 0.0 };
-            x[2 * i + 1] = if i < 4 { -0.05 - 0.01 * i as f64 } else { up };
-        }
-        for (k, v) in x[half..].iter_mut().enumerate() {
-            *v = 0.5 * pseudo_random(k + 7);
-        }
-        let u = inputs(&op);
-        let forces = sys.segment_forces(0.0, &x, &u);
+            for (i, node) in r.chunks_exact_mut(2).enumerate() {
+                node[0] = along * (i + 1) as f64;
+                let up = if i % 2 == 0 { along } else { 0.0 };
+                node[1] = if i < 4 { -0.05 - 0.01 * i as f64 } else { up };
+            }
+        };
+        let (mut sys, x, u, forces) = moving_case(12, 0.5, 7, zigzag);
         assert!(forces.iter().all(|&f| f == 0.0), "{forces:?}");
         let worst = mismatch(&mut sys, &x, u);
         assert!(worst < 1e-5, "worst relative mismatch {worst:e}");
