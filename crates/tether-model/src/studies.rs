@@ -113,3 +113,116 @@ pub fn run_extremes(
     }
     Ok((extremes, sim.stats()))
 }
+
+/// What a master reads at one communication point, for the pointwise comparison of the accuracy
+/// contract (docs/model.md §7.15): top and bottom tension (N), the UAV position (m) and velocity
+/// (m/s).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sample {
+    /// Time (s).
+    pub time: f64,
+    /// `top_tension`, `bottom_tension` (N).
+    pub tensions: [f64; 2],
+    /// `uav_x`, `uav_y` (m).
+    pub position: [f64; 2],
+    /// `uav_vx`, `uav_vy` (m/s).
+    pub velocity: [f64; 2],
+}
+
+/// The pointwise deviation of a sampled run from a reference run at the same times: the largest
+/// tension, position and velocity errors (absolute), and the reference's peak top tension and
+/// peak UAV speed the contract measures them by.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PointwiseError {
+    /// Largest |ΔT| over both tensions and all samples (N).
+    pub tension: f64,
+    /// Time of the largest tension error (s).
+    pub tension_time: f64,
+    /// Largest |Δ(x, y)| of the UAV (m).
+    pub position: f64,
+    /// Largest |Δ(vx, vy)| of the UAV (m/s).
+    pub velocity: f64,
+    /// The reference's largest top tension (N).
+    pub peak_tension: f64,
+    /// The reference's largest UAV speed (m/s).
+    pub peak_speed: f64,
+}
+
+impl PointwiseError {
+    /// The tension error relative to the reference's peak top tension.
+    pub fn relative_tension(&self) -> f64 {
+        self.tension / self.peak_tension
+    }
+
+    /// `samples` against `reference` (the same times). Panics if the times differ.
+    pub fn of(samples: &[Sample], reference: &[Sample]) -> Self {
+        assert_eq!(samples.len(), reference.len(), "different sample counts");
+        let mut e = PointwiseError {
+            tension: 0.0,
+            tension_time: 0.0,
+            position: 0.0,
+            velocity: 0.0,
+            peak_tension: 0.0,
+            peak_speed: 0.0,
+        };
+        for (a, r) in samples.iter().zip(reference) {
+            assert!((a.time - r.time).abs() <= 1e-9 * r.time.abs().max(1.0));
+            let dt = (a.tensions[0] - r.tensions[0])
+                .abs()
+                .max((a.tensions[1] - r.tensions[1]).abs());
+            if dt > e.tension {
+                (e.tension, e.tension_time) = (dt, r.time);
+            }
+            let dp = (a.position[0] - r.position[0]).hypot(a.position[1] - r.position[1]);
+            let dv = (a.velocity[0] - r.velocity[0]).hypot(a.velocity[1] - r.velocity[1]);
+            e.position = e.position.max(dp);
+            e.velocity = e.velocity.max(dv);
+            e.peak_tension = e.peak_tension.max(r.tensions[0].abs());
+            e.peak_speed = e.peak_speed.max(r.velocity[0].hypot(r.velocity[1]));
+        }
+        e
+    }
+}
+
+/// Builds the case, runs it from 0 to `t_end` with communication steps of `step` and the inputs
+/// `inputs`, and samples what a master reads every `every` communication points (the first at 0).
+pub fn run_sampled(
+    params: &Parameters,
+    op: &OperatingPoint,
+    inputs: &dyn Fn(f64) -> InputSignal,
+    t_end: f64,
+    step: f64,
+    every: usize,
+) -> Result<(Vec<Sample>, IntegrationStats), ModelError> {
+    let mut sim = build_simulation(params, op, 0.0)?;
+    let steps = (t_end / step).round() as usize;
+    let mut samples = Vec::with_capacity(steps / every.max(1) + 1);
+    for k in 0..=steps {
+        let t = k as f64 * step;
+        let signal = inputs(t);
+        if k > 0 {
+            sim.advance(t, &inputs((k - 1) as f64 * step))?;
+        }
+        if k % every.max(1) == 0 {
+            let o = sim.outputs(&signal);
+            samples.push(Sample {
+                time: t,
+                tensions: [o.top_tension, o.bottom_tension],
+                position: [o.uav_x, o.uav_y],
+                velocity: [o.uav_vx, o.uav_vy],
+            });
+        }
+    }
+    Ok((samples, sim.stats()))
+}
+
+/// The constant inputs of the operating point `op`, as [`run_sampled`] takes them.
+pub fn constant_inputs(op: &OperatingPoint) -> impl Fn(f64) -> InputSignal {
+    let signal = InputSignal::constant(Inputs {
+        wind_speed: op.wind_speed,
+        rotor_speeds: op.rotor_speeds,
+        wind_direction: op.wind_direction,
+        ..Default::default()
+    });
+    move |_| signal
+}

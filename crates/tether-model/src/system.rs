@@ -251,6 +251,22 @@ pub trait TetherSystem: Clone + Send {
     ) -> bool {
         false
     }
+    /// The error norm, in the tolerance's units, of the axial forces a state error `err` makes in
+    /// state `x` (docs/model.md §7.15, the accuracy contract): the root mean square over the
+    /// stretched segments of δT_i / (rtol·(1 N + |T_i|)), δT_i the linearised change of segment
+    /// i's force. The adaptive integrators add it to their acceptance test when the contract is
+    /// on, so that the error control sees the tension, whose sensitivity to the nodes' relative
+    /// positions (EA/L0) the state norm does not. `None` (the default): the model has no such
+    /// forces, the state norm alone decides.
+    fn axial_force_error(&self, _x: &[f64], _err: &[f64], _rtol: f64) -> Option<f64> {
+        None
+    }
+    /// The largest step fixed-step RK4 is stable at on this model (s), where the model knows it
+    /// (docs/model.md §7.2): the accuracy contract's rule by rate (§7.15) runs communication steps
+    /// no longer than it (and than `solver_step`) as RK4 steps. `None` (the default): never.
+    fn explicit_stable_step(&self) -> Option<f64> {
+        None
+    }
     /// Starts the wind's time grid at the experiment's start time `t0` (docs/model.md §14.3);
     /// [`crate::Simulation::new`] calls it. Nothing by default (a model without a wind field).
     fn set_time_origin(&mut self, _t0: f64) {}

@@ -174,6 +174,12 @@ impl TetherSystem for AnyTether {
     fn chain_nodes(&self) -> Option<usize> {
         delegate!(self, m => m.chain_nodes())
     }
+    fn axial_force_error(&self, x: &[f64], err: &[f64], rtol: f64) -> Option<f64> {
+        delegate!(self, m => m.axial_force_error(x, err, rtol))
+    }
+    fn explicit_stable_step(&self) -> Option<f64> {
+        delegate!(self, m => m.explicit_stable_step())
+    }
     fn chain_jacobian(
         &mut self,
         t: f64,

@@ -203,7 +203,13 @@ impl Bdf2 {
             sums[0] += q * q;
         }
         let sum = (sums[0] + sums[1]) + (sums[2] + sums[3]);
-        let err = (sum / x.len().max(1) as f64).sqrt();
+        let mut err = (sum / x.len().max(1) as f64).sqrt();
+        if tol.forces {
+            for ((e, zi), pi) in implicit.err.iter_mut().zip(z).zip(p) {
+                *e = c * (zi - pi);
+            }
+            err = tol.with_force_error(err, sys, z, &implicit.err);
+        }
         // NaN (a non-finite candidate) counts as rejected too
         self.retry_one_step = err.is_nan() || err > 1.0;
         Ok(err)
@@ -260,6 +266,11 @@ impl Bdf2 {
     pub fn forget_history(&mut self) {
         self.invalidate();
         self.history.step = 0.0;
+    }
+
+    /// Whether a history is held (a BDF2 step may follow).
+    pub fn has_history(&self) -> bool {
+        self.history.step > 0.0
     }
 
     /// Keeps the history of the start of a call, for [`Bdf2::restore_saved`].

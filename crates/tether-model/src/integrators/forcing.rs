@@ -32,6 +32,24 @@ pub(crate) fn forcing_step_limit(p: &Parameters, t: f64, h: f64) -> f64 {
     h
 }
 
+/// Under the accuracy contract (docs/model.md §7.15): the step `h` at time `t` shortened to end on
+/// the next turbulence sample, the grid t_k = `origin` + k·`turbulence_sample_period` the field
+/// is linear between (§14.3). The wind has a kink at every sample; a step across one is not what
+/// its error estimate assumes, and the tension under 15 % turbulence was 1.1 % of its peak off
+/// at the default tolerance. A sample closer than 1e-9 of the period counts as reached.
+pub(crate) fn turbulence_landing(p: &Parameters, origin: f64, t: f64, h: f64) -> f64 {
+    if p.turbulence_intensity <= 0.0 {
+        return h;
+    }
+    let dt = p.turbulence_sample_period;
+    let elapsed = t - origin;
+    let mut next = ((elapsed / dt).floor() + 1.0) * dt;
+    if next - elapsed <= 1e-9 * dt {
+        next += dt;
+    }
+    h.min(next - elapsed)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -67,6 +85,27 @@ mod tests {
             ..gusty()
         };
         assert_eq!(forcing_step_limit(&calm, 0.0, 100.0), 100.0);
+    }
+
+    #[test]
+    fn under_the_contract_steps_end_on_the_turbulence_samples() {
+        let p = Parameters {
+            gust_amplitude: 0.0,
+            turbulence_intensity: 0.1,
+            turbulence_sample_period: 0.05,
+            ..Parameters::default()
+        };
+        let near = |a: f64, b: f64| (a - b).abs() < 1e-12;
+        assert!(near(turbulence_landing(&p, 1.0, 3.01, 1.0), 0.04));
+        assert!(near(turbulence_landing(&p, 1.0, 3.0, 1.0), 0.05));
+        // at a sample to rounding: the next one, no sliver
+        assert!(near(turbulence_landing(&p, 1.0, 3.0 - 1e-13, 1.0), 0.05));
+        assert_eq!(turbulence_landing(&p, 1.0, 3.01, 0.01), 0.01);
+        let calm = Parameters {
+            turbulence_intensity: 0.0,
+            ..p
+        };
+        assert_eq!(turbulence_landing(&calm, 1.0, 3.01, 1.0), 1.0);
     }
 
     #[test]

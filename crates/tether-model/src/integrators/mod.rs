@@ -63,7 +63,13 @@ impl Method {
             IntegratorKind::Esdirk => Method::Esdirk,
             IntegratorKind::Bdf2 => Method::Bdf2,
             IntegratorKind::Automatic => {
-                if system.chain_nodes().is_some() {
+                // A turbulent field is linear between its samples (§14.3): a kink every sample
+                // period, which the step lands on under the accuracy contract (§7.15). BDF2's
+                // history spans the kinks and its error, 1.1 % of the peak tension under 15 %
+                // turbulence at 0.05 s exchanges, is not what its estimate sees; the one-step
+                // ESDIRK4(3) restarts at each sample and stays within 0.15 %.
+                let turbulent = system.parameters().turbulence_intensity > 0.0;
+                if system.chain_nodes().is_some() && !turbulent {
                     Method::Bdf2
                 } else {
                     Method::Esdirk
@@ -101,6 +107,9 @@ impl Method {
 pub(crate) struct Tolerance {
     pub rtol: f64,
     pub atol: f64,
+    /// The accuracy contract (docs/model.md §7.15): the error test also holds the axial forces
+    /// the state error makes ([`TetherSystem::axial_force_error`]) to the tolerance.
+    pub forces: bool,
 }
 
 impl Tolerance {
@@ -108,6 +117,31 @@ impl Tolerance {
         Tolerance {
             rtol: p.relative_tolerance,
             atol: p.relative_tolerance,
+            forces: false,
+        }
+    }
+
+    /// `self` with the axial forces in the error test ([`Tolerance::forces`]).
+    pub fn with_forces(self, forces: bool) -> Self {
+        Tolerance { forces, ..self }
+    }
+
+    /// The error norm `state_norm` of a step raised to the axial forces' one where the contract
+    /// asks for it: `err` is the step's error estimate and `x` its end state.
+    pub fn with_force_error<S: TetherSystem>(
+        &self,
+        state_norm: f64,
+        sys: &S,
+        x: &[f64],
+        err: &[f64],
+    ) -> f64 {
+        if !self.forces {
+            return state_norm;
+        }
+        match sys.axial_force_error(x, err, self.rtol) {
+            // NaN stays NaN (rejected), as max would not keep it
+            Some(force_norm) if !state_norm.is_nan() => state_norm.max(force_norm),
+            _ => state_norm,
         }
     }
 

@@ -89,7 +89,8 @@ impl<const S: usize> StiffStages<S> {
         for (i, e) in self.implicit.err.iter_mut().enumerate() {
             *e = h * (0..S).fold(0.0, |acc, j| acc + error_weights[j] * self.k[j][i]);
         }
-        Ok(self.implicit.filtered_error_norm(hg, x, tol))
+        let norm = self.implicit.filtered_error_norm(hg, x, tol);
+        Ok(tol.with_force_error(norm, sys, &self.implicit.candidate, &self.implicit.err))
     }
 
     /// The last attempt's end state and the derivatives at both ends (for interpolation).

@@ -377,6 +377,13 @@ mod tests {
         fn chain_nodes(&self) -> Option<usize> {
             self.0.chain_nodes()
         }
+        // the same error test and rule by rate as the model (docs/model.md §7.15)
+        fn axial_force_error(&self, x: &[f64], err: &[f64], rtol: f64) -> Option<f64> {
+            self.0.axial_force_error(x, err, rtol)
+        }
+        fn explicit_stable_step(&self) -> Option<f64> {
+            self.0.explicit_stable_step()
+        }
         fn cable_position(&self, x: &[f64], s: f64) -> [f64; 2] {
             self.0.cable_position(x, s)
         }

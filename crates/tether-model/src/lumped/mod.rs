@@ -24,6 +24,7 @@
 //!   is the direction of the UAV's net static load (the continuous θ0(l) of docs/model.md §3, so
 //!   the basis is the Galerkin model's).
 
+mod accuracy;
 mod advice;
 pub(crate) mod chain_statics;
 mod domain;
@@ -383,6 +384,19 @@ impl TetherSystem for LumpedSystem {
 
     fn chain_nodes(&self) -> Option<usize> {
         Some(self.cable.constants.segments)
+    }
+
+    fn explicit_stable_step(&self) -> Option<f64> {
+        Some(self.max_stable_step())
+    }
+
+    fn axial_force_error(&self, x: &[f64], err: &[f64], rtol: f64) -> Option<f64> {
+        Some(accuracy::axial_force_error(
+            &self.cable.constants,
+            x,
+            err,
+            rtol,
+        ))
     }
 
     fn chain_jacobian(

@@ -68,7 +68,7 @@ impl IntegratorKind {
         (
             IntegratorKind::Automatic,
             "automatic",
-            "esdirk for the Galerkin model, bdf2 for the lumped one",
+            "esdirk for the Galerkin model, bdf2 for the lumped one (esdirk under turbulence), with the accuracy contract: the axial forces in the error test, RK4 steps for communication steps within RK4's stable step",
         ),
         (
             IntegratorKind::Rk4,

@@ -24,11 +24,11 @@ impl<S: TetherSystem> Simulation<S> {
         if let Some(b) = self.workspace.bdf2_mut() {
             b.save();
         }
-        let tol = Tolerance::of(self.system.parameters());
+        let tol = Tolerance::of(self.system.parameters()).with_forces(self.contract);
         // the inputs may have changed at the communication point: no stage carries over
         self.invalidate_stages();
         // below this the tolerance cannot be met in floating point: the state changes too fast
-        let min_step = 1e-12 * start.abs().max(t_end.abs()).max(1.0);
+        let min_step = self.smallest_adaptive_step(t_end);
         let mut checks_done: u64 = 0;
         let (per_call, per_interval) = self.attempt_limits;
         let budget = attempt_budget(t_end - start, per_call, per_interval);
@@ -55,11 +55,19 @@ impl<S: TetherSystem> Simulation<S> {
                 return Err(err);
             }
             let remaining = t_end - self.time;
-            let proposal = crate::integrators::forcing::forcing_step_limit(
+            let mut proposal = crate::integrators::forcing::forcing_step_limit(
                 self.system.parameters(),
                 self.time,
                 self.next_step,
             );
+            if self.contract {
+                proposal = crate::integrators::forcing::turbulence_landing(
+                    self.system.parameters(),
+                    self.start_time,
+                    self.time,
+                    proposal,
+                );
+            }
             let (h, lands) = if proposal * 1.01 >= remaining {
                 (remaining, true)
             } else if 2.0 * proposal > remaining {

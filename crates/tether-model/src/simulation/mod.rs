@@ -73,6 +73,9 @@ pub struct Simulation<S: TetherSystem> {
     /// The adaptive methods' interpolated state at a validity check inside a step.
     stage: Vec<f64>,
     method: Method,
+    /// Whether the accuracy contract holds the step (docs/model.md §7.15): `integrator =
+    /// automatic`. A named integrator keeps the state norm alone, its documented behaviour.
+    contract: bool,
     /// The adaptive integrators' next step size (s): the controller's proposal after the last
     /// accepted step, part of the FMU state.
     next_step: f64,
@@ -93,6 +96,7 @@ impl<S: TetherSystem> Simulation<S> {
         system.initial_state(&mut state);
         let method = Method::resolve(system.parameters().integrator, &system);
         let workspace = Workspace::new(method, &system);
+        let contract = system.parameters().integrator == crate::params::IntegratorKind::Automatic;
         Simulation {
             next_step: system.parameters().solver_step,
             last_error: 1.0,
@@ -104,6 +108,7 @@ impl<S: TetherSystem> Simulation<S> {
             rk4: Rk4::new(n),
             stage: vec![0.0; n],
             method,
+            contract,
             workspace,
             stats: IntegrationStats::default(),
             attempt_limits: (ADAPTIVE_ATTEMPTS_PER_CALL, ADAPTIVE_ATTEMPTS_PER_INTERVAL),
@@ -279,17 +284,84 @@ impl<S: TetherSystem> Simulation<S> {
         // step where they appear. The inputs are linear over the call, so both ends suffice.
         self.system.check_inputs(self.time, &inputs.at(self.time))?;
         self.system.check_inputs(t_end, &inputs.at(t_end))?;
+        // bounds that depend on the inputs (the turbulence grid against the mean wind, §14.3),
+        // checked where the inputs are, not only at initialization
+        for t in [self.time, t_end] {
+            crate::wind::check_turbulence_grid(self.system.parameters(), inputs.at(t).wind_speed)
+                .map_err(|e| ModelError::OutOfDomain {
+                time: t,
+                reason: format!(
+                    "wind_speed = {} m/s at t = {t} s: {e}",
+                    inputs.at(t).wind_speed
+                ),
+            })?;
+        }
         match self.method {
-            Method::Rk4 => self.advance_fixed(t_end, inputs),
+            Method::Rk4 => self.advance_fixed(t_end, inputs, self.system.parameters().solver_step),
+            _ if t_end - self.time < self.smallest_adaptive_step(t_end) => {
+                // a span below the smallest step the adaptive control may take (h = 5e-324 from
+                // a master): one RK4 step of it, stable and exact to rounding there
+                self.advance_one_rk4_step(t_end, inputs)
+            }
+            _ if self.explicit_by_rate(t_end) => {
+                // the accuracy contract's rule by rate (docs/model.md §7.15): a communication
+                // step no longer than RK4's stable step is one RK4 step, four evaluations of f
+                // and no Newton iteration
+                self.advance_one_rk4_step(t_end, inputs)
+            }
             Method::Dopri5 | Method::TrBdf2 | Method::Esdirk | Method::Bdf2 => {
                 self.advance_adaptive(t_end, inputs)
             }
         }
     }
 
-    /// [`Simulation::advance`] with RK4 at the fixed step `solver_step`.
-    fn advance_fixed(&mut self, t_end: f64, inputs: &InputSignal) -> Result<(), ModelError> {
-        let dt = self.system.parameters().solver_step;
+    /// An adaptive integrator's call to `t_end` as one RK4 step of the whole span. The multistep
+    /// history does not span it and is dropped; it is saved first only if there is one (a run of
+    /// such calls then copies nothing), and a failed call drops it again after the restore.
+    fn advance_one_rk4_step(&mut self, t_end: f64, inputs: &InputSignal) -> Result<(), ModelError> {
+        let had_history = match self.workspace.bdf2_mut() {
+            Some(b) if b.has_history() => {
+                b.save();
+                true
+            }
+            _ => false,
+        };
+        let result = self.advance_fixed(t_end, inputs, t_end - self.time);
+        if result.is_ok() || !had_history {
+            self.restart_from_current_state();
+        }
+        result
+    }
+
+    /// The smallest step the adaptive control takes on a call to `t_end`, 1e-12 of the larger
+    /// of |t| and 1 s (docs/model.md §7.4): below it the tolerance cannot be met in floating point.
+    pub(crate) fn smallest_adaptive_step(&self, t_end: f64) -> f64 {
+        1e-12 * self.time.abs().max(t_end.abs()).max(1.0)
+    }
+
+    /// Whether the call to `t_end` is an RK4 step under the accuracy contract's rule by rate
+    /// (docs/model.md §7.15): the contract holds (`integrator = automatic`), the model knows its
+    /// RK4 stability limit, and the span is no longer than that limit and than `solver_step`.
+    fn explicit_by_rate(&self, t_end: f64) -> bool {
+        if !self.contract {
+            return false;
+        }
+        let span = t_end - self.time;
+        let limit = match self.system.explicit_stable_step() {
+            Some(stable) => stable.min(self.system.parameters().solver_step),
+            None => return false,
+        };
+        span > 0.0 && span <= limit
+    }
+
+    /// [`Simulation::advance`] with RK4 at the fixed step `dt` (`solver_step`, or the whole span
+    /// under the rule by rate).
+    fn advance_fixed(
+        &mut self,
+        t_end: f64,
+        inputs: &InputSignal,
+        dt: f64,
+    ) -> Result<(), ModelError> {
         let start = self.time;
         self.saved.copy_from_slice(&self.state);
         let check_every = ((VALIDITY_CHECK_INTERVAL / dt).floor() as u64).max(1);

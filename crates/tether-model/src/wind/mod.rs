@@ -90,6 +90,18 @@ pub fn validate_turbulence(p: &Parameters, op: &OperatingPoint) -> Result<(), Pa
         )
         .with_fixes(vec![no_turbulence()]));
     }
+    check_turbulence_grid(p, v)
+}
+
+/// The part of [`validate_turbulence`] that depends on the inputs: the grid must resolve the
+/// vertical correlation time at the mean wind `wind_speed`, turbulence_sample_period ≤
+/// L_u / (20 |V̄|). [`crate::Simulation::advance`] checks it at both ends of every step, so a
+/// wind raised mid-run past it is refused (the grid is fixed once the run starts).
+pub fn check_turbulence_grid(p: &Parameters, wind_speed: f64) -> Result<(), ParamError> {
+    let v = wind_speed.abs();
+    if p.turbulence_intensity == 0.0 || v == 0.0 {
+        return Ok(());
+    }
     let longest = p.turbulence_length_scale / (20.0 * v);
     if p.turbulence_sample_period > longest {
         let shorter = Setting::at_most("turbulence_sample_period", longest);

@@ -6,6 +6,7 @@
 //! change runs by name (`cargo test --release -p tether-model --test golden_trajectories`), and
 //! `UPDATE_GENERATED=1` on that command rewrites its golden file and nothing else.
 
+mod accuracy_contract;
 mod configuration_space;
 mod galerkin_checks;
 mod galerkin_rest;
