@@ -21,6 +21,7 @@ use fmi_shell::variables::{key_error, Variable};
 use number_text::number;
 use std::path::PathBuf;
 use std::sync::OnceLock;
+use tether_model::simulation::VALIDITY_CHECK_INTERVAL;
 use tether_model::{
     build_simulation, output_array, InputSignal, Inputs, ModelError, OperatingPoint, Parameters,
     TetherSimulation, TetherSystem, OUTPUTS, OUTPUT_COUNT, PARAMETERS,
@@ -299,11 +300,32 @@ impl FmuModel for TetheredUav {
         }
         // Built by exit_initialization: this only pairs it with the inputs over the step.
         let (sim, signal) = self.ensure_built().map_err(StepFailure::Error)?;
-        let solver_step = sim.system().parameters().solver_step;
-        let solver_steps = (t_end - sim.time()) / solver_step;
-        if solver_steps.is_nan() || solver_steps > MAX_SOLVER_STEPS_PER_CALL {
+        // RK4's work is bounded up front by its fixed steps. An adaptive integrator's step is set
+        // by accuracy, not by solver_step, and what bounds its work is the validity check every
+        // VALIDITY_CHECK_INTERVAL of simulated time (docs/model.md §7.3), so that is what is
+        // counted: a day in one communication step runs, 1e12 s is refused saying why.
+        let span = t_end - sim.time();
+        let (count, unit) = if sim.method() == tether_model::integrators::Method::Rk4 {
+            let solver_step = sim.system().parameters().solver_step;
+            (
+                span / solver_step,
+                format!("RK4 solver steps of solver_step = {solver_step} s (integrator = 1)"),
+            )
+        } else {
+            (
+                span / VALIDITY_CHECK_INTERVAL,
+                format!(
+                    "checks of the validity domain, one per {VALIDITY_CHECK_INTERVAL} s of \
+                     simulated time whatever step the {} integrator takes",
+                    sim.method().name()
+                ),
+            )
+        };
+        if count.is_nan() || count > MAX_SOLVER_STEPS_PER_CALL {
             return Err(StepFailure::Error(format!(
-                "a step to t = {t_end} s would take {solver_steps:e} solver steps of {solver_step} s; at most {MAX_SOLVER_STEPS_PER_CALL:e} per fmi2DoStep (split it into several communication steps)"
+                "a step to t = {t_end} s would take {count:e} {unit}; at most \
+                 {MAX_SOLVER_STEPS_PER_CALL:e} per doStep call (fmi2DoStep, fmi3DoStep): split it \
+                 into several communication steps"
             )));
         }
         // Input interpolation must not carry an input outside its declared range during the step:
@@ -525,6 +547,19 @@ impl FmuModel for TetheredUav {
             out.f64_slice(&sim.integrator_state());
         }
         out.u64(self.cable_points);
+    }
+
+    fn check_structural(&self, restored: &Self) -> Result<(), String> {
+        if restored.cable_points != self.cable_points {
+            return Err(format!(
+                "the state has cable_points = {}, this instance cable_points = {}: the structural \
+                 parameter cable_points (the length of cable_x, cable_y) is fixed after \
+                 initialization. Restore it in an instance with cable_points = {} (set it before \
+                 fmi3ExitInitializationMode), or before initialization",
+                restored.cable_points, self.cable_points, restored.cable_points
+            ));
+        }
+        Ok(())
     }
 
     fn deserialize(input: &mut ByteReader<'_>) -> Result<Self, String> {

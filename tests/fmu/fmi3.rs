@@ -357,3 +357,57 @@ fn c75_an_instance_refuses_the_other_standards_functions() {
     y2.extend(three.get_float64(&[vr("uav_y")], 1).1);
     assert_eq!(y2[0].to_bits(), y2[1].to_bits(), "both ran the same step");
 }
+
+/// C163 (issue 29 item 6): a deserialized FMU state from an instance with cable_points = 41 is
+/// refused by fmi3SetFMUState in Step Mode of one with 21, naming the structural parameter and
+/// both values; the instance is unchanged and steps on. Before initialization it is restored.
+/// A day in one fmi3DoStep runs with the adaptive default (refused for RK4 naming the integrator
+/// and both functions), and a step of 5e-324 s works.
+#[test]
+fn c163_a_restored_state_cannot_change_a_structural_parameter_and_steps_work_at_the_edges() {
+    let fmu = fmu3();
+    let wide = instance3(&fmu);
+    assert_eq!(wide.enter_configuration(), OK);
+    assert_eq!(wide.set_uint64(&[CABLE_POINTS_VR], &[41]), OK);
+    assert_eq!(wide.exit_configuration(), OK);
+    assert_eq!((wide.enter_init(0.0, None), wide.exit_init()), (OK, OK));
+    assert_eq!(wide.do_step(0.0, 0.5).0, OK);
+    let mut saved = std::ptr::null_mut();
+    assert_eq!(wide.get_fmu_state(&mut saved), OK);
+    let (_, bytes) = wide.serialize(saved);
+
+    let i = instance3(&fmu);
+    assert_eq!((i.enter_init(0.0, None), i.exit_init()), (OK, OK));
+    assert_eq!(i.do_step(0.0, 0.5).0, OK);
+    let before = outputs3(&i);
+    let mut restored = std::ptr::null_mut();
+    assert_eq!(i.deserialize(&bytes, &mut restored), OK);
+    assert_eq!(i.set_fmu_state(restored), ERROR);
+    assert!(i.logged("fmi3SetFMUState refused"), "{:?}", i.take_log());
+    assert!(i.logged("cable_points = 41, this instance cable_points = 21"));
+    assert_eq!(i.get_uint64(&[CABLE_POINTS_VR]), (OK, vec![21]));
+    common::uav::assert_bits_equal(&outputs3(&i), &before, "unchanged after the refusal");
+    // the edges of the communication step
+    assert_eq!(i.do_step(0.5, 5e-324).0, OK);
+    assert_eq!(i.do_step(0.5, 86_400.0).0, OK, "{:?}", i.take_log());
+    // before initialization the configuration comes with the state
+    let fresh = instance3(&fmu);
+    let mut again = std::ptr::null_mut();
+    assert_eq!(fresh.deserialize(&bytes, &mut again), OK);
+    assert_eq!(fresh.set_fmu_state(again), OK);
+    assert_eq!(fresh.get_uint64(&[CABLE_POINTS_VR]), (OK, vec![41]));
+
+    let rk4 = instance3(&fmu);
+    assert_eq!(rk4.set_int32(&[vr("integrator")], &[1]), OK);
+    assert_eq!((rk4.enter_init(0.0, None), rk4.exit_init()), (OK, OK));
+    assert_eq!(rk4.do_step(0.0, 86_400.0).0, ERROR);
+    assert!(rk4.logged("RK4 solver steps of solver_step = 0.0025 s (integrator = 1)"));
+    assert!(rk4.logged("fmi3DoStep"));
+    let tiny = instance3(&fmu);
+    assert_eq!((tiny.enter_init(0.0, None), tiny.exit_init()), (OK, OK));
+    assert_eq!(tiny.do_step(0.0, 5e-324).0, OK, "{:?}", tiny.take_log());
+    assert_eq!(tiny.do_step(5e-324, 0.1).0, OK, "{:?}", tiny.take_log());
+    assert_eq!(wide.free_fmu_state(&mut saved), OK);
+    assert_eq!(i.free_fmu_state(&mut restored), OK);
+    assert_eq!(fresh.free_fmu_state(&mut again), OK);
+}

@@ -100,6 +100,28 @@ impl<M: FmuModel> Instance<M> {
     /// cannot be restored there (fmi2Error, nothing changes).
     pub fn set_fmu_state(&mut self, handle: fmi2FMUstate) -> CallResult {
         let mut core = self.snapshot(handle)?.clone();
+        // past initialization the structural parameters are fixed (FMI 3.0 §2.2.4): a state
+        // deserialized from another configuration must not resize the arrays under the master
+        if !matches!(
+            self.core.state,
+            MachineState::Instantiated
+                | MachineState::InitializationMode
+                | MachineState::ConfigurationMode
+        ) {
+            self.core
+                .model
+                .check_structural(&core.model)
+                .map_err(|why| {
+                    let function = match self.standard {
+                        crate::instance::Standard::Fmi2 => "fmi2SetFMUstate",
+                        crate::instance::Standard::Fmi3 => "fmi3SetFMUState",
+                    };
+                    CallError::error(format!(
+                        "{function} refused in state '{}': {why}",
+                        self.core.state.name()
+                    ))
+                })?;
+        }
         let setup_snapshot = matches!(
             core.state,
             MachineState::Instantiated | MachineState::InitializationMode

@@ -153,6 +153,13 @@ pub trait FmuModel: Clone + Send + Sized + 'static {
     fn serialize(&self, out: &mut ByteWriter);
     /// Rebuilds a model from [`FmuModel::serialize`]'s bytes; must reject any inconsistent content.
     fn deserialize(input: &mut ByteReader<'_>) -> Result<Self, String>;
+    /// Refuses an FMU state `restored` that would change a structural parameter of this instance
+    /// (one fixed once initialization is over, such as an array's dimension) when the instance is
+    /// past initialization: the master's arrays are sized by it. The message names the parameter,
+    /// both values and the fix. Nothing is refused by default.
+    fn check_structural(&self, _restored: &Self) -> Result<(), String> {
+        Ok(())
+    }
 }
 
 /// The message of a default method: reaching it means the shell let through a call the model

@@ -93,6 +93,33 @@ impl FmuModel for TetherControllerFmu {
 
     fn exit_initialization(&mut self) -> Result<(), String> {
         self.settings.check()?;
+        // A warm start (a running state restored in Initialization Mode) brings its controller:
+        // it continues (its integral, its pending command, its sample grid) with the gains set
+        // since; rebuilding it restarted the integrator. A changed fixed setting would not apply
+        // to it, so it is refused naming the setting.
+        if let Some(running) = self.controller.as_mut() {
+            let (mut old, mut new) = (running.settings, self.settings);
+            if old.controlled != new.controlled {
+                return Err(
+                    "controlled_variable differs from the restored state's: it is fixed \
+                            once the controller runs; set it before the state was saved, or \
+                            start without the state"
+                        .into(),
+                );
+            }
+            for spec in PARAMETERS.iter().filter(|spec| !spec.tunable) {
+                let (was, is) = (*(spec.field)(&mut old), *(spec.field)(&mut new));
+                if was.to_bits() != is.to_bits() {
+                    return Err(format!(
+                        "{} = {is} differs from the restored state's {was}: it is fixed once the \
+                         controller runs; set {} = {was}, or start without the state",
+                        spec.name, spec.name
+                    ));
+                }
+            }
+            running.settings = self.settings;
+            return Ok(());
+        }
         self.controller = Some(Controller::new(self.settings, self.start_time));
         Ok(())
     }
@@ -331,5 +358,33 @@ mod tests {
         assert_eq!(fmu.controller.as_ref().unwrap().next_sample, 0);
         assert_eq!(fmu.do_step(0.05), Ok(()));
         assert_eq!(fmu.controller.as_ref().unwrap().next_sample, 5);
+    }
+
+    /// A warm start (issue 29 item 6): a running controller restored in Initialization Mode (the
+    /// shell replaces the model with the snapshot's) continues at exit instead of starting anew,
+    /// so its commands equal those of the run it was saved from; a changed fixed setting is
+    /// refused naming it.
+    #[test]
+    fn a_warm_start_continues_the_restored_controller() {
+        let mut run = initialized();
+        run.measurements.uav_height = 40.0;
+        assert_eq!(run.do_step(0.5), Ok(()));
+        let snapshot = run.clone();
+        assert_eq!(run.do_step(1.0), Ok(()));
+        let mut warm = TetherControllerFmu::instantiate(None).unwrap();
+        warm.enter_initialization(0.5);
+        warm = snapshot.clone();
+        warm.exit_initialization().unwrap();
+        assert_eq!(warm.do_step(1.0), Ok(()));
+        assert_eq!(warm.command(), run.command());
+        assert_eq!(
+            warm.controller.as_ref().unwrap().integral,
+            run.controller.as_ref().unwrap().integral
+        );
+
+        let mut changed = snapshot;
+        changed.settings.sample_period = 0.02;
+        let message = changed.exit_initialization().unwrap_err();
+        assert!(message.contains("sample_period = 0.02"), "{message}");
     }
 }
