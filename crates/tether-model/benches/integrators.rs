@@ -77,8 +77,8 @@ fn with(p: &Parameters, integrator: IntegratorKind, step: f64) -> Parameters {
 fn rigid_body_rows(shorten: f64) {
     let (p, op) = Preset::PaperBase.build();
     let t_end = 120.0 * shorten;
-    println!("| base case, N = 20, {t_end} s, 0.05 s steps, default integrator | integrator | CPU | × real time | top tension extremes |");
-    println!("|---|---|---|---|---|");
+    println!("| base case, N = 20, {t_end} s, 0.05 s steps, default integrator | integrator | CPU | × real time | top tension extremes | steps / rejected / evaluations of f / Jacobians / factorizations |");
+    println!("|---|---|---|---|---|---|");
     let mut cpus = Vec::new();
     // The last two rows: the rigid body under BDF2 on the dense Jacobian and under RK4 at the
     // default solver step, for comparison (not the default).
@@ -114,11 +114,17 @@ fn rigid_body_rows(shorten: f64) {
             .method()
             .name();
         let (extremes, cpu, _) = run_on(&q, &op, t_end, 0.05);
+        let stats = run_extremes(&q, &op, t_end, 0.05).unwrap().1;
         println!(
-            "| {name} | {method} | {cpu:.4} s | {:.0}× | {:.4} … {:.4} N |",
+            "| {name} | {method} | {cpu:.4} s | {:.0}× | {:.4} … {:.4} N | {} / {} / {} / {} / {} |",
             t_end / cpu,
             extremes.top_tension.min,
-            extremes.top_tension.max
+            extremes.top_tension.max,
+            stats.accepted_steps,
+            stats.rejected_steps,
+            stats.evaluations,
+            stats.jacobians,
+            stats.factorizations,
         );
         cpus.push(cpu);
     }

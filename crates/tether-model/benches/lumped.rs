@@ -11,11 +11,19 @@
 //! sheared field is; docs/model.md §14.7), alternately, and reports the fastest run of each: the
 //! second line per case (`per-node wind arrays`) is the cost the fast path saves, measured side by
 //! side in one run.
+//!
+//! Then the same cases on the 3-D kernel (`uav_dynamics` = rigid_body, docs/model.md §17): the
+//! rigid-body UAV on the 3-D lumped tether under RK4 at the same dt, one line per case starting
+//! with `spatial` (the per-step figure `validation/moordyn/run.sh` sets beside MoorDyn's, which is
+//! 3-D as well; issue 25's like-for-like comparison).
 
 mod common;
 
 use tether_model::lumped::LumpedSystem;
-use tether_model::{InputSignal, Inputs, IntegratorKind, Parameters, Preset, Simulation};
+use tether_model::spatial::SpatialSystem;
+use tether_model::{
+    InputSignal, Inputs, IntegratorKind, Parameters, Preset, Simulation, UavDynamics,
+};
 
 /// Runs per variant and case; the fastest counts (the others met a busy machine).
 const REPEATS: usize = 5;
@@ -49,12 +57,87 @@ fn run(
     failure.map_or(Ok((timing, checksum)), Err)
 }
 
+/// One 120 s RK4 run of the rigid body on the 3-D cable: (timing, checksum of node 1's x).
+fn run_spatial(
+    p: &Parameters,
+    op: &tether_model::OperatingPoint,
+) -> Result<(common::Timing, f64), String> {
+    let t_end = 120.0;
+    let input = InputSignal::constant(Inputs {
+        wind_speed: op.wind_speed,
+        rotor_speeds: op.rotor_speeds,
+        ..Default::default()
+    });
+    let p = Parameters {
+        uav_dynamics: UavDynamics::RigidBody,
+        ..p.clone()
+    };
+    let system = SpatialSystem::new(&p, op).map_err(|e| format!("cannot build: {e}"))?;
+    let mut sim = Simulation::new(system, 0.0);
+    let mut checksum = 0.0;
+    let mut failure = None;
+    let timing = common::time_of(|| {
+        for k in 1..=2400 {
+            if let Err(e) = sim.advance(k as f64 * t_end / 2400.0, &input) {
+                failure = Some(format!("failed: {e}"));
+                break;
+            }
+            checksum += sim.state()[0];
+        }
+    });
+    failure.map_or(Ok((timing, checksum)), Err)
+}
+
+/// The 3-D kernel's lines: the fastest of [`REPEATS`] runs per case.
+fn spatial_lines(cases: &[(Preset, &str)], t_end: f64) {
+    for &(preset, label) in cases {
+        for segments in [20, 50] {
+            let (p, op) = preset.build();
+            let p = Parameters {
+                lumped_segments: segments,
+                integrator: IntegratorKind::Rk4,
+                ..p
+            };
+            let steps = (t_end / p.solver_step).round();
+            let mut best: Option<(common::Timing, f64)> = None;
+            for _ in 0..REPEATS {
+                match run_spatial(&p, &op) {
+                    Ok((timing, checksum)) => {
+                        if !best.is_some_and(|(b, _)| timing.seconds >= b.seconds) {
+                            best = Some((timing, checksum));
+                        }
+                    }
+                    Err(e) => {
+                        println!("spatial {label} N={segments}: {e}");
+                        break;
+                    }
+                }
+            }
+            if let Some((timing, checksum)) = best {
+                println!(
+                    "spatial {label} N={segments} dt={}: {:.3} us/step {} ({:.3} us wall), {} steps, checksum {checksum:.16e}",
+                    p.solver_step,
+                    1e6 * timing.seconds / steps,
+                    timing.clock,
+                    1e6 * timing.wall / steps,
+                    steps
+                );
+            }
+        }
+    }
+}
+
 fn main() {
     let t_end = 120.0;
-    for (preset, label) in [
+    let cases = [
         (Preset::Suspended, "suspended (555 rad/s)"),
         (Preset::PaperBase, "paper-base (482 rad/s, on the ground)"),
-    ] {
+    ];
+    if std::env::args().any(|a| a == "spatial") {
+        spatial_lines(&cases, t_end);
+        return;
+    }
+    for &(preset, label) in &cases {
         for segments in [20, 50] {
             let (p, op) = preset.build();
             let p = Parameters {
@@ -108,4 +191,5 @@ fn main() {
             );
         }
     }
+    spatial_lines(&cases, t_end);
 }

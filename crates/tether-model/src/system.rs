@@ -237,6 +237,15 @@ pub trait TetherSystem: Clone + Send {
     fn chain_nodes(&self) -> Option<usize> {
         None
     }
+    /// `Some((n, b))` when the model is a chain of n point masses in 3-D carrying a body of b
+    /// position values (docs/model.md §7.15): the positions are the n node triples then the b
+    /// body values, the velocities their rates in the same order; each node's acceleration
+    /// depends on itself and its two neighbours only, and the body and the last node depend on
+    /// each other (and on nothing else of the chain). The implicit integrators then factor their
+    /// Newton matrix in O(n) ([`crate::integrators::bordered`]). `None` (the default) otherwise.
+    fn bordered_chain(&self) -> Option<(usize, usize)> {
+        None
+    }
     /// For a chain ([`TetherSystem::chain_nodes`]): writes ∂a/∂r (`positions`) and ∂a/∂v
     /// (`velocities`) at (t, x, u) and returns true, where the model gives them at about the cost
     /// of one evaluation of f (docs/model.md §7.14). False (the default): the implicit integrators

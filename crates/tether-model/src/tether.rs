@@ -174,6 +174,9 @@ impl TetherSystem for AnyTether {
     fn chain_nodes(&self) -> Option<usize> {
         delegate!(self, m => m.chain_nodes())
     }
+    fn bordered_chain(&self) -> Option<(usize, usize)> {
+        delegate!(self, m => m.bordered_chain())
+    }
     fn chain_jacobian(
         &mut self,
         t: f64,

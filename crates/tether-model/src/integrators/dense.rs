@@ -13,9 +13,9 @@ use nalgebra::{DMatrix, DVector, LU};
 #[derive(Debug, Clone)]
 pub(crate) struct DenseJacobian {
     /// ∂a/∂q, row-major over the accelerations.
-    positions: DMatrix<f64>,
+    pub(super) positions: DMatrix<f64>,
     /// ∂a/∂v.
-    velocities: DMatrix<f64>,
+    pub(super) velocities: DMatrix<f64>,
     f0: Vec<f64>,
     f1: Vec<f64>,
     perturbed: Vec<f64>,

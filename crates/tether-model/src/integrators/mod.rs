@@ -16,6 +16,7 @@
 //!   TR-BDF2 step.
 
 pub(crate) mod bdf2;
+pub(crate) mod bordered;
 pub mod chain;
 pub(crate) mod dense;
 pub(crate) mod dopri;
@@ -54,7 +55,8 @@ impl Method {
     /// the Galerkin
     /// model, whose explicit step is pinned by the stability of its fastest structural mode, gets
     /// the fourth-order L-stable ESDIRK on its dense Jacobian, whose step only accuracy sets
-    /// (3× less CPU than Dormand–Prince).
+    /// (3× less CPU than Dormand–Prince). The rigid body on the 3-D chain (a chain bordered by the
+    /// body, docs/model.md §7.15) is the same stiff chain and gets BDF2 as well.
     pub fn resolve<S: TetherSystem>(kind: IntegratorKind, system: &S) -> Method {
         match kind {
             IntegratorKind::Rk4 => Method::Rk4,
@@ -63,7 +65,7 @@ impl Method {
             IntegratorKind::Esdirk => Method::Esdirk,
             IntegratorKind::Bdf2 => Method::Bdf2,
             IntegratorKind::Automatic => {
-                if system.chain_nodes().is_some() {
+                if system.chain_nodes().is_some() || system.bordered_chain().is_some() {
                     Method::Bdf2
                 } else {
                     Method::Esdirk

@@ -8,6 +8,7 @@
 //! Newton matrix M = I − hγ ∂a/∂v − (hγ)² ∂a/∂r, block-tridiagonal for the lumped chain
 //! ([`ChainJacobian`]), dense for the Galerkin modes ([`DenseJacobian`]).
 
+use super::bordered::BorderedJacobian;
 use super::chain::{ChainJacobian, REFACTOR_RATIO};
 use super::dense::DenseJacobian;
 use super::{IntegrationStats, Tolerance};
@@ -36,6 +37,8 @@ pub(crate) enum StageJacobian {
     Chain(ChainJacobian),
     /// No structure: dense, LU (docs/model.md §7.11).
     Dense(DenseJacobian),
+    /// A 3-D chain bordered by a body: 3×3 blocks and the body's, O(N) (docs/model.md §7.15).
+    Bordered(BorderedJacobian),
 }
 
 impl StageJacobian {
@@ -43,7 +46,12 @@ impl StageJacobian {
     pub fn for_system<S: TetherSystem>(system: &S) -> Self {
         match system.chain_nodes() {
             Some(nodes) => StageJacobian::Chain(ChainJacobian::new(nodes)),
-            None => StageJacobian::Dense(DenseJacobian::new(system.state_len() / 2)),
+            None => match system.bordered_chain() {
+                Some((nodes, border)) => {
+                    StageJacobian::Bordered(BorderedJacobian::new(nodes, border))
+                }
+                None => StageJacobian::Dense(DenseJacobian::new(system.state_len() / 2)),
+            },
         }
     }
 
@@ -57,6 +65,7 @@ impl StageJacobian {
         match self {
             StageJacobian::Chain(j) => j.evaluate(sys, t, x, inputs),
             StageJacobian::Dense(j) => j.evaluate(sys, t, x, inputs),
+            StageJacobian::Bordered(j) => j.evaluate(sys, t, x, inputs),
         }
     }
 
@@ -64,6 +73,7 @@ impl StageJacobian {
         match self {
             StageJacobian::Chain(j) => j.is_finite(),
             StageJacobian::Dense(j) => j.is_finite(),
+            StageJacobian::Bordered(j) => j.is_finite(),
         }
     }
 
@@ -82,6 +92,7 @@ impl StageJacobian {
         match self {
             StageJacobian::Chain(j) => j.factor(hg),
             StageJacobian::Dense(j) => j.factor(hg),
+            StageJacobian::Bordered(j) => j.factor(hg),
         }
     }
 
@@ -90,6 +101,7 @@ impl StageJacobian {
         match self {
             StageJacobian::Chain(j) => j.factored_for(),
             StageJacobian::Dense(j) => j.factored_for(),
+            StageJacobian::Bordered(j) => j.factored_for(),
         }
     }
 
@@ -97,6 +109,7 @@ impl StageJacobian {
         match self {
             StageJacobian::Chain(j) => j.solve(b),
             StageJacobian::Dense(j) => j.solve(b),
+            StageJacobian::Bordered(j) => j.solve(b),
         }
     }
 
@@ -104,6 +117,7 @@ impl StageJacobian {
         match self {
             StageJacobian::Chain(j) => j.positions.apply(x, y),
             StageJacobian::Dense(j) => j.apply_positions(x, y),
+            StageJacobian::Bordered(j) => j.positions.apply(x, y),
         }
     }
 
@@ -111,6 +125,7 @@ impl StageJacobian {
         match self {
             StageJacobian::Chain(j) => j.values(),
             StageJacobian::Dense(j) => j.values(),
+            StageJacobian::Bordered(j) => j.values(),
         }
     }
 
@@ -118,6 +133,7 @@ impl StageJacobian {
         match self {
             StageJacobian::Chain(j) => j.set_values(v),
             StageJacobian::Dense(j) => j.set_values(v),
+            StageJacobian::Bordered(j) => j.set_values(v),
         }
     }
 }

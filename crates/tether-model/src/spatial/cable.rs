@@ -3,35 +3,24 @@
 //! nodes 0..=N; node 0 is the anchor at the origin, node N the attachment point P on the UAV.
 //!
 //! * Axial: tension only, EA (l − L0)/L0 plus the damping c l̇/L0 while stretched
-//!   ([`crate::lumped::forces::axial_force`], the same law).
+//!   (`lumped::forces::axial_force`, the same law).
 //! * Gravity on each node's half segments, along −y.
 //! * Morison drag in the wind relative to each node, normal and tangential
 //!   ([`cable_drag_per_length_3d`]), the tangent through the two neighbours (MoorDyn's q_i), at the
 //!   top node the top segment's direction.
 //! * The ground y = 0: a normal penalty per unit length on the node's share of cable, frictionless
 //!   (like MoorDyn's seabed default): a grounded node slides freely in x and z.
+//!
+//! The data are held as structure of arrays (one array per coordinate, padded to whole multiples
+//! of [`LANES`]) and the two loops of [`Cable3::evaluate`] (segments, then interior nodes) are
+//! free of branches, as the planar kernel's (docs/model.md §17.6): the compiler runs them on
+//! whole vectors of nodes ([`super::kernel_dispatch`] adds the AVX2 build).
 
-use crate::lumped::forces::{axial_force, CableConstants};
+use crate::lumped::forces::CableConstants;
 use crate::params::Parameters;
 
-/// The node and segment data of one evaluation (nodes 0..=N, segments 0..N).
-#[derive(Debug, Clone, PartialEq)]
-pub(crate) struct Cable3 {
-    /// Node positions (m) and velocities (m/s), world axes; node 0 at rest at the origin.
-    pub position: Vec<[f64; 3]>,
-    pub velocity: Vec<[f64; 3]>,
-    /// The wind at each node (m/s), world axes.
-    pub wind: Vec<[f64; 3]>,
-    /// Unit vector of each segment from its lower to its upper node (zero for zero length).
-    pub direction: Vec<[f64; 3]>,
-    /// Stretched length of each segment (m).
-    pub length: Vec<f64>,
-    /// Axial force of each segment (N, ≥ 0).
-    pub force: Vec<f64>,
-    /// Net force on nodes 1..N−1, and at N the half segment's weight, drag and ground contact
-    /// without the top segment's tension (N).
-    pub node_force: Vec<[f64; 3]>,
-}
+/// Nodes per vector the loops are padded to (four doubles in an AVX2 register).
+const LANES: usize = 4;
 
 /// Morison drag per unit length on a cable element with unit tangent `tangent` in the relative
 /// flow `relative_velocity` = wind − element velocity (N/m): [`crate::loads::cable_drag_per_length`]
@@ -43,14 +32,38 @@ pub(crate) fn cable_drag_per_length_3d(
     tangent: [f64; 3],
     relative_velocity: [f64; 3],
 ) -> [f64; 3] {
+    drag_with(&DragConstants::of(p), tangent, relative_velocity)
+}
+
+/// ½ ρ_f C_dn d and ½ ρ_f C_dt d (kg/m²), multiplied in the order the planar drag law multiplies
+/// them, so that hoisting them out of the node loop changes no bit.
+#[derive(Debug, Clone, Copy)]
+struct DragConstants {
+    normal: f64,
+    tangential: f64,
+}
+
+impl DragConstants {
+    fn of(p: &Parameters) -> Self {
+        DragConstants {
+            normal: 0.5 * p.air_density * p.cable_normal_drag_coefficient * p.cable_diameter,
+            tangential: 0.5
+                * p.air_density
+                * p.cable_tangential_drag_coefficient
+                * p.cable_diameter,
+        }
+    }
+}
+
+#[inline(always)]
+fn drag_with(k: &DragConstants, tangent: [f64; 3], relative_velocity: [f64; 3]) -> [f64; 3] {
     let [tx, ty, tz] = tangent;
     let [wx, wy, wz] = relative_velocity;
     let wt = wx * tx + wy * ty + wz * tz;
     let normal = [wx - wt * tx, wy - wt * ty, wz - wt * tz];
     let wn = (normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]).sqrt();
-    let kn = 0.5 * p.air_density * p.cable_normal_drag_coefficient * p.cable_diameter * wn;
-    let kt =
-        0.5 * p.air_density * p.cable_tangential_drag_coefficient * p.cable_diameter * wt.abs();
+    let kn = k.normal * wn;
+    let kt = k.tangential * wt.abs();
     [
         kn * normal[0] + kt * wt * tx,
         kn * normal[1] + kt * wt * ty,
@@ -58,85 +71,272 @@ pub(crate) fn cable_drag_per_length_3d(
     ]
 }
 
-fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
-fn unit(v: [f64; 3]) -> ([f64; 3], f64) {
-    let len = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+/// Unit vector and length of (x, y, z), (0, 0) for a zero vector: selects, not branches.
+#[inline(always)]
+fn unit(x: f64, y: f64, z: f64) -> ([f64; 3], f64) {
+    let len = (x * x + y * y + z * z).sqrt();
+    let inv = 1.0 / len;
     if len > 0.0 {
-        let inv = 1.0 / len;
-        ([v[0] * inv, v[1] * inv, v[2] * inv], len)
+        ([x * inv, y * inv, z * inv], len)
     } else {
         ([0.0; 3], 0.0)
     }
 }
 
+/// One coordinate array per component.
+type Xyz = [Vec<f64>; 3];
+
+/// The node and segment data of one evaluation (nodes 0..=N, segments 0..N), padded.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Cable3 {
+    n: usize,
+    /// Node positions (m) and velocities (m/s), world axes; node 0 at rest at the origin.
+    position: Xyz,
+    velocity: Xyz,
+    /// The wind at each node (m/s), world axes.
+    wind: Xyz,
+    /// Unit vector of each segment from its lower to its upper node (zero for zero length).
+    direction: Xyz,
+    /// Stretched length of each segment (m).
+    length: Vec<f64>,
+    /// Axial force of each segment (N, ≥ 0).
+    force: Vec<f64>,
+    /// Net force on nodes 1..N−1, and at N the half segment's weight, drag and ground contact
+    /// without the top segment's tension (N).
+    node_force: Xyz,
+}
+
+/// The segments the loop computes (S) and the interior nodes (1..=M): whole multiples of LANES.
+fn padded(n: usize) -> (usize, usize) {
+    (n.next_multiple_of(LANES), (n - 1).next_multiple_of(LANES))
+}
+
 impl Cable3 {
     /// Scratch for `segments` segments, every node at the origin and at rest.
     pub fn new(segments: usize) -> Self {
+        let (s, m) = padded(segments);
+        let nodes = (s + 1).max(m + 2).max(segments + 1);
+        let xyz = |len: usize| [vec![0.0; len], vec![0.0; len], vec![0.0; len]];
         Cable3 {
-            position: vec![[0.0; 3]; segments + 1],
-            velocity: vec![[0.0; 3]; segments + 1],
-            wind: vec![[0.0; 3]; segments + 1],
-            direction: vec![[0.0; 3]; segments],
-            length: vec![0.0; segments],
-            force: vec![0.0; segments],
-            node_force: vec![[0.0; 3]; segments + 1],
+            n: segments,
+            position: xyz(nodes),
+            velocity: xyz(nodes),
+            wind: xyz(nodes),
+            direction: xyz(s.max(m + 1)),
+            length: vec![0.0; s.max(m + 1)],
+            force: vec![0.0; s.max(m + 1)],
+            node_force: xyz(nodes),
         }
+    }
+
+    /// Sets node `i`'s (1..=N) position and velocity.
+    #[inline]
+    pub fn set_node(&mut self, i: usize, r: [f64; 3], v: [f64; 3]) {
+        for k in 0..3 {
+            self.position[k][i] = r[k];
+            self.velocity[k][i] = v[k];
+        }
+    }
+
+    /// Loads nodes 1..N−1 from `positions` and `velocities`, triples in node order (the state's
+    /// layout, [`super::layout`]).
+    #[inline]
+    pub fn load_free_nodes(&mut self, positions: &[f64], velocities: &[f64]) {
+        let free = self.n - 1;
+        for (coordinates, values) in [
+            (&mut self.position, &positions[..3 * free]),
+            (&mut self.velocity, &velocities[..3 * free]),
+        ] {
+            let [x, y, z] = coordinates.each_mut().map(|a| &mut a[1..self.n]);
+            for (((x, y), z), r) in x
+                .iter_mut()
+                .zip(y.iter_mut())
+                .zip(z.iter_mut())
+                .zip(values.chunks_exact(3))
+            {
+                (*x, *y, *z) = (r[0], r[1], r[2]);
+            }
+        }
+    }
+
+    /// Writes the accelerations of nodes 1..N−1 (`node_force` / `mass`) into `out`, triples in
+    /// node order.
+    #[inline]
+    pub fn free_accelerations(&self, inverse_mass: f64, out: &mut [f64]) {
+        let free = self.n - 1;
+        let [fx, fy, fz] = self.node_force.each_ref().map(|a| &a[1..self.n]);
+        for (((a, x), y), z) in out[..3 * free].chunks_exact_mut(3).zip(fx).zip(fy).zip(fz) {
+            a[0] = x * inverse_mass;
+            a[1] = y * inverse_mass;
+            a[2] = z * inverse_mass;
+        }
+    }
+
+    /// Node heights y_0..y_N (m).
+    pub fn heights(&self) -> &[f64] {
+        &self.position[1][..=self.n]
+    }
+
+    /// The same wind `w` (world, m/s) at every node.
+    pub fn set_uniform_wind(&mut self, w: [f64; 3]) {
+        for (k, c) in self.wind.iter_mut().enumerate() {
+            c.iter_mut().for_each(|v| *v = w[k]);
+        }
+    }
+
+    /// The wind at node `i` (world, m/s).
+    pub fn set_wind(&mut self, i: usize, w: [f64; 3]) {
+        for (k, c) in self.wind.iter_mut().enumerate() {
+            c[i] = w[k];
+        }
+    }
+
+    /// The wind at node `i`.
+    pub fn wind(&self, i: usize) -> [f64; 3] {
+        std::array::from_fn(|k| self.wind[k][i])
+    }
+
+    /// Segment `j`'s unit vector.
+    pub fn direction(&self, j: usize) -> [f64; 3] {
+        std::array::from_fn(|k| self.direction[k][j])
+    }
+
+    /// The segments' stretched lengths (m).
+    pub fn lengths(&self) -> &[f64] {
+        &self.length[..self.n]
+    }
+
+    /// The segments' axial forces (N).
+    pub fn forces(&self) -> &[f64] {
+        &self.force[..self.n]
+    }
+
+    /// Node `i`'s net force ([`Cable3::evaluate`]), N.
+    #[inline]
+    pub fn node_force(&self, i: usize) -> [f64; 3] {
+        std::array::from_fn(|k| self.node_force[k][i])
     }
 
     /// Every segment's direction, length and axial force, then every node's net force (the top
     /// node's without its segment's tension, [`Cable3::node_force`]). Positions, velocities and
     /// the wind must be set.
     pub fn evaluate(&mut self, c: &CableConstants, p: &Parameters) {
-        let n = c.segments;
-        for j in 0..n {
-            let (e, len) = unit(sub(self.position[j + 1], self.position[j]));
-            let dv = sub(self.velocity[j + 1], self.velocity[j]);
-            let rate = e[0] * dv[0] + e[1] * dv[1] + e[2] * dv[2];
-            self.direction[j] = e;
-            self.length[j] = len;
-            self.force[j] = axial_force(c, len, rate);
-        }
+        super::kernel_dispatch::evaluate(self, c, p);
+    }
+
+    /// [`Cable3::evaluate`]'s body, compiled portable and for AVX2 by the dispatch.
+    #[inline(always)]
+    pub(super) fn evaluate_impl(&mut self, c: &CableConstants, p: &Parameters) {
+        let n = self.n;
+        debug_assert_eq!(n, c.segments);
+        let (m_seg, m_node) = padded(n);
+        let drag = DragConstants::of(p);
+        self.segments(c, m_seg);
+        self.interior(c, &drag, m_node);
+        // the top node: half a segment, the top segment's direction as tangent, no tension
         let l0 = c.segment_length;
         let (stiffness, damping) = c.ground.unwrap_or((0.0, 0.0));
+        let half = 0.5 * l0;
+        let below = self.direction(n - 1);
+        let mut f = [0.0; 3];
+        f[1] -= c.weight_per_length * half;
+        let (v, w) = (
+            std::array::from_fn::<f64, 3, _>(|k| self.velocity[k][n]),
+            self.wind(n),
+        );
+        let d = drag_with(&drag, below, [w[0] - v[0], -(v[1] - w[1]), -(v[2] - w[2])]);
+        for k in 0..3 {
+            f[k] += d[k] * half;
+        }
+        let y = self.position[1][n];
+        if c.ground.is_some() && y < 0.0 {
+            f[1] += (-stiffness * y - damping * v[1]) * half;
+        }
+        for (k, fk) in f.iter().enumerate() {
+            self.node_force[k][n] = *fk;
+        }
+    }
+
+    /// Segments 0..S: unit vector, length and axial force (the padding past the top is computed
+    /// and never read).
+    #[inline(always)]
+    fn segments(&mut self, c: &CableConstants, m: usize) {
+        debug_assert!(!c.bilateral, "the 3-D cable's dynamics never push");
+        let [x, y, z] = self.position.each_ref().map(|a| &a[..=m]);
+        let [vx, vy, vz] = self.velocity.each_ref().map(|a| &a[..=m]);
+        let [ex, ey, ez] = self.direction.each_mut().map(|a| &mut a[..m]);
+        let (length, force) = (&mut self.length[..m], &mut self.force[..m]);
+        let (stiffness, damping, inverse_length) =
+            (c.axial_stiffness, c.axial_damping, c.inverse_length);
+        for j in 0..m {
+            let (dx, dy, dz) = (x[j + 1] - x[j], y[j + 1] - y[j], z[j + 1] - z[j]);
+            // flat selects, as the planar kernel writes them: LLVM turns `unit`'s tuple into a
+            // branch around the square root here, and the loop would stay scalar
+            let len = (dx * dx + dy * dy + dz * dz).sqrt();
+            let inv = 1.0 / len;
+            let positive = len > 0.0;
+            let e0 = if positive { dx * inv } else { 0.0 };
+            let e1 = if positive { dy * inv } else { 0.0 };
+            let e2 = if positive { dz * inv } else { 0.0 };
+            let len = if positive { len } else { 0.0 };
+            let rate =
+                e0 * (vx[j + 1] - vx[j]) + e1 * (vy[j + 1] - vy[j]) + e2 * (vz[j + 1] - vz[j]);
+            ex[j] = e0;
+            ey[j] = e1;
+            ez[j] = e2;
+            length[j] = len;
+            // axial_force's law (never bilateral in the dynamics) as selects
+            let strain = len * inverse_length - 1.0;
+            let f = stiffness * strain + damping * rate * inverse_length;
+            force[j] = if strain > 0.0 { f.max(0.0) } else { 0.0 };
+        }
+    }
+
+    /// Interior nodes 1..=M: the two segments' forces, the weight, the drag in the tangent
+    /// through the two neighbours and the ground (a select: the loop has no branch).
+    #[inline(always)]
+    fn interior(&mut self, c: &CableConstants, drag: &DragConstants, m: usize) {
+        let [x, y, z] = self.position.each_ref().map(|a| &a[..m + 2]);
+        let [vx, vy, vz] = self.velocity.each_ref().map(|a| &a[..m + 2]);
+        let [wx, wy, wz] = self.wind.each_ref().map(|a| &a[..m + 2]);
+        let [ex, ey, ez] = self.direction.each_ref().map(|a| &a[..=m]);
+        let force = &self.force[..=m];
+        let [fx, fy, fz] = self.node_force.each_mut().map(|a| &mut a[..=m]);
+        let (stiffness, damping) = c.ground.unwrap_or((0.0, 0.0));
         let ground = c.ground.is_some();
-        // The share of cable each node carries: a whole segment inside, half at the top.
-        let share = |i: usize| if i == n { 0.5 * l0 } else { l0 };
-        for i in 1..=n {
-            let mut f = [0.0; 3];
-            let (below, tb) = (self.direction[i - 1], self.force[i - 1]);
-            let tangent = if i < n {
-                let (e, t) = (self.direction[i], self.force[i]);
-                for k in 0..3 {
-                    f[k] = t * e[k] - tb * below[k];
-                }
-                unit(sub(self.position[i + 1], self.position[i - 1])).0
-            } else {
-                below
-            };
-            let s = share(i);
-            f[1] -= c.weight_per_length * s;
+        let l0 = c.segment_length;
+        let weight = c.weight_per_length * l0;
+        // `1..m + 1`, not `1..=m`: an inclusive range keeps the loop from vectorising
+        for i in 1..m + 1 {
+            let (t, tb) = (force[i], force[i - 1]);
+            let mut f = [
+                t * ex[i] - tb * ex[i - 1],
+                t * ey[i] - tb * ey[i - 1],
+                t * ez[i] - tb * ez[i - 1],
+            ];
+            let (tangent, _) = unit(
+                x[i + 1] - x[i - 1],
+                y[i + 1] - y[i - 1],
+                z[i + 1] - z[i - 1],
+            );
+            f[1] -= weight;
             // −(v − w) as the planar kernel writes it, so a zero wind gives the same bits as −v
-            let (v, w) = (self.velocity[i], self.wind[i]);
-            let relative = [w[0] - v[0], -(v[1] - w[1]), -(v[2] - w[2])];
-            let drag = cable_drag_per_length_3d(p, tangent, relative);
-            for k in 0..3 {
-                f[k] += drag[k] * s;
-            }
-            let y = self.position[i][1];
-            if ground && y < 0.0 {
-                f[1] += (-stiffness * y - damping * v[1]) * s;
-            }
-            self.node_force[i] = f;
+            let relative = [wx[i] - vx[i], -(vy[i] - wy[i]), -(vz[i] - wz[i])];
+            let d = drag_with(drag, tangent, relative);
+            f[0] += d[0] * l0;
+            f[1] += d[1] * l0;
+            f[2] += d[2] * l0;
+            let contact = f[1] + (-stiffness * y[i] - damping * vy[i]) * l0;
+            fx[i] = f[0];
+            fy[i] = if ground && y[i] < 0.0 { contact } else { f[1] };
+            fz[i] = f[2];
         }
     }
 
     /// The top segment's force on the attachment point P (N): −T e of segment N − 1.
     pub fn top_tension(&self) -> [f64; 3] {
-        let j = self.force.len() - 1;
-        let (t, e) = (self.force[j], self.direction[j]);
+        let j = self.n - 1;
+        let (t, e) = (self.force[j], self.direction(j));
         [-t * e[0], -t * e[1], -t * e[2]]
     }
 }

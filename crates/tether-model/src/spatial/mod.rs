@@ -19,13 +19,15 @@
 //!   [`TetherSystem::project`] renormalises q and takes the part along q out of q̇ after every
 //!   accepted step (docs/model.md §15.1), which leaves ω unchanged.
 //!
-//! Not a 2-D chain ([`TetherSystem::chain_nodes`] is `None`): the automatic integrator is ESDIRK
-//! on the dense Jacobian; a 3×3-block chain Jacobian is the speed-up left for later.
+//! A 3-D chain bordered by the body ([`TetherSystem::bordered_chain`]): the automatic integrator
+//! is BDF2, as for the planar chain, its Newton matrix block-tridiagonal with 3×3 blocks closed by
+//! the body's block and factored in O(N) (docs/model.md §7.15).
 
 mod body;
 mod cable;
 mod domain;
 mod frames;
+mod kernel_dispatch;
 pub(crate) mod layout;
 mod outputs;
 #[cfg(test)]
@@ -109,10 +111,7 @@ impl SpatialSystem {
         let p = &self.params;
         let inner = &mut *self.inner;
         let cable = &mut inner.cable;
-        for i in 1..n {
-            cable.position[i] = triple(x, lay.node_position(i));
-            cable.velocity[i] = triple(x, lay.node_velocity(i));
-        }
+        cable.load_free_nodes(&x[lay.node_position(1)..], &x[lay.node_velocity(1)..]);
         let r = triple(x, lay.uav_position());
         let v = triple(x, lay.uav_velocity());
         let q = attitude(&x[lay.attitude()..lay.attitude() + 4]);
@@ -120,20 +119,23 @@ impl SpatialSystem {
         let d = inner.body.attachment_world(&q);
         let spin = Vector3::from(body_to_world(&q, &omega));
         let lever = spin.cross(&Vector3::from(d));
-        cable.position[n] = [r[0] + d[0], r[1] + d[1], r[2] + d[2]];
-        cable.velocity[n] = [v[0] + lever.x, v[1] + lever.y, v[2] + lever.z];
+        cable.set_node(
+            n,
+            [r[0] + d[0], r[1] + d[1], r[2] + d[2]],
+            [v[0] + lever.x, v[1] + lever.y, v[2] + lever.z],
+        );
         let psi = u.wind_direction;
         if inner.wind.is_uniform() {
             let w = wind::wind_vector(
                 wind::components(&mut inner.wind, p, u, t, 0.0, with_gust),
                 psi,
             );
-            cable.wind.iter_mut().for_each(|c| *c = w);
+            cable.set_uniform_wind(w);
         } else {
             for i in 0..=n {
-                let h = cable.position[i][1];
+                let h = cable.heights()[i];
                 let c = wind::components(&mut inner.wind, p, u, t, h, with_gust);
-                cable.wind[i] = wind::wind_vector(c, psi);
+                cable.set_wind(i, wind::wind_vector(c, psi));
             }
         }
         let uav_components = wind::components(&mut inner.wind, p, u, t, r[1], with_gust);
@@ -147,7 +149,7 @@ impl SpatialSystem {
         };
         let loads = inner.body.loads(p, &q, v, uav_wind, &rotor_speeds);
         let tension = cable.top_tension();
-        let half = cable.node_force[n];
+        let half = cable.node_force(n);
         let m = inner.constants.top_mass;
         let acceleration = std::array::from_fn(|k| (loads.force[k] + tension[k] + half[k]) / m);
         let moment = loads.moment + inner.body.attachment_moment(&q, tension);
@@ -182,14 +184,12 @@ impl TetherSystem for SpatialSystem {
         let lay = self.layout;
         let inner = &*self.inner;
         let inverse_mass = 1.0 / inner.constants.node_mass;
-        for i in 1..lay.segments {
-            let (pi, vi) = (lay.node_position(i), lay.node_velocity(i));
-            let f = inner.cable.node_force[i];
-            for k in 0..3 {
-                dx[pi + k] = x[vi + k];
-                dx[vi + k] = f[k] * inverse_mass;
-            }
-        }
+        let free = 3 * lay.free_nodes();
+        let (p1, v1) = (lay.node_position(1), lay.node_velocity(1));
+        dx[p1..p1 + free].copy_from_slice(&x[v1..v1 + free]);
+        inner
+            .cable
+            .free_accelerations(inverse_mass, &mut dx[v1..v1 + free]);
         let (rp, rv) = (lay.uav_position(), lay.uav_velocity());
         dx[rp..rp + 3].copy_from_slice(&x[rv..rv + 3]);
         dx[rv..rv + 3].copy_from_slice(&e.acceleration);
@@ -241,6 +241,15 @@ impl TetherSystem for SpatialSystem {
 
     fn check_state(&self, t: f64, x: &[f64]) -> Result<(), ModelError> {
         self.inside_domain(t, x)
+    }
+
+    /// The free nodes 1..N−1 (a 3-D chain), bordered by the UAV: its centre of mass, quaternion
+    /// and (with lagging motors) rotor angles. The attachment point, node N, is where the body
+    /// and node N − 1 meet; nothing else of the body reaches the cable (the wind at a node
+    /// depends on that node's height only).
+    fn bordered_chain(&self) -> Option<(usize, usize)> {
+        let lay = self.layout;
+        Some((lay.free_nodes(), lay.half() - 3 * lay.free_nodes()))
     }
 
     fn check_restored(&self, x: &[f64]) -> Result<(), ModelError> {

@@ -87,12 +87,12 @@ impl SpatialSystem {
         // The anchor force: the anchor segment's force plus the anchor node's half segment
         // (its weight only while node 1 is off a ground that would carry it).
         let half = 0.5 * inner.constants.segment_length;
-        let (t0, e0) = (cable.force[0], cable.direction[0]);
+        let (t0, e0) = (cable.forces()[0], cable.direction(0));
         let mut bottom = e0.map(|c| t0 * c);
-        if !(p.ground_contact && cable.position[1][1] <= 0.0) {
+        if !(p.ground_contact && cable.heights()[1] <= 0.0) {
             bottom[1] -= inner.constants.weight_per_length * half;
         }
-        let drag = cable_drag_per_length_3d(p, e0, cable.wind[0]);
+        let drag = cable_drag_per_length_3d(p, e0, cable.wind(0));
         for k in 0..3 {
             bottom[k] += drag[k] * half;
         }
@@ -103,7 +103,7 @@ impl SpatialSystem {
         let static_cm = [st[0] - d0[0], st[1] - d0[1], st[2] - d0[2]];
         let displacement: [f64; 3] = std::array::from_fn(|k| r[k] - static_cm[k]);
         let [e1, e2] = inner.static_basis[n];
-        let heights: Vec<f64> = cable.position.iter().map(|r| r[1]).collect();
+        let heights = cable.heights();
         let l0 = inner.constants.segment_length;
         let q = quaternion(x, lay.attitude());
         let (roll, pitch, yaw) = roll_pitch_yaw(&q);
@@ -120,13 +120,13 @@ impl SpatialSystem {
             uav_drag: e.loads.drag[0],
             total_wind_speed: e.uav_wind_components[0],
             cable_on_ground_length: if p.ground_contact {
-                ground_length(&heights, l0)
+                ground_length(heights, l0)
             } else {
                 0.0
             },
             cable_lowest_height: heights.iter().fold(f64::INFINITY, |m, &y| m.min(y)),
-            cable_slack: cable.length.iter().any(|&len| len <= l0),
-            min_axial_force: cable.force.iter().fold(f64::INFINITY, |m, &f| m.min(f)),
+            cable_slack: cable.lengths().iter().any(|&len| len <= l0),
+            min_axial_force: cable.forces().iter().fold(f64::INFINITY, |m, &f| m.min(f)),
             uav_vertical_wind: e.uav_wind_components[1],
             uav_z: r[2],
             uav_vz: v[2],

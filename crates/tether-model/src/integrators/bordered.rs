@@ -1,0 +1,390 @@
+//! The Jacobian of a 3-D chain of point masses bordered by a rigid body, and the Newton matrix of
+//! an implicit stage, built and solved in O(N) (docs/model.md §7.15).
+//!
+//! The positions (and, in the same order, the velocities) are n node triples followed by b values
+//! of a body ([`crate::TetherSystem::bordered_chain`]): a_i of node i depends on nodes i − 1, i,
+//! i + 1 (3×3 blocks), and the last node and the body depend on each other (the body carries the
+//! top of the chain). So ∂a/∂r and ∂a/∂v are block-tridiagonal with 3×3 blocks, closed by a
+//! b × b block coupled to the last node only: an arrow whose border touches one block.
+//!
+//! * The Jacobian by finite differences with three colours, as the planar chain's
+//!   ([`super::chain`]): nodes i ≡ c (mod 3) are perturbed together, 3 coordinates × 3 colours per
+//!   half; each body column rides along with the colour that holds neither of the last two
+//!   nodes (so the rows it moves, the last node's and the body's, are moved by nothing else),
+//!   and the body columns beyond three take an evaluation each: 1 + 2 (9 + b − 3) evaluations of
+//!   f whatever n (27 for the rigid body's b = 7), against 2 (3n + b) + 1 for a dense one.
+//! * M = I − hγ ∂a/∂v − (hγ)² ∂a/∂r is factored by block Gaussian elimination down the chain (the
+//!   Thomas algorithm on 3×3 blocks), then the body's block by its Schur complement
+//!   S = M_bb − M_bn P⁻¹ M_nb (P the last node's eliminated pivot), LU with partial pivoting.
+
+use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
+
+use crate::signals::InputSignal;
+use crate::system::TetherSystem;
+
+/// ∂a/∂(positions) or ∂a/∂(velocities) in the bordered shape.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Bordered {
+    /// ∂a_i/∂(node i − 1), ∂a_i/∂(node i), ∂a_i/∂(node i + 1) (lower[0], upper[n − 1] zero).
+    pub lower: Vec<Matrix3<f64>>,
+    pub diagonal: Vec<Matrix3<f64>>,
+    pub upper: Vec<Matrix3<f64>>,
+    /// ∂a_(last node)/∂(body): 3 × b.
+    pub node_body: DMatrix<f64>,
+    /// ∂a_(body)/∂(last node): b × 3.
+    pub body_node: DMatrix<f64>,
+    /// ∂a_(body)/∂(body): b × b.
+    pub body: DMatrix<f64>,
+}
+
+impl Bordered {
+    fn new(n: usize, b: usize) -> Self {
+        Bordered {
+            lower: vec![Matrix3::zeros(); n],
+            diagonal: vec![Matrix3::zeros(); n],
+            upper: vec![Matrix3::zeros(); n],
+            node_body: DMatrix::zeros(3, b),
+            body_node: DMatrix::zeros(b, 3),
+            body: DMatrix::zeros(b, b),
+        }
+    }
+
+    /// y = A x (x, y: n node triples, then b body values).
+    pub fn apply(&self, x: &[f64], y: &mut [f64]) {
+        let n = self.diagonal.len();
+        let node = |i: usize| Vector3::new(x[3 * i], x[3 * i + 1], x[3 * i + 2]);
+        let body = DVector::from_column_slice(&x[3 * n..]);
+        for i in 0..n {
+            let mut s = self.diagonal[i] * node(i);
+            if i > 0 {
+                s += self.lower[i] * node(i - 1);
+            }
+            if i + 1 < n {
+                s += self.upper[i] * node(i + 1);
+            }
+            if i + 1 == n {
+                s += &self.node_body * &body;
+            }
+            y[3 * i..3 * i + 3].copy_from_slice(s.as_slice());
+        }
+        let last = &self.body_node * node(n - 1);
+        let yb = &self.body * &body + last;
+        y[3 * n..].copy_from_slice(yb.as_slice());
+    }
+
+    fn values(&self) -> impl Iterator<Item = f64> + '_ {
+        self.lower
+            .iter()
+            .chain(&self.diagonal)
+            .chain(&self.upper)
+            .flat_map(|m| m.iter().copied())
+            .chain(self.node_body.iter().copied())
+            .chain(self.body_node.iter().copied())
+            .chain(self.body.iter().copied())
+    }
+
+    fn len(&self) -> usize {
+        27 * self.diagonal.len() + self.node_body.len() + self.body_node.len() + self.body.len()
+    }
+
+    fn set_values(&mut self, v: &[f64]) {
+        let mut it = v.iter().copied();
+        let n = self.diagonal.len();
+        for m in self
+            .lower
+            .iter_mut()
+            .chain(self.diagonal.iter_mut())
+            .chain(self.upper.iter_mut())
+        {
+            m.iter_mut().for_each(|e| *e = it.next().unwrap_or(0.0));
+        }
+        for m in [&mut self.node_body, &mut self.body_node, &mut self.body] {
+            m.iter_mut().for_each(|e| *e = it.next().unwrap_or(0.0));
+        }
+        debug_assert_eq!(n, self.diagonal.len());
+    }
+
+    /// The block of rows of node i, columns of node j (|i − j| ≤ 1).
+    fn block_mut(&mut self, i: usize, j: usize) -> &mut Matrix3<f64> {
+        if j + 1 == i {
+            &mut self.lower[i]
+        } else if j == i {
+            &mut self.diagonal[i]
+        } else {
+            &mut self.upper[i]
+        }
+    }
+}
+
+/// The bordered Jacobian and the factored Newton matrix for one hγ.
+#[derive(Debug, Clone)]
+pub(crate) struct BorderedJacobian {
+    pub positions: Bordered,
+    pub velocities: Bordered,
+    nodes: usize,
+    border: usize,
+    f0: Vec<f64>,
+    f1: Vec<f64>,
+    perturbed: Vec<f64>,
+    factored_for: f64,
+    /// Inverses of the eliminated node pivots.
+    pivot_inverse: Vec<Matrix3<f64>>,
+    /// Elimination multipliers M_{i,i−1} P_{i−1}⁻¹.
+    multiplier: Vec<Matrix3<f64>>,
+    /// P_i⁻¹ M_{i,i+1} (zero for the last node).
+    upper_solved: Vec<Matrix3<f64>>,
+    /// M_nb (3 × b) of the last node, and M_bn P⁻¹ (b × 3).
+    node_body: DMatrix<f64>,
+    body_multiplier: DMatrix<f64>,
+    /// The Schur complement's LU.
+    schur: Option<nalgebra::LU<f64, nalgebra::Dyn, nalgebra::Dyn>>,
+}
+
+impl BorderedJacobian {
+    /// For `nodes` ≥ 1 node triples and a body of `border` ≥ 1 values.
+    pub fn new(nodes: usize, border: usize) -> Self {
+        let len = 2 * (3 * nodes + border);
+        BorderedJacobian {
+            positions: Bordered::new(nodes, border),
+            velocities: Bordered::new(nodes, border),
+            nodes,
+            border,
+            f0: vec![0.0; len],
+            f1: vec![0.0; len],
+            perturbed: vec![0.0; len],
+            factored_for: f64::NAN,
+            pivot_inverse: vec![Matrix3::zeros(); nodes],
+            multiplier: vec![Matrix3::zeros(); nodes],
+            upper_solved: vec![Matrix3::zeros(); nodes],
+            node_body: DMatrix::zeros(3, border),
+            body_multiplier: DMatrix::zeros(border, 3),
+            schur: None,
+        }
+    }
+
+    fn half(&self) -> usize {
+        3 * self.nodes + self.border
+    }
+
+    /// The colour that holds neither of the last two nodes, which the body columns ride with
+    /// (`None` below three nodes: every body column then takes its own evaluation).
+    fn body_colour(&self) -> Option<usize> {
+        (self.nodes >= 3).then(|| (self.nodes - 3) % 3)
+    }
+
+    /// The Jacobian at (t, x) by coloured finite differences; returns the evaluations of f.
+    pub fn evaluate<S: TetherSystem>(
+        &mut self,
+        sys: &mut S,
+        t: f64,
+        x: &[f64],
+        inputs: &InputSignal,
+    ) -> u64 {
+        let (n, b, half) = (self.nodes, self.border, self.half());
+        let u = inputs.at(t);
+        sys.derivative(t, x, &u, &mut self.f0);
+        let mut evaluations = 1;
+        let riding = self.body_colour();
+        for (offset, matrix) in [(0, 0usize), (half, 1usize)] {
+            // (colour, coordinate, body column) per evaluation: the nine coloured ones carry
+            // body columns 0, 1, 2 when a colour is free of the last two nodes
+            let mut plan: Vec<(Option<(usize, usize)>, Option<usize>)> = Vec::new();
+            let mut next_body = 0;
+            for colour in 0..3 {
+                for coordinate in 0..3 {
+                    let body = (riding == Some(colour) && next_body < b).then(|| {
+                        next_body += 1;
+                        next_body - 1
+                    });
+                    plan.push((Some((colour, coordinate)), body));
+                }
+            }
+            plan.extend((next_body..b).map(|m| (None, Some(m))));
+            for (cable, body) in plan {
+                self.perturbed.copy_from_slice(x);
+                let step = |v: f64| 1.5e-8 * v.abs().max(1.0);
+                if let Some((colour, coordinate)) = cable {
+                    for j in (colour..n).step_by(3) {
+                        let k = offset + 3 * j + coordinate;
+                        self.perturbed[k] = x[k] + step(x[k]);
+                    }
+                }
+                if let Some(m) = body {
+                    let k = offset + 3 * n + m;
+                    self.perturbed[k] = x[k] + step(x[k]);
+                }
+                sys.derivative(t, &self.perturbed, &u, &mut self.f1);
+                evaluations += 1;
+                self.store(x, offset, matrix, cable, body);
+            }
+        }
+        self.factored_for = f64::NAN;
+        evaluations
+    }
+
+    /// Writes the columns one perturbed evaluation gives (f1 − f0 over the represented step).
+    fn store(
+        &mut self,
+        x: &[f64],
+        offset: usize,
+        matrix: usize,
+        cable: Option<(usize, usize)>,
+        body: Option<usize>,
+    ) {
+        let (n, b, half) = (self.nodes, self.border, self.half());
+        let (f0, f1, perturbed) = (&self.f0, &self.f1, &self.perturbed);
+        let target = if matrix == 0 {
+            &mut self.positions
+        } else {
+            &mut self.velocities
+        };
+        let d = |row: usize, k: usize| (f1[half + row] - f0[half + row]) / (perturbed[k] - x[k]);
+        if let Some((colour, coordinate)) = cable {
+            for i in 0..n {
+                let neighbours = i.saturating_sub(1)..=(i + 1).min(n - 1);
+                let Some(j) = neighbours.into_iter().find(|j| j % 3 == colour) else {
+                    continue;
+                };
+                let k = offset + 3 * j + coordinate;
+                let block = target.block_mut(i, j);
+                for row in 0..3 {
+                    block[(row, coordinate)] = d(3 * i + row, k);
+                }
+            }
+            if (n - 1) % 3 == colour {
+                let k = offset + 3 * (n - 1) + coordinate;
+                for row in 0..b {
+                    target.body_node[(row, coordinate)] = d(3 * n + row, k);
+                }
+            }
+        }
+        if let Some(m) = body {
+            let k = offset + 3 * n + m;
+            for row in 0..3 {
+                target.node_body[(row, m)] = d(3 * (n - 1) + row, k);
+            }
+            for row in 0..b {
+                target.body[(row, m)] = d(3 * n + row, k);
+            }
+        }
+    }
+
+    /// The hγ the present factorization was made for (NaN: none).
+    pub fn factored_for(&self) -> f64 {
+        self.factored_for
+    }
+
+    /// Factors M = I − hγ ∂a/∂v − (hγ)² ∂a/∂r (unless already factored for this hγ); false when a
+    /// pivot block or the Schur complement is singular.
+    pub fn factor(&mut self, hg: f64) -> bool {
+        if self.factored_for == hg {
+            return true;
+        }
+        let (n, b) = (self.nodes, self.border);
+        let hg2 = hg * hg;
+        let (p, v) = (&self.positions, &self.velocities);
+        let combine = |v: &Matrix3<f64>, r: &Matrix3<f64>| -(v * hg + r * hg2);
+        let mut pivot = Matrix3::identity() + combine(&v.diagonal[0], &p.diagonal[0]);
+        for i in 0..n {
+            if i > 0 {
+                let lower = combine(&v.lower[i], &p.lower[i]);
+                let w = lower * self.pivot_inverse[i - 1];
+                let upper_before = combine(&v.upper[i - 1], &p.upper[i - 1]);
+                pivot = Matrix3::identity() + combine(&v.diagonal[i], &p.diagonal[i])
+                    - w * upper_before;
+                self.multiplier[i] = w;
+            }
+            let Some(inv) = pivot
+                .try_inverse()
+                .filter(|m| m.iter().all(|e| e.is_finite()))
+            else {
+                self.factored_for = f64::NAN;
+                return false;
+            };
+            self.pivot_inverse[i] = inv;
+            self.upper_solved[i] = if i + 1 < n {
+                inv * combine(&v.upper[i], &p.upper[i])
+            } else {
+                Matrix3::zeros()
+            };
+        }
+        // the border: M_nb, M_bn P⁻¹ and S = M_bb − M_bn P⁻¹ M_nb
+        self.node_body = -(&v.node_body * hg + &p.node_body * hg2);
+        let body_node = -(&v.body_node * hg + &p.body_node * hg2);
+        let last = DMatrix::from_column_slice(3, 3, self.pivot_inverse[n - 1].as_slice());
+        self.body_multiplier = body_node * last;
+        let schur = DMatrix::identity(b, b)
+            - (&v.body * hg + &p.body * hg2)
+            - &self.body_multiplier * &self.node_body;
+        let lu = schur.lu();
+        if !lu.is_invertible() || lu.u().iter().any(|e| !e.is_finite()) {
+            self.schur = None;
+            self.factored_for = f64::NAN;
+            return false;
+        }
+        self.schur = Some(lu);
+        self.factored_for = hg;
+        true
+    }
+
+    /// Solves M y = b in place (after [`BorderedJacobian::factor`]).
+    pub fn solve(&self, rhs: &mut [f64]) {
+        let n = self.nodes;
+        let (chain, body) = rhs.split_at_mut(3 * n);
+        let mut previous = Vector3::zeros();
+        for (i, bi) in chain.chunks_exact_mut(3).enumerate() {
+            let c = Vector3::new(bi[0], bi[1], bi[2]) - self.multiplier[i] * previous;
+            bi.copy_from_slice(c.as_slice());
+            previous = c;
+        }
+        let mut cb = DVector::from_column_slice(body) - &self.body_multiplier * previous;
+        let lu = self.schur.as_ref().expect("factored before solving");
+        // cannot fail: is_invertible was checked when factoring
+        lu.solve_mut(&mut cb);
+        body.copy_from_slice(cb.as_slice());
+        let coupling = &self.node_body * &cb;
+        let mut next = Vector3::zeros();
+        for (i, bi) in chain.chunks_exact_mut(3).enumerate().rev() {
+            let mut c = Vector3::new(bi[0], bi[1], bi[2]);
+            if i + 1 == n {
+                c -= Vector3::new(coupling[0], coupling[1], coupling[2]);
+            }
+            let y = self.pivot_inverse[i] * c - self.upper_solved[i] * next;
+            bi.copy_from_slice(y.as_slice());
+            next = y;
+        }
+    }
+
+    /// Whether every entry is finite.
+    pub fn is_finite(&self) -> bool {
+        self.positions
+            .values()
+            .chain(self.velocities.values())
+            .all(f64::is_finite)
+    }
+
+    /// The Jacobian's values, for FMU-state serialization (the factorization is recomputed).
+    pub fn values(&self) -> Vec<f64> {
+        self.positions
+            .values()
+            .chain(self.velocities.values())
+            .collect()
+    }
+
+    /// Restores [`BorderedJacobian::values`]; false on a wrong length.
+    pub fn set_values(&mut self, v: &[f64]) -> bool {
+        let half = self.positions.len();
+        if v.len() != 2 * half {
+            return false;
+        }
+        self.positions.set_values(&v[..half]);
+        self.velocities.set_values(&v[half..]);
+        self.factored_for = f64::NAN;
+        self.schur = None;
+        true
+    }
+}
+
+#[cfg(test)]
+#[path = "bordered_tests.rs"]
+mod tests;
