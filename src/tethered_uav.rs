@@ -181,6 +181,10 @@ impl TetheredUav {
         // is already initialized) and is checked at its exit.
         if self.initialized && PARAMETERS[index].tunable {
             tether_model::validity::check_gust_resolution(&changed).map_err(|e| e.to_string())?;
+            // ... and a turned gust on the rigid body only (docs/model.md §15.5)
+            changed
+                .validate_gust_direction()
+                .map_err(|e| e.to_string())?;
         }
         self.params = changed;
         if let Some((sim, _)) = self.simulation.as_mut().filter(|_| self.initialized) {

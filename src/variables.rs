@@ -72,7 +72,13 @@ pub const STATICS: [StaticSpec; 11] = [
 
 /// Parameters the static equilibrium cannot depend on beyond [`NOT_AT_REST`]: the time-dependent
 /// gust (the outputs at the start time do, through the total wind).
-const NOT_IN_STATICS: &[&str] = &["gust_amplitude", "gust_period", "gust_start", "gust_mode"];
+const NOT_IN_STATICS: &[&str] = &[
+    "gust_amplitude",
+    "gust_period",
+    "gust_start",
+    "gust_mode",
+    "gust_direction",
+];
 
 /// Parameters that act only on motion or on whether initialization is allowed, never on the values
 /// at the static equilibrium: the step, the gate for unphysical statics, and the damping terms

@@ -57,13 +57,14 @@ fn initializes(c: &Configuration) -> bool {
 }
 
 /// During the run a tunable change must keep the gust resolved by the solver step
-/// (docs/model.md §9.6).
+/// (docs/model.md §9.6) and a turned gust on the rigid body (§15.5).
 fn accepts_while_running(c: &Configuration) -> bool {
     let mut params = Parameters::default();
     for spec in PARAMETERS {
         (spec.set)(&mut params, c.value(spec.name));
     }
     tether_model::validity::check_gust_resolution(&params).is_ok()
+        && params.validate_gust_direction().is_ok()
 }
 
 /// A step of more than [`MAX_SOLVER_STEPS_PER_CALL`] solver steps, or to a time beyond the

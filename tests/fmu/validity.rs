@@ -441,3 +441,27 @@ fn print_refusals() {
         );
     }
 }
+
+/// C129 at the FMU: the planar default refuses a turned gust (`gust_direction`, docs/model.md
+/// §15.5) at initialization naming `uav_dynamics` = 2, and every fix it names works; the
+/// parameter is tunable like the other gust parameters, so during the run the point mass refuses
+/// it (the step goes on with the gust along the mean wind) and the rigid body takes it.
+#[test]
+fn c129_a_turned_gust_needs_the_rigid_body() {
+    let fmu = uav_fmu();
+    let turned = config(&[("gust_direction", "1.5")]);
+    let log = refused_with_working_fixes(&fmu, &turned, "gust_direction");
+    assert!(log.contains("uav_dynamics = 2"), "{log}");
+    let (inst, status, log) = initialize(&fmu, &config(&[]));
+    assert_eq!(status, OK, "{log}");
+    assert_eq!(inst.set_real(&[vr("gust_direction")], &[1.5]), ERROR);
+    assert!(inst.logged("uav_dynamics = 2"), "{:?}", inst.take_log());
+    assert_eq!(inst.do_step(0.0, 0.05), OK, "{:?}", inst.take_log());
+    let (inst, status, log) = initialize(&fmu, &config(&[("uav_dynamics", "2")]));
+    assert_eq!(status, OK, "{log}");
+    assert_eq!(inst.set_real(&[vr("gust_direction")], &[1.5]), OK);
+    assert_eq!(inst.do_step(0.0, 1.0), OK, "{:?}", inst.take_log());
+    let (status, z) = inst.get_real(&[vr("uav_z")]);
+    assert_eq!(status, OK);
+    assert!(z[0] > 0.0, "the crosswind gust pushes towards +z: {}", z[0]);
+}

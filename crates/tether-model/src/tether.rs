@@ -283,9 +283,15 @@ mod tests {
             ..Default::default()
         };
         let times: Vec<f64> = (0..30).map(|k| 0.5 + k as f64).collect();
-        for tether_model in [TetherKind::Lumped, TetherKind::Galerkin] {
+        let models = [
+            (TetherKind::Lumped, UavDynamics::PointMass),
+            (TetherKind::Galerkin, UavDynamics::PointMass),
+            (TetherKind::Lumped, UavDynamics::RigidBody),
+        ];
+        for (tether_model, uav_dynamics) in models {
             let p = Parameters {
                 tether_model,
+                uav_dynamics,
                 ..Parameters::default()
             };
             let built = AnyTether::new(&p, &op).unwrap();
@@ -303,6 +309,16 @@ mod tests {
             };
             let before = behaviour(&mut built.clone());
             for spec in PARAMETERS.iter().filter(|s| s.tunable) {
+                if spec.name == "gust_direction" && uav_dynamics == UavDynamics::PointMass {
+                    // the planar models refuse a turned gust (docs/model.md §15.5)
+                    assert!(Parameters {
+                        gust_direction: spec.another_valid_value(&p),
+                        ..p.clone()
+                    }
+                    .validate_gust_direction()
+                    .is_err());
+                    continue;
+                }
                 let mut changed = p.clone();
                 spec.apply(&mut changed, spec.another_valid_value(&p))
                     .unwrap();

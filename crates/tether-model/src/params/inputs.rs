@@ -93,7 +93,7 @@ pub const INPUTS: [InputSpec; INPUT_COUNT] = [
         min: WIND_DIRECTION_RANGE.0,
         max: WIND_DIRECTION_RANGE.1,
         default: 0.0,
-        description: "Horizontal direction the mean wind, gust and shear blow towards, from +x towards +z (0 = along x, the paper); other than 0 only with uav_dynamics = rigid_body (docs/model.md section 16.1)",
+        description: "Horizontal direction the mean wind, gust and shear blow towards, from +x towards +z (0 = along x, the paper; the gust turned further by gust_direction); other than 0 only with uav_dynamics = rigid_body (docs/model.md section 17.1)",
     },
 ];
 

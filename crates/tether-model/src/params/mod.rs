@@ -178,6 +178,11 @@ pub struct Parameters {
     pub motor_time_constant: f64,
     /// Motor acceleration limit α_max (rad/s²); 0 (default) = unlimited.
     pub motor_max_acceleration: f64,
+    /// Horizontal direction ψ_g (rad) of the gust relative to the mean wind, measured like
+    /// `wind_direction` (from +x towards +z): the gust blows towards ψ_w + ψ_g (docs/model.md
+    /// §15.5). 0 (default) = along the mean wind, the paper's gust; π/2 = a crosswind gust. Other
+    /// than 0 (with a gust) only on the rigid body.
+    pub gust_direction: f64,
 }
 
 /// Default of `relative_tolerance`, also the FMU's default-experiment tolerance.
@@ -258,6 +263,7 @@ impl Default for Parameters {
             profile_drag_coefficient: 0.03,
             motor_time_constant: 0.0,
             motor_max_acceleration: 0.0,
+            gust_direction: 0.0,
         }
     }
 }

@@ -1,7 +1,7 @@
 //! The table of every parameter, built with one macro per value type.
 
 use super::choices::*;
-use super::inputs::WIND_SPEED_RANGE;
+use super::inputs::{WIND_DIRECTION_RANGE, WIND_SPEED_RANGE};
 use super::spec::{ParamKind, ParamSpec};
 
 macro_rules! real {
@@ -153,6 +153,7 @@ pub static PARAMETERS: &[ParamSpec] = &[
     real!(profile_drag_coefficient, "C_d0", "1", 0.0, false, 0.5, false, "Blade section profile drag coefficient (rotor_model = blade_element)"),
     real!(motor_time_constant, "tau_m", "s", 0.0, false, 10.0, false, "Time constant of the motors' first-order lag from the rotor speed command to the actual speed; 0 = instantaneous; > 0 needs uav_dynamics = 2 (the motor speeds are then states, docs/model.md section 16.5)"),
     real!(motor_max_acceleration, "alpha_max", "rad/s2", 0.0, false, 1e9, false, "Acceleration limit of the lagging motors (motor_time_constant > 0); 0 = unlimited"),
+    real!(gust_direction, "psi_g", "rad", WIND_DIRECTION_RANGE.0, false, WIND_DIRECTION_RANGE.1, true, "Horizontal direction of the gust relative to the mean wind, from +x towards +z like wind_direction (0 = along the mean wind, the paper; pi/2 = a crosswind gust); other than 0 with a gust only with uav_dynamics = 2 (docs/model.md section 15.5)"),
 ];
 
 /// Looks a parameter's description up by name.

@@ -3,7 +3,7 @@
 use super::error::ParamError;
 use super::fix::{Fix, Setting};
 use super::table::{param_spec, PARAMETERS};
-use super::{Parameters, RotorModel, UavDynamics, WindProfile};
+use super::{Parameters, RotorModel, TetherKind, UavDynamics, WindProfile};
 
 impl Parameters {
     /// Checks every parameter against its range. Returns the first parameter out of range.
@@ -27,7 +27,45 @@ impl Parameters {
                 WindProfile::Power as i64 as f64,
             ))]));
         }
-        self.validate_rotors()
+        self.validate_rotors()?;
+        self.validate_gust_direction()
+    }
+
+    /// The planar models' refusal of a gust from another direction than the mean wind's
+    /// (docs/model.md §15.5), the way they refuse a `wind_direction` (§17.1): the point mass lives
+    /// in the plane of the mean wind, and a turned gust would need motion out of it. A gust of
+    /// amplitude 0 has no direction. Checked at initialization and, as the gust parameters are
+    /// tunable, on every change during the run.
+    pub fn validate_gust_direction(&self) -> Result<(), ParamError> {
+        if self.gust_direction == 0.0
+            || self.gust_amplitude == 0.0
+            || self.uav_dynamics == UavDynamics::RigidBody
+        {
+            return Ok(());
+        }
+        let mut rigid = vec![Setting::equal(
+            "uav_dynamics",
+            UavDynamics::RigidBody as i64 as f64,
+        )];
+        if self.tether_model == TetherKind::Galerkin {
+            rigid.push(Setting::equal(
+                "tether_model",
+                TetherKind::Lumped as i64 as f64,
+            ));
+        }
+        Err(ParamError::new(
+            "gust_direction",
+            self.gust_direction,
+            "0 with uav_dynamics = point_mass (or gust_amplitude = 0): the paper's planar model \
+             takes the gust along the mean wind in its x-y plane; a gust from another direction \
+             needs the rigid body (uav_dynamics = 2) on the 3-D lumped tether"
+                .into(),
+        )
+        .with_fixes(vec![
+            Fix::set(Setting::equal("gust_direction", 0.0)),
+            Fix::all(rigid),
+            Fix::set(Setting::equal("gust_amplitude", 0.0)),
+        ]))
     }
 
     /// The blade-element rotor's geometry as a whole (solidity below 1; the ranges of the table

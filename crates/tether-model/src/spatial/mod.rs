@@ -26,6 +26,8 @@ mod body;
 mod cable;
 mod domain;
 mod frames;
+#[cfg(test)]
+mod gust_direction_tests;
 pub(crate) mod layout;
 mod outputs;
 #[cfg(test)]

@@ -76,6 +76,8 @@ pub(super) fn build(params: &Parameters, op: &OperatingPoint) -> Result<SpatialS
         // the static state has the motors at their commands: no lag to refuse there
         motor_time_constant: 0.0,
         motor_max_acceleration: 0.0,
+        // ... nor a gust (the statics are the mean field's), so its direction is moot
+        gust_direction: 0.0,
         ..params.clone()
     };
     let planar_op = OperatingPoint {

@@ -1,12 +1,12 @@
 //! The wind in three dimensions (docs/model.md §17.1): the planar [`WindField`]'s along-wind
 //! component (the mean wind times the shear, the gust and u′) along the mean wind's direction
 //! (cos ψ_w, 0, sin ψ_w), the vertical component (the vertical input and w′) along y, and the
-//! lateral turbulence v′ (docs/model.md §14.8) along (−sin ψ_w, 0, cos ψ_w).
+//! lateral turbulence v′ (docs/model.md §14.8) along (−sin ψ_w, 0, cos ψ_w); a gust turned by
+//! `gust_direction` ψ_g splits into both (docs/model.md §15.5).
 
-use crate::loads::gust;
 use crate::params::Parameters;
 use crate::signals::Inputs;
-use crate::wind::WindField;
+use crate::wind::{turned_gust, WindField};
 
 /// The wind vector (world) of the components `w` = [along, vertical, lateral] in direction `psi`.
 #[inline]
@@ -27,8 +27,12 @@ pub(crate) fn components(
     with_gust: bool,
 ) -> [f64; 3] {
     if field.is_uniform() {
-        let g = if with_gust { gust(p, t) } else { 0.0 };
-        return [u.wind_speed + g, u.vertical_wind_speed, 0.0];
+        let [g, lateral] = if with_gust {
+            turned_gust(p, t)
+        } else {
+            [0.0, 0.0]
+        };
+        return [u.wind_speed + g, u.vertical_wind_speed, lateral];
     }
     if with_gust {
         let w = field.components_at(p, u, t, height);

@@ -231,20 +231,40 @@ impl WindField {
     /// [`WindField::at`] with the lateral component (docs/model.md §14.8): the three-dimensional
     /// models turn it into world axes with the wind direction.
     #[inline]
+    /// The gust blows along the mean wind turned by `gust_direction` ψ_g (docs/model.md §15.5):
+    /// along it g cos ψ_g, across it g sin ψ_g; ψ_g = 0 keeps the paper's sum, bit for bit.
     pub fn components_at(&mut self, p: &Parameters, u: &Inputs, t: f64, z: f64) -> WindComponents {
         let [mean, vertical] = self.mean_at(u, z);
+        let [gust_along, gust_lateral] = turned_gust(p, t);
         let mut w = WindComponents {
-            along: mean + gust(p, t),
-            lateral: 0.0,
+            along: mean + gust_along,
+            lateral: gust_lateral,
             vertical,
         };
         if let Some(turbulence) = self.turbulence.as_mut() {
             let [tu, tw, tv] = turbulence.at_3d(t, z);
             w.along += tu;
             w.vertical += tw;
-            w.lateral = tv;
+            w.lateral = if p.gust_direction == 0.0 {
+                tv
+            } else {
+                gust_lateral + tv
+            };
         }
         w
+    }
+}
+
+/// The gust of eq (26) in the mean wind's axes (along it, across it) for the gust direction ψ_g
+/// relative to the mean wind (docs/model.md §15.5): [g, 0] exactly when ψ_g = 0.
+#[inline]
+pub(crate) fn turned_gust(p: &Parameters, t: f64) -> [f64; 2] {
+    let g = gust(p, t);
+    if p.gust_direction == 0.0 {
+        [g, 0.0]
+    } else {
+        let (s, c) = p.gust_direction.sin_cos();
+        [g * c, g * s]
     }
 }
 

@@ -29,8 +29,13 @@ fn simulate(set: &[String]) -> Csv {
 }
 
 /// The parameters whose values other than the default only the rigid-body UAV accepts (the motor
-/// lag is its state, docs/model.md §16.5): the point mass refuses them naming `uav_dynamics`.
-const NEED_THE_RIGID_BODY: [&str; 2] = ["motor_time_constant", "motor_max_acceleration"];
+/// lag is its state, docs/model.md §16.5; a turned gust leaves the plane, §15.5): the point mass
+/// refuses them naming `uav_dynamics`.
+const NEED_THE_RIGID_BODY: [&str; 3] = [
+    "motor_time_constant",
+    "motor_max_acceleration",
+    "gust_direction",
+];
 
 /// The usage error of `tuav simulate` with `set` (exit 2), as its message.
 fn refused(set: &[String]) -> String {
