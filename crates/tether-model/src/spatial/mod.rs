@@ -27,6 +27,8 @@ mod body;
 mod cable;
 mod domain;
 mod frames;
+#[cfg(test)]
+mod gust_direction_tests;
 mod kernel_dispatch;
 pub(crate) mod layout;
 mod outputs;
