@@ -131,13 +131,19 @@ pub(crate) struct BorderedJacobian {
     pivot_inverse: Vec<Matrix3<f64>>,
     /// Elimination multipliers M_{i,i−1} P_{i−1}⁻¹.
     multiplier: Vec<Matrix3<f64>>,
+    /// The Newton matrix's upper blocks M_{i,i+1}.
+    newton_upper: Vec<Matrix3<f64>>,
     /// P_i⁻¹ M_{i,i+1} (zero for the last node).
     upper_solved: Vec<Matrix3<f64>>,
     /// M_nb (3 × b) of the last node, and M_bn P⁻¹ (b × 3).
     node_body: DMatrix<f64>,
     body_multiplier: DMatrix<f64>,
-    /// The Schur complement's LU.
-    schur: Option<nalgebra::LU<f64, nalgebra::Dyn, nalgebra::Dyn>>,
+    /// The Schur complement's LU in place (column-major b × b, unit lower part below the
+    /// diagonal) and its row pivots; allocated once, so a factorization allocates nothing.
+    schur: DMatrix<f64>,
+    pivots: Vec<usize>,
+    /// The body part of a solve.
+    body_rhs: DVector<f64>,
 }
 
 impl BorderedJacobian {
@@ -155,10 +161,13 @@ impl BorderedJacobian {
             factored_for: f64::NAN,
             pivot_inverse: vec![Matrix3::zeros(); nodes],
             multiplier: vec![Matrix3::zeros(); nodes],
+            newton_upper: vec![Matrix3::zeros(); nodes],
             upper_solved: vec![Matrix3::zeros(); nodes],
             node_body: DMatrix::zeros(3, border),
             body_multiplier: DMatrix::zeros(border, 3),
-            schur: None,
+            schur: DMatrix::zeros(border, border),
+            pivots: vec![0; border],
+            body_rhs: DVector::zeros(border),
         }
     }
 
@@ -280,75 +289,89 @@ impl BorderedJacobian {
         if self.factored_for == hg {
             return true;
         }
+        self.factored_for = f64::NAN;
         let (n, b) = (self.nodes, self.border);
         let hg2 = hg * hg;
         let (p, v) = (&self.positions, &self.velocities);
         let combine = |v: &Matrix3<f64>, r: &Matrix3<f64>| -(v * hg + r * hg2);
-        let mut pivot = Matrix3::identity() + combine(&v.diagonal[0], &p.diagonal[0]);
         for i in 0..n {
+            self.newton_upper[i] = combine(&v.upper[i], &p.upper[i]);
+        }
+        for i in 0..n {
+            let mut pivot = Matrix3::identity() + combine(&v.diagonal[i], &p.diagonal[i]);
             if i > 0 {
-                let lower = combine(&v.lower[i], &p.lower[i]);
-                let w = lower * self.pivot_inverse[i - 1];
-                let upper_before = combine(&v.upper[i - 1], &p.upper[i - 1]);
-                pivot = Matrix3::identity() + combine(&v.diagonal[i], &p.diagonal[i])
-                    - w * upper_before;
+                let w = combine(&v.lower[i], &p.lower[i]) * self.pivot_inverse[i - 1];
+                pivot -= w * self.newton_upper[i - 1];
                 self.multiplier[i] = w;
             }
-            let Some(inv) = pivot
-                .try_inverse()
-                .filter(|m| m.iter().all(|e| e.is_finite()))
-            else {
-                self.factored_for = f64::NAN;
+            let Some(inv) = pivot.try_inverse().filter(|m| m.iter().all(|e| e.is_finite())) else {
                 return false;
             };
             self.pivot_inverse[i] = inv;
             self.upper_solved[i] = if i + 1 < n {
-                inv * combine(&v.upper[i], &p.upper[i])
+                inv * self.newton_upper[i]
             } else {
                 Matrix3::zeros()
             };
         }
-        // the border: M_nb, M_bn P⁻¹ and S = M_bb − M_bn P⁻¹ M_nb
-        self.node_body = -(&v.node_body * hg + &p.node_body * hg2);
-        let body_node = -(&v.body_node * hg + &p.body_node * hg2);
-        let last = DMatrix::from_column_slice(3, 3, self.pivot_inverse[n - 1].as_slice());
-        self.body_multiplier = body_node * last;
-        let schur = DMatrix::identity(b, b)
-            - (&v.body * hg + &p.body * hg2)
-            - &self.body_multiplier * &self.node_body;
-        let lu = schur.lu();
-        if !lu.is_invertible() || lu.u().iter().any(|e| !e.is_finite()) {
-            self.schur = None;
-            self.factored_for = f64::NAN;
+        // the border: M_nb, W = M_bn P⁻¹ and S = M_bb − W M_nb
+        let last = self.pivot_inverse[n - 1];
+        for c in 0..b {
+            for r in 0..3 {
+                self.node_body[(r, c)] = -(v.node_body[(r, c)] * hg + p.node_body[(r, c)] * hg2);
+            }
+        }
+        for r in 0..b {
+            let m: [f64; 3] =
+                std::array::from_fn(|k| -(v.body_node[(r, k)] * hg + p.body_node[(r, k)] * hg2));
+            for c in 0..3 {
+                self.body_multiplier[(r, c)] = (0..3).map(|k| m[k] * last[(k, c)]).sum();
+            }
+        }
+        for c in 0..b {
+            for r in 0..b {
+                let identity = if r == c { 1.0 } else { 0.0 };
+                let coupling: f64 = (0..3)
+                    .map(|k| self.body_multiplier[(r, k)] * self.node_body[(k, c)])
+                    .sum();
+                self.schur[(r, c)] =
+                    identity - (v.body[(r, c)] * hg + p.body[(r, c)] * hg2) - coupling;
+            }
+        }
+        if !lu_in_place(&mut self.schur, &mut self.pivots) {
             return false;
         }
-        self.schur = Some(lu);
         self.factored_for = hg;
         true
     }
 
-    /// Solves M y = b in place (after [`BorderedJacobian::factor`]).
-    pub fn solve(&self, rhs: &mut [f64]) {
-        let n = self.nodes;
+    /// Solves M y = b in place (after [`BorderedJacobian::factor`]): forward elimination down
+    /// the chain, the body by the Schur complement, back substitution up the chain.
+    pub fn solve(&mut self, rhs: &mut [f64]) {
+        let (n, b) = (self.nodes, self.border);
         let (chain, body) = rhs.split_at_mut(3 * n);
         let mut previous = Vector3::zeros();
-        for (i, bi) in chain.chunks_exact_mut(3).enumerate() {
-            let c = Vector3::new(bi[0], bi[1], bi[2]) - self.multiplier[i] * previous;
+        for (bi, w) in chain.chunks_exact_mut(3).zip(&self.multiplier) {
+            // multiplier[0] is zero: node 0 has no lower neighbour
+            let c = Vector3::new(bi[0], bi[1], bi[2]) - w * previous;
             bi.copy_from_slice(c.as_slice());
             previous = c;
         }
-        let mut cb = DVector::from_column_slice(body) - &self.body_multiplier * previous;
-        let lu = self.schur.as_ref().expect("factored before solving");
-        // cannot fail: is_invertible was checked when factoring
-        lu.solve_mut(&mut cb);
-        body.copy_from_slice(cb.as_slice());
-        let coupling = &self.node_body * &cb;
+        let y = &mut self.body_rhs;
+        for r in 0..b {
+            y[r] = body[r] - (0..3).map(|k| self.body_multiplier[(r, k)] * previous[k]).sum::<f64>();
+        }
+        lu_solve(&self.schur, &self.pivots, y.as_mut_slice());
+        body.copy_from_slice(y.as_slice());
+        let coupling: [f64; 3] =
+            std::array::from_fn(|r| (0..b).map(|c| self.node_body[(r, c)] * y[c]).sum());
         let mut next = Vector3::zeros();
         for (i, bi) in chain.chunks_exact_mut(3).enumerate().rev() {
             let mut c = Vector3::new(bi[0], bi[1], bi[2]);
             if i + 1 == n {
-                c -= Vector3::new(coupling[0], coupling[1], coupling[2]);
+                c -= Vector3::from(coupling);
             }
+            // upper_solved of the last node is zero: it has no upper neighbour
             let y = self.pivot_inverse[i] * c - self.upper_solved[i] * next;
             bi.copy_from_slice(y.as_slice());
             next = y;
@@ -380,8 +403,57 @@ impl BorderedJacobian {
         self.positions.set_values(&v[..half]);
         self.velocities.set_values(&v[half..]);
         self.factored_for = f64::NAN;
-        self.schur = None;
         true
+    }
+}
+
+/// LU with partial pivoting of the square `a` in place (Golub & Van Loan, Algorithm 3.4.1):
+/// P a = L U, `pivots[k]` the row swapped with row k; false when a pivot is zero or not finite.
+fn lu_in_place(a: &mut DMatrix<f64>, pivots: &mut [usize]) -> bool {
+    let m = a.nrows();
+    for k in 0..m {
+        let (mut best, mut size) = (k, a[(k, k)].abs());
+        for r in k + 1..m {
+            if a[(r, k)].abs() > size {
+                (best, size) = (r, a[(r, k)].abs());
+            }
+        }
+        if size == 0.0 || !size.is_finite() {
+            return false;
+        }
+        pivots[k] = best;
+        if best != k {
+            a.swap_rows(k, best);
+        }
+        let inv = 1.0 / a[(k, k)];
+        for r in k + 1..m {
+            a[(r, k)] *= inv;
+        }
+        for c in k + 1..m {
+            let u = a[(k, c)];
+            if u != 0.0 {
+                for r in k + 1..m {
+                    a[(r, c)] -= a[(r, k)] * u;
+                }
+            }
+        }
+    }
+    true
+}
+
+/// Solves (L U) y = P b in place after [`lu_in_place`].
+fn lu_solve(lu: &DMatrix<f64>, pivots: &[usize], y: &mut [f64]) {
+    let m = y.len();
+    for k in 0..m {
+        y.swap(k, pivots[k]);
+    }
+    for r in 1..m {
+        let s: f64 = (0..r).map(|c| lu[(r, c)] * y[c]).sum();
+        y[r] -= s;
+    }
+    for r in (0..m).rev() {
+        let s: f64 = (r + 1..m).map(|c| lu[(r, c)] * y[c]).sum();
+        y[r] = (y[r] - s) / lu[(r, r)];
     }
 }
 
