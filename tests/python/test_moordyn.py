@@ -66,3 +66,24 @@ def test_sheared_lumped_model_agrees_with_moordyn():
     assert r["md"]["u2_peak"] > 1.0 and r["md"]["T_max"] > 1.2 * r["md"]["T_min"], r["md"]
     for key in ["T_min", "T_max", "B_min", "B_max", "u1_peak", "u2_peak", "y_max", "x_min"]:
         assert compare.rel(r["rust"][key], r["md"][key]) < 1e-2, (key, r["rust"], r["md"])
+
+
+def test_rigid_body_on_the_3d_tether_agrees_with_moordyn_in_a_crosswind_gust():
+    """C139 (issue 25): the rigid body on the 3-D lumped tether (`uav_dynamics = 2`) against MoorDyn in
+    3-D, N = 20, Table 1 at 555 rad/s: the static state in the wind from 0° and the paper's gust arriving
+    from 90° (along +z). The UAV leaves the plane of the mean wind by metres; tension and UAV-position
+    extremes agree within 1 %, and the rigid body keeps its trim attitude (the loads the script gives
+    MoorDyn's coupled point are its loads)."""
+    import compare3d
+
+    with tempfile.TemporaryDirectory() as tmp:
+        r = compare3d.run_case("suspended", 20, 0.0025, 120.0, 0.0025, Path(tmp), 90.0)
+    a, b = r["rust_static"], r["md_static"]
+    assert r["relax"][1] < 1e-6, r["relax"]
+    assert compare.rel(a["top_segment"], b["top_segment"]) < 1e-3, (a, b)
+    assert math.dist(a["uav"], b["uav"]) < 0.05, (a, b)
+    assert abs(a["uav"][2]) < 1e-12, a  # the static state lies in the wind's vertical plane
+    assert r["attitude_drift"] < 1e-9, r["attitude_drift"]
+    assert r["md"]["z_peak"] > 10.0 and r["md"]["T_max"] > 1.2 * r["md"]["T_min"], r["md"]
+    for key, _ in compare3d.KEYS:
+        assert compare.rel(r["rust"][key], r["md"][key]) < 1e-2, (key, r["rust"], r["md"])

@@ -292,8 +292,10 @@ def fmt_table(results, bench_lines, bench_cpu):
     for r in results:
         for key, label in KEYS:
             a, b = r["rust"][key], r["md"][key]
+            # along the wind nothing leaves the plane: |z| is zero in both
+            difference = "-" if max(abs(a), abs(b)) < 1e-9 else f"{100 * rel(a, b):.3f} %"
             out.append(f"| {r['preset']} | {r['segments']} | {r['gust_direction']:g}° | {label} | {a:.4f} | {b:.4f} | "
-                       f"{100 * rel(a, b):.3f} % |")
+                       f"{difference} |")
     drift = max(r["attitude_drift"] for r in results)
     out += ["", f"The rigid body's roll and pitch stay the trim's within {drift:.1e} rad in every run (nothing "
             "turns it: the tether at its centre of mass, equal rotor speeds), so the fixed-attitude loads the "
@@ -325,14 +327,20 @@ def main():
     ap.add_argument("--sample", type=float, default=0.0)
     ap.add_argument("--bench", action="store_true")
     ap.add_argument("--write-doc", action="store_true")
+    ap.add_argument("--json", help="write the results to this file")
+    ap.add_argument("--from-json", help="take the results from this file (--json) instead of running the cases")
     args = ap.parse_args()
     results = []
+    if args.from_json:
+        results = json.loads(Path(args.from_json).read_text())
     with tempfile.TemporaryDirectory() as tmp:
-        for preset in args.cases.split(","):
+        for preset in [] if args.from_json else args.cases.split(","):
             for n in [int(s) for s in args.segments.split(",")]:
                 for psi in [float(s) for s in args.directions.split(",")]:
                     results.append(run_case(preset, n, args.dt, args.t_end, args.sample or args.dt, Path(tmp), psi))
                     print(f"done {preset} N={n} gust from {psi:g}°", file=sys.stderr)
+    if args.json:
+        Path(args.json).write_text(json.dumps(results, indent=1, default=float))
     lines, cpu = bench() if args.bench else ([], {})
     section = fmt_table(results, lines, cpu)
     print(section)

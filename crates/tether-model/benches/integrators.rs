@@ -10,7 +10,8 @@
 //!
 //! Then the rigid-body rows (issue 25): the base case (Table 1, N = 20, 120 s, the paper's gust,
 //! default integrator) as the planar point mass and as the rigid body on the 3-D cable, side by
-//! side, with their CPU ratio (the goal: at most 2×). `cargo bench -p tether-model --bench
+//! side, with their CPU ratio (the goal: at most 2×), and the integrators' counters (steps,
+//! rejections, evaluations of f, Jacobians, factorizations). `cargo bench -p tether-model --bench
 //! integrators -- rigid_body` runs these rows alone.
 
 mod common;
@@ -80,8 +81,9 @@ fn rigid_body_rows(shorten: f64) {
     println!("| base case, N = 20, {t_end} s, 0.05 s steps, default integrator | integrator | CPU | × real time | top tension extremes | steps / rejected / evaluations of f / Jacobians / factorizations |");
     println!("|---|---|---|---|---|---|");
     let mut cpus = Vec::new();
-    // The last two rows: the rigid body under BDF2 on the dense Jacobian and under RK4 at the
-    // default solver step, for comparison (not the default).
+    // The last two rows: the rigid body under ESDIRK4(3) (its automatic integrator before the
+    // bordered Jacobian, now on that Jacobian too) and under RK4 at the default solver step, for
+    // comparison (not the default).
     for (name, uav_dynamics, integrator) in [
         (
             "point mass (planar)",
@@ -94,9 +96,9 @@ fn rigid_body_rows(shorten: f64) {
             IntegratorKind::Automatic,
         ),
         (
-            "rigid body, integrator = bdf2",
+            "rigid body, integrator = esdirk",
             UavDynamics::RigidBody,
-            IntegratorKind::Bdf2,
+            IntegratorKind::Esdirk,
         ),
         (
             "rigid body, integrator = rk4",
@@ -129,7 +131,7 @@ fn rigid_body_rows(shorten: f64) {
         cpus.push(cpu);
     }
     println!(
-        "rigid body / point mass CPU: {:.2}× (default integrators); bdf2 {:.2}×, rk4 {:.2}×",
+        "rigid body / point mass CPU: {:.2}× (default integrators); esdirk {:.2}×, rk4 {:.2}×",
         cpus[1] / cpus[0],
         cpus[2] / cpus[0],
         cpus[3] / cpus[0]

@@ -304,7 +304,10 @@ impl BorderedJacobian {
                 pivot -= w * self.newton_upper[i - 1];
                 self.multiplier[i] = w;
             }
-            let Some(inv) = pivot.try_inverse().filter(|m| m.iter().all(|e| e.is_finite())) else {
+            let Some(inv) = pivot
+                .try_inverse()
+                .filter(|m| m.iter().all(|e| e.is_finite()))
+            else {
                 return false;
             };
             self.pivot_inverse[i] = inv;
@@ -359,7 +362,10 @@ impl BorderedJacobian {
         }
         let y = &mut self.body_rhs;
         for r in 0..b {
-            y[r] = body[r] - (0..3).map(|k| self.body_multiplier[(r, k)] * previous[k]).sum::<f64>();
+            y[r] = body[r]
+                - (0..3)
+                    .map(|k| self.body_multiplier[(r, k)] * previous[k])
+                    .sum::<f64>();
         }
         lu_solve(&self.schur, &self.pivots, y.as_mut_slice());
         body.copy_from_slice(y.as_slice());

@@ -57,9 +57,19 @@ impl SpatialSystem {
         } else {
             f64::NEG_INFINITY
         };
-        let nodes = self.node_positions(x);
+        // node by node from the state (no allocation: this runs at every accepted step)
+        let node = |i: usize| -> [f64; 3] {
+            if i == 0 {
+                [0.0; 3]
+            } else if i < n {
+                triple(x, self.layout.node_position(i))
+            } else {
+                self.top_node(x)
+            }
+        };
+        let mut lo = node(0);
         for i in 1..=n {
-            let (lo, hi) = (nodes[i - 1], nodes[i]);
+            let hi = node(i);
             let len = ((hi[0] - lo[0]).powi(2) + (hi[1] - lo[1]).powi(2) + (hi[2] - lo[2]).powi(2))
                 .sqrt();
             if len > l0 * (1.0 + MAX_STRAIN) {
@@ -72,6 +82,7 @@ impl SpatialSystem {
             if hi[1] < lowest {
                 return out(format!("node {i} is {:.3} m below the ground", -hi[1]));
             }
+            lo = hi;
         }
         Ok(())
     }

@@ -34,6 +34,8 @@ pub(crate) mod layout;
 mod outputs;
 #[cfg(test)]
 mod refusal_tests;
+#[cfg(test)]
+mod speed_tests;
 mod statics;
 #[cfg(test)]
 mod tests;
@@ -127,21 +129,21 @@ impl SpatialSystem {
             [v[0] + lever.x, v[1] + lever.y, v[2] + lever.z],
         );
         let psi = u.wind_direction;
-        if inner.wind.is_uniform() {
-            let w = wind::wind_vector(
-                wind::components(&mut inner.wind, p, u, t, 0.0, with_gust),
-                psi,
-            );
+        let (uav_components, uav_wind) = if inner.wind.is_uniform() {
+            // the same wind everywhere, the UAV's height included: computed once
+            let c = wind::components(&mut inner.wind, p, u, t, 0.0, with_gust);
+            let w = wind::wind_vector(c, psi);
             cable.set_uniform_wind(w);
+            (c, w)
         } else {
             for i in 0..=n {
                 let h = cable.heights()[i];
                 let c = wind::components(&mut inner.wind, p, u, t, h, with_gust);
                 cable.set_wind(i, wind::wind_vector(c, psi));
             }
-        }
-        let uav_components = wind::components(&mut inner.wind, p, u, t, r[1], with_gust);
-        let uav_wind = wind::wind_vector(uav_components, psi);
+            let c = wind::components(&mut inner.wind, p, u, t, r[1], with_gust);
+            (c, wind::wind_vector(c, psi))
+        };
         let uav_wind_components = [uav_components[0], uav_components[1]];
         cable.evaluate(&inner.constants, p);
         let rotor_speeds = if lay.motors {

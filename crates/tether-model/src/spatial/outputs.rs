@@ -28,13 +28,19 @@ impl SpatialSystem {
         for (i, node) in nodes.iter_mut().enumerate().take(n).skip(1) {
             *node = triple(x, lay.node_position(i));
         }
+        nodes[n] = self.top_node(x);
+        nodes
+    }
+
+    /// The attachment point P = r + R(q) d of state `x` (node N).
+    pub(super) fn top_node(&self, x: &[f64]) -> [f64; 3] {
+        let lay = self.layout;
         let r = triple(x, lay.uav_position());
         let d = self
             .inner
             .body
             .attachment_world(&attitude(&x[lay.attitude()..lay.attitude() + 4]));
-        nodes[n] = [r[0] + d[0], r[1] + d[1], r[2] + d[2]];
-        nodes
+        [r[0] + d[0], r[1] + d[1], r[2] + d[2]]
     }
 
     /// Fractional node index of reference arc length `s` (clamped to [0, l]).
