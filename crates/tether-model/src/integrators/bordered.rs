@@ -116,6 +116,10 @@ impl Bordered {
     }
 }
 
+/// One differenced evaluation: the (colour, coordinate) of the chain perturbed, and the body
+/// column perturbed with it.
+type Perturbation = (Option<(usize, usize)>, Option<usize>);
+
 /// The bordered Jacobian and the factored Newton matrix for one hγ.
 #[derive(Debug, Clone)]
 pub(crate) struct BorderedJacobian {
@@ -197,7 +201,7 @@ impl BorderedJacobian {
         for (offset, matrix) in [(0, 0usize), (half, 1usize)] {
             // (colour, coordinate, body column) per evaluation: the nine coloured ones carry
             // body columns 0, 1, 2 when a colour is free of the last two nodes
-            let mut plan: Vec<(Option<(usize, usize)>, Option<usize>)> = Vec::new();
+            let mut plan: Vec<Perturbation> = Vec::new();
             let mut next_body = 0;
             for colour in 0..3 {
                 for coordinate in 0..3 {
@@ -450,8 +454,8 @@ fn lu_in_place(a: &mut DMatrix<f64>, pivots: &mut [usize]) -> bool {
 /// Solves (L U) y = P b in place after [`lu_in_place`].
 fn lu_solve(lu: &DMatrix<f64>, pivots: &[usize], y: &mut [f64]) {
     let m = y.len();
-    for k in 0..m {
-        y.swap(k, pivots[k]);
+    for (k, &p) in pivots.iter().enumerate() {
+        y.swap(k, p);
     }
     for r in 1..m {
         let s: f64 = (0..r).map(|c| lu[(r, c)] * y[c]).sum();

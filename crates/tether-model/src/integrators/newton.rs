@@ -37,8 +37,9 @@ pub(crate) enum StageJacobian {
     Chain(ChainJacobian),
     /// No structure: dense, LU (docs/model.md §7.11).
     Dense(DenseJacobian),
-    /// A 3-D chain bordered by a body: 3×3 blocks and the body's, O(N) (docs/model.md §7.15).
-    Bordered(BorderedJacobian),
+    /// A 3-D chain bordered by a body: 3×3 blocks and the body's, O(N) (docs/model.md §7.15);
+    /// boxed, so that the enum stays the size of the others.
+    Bordered(Box<BorderedJacobian>),
 }
 
 impl StageJacobian {
@@ -48,7 +49,7 @@ impl StageJacobian {
             Some(nodes) => StageJacobian::Chain(ChainJacobian::new(nodes)),
             None => match system.bordered_chain() {
                 Some((nodes, border)) => {
-                    StageJacobian::Bordered(BorderedJacobian::new(nodes, border))
+                    StageJacobian::Bordered(Box::new(BorderedJacobian::new(nodes, border)))
                 }
                 None => StageJacobian::Dense(DenseJacobian::new(system.state_len() / 2)),
             },

@@ -43,7 +43,7 @@ fn c137_the_3d_kernel_builds_agree_to_the_bit() {
         cable.evaluate(&c, &p);
         portable.evaluate_impl(&c, &p);
         let forces = cable.forces();
-        assert!(forces.iter().any(|&f| f == 0.0) && forces.iter().any(|&f| f > 0.0));
+        assert!(forces.contains(&0.0) && forces.iter().any(|&f| f > 0.0));
         for i in 1..=n {
             let (a, b) = (cable.node_force(i), portable.node_force(i));
             assert!(a.iter().all(|v| v.is_finite()), "N = {n}, node {i}: {a:?}");
