@@ -466,7 +466,3 @@ fn lu_solve(lu: &DMatrix<f64>, pivots: &[usize], y: &mut [f64]) {
         y[r] = (y[r] - s) / lu[(r, r)];
     }
 }
-
-#[cfg(test)]
-#[path = "bordered_tests.rs"]
-mod tests;

@@ -1,12 +1,14 @@
 //! C136: the bordered Jacobian of the rigid body on the 3-D cable against a dense one, and its
 //! Newton solve against the dense LU.
 
-use super::*;
-use crate::integrators::dense::DenseJacobian;
+use super::bordered::BorderedJacobian;
+use super::dense::DenseJacobian;
 use crate::params::{IntegratorKind, OperatingPoint, Parameters, UavDynamics};
+use crate::signals::InputSignal;
 use crate::simulation::Simulation;
 use crate::spatial::SpatialSystem;
 use crate::system::Inputs;
+use crate::system::TetherSystem;
 
 /// A moving 3-D state: the wind from 30°, the tether 0.1 m below the centre of mass (the tension
 /// turns the body, so the attitude couples to the cable), lagging motors optional, after 3 s of

@@ -17,6 +17,8 @@
 
 pub(crate) mod bdf2;
 pub(crate) mod bordered;
+#[cfg(test)]
+mod bordered_tests;
 pub mod chain;
 pub(crate) mod dense;
 pub(crate) mod dopri;
