@@ -16,6 +16,9 @@
 //!   TR-BDF2 step.
 
 pub(crate) mod bdf2;
+pub(crate) mod bordered;
+#[cfg(test)]
+mod bordered_tests;
 pub mod chain;
 pub(crate) mod dense;
 pub(crate) mod dopri;
@@ -54,7 +57,8 @@ impl Method {
     /// the Galerkin
     /// model, whose explicit step is pinned by the stability of its fastest structural mode, gets
     /// the fourth-order L-stable ESDIRK on its dense Jacobian, whose step only accuracy sets
-    /// (3× less CPU than Dormand–Prince).
+    /// (3× less CPU than Dormand–Prince). The rigid body on the 3-D chain (a chain bordered by the
+    /// body, docs/model.md §7.16) is the same stiff chain and gets BDF2 as well.
     pub fn resolve<S: TetherSystem>(kind: IntegratorKind, system: &S) -> Method {
         match kind {
             IntegratorKind::Rk4 => Method::Rk4,
@@ -69,7 +73,9 @@ impl Method {
                 // turbulence at 0.05 s exchanges, is not what its estimate sees; the one-step
                 // ESDIRK4(3) restarts at each sample and stays within 0.15 %.
                 let turbulent = system.parameters().turbulence_intensity > 0.0;
-                if system.chain_nodes().is_some() && !turbulent {
+                if (system.chain_nodes().is_some() || system.bordered_chain().is_some())
+                    && !turbulent
+                {
                     Method::Bdf2
                 } else {
                     Method::Esdirk

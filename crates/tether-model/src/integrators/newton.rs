@@ -8,6 +8,7 @@
 //! Newton matrix M = I − hγ ∂a/∂v − (hγ)² ∂a/∂r, block-tridiagonal for the lumped chain
 //! ([`ChainJacobian`]), dense for the Galerkin modes ([`DenseJacobian`]).
 
+use super::bordered::BorderedJacobian;
 use super::chain::{ChainJacobian, REFACTOR_RATIO};
 use super::dense::DenseJacobian;
 use super::{IntegrationStats, Tolerance};
@@ -36,6 +37,9 @@ pub(crate) enum StageJacobian {
     Chain(ChainJacobian),
     /// No structure: dense, LU (docs/model.md §7.11).
     Dense(DenseJacobian),
+    /// A 3-D chain bordered by a body: 3×3 blocks and the body's, O(N) (docs/model.md §7.16);
+    /// boxed, so that the enum stays the size of the others.
+    Bordered(Box<BorderedJacobian>),
 }
 
 impl StageJacobian {
@@ -43,7 +47,12 @@ impl StageJacobian {
     pub fn for_system<S: TetherSystem>(system: &S) -> Self {
         match system.chain_nodes() {
             Some(nodes) => StageJacobian::Chain(ChainJacobian::new(nodes)),
-            None => StageJacobian::Dense(DenseJacobian::new(system.state_len() / 2)),
+            None => match system.bordered_chain() {
+                Some((nodes, border)) => {
+                    StageJacobian::Bordered(Box::new(BorderedJacobian::new(nodes, border)))
+                }
+                None => StageJacobian::Dense(DenseJacobian::new(system.state_len() / 2)),
+            },
         }
     }
 
@@ -57,6 +66,7 @@ impl StageJacobian {
         match self {
             StageJacobian::Chain(j) => j.evaluate(sys, t, x, inputs),
             StageJacobian::Dense(j) => j.evaluate(sys, t, x, inputs),
+            StageJacobian::Bordered(j) => j.evaluate(sys, t, x, inputs),
         }
     }
 
@@ -64,6 +74,7 @@ impl StageJacobian {
         match self {
             StageJacobian::Chain(j) => j.is_finite(),
             StageJacobian::Dense(j) => j.is_finite(),
+            StageJacobian::Bordered(j) => j.is_finite(),
         }
     }
 
@@ -82,6 +93,7 @@ impl StageJacobian {
         match self {
             StageJacobian::Chain(j) => j.factor(hg),
             StageJacobian::Dense(j) => j.factor(hg),
+            StageJacobian::Bordered(j) => j.factor(hg),
         }
     }
 
@@ -90,6 +102,7 @@ impl StageJacobian {
         match self {
             StageJacobian::Chain(j) => j.factored_for(),
             StageJacobian::Dense(j) => j.factored_for(),
+            StageJacobian::Bordered(j) => j.factored_for(),
         }
     }
 
@@ -97,6 +110,7 @@ impl StageJacobian {
         match self {
             StageJacobian::Chain(j) => j.solve(b),
             StageJacobian::Dense(j) => j.solve(b),
+            StageJacobian::Bordered(j) => j.solve(b),
         }
     }
 
@@ -104,6 +118,7 @@ impl StageJacobian {
         match self {
             StageJacobian::Chain(j) => j.positions.apply(x, y),
             StageJacobian::Dense(j) => j.apply_positions(x, y),
+            StageJacobian::Bordered(j) => j.positions.apply(x, y),
         }
     }
 
@@ -111,6 +126,7 @@ impl StageJacobian {
         match self {
             StageJacobian::Chain(j) => j.values(),
             StageJacobian::Dense(j) => j.values(),
+            StageJacobian::Bordered(j) => j.values(),
         }
     }
 
@@ -118,6 +134,7 @@ impl StageJacobian {
         match self {
             StageJacobian::Chain(j) => j.set_values(v),
             StageJacobian::Dense(j) => j.set_values(v),
+            StageJacobian::Bordered(j) => j.set_values(v),
         }
     }
 }
