@@ -10,7 +10,8 @@
 //! ```
 //!
 //! The UAV gets `cosim::flight_hold::rigid_body_settings` (`uav_dynamics` = 2, the tether 0.1 m
-//! below the centre of mass, 30 ms motors where the UAV has `motor_time_constant`), then the `--uav-set` values; the controller its
+//! below the centre of mass, blade-element rotors, 30 ms motors), then the `--uav-set` values
+//! (`--uav-set gust_direction=1.5707963267948966` for the crosswind gust); the controller its
 //! defaults, then the `--set` values. The coupling is documented in
 //! `cosim::flight_hold`. The CSV has one row per communication point: `time,uav_x,uav_y,uav_z,
 //! rotor_speed_1..4,saturated,top_tension`.

@@ -3,8 +3,9 @@
 //! the targets of issue 27 for the default tuning, against the open-loop fixed-attitude UAV.
 //!
 //! Scenario: h = 0.01 s, 60 s, gust_start 5 s (6 s long); the UAV with
-//! `cosim::flight_hold::rigid_body_settings` (the tether 0.1 m below the centre of mass, 30 ms
-//! motors); the controller's defaults, no feed-forward: its integrators take up the tether's pull.
+//! `cosim::flight_hold::rigid_body_settings` (the tether 0.1 m below the centre of mass,
+//! blade-element rotors, 30 ms motors); the controller's defaults, no feed-forward: its
+//! integrators take up the tether's pull. C130: the same gust from 90° to the mean wind.
 //!
 //! The binaries as in `closed_loop.rs`: the UAV is the root crate's cdylib, the controller the
 //! cdylib of `flight-controller`, a dev-dependency of the root crate (never named here, so its
@@ -76,9 +77,11 @@ fn report(r: &FlightRun) -> String {
     let (h, th) = r.max_horizontal();
     let (v, tv) = r.max_vertical();
     let (longest, total) = r.rotor_saturation();
+    let (lo, hi) = r.rotor_speed_range();
     format!(
         "setpoint {:?}, pull {:?}: horizontal {h} m at {th} s, vertical {v} m at {tv} s, \
-         settled (0.1 m, 0.05 m) from {:?} s, rotor at a limit: longest {longest} s, total {total} s",
+         settled (0.1 m, 0.05 m) from {:?} s, rotor at a limit: longest {longest} s, total {total} s, \
+         speeds {lo}..{hi} rad/s",
         r.setpoint,
         r.static_pull,
         r.settled_within(0.1, 0.05)
@@ -143,10 +146,42 @@ fn c125_600_s_of_turbulence_do_not_make_it_diverge() {
     )
     .expect("the turbulent run");
     let (h, v) = r.max_between(30.0, 600.0);
+    eprintln!("turbulence: after 30 s {h} m, {v} m; {}", report(&r));
     assert!(
         h < 0.5 && v < 0.5,
         "{h} m, {v} m after 30 s; {}",
         report(&r)
     );
     assert!(r.rotor_saturation().0 <= 0.5, "{}", report(&r));
+}
+
+/// C130: the same with the paper's gust from 90° to the mean wind (`gust_direction`,
+/// docs/model.md §15.5): a crosswind gust, which pushes the open-loop rigid body 16.6 m out of the
+/// plane (C126); held within the same targets, the deviation now mostly across the mean wind.
+#[test]
+fn c130_the_rigid_body_uav_holds_its_position_through_a_crosswind_gust() {
+    let uav = uav();
+    let mut settings = flight_hold::rigid_body_settings(&uav.description);
+    settings.push(cosim::Setting {
+        name: "gust_direction".to_string(),
+        value: 90f64.to_radians(),
+    });
+    let r = flight_hold::run(&uav, &settings, &controller(), &[], &SCENARIO)
+        .expect("the crosswind run");
+    let why = report(&r);
+    eprintln!("crosswind: {why}");
+    let across = r
+        .rows
+        .iter()
+        .map(|row| (row.position[2] - r.setpoint[2]).abs())
+        .fold(0.0, f64::max);
+    assert!(
+        across > 0.5 * r.max_horizontal().0,
+        "{across} m across; {why}"
+    );
+    assert!(r.max_horizontal().0 <= 2.0, "{why}");
+    assert!(r.max_vertical().0 <= 1.0, "{why}");
+    assert!(r.rotor_saturation().0 <= 0.5, "{why}");
+    let settled = r.settled_within(0.1, 0.05).expect(&why);
+    assert!(settled < 50.0, "{why}");
 }

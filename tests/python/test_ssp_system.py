@@ -1,15 +1,17 @@
 """The rigid-body UAV held by FlightController as SSP 1.0: target/ssp/TetheredUAVSystem.ssp
 (scripts/build-fmu.sh writes it with crates/cosim's write_ssp, docs/ssp.md) run unchanged by the
 Rust master (run_ssp), libcosim (CosimExecution.from_ssp_file) and fmpy's SSP reader with the Jacobi
-loop of examples/ssp_engines.py: the three agree on uav_x, uav_y, uav_z to 1e-6 m over 20 s, and
+loop of examples/ssp_engines.py (the UAV with blade-element rotors and 30 ms motors): the three agree on uav_x, uav_y, uav_z to 1e-6 m over 20 s, and
 the controller holds the UAV through the paper's gust (from 5 s) within issue 27's targets.
 """
 
 from __future__ import annotations
 
 import csv
+import re
 import subprocess
 import sys
+import zipfile
 from pathlib import Path
 
 import numpy as np
@@ -52,6 +54,18 @@ def worst_difference(ours: dict[str, np.ndarray], rust: dict[str, np.ndarray]) -
     assert len(ours["time"]) == len(rust["time"]) == round(STOP / 0.01) + 1
     np.testing.assert_allclose(ours["time"], rust["time"], rtol=0, atol=1e-12)
     return max(float(np.max(np.abs(ours[n] - rust[n]))) for n in NAMES[:3])
+
+
+def test_the_system_flies_blade_element_rotors_and_lagging_motors(ssp_path: Path) -> None:
+    """The parameter set is issue 27's scenario (crates/cosim flight_hold::RIGID_BODY_SETTINGS):
+    the rigid body, the tether below the centre of mass, blade-element rotors, 30 ms motors."""
+    with zipfile.ZipFile(ssp_path) as z:
+        ssd = z.read("SystemStructure.ssd").decode()
+    uav = ssd[ssd.index('name="uav"'):ssd.index('name="ctrl"')]
+    values = dict(re.findall(r'<ssv:Parameter name="(\w+)"><ssv:\w+ value="([^"]+)"/>', uav))
+    assert values["uav_dynamics"] == "2" and values["rotor_model"] == "2", values
+    assert float(values["motor_time_constant"]) == 0.03, values
+    assert float(values["tether_attachment_offset_z"]) == 0.1, values
 
 
 def test_the_flight_controller_holds_the_rigid_body_through_the_gust(rust) -> None:

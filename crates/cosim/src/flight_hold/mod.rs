@@ -78,21 +78,28 @@ pub struct FlightScenario {
     pub feedforward: bool,
 }
 
-/// The UAV of the scenario: the rigid body (`uav_dynamics` = 2), its tether attached 0.1 m below
-/// the centre of mass (`tether_attachment_offset_z`, body FRD, +z down), and motors with a 30 ms
-/// lag (`motor_time_constant`, docs/model.md §16.5), as multirotor simulators model them.
+/// The UAV of the scenario (issue 27): the rigid body (`uav_dynamics` = 2), its tether attached
+/// 0.1 m below the centre of mass (`tether_attachment_offset_z`, body FRD, +z down), blade-element
+/// rotors (`rotor_model` = 2, docs/model.md §16: the thrust sees the inflow, so a vertical gust
+/// acts with the sign a real rotor gives it) and motors with a 30 ms lag (`motor_time_constant`,
+/// §16.5), as multirotor simulators model them. `uav_dynamics` and `rotor_model` are enumerations
+/// (Integer-typed); `TetheredUAVSystem.ssp` carries the same set.
+pub const RIGID_BODY_SETTINGS: [(&str, f64); 4] = [
+    ("uav_dynamics", 2.0),
+    ("tether_attachment_offset_z", 0.1),
+    ("rotor_model", 2.0),
+    ("motor_time_constant", 0.03),
+];
+
+/// [`RIGID_BODY_SETTINGS`] as settings.
 pub fn rigid_body_settings(_uav: &ModelDescription) -> Vec<Setting> {
-    [
-        ("uav_dynamics", 2.0),
-        ("tether_attachment_offset_z", 0.1),
-        ("motor_time_constant", 0.03),
-    ]
-    .into_iter()
-    .map(|(name, value)| Setting {
-        name: name.to_string(),
-        value,
-    })
-    .collect()
+    RIGID_BODY_SETTINGS
+        .into_iter()
+        .map(|(name, value)| Setting {
+            name: name.to_string(),
+            value,
+        })
+        .collect()
 }
 
 /// The connections of the module documentation.

@@ -102,6 +102,16 @@ impl FlightRun {
         (longest as f64 * self.step, total as f64 * self.step)
     }
 
+    /// The lowest and highest rotor speed commanded over the run (rad/s).
+    pub fn rotor_speed_range(&self) -> (f64, f64) {
+        self.rows
+            .iter()
+            .flat_map(|r| r.rotor_speeds)
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), w| {
+                (lo.min(w), hi.max(w))
+            })
+    }
+
     /// The total time the controller reports `saturated` (a rotor limit cut the wrench) (s).
     pub fn saturated_time(&self) -> f64 {
         self.rows.iter().filter(|r| r.saturated).count() as f64 * self.step

@@ -136,12 +136,16 @@ pub struct FlightStatics {
 /// The UAV parameters of `TetheredUAVSystem` (the 30 ms motors among them): the scenario's of
 /// [`flight_hold::rigid_body_settings`](crate::flight_hold::rigid_body_settings) with `gust_start`.
 fn flight_uav_parameters(gust_start: f64) -> Vec<Parameter> {
-    vec![
-        Parameter::new("uav_dynamics", Value::Integer(2)),
-        Parameter::new("tether_attachment_offset_z", Value::Real(0.1)),
-        Parameter::new("motor_time_constant", Value::Real(0.03)),
-        Parameter::new("gust_start", Value::Real(gust_start)),
-    ]
+    let mut parameters: Vec<Parameter> = crate::flight_hold::RIGID_BODY_SETTINGS
+        .iter()
+        .map(|&(name, value)| match name {
+            // enumerations, Integer-typed in the model description
+            "uav_dynamics" | "rotor_model" => Parameter::new(name, Value::Integer(value as i32)),
+            _ => Parameter::new(name, Value::Real(value)),
+        })
+        .collect();
+    parameters.push(Parameter::new("gust_start", Value::Real(gust_start)));
+    parameters
 }
 
 /// Initializes `controller` and reads its rotor speeds, then the rigid-body `uav` (its parameters
@@ -161,14 +165,11 @@ pub fn flight_static_state(
     };
     let rotors = c.get(&rotor_vrs(cd)?, "fmi2GetReal(rotor speeds)")?;
     let u = Fmi::new(uav, "uav")?;
-    u.check(
-        u.instance.set_integer(&[ud.vr("uav_dynamics")?], &[2]),
-        "fmi2SetInteger(uav_dynamics)",
-    )?;
+    crate::closed_loop::apply_settings(&u, ud, &crate::flight_hold::rigid_body_settings(ud))?;
     u.set(
-        &[ud.vr("tether_attachment_offset_z")?, ud.vr("gust_start")?],
-        &[0.1, gust_start],
-        "fmi2SetReal(tether_attachment_offset_z, gust_start)",
+        &[ud.vr("gust_start")?],
+        &[gust_start],
+        "fmi2SetReal(gust_start)",
     )?;
     u.check(u.instance.setup(0.0, None), "fmi2SetupExperiment")?;
     u.check(u.instance.enter_init(), "fmi2EnterInitializationMode")?;
