@@ -22,8 +22,9 @@ use number_text::number;
 use std::path::PathBuf;
 use std::sync::OnceLock;
 use tether_model::{
-    build_simulation, output_array, InputSignal, Inputs, ModelError, OperatingPoint, Parameters,
-    TetherSimulation, TetherSystem, OUTPUTS, OUTPUT_COUNT, PARAMETERS,
+    build_simulation, output_array, rotor::RotorEvents, InputSignal, Inputs, ModelError,
+    OperatingPoint, Parameters, RotorModel, TetherSimulation, TetherSystem, OUTPUTS, OUTPUT_COUNT,
+    PARAMETERS,
 };
 
 /// The facts of the tethered-UAV FMU for its model description.
@@ -67,6 +68,12 @@ pub struct TetheredUav {
     /// Why the values the getters just gave are provisional (taken by the shell, which returns
     /// fmi2Warning with it); not part of the FMU state.
     warning: Option<String>,
+    /// Which rotor conditions (stall, windmill) this run has reported (docs/model.md §16.7): each
+    /// once per rotor and run; part of the FMU state, so a restored state reports what the run had
+    /// not reported at its time.
+    rotor_events: RotorEvents,
+    /// The reports of the call in progress, taken by the shell, which logs them.
+    reports: Vec<String>,
 }
 
 fn operating_point(u: &Inputs) -> OperatingPoint {
@@ -195,6 +202,27 @@ impl TetheredUav {
         Ok(())
     }
 
+    /// Notes the rotor conditions at the current communication point (docs/model.md §16.7): a
+    /// blade-element rotor that stalls or windmills is reported once per rotor and run, with the
+    /// category, the time and the rotor (1…4), through the logger. Eq (16)'s rotors have neither
+    /// condition, so nothing is evaluated for them.
+    fn note_rotor_events(&mut self) {
+        if self.params.rotor_model != RotorModel::BladeElement {
+            return;
+        }
+        let Ok((sim, signal)) = self.ensure_built() else {
+            return;
+        };
+        let t = sim.time();
+        let loads = sim.rotor_loads(&signal);
+        for (i, l) in loads.iter().enumerate() {
+            for event in self.rotor_events.note(t, i, l).into_iter().flatten() {
+                self.reports
+                    .push(format!("{}: {}", event.category, event.message));
+            }
+        }
+    }
+
     /// The outputs at the current state for inputs `u` (state and time held fixed).
     fn outputs_at(&mut self, u: &Inputs) -> Result<[f64; OUTPUT_COUNT], String> {
         let (sim, _) = self.ensure_built()?;
@@ -271,6 +299,8 @@ impl FmuModel for TetheredUav {
             outputs: None,
             cable_points: DEFAULT_CABLE_POINTS,
             warning: None,
+            rotor_events: RotorEvents::default(),
+            reports: Vec::new(),
         })
     }
 
@@ -279,6 +309,7 @@ impl FmuModel for TetheredUav {
         self.start_time = start_time;
         self.simulation = None;
         self.outputs = None;
+        self.rotor_events = RotorEvents::default();
     }
 
     fn exit_initialization(&mut self) -> Result<(), String> {
@@ -294,6 +325,7 @@ impl FmuModel for TetheredUav {
         }
         self.ensure_built()?;
         self.initialized = true;
+        self.note_rotor_events();
         Ok(())
     }
 
@@ -322,6 +354,7 @@ impl FmuModel for TetheredUav {
         match advanced {
             Ok(()) => {
                 self.inputs = signal.at(t_end);
+                self.note_rotor_events();
                 Ok(())
             }
             Err(e @ (ModelError::NonFinite { .. } | ModelError::OutOfDomain { .. })) => {
@@ -343,6 +376,10 @@ impl FmuModel for TetheredUav {
 
     fn take_warning(&mut self) -> Option<String> {
         self.warning.take()
+    }
+
+    fn take_reports(&mut self) -> Vec<String> {
+        std::mem::take(&mut self.reports)
     }
 
     fn set_real(&mut self, key: UavKey, value: f64) -> Result<(), String> {
@@ -498,7 +535,8 @@ impl FmuModel for TetheredUav {
     /// operating point (wind, 4 rotor speeds, wind direction) of the static
     /// equilibrium, f64 time, u64 state length and the f64 state, u64 length and the f64 integrator
     /// state ([`TetherSimulation::integrator_state`]: step size, error memory, Jacobian); then u64
-    /// `cable_points` (FMI 3.0's structural parameter). Deserialization recomputes the static
+    /// `cable_points` (FMI 3.0's structural parameter); u8 the rotor conditions reported so far
+    /// ([`RotorEvents::bits`], so a restored state reports what the run had not). Deserialization recomputes the static
     /// equilibrium from the parameters and operating point and then sets the state, checking every
     /// value. The turbulence (docs/model.md §14.3) is a pure function of its seed, the parameters
     /// and the time, all of which are here: the restored instance regenerates the same wind from
@@ -529,6 +567,7 @@ impl FmuModel for TetheredUav {
             out.f64_slice(&sim.integrator_state());
         }
         out.u64(self.cable_points);
+        out.u8(self.rotor_events.bits());
     }
 
     fn deserialize(input: &mut ByteReader<'_>) -> Result<Self, String> {
@@ -590,6 +629,7 @@ impl FmuModel for TetheredUav {
         if initialized && simulation.is_none() {
             return Err("serialized FMU state corrupted: initialized without a simulation".into());
         }
+        let rotor_events = input.u8()?;
         Ok(TetheredUav {
             params,
             inputs,
@@ -601,6 +641,8 @@ impl FmuModel for TetheredUav {
             outputs: None,
             cable_points,
             warning: None,
+            rotor_events: RotorEvents::from_bits(rotor_events),
+            reports: Vec::new(),
         })
     }
 }

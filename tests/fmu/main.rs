@@ -20,6 +20,7 @@ mod generated_files;
 mod hardening;
 mod package;
 mod readme;
+mod rotor_events;
 mod simulation;
 mod standard_headers;
 mod standard_headers_fmi3;

@@ -177,6 +177,15 @@ impl<M: FmuModel> Instance<M> {
             .log(fmi2Status::fmi2OK, Category::Events, message);
     }
 
+    /// Logs the model's reports of the call just completed ([`FmuModel::take_reports`]): always
+    /// (a warning category), the call itself having succeeded.
+    fn log_reports(&mut self) {
+        for message in self.core.model.take_reports() {
+            self.logger
+                .log(fmi2Status::fmi2Warning, Category::StatusWarning, &message);
+        }
+    }
+
     /// `fmi2SetupExperiment`.
     pub fn setup_experiment(
         &mut self,
@@ -223,6 +232,7 @@ impl<M: FmuModel> Instance<M> {
                 self.core.time = self.core.start_time;
                 self.core.last_successful_time = self.core.start_time;
                 self.event(&format!("initialized at t = {} s", self.core.start_time));
+                self.log_reports();
                 Ok(fmi2Status::fmi2OK)
             }
             Err(message) => {
@@ -273,6 +283,7 @@ impl<M: FmuModel> Instance<M> {
             Ok(()) => {
                 self.core.time = t_end;
                 self.core.last_successful_time = t_end;
+                self.log_reports();
                 Ok(fmi2Status::fmi2OK)
             }
             Err(StepFailure::Discard(message)) => {

@@ -88,6 +88,13 @@ pub trait FmuModel: Clone + Send + Sized + 'static {
     fn take_warning(&mut self) -> Option<String> {
         None
     }
+    /// What the model found during the initialization or the step just completed that the
+    /// master should see although the call succeeded (e.g. a rotor that stalls), taken
+    /// (cleared): the shell logs each message under `logStatusWarning` with status fmi2Warning
+    /// and still returns fmi2OK. None by default.
+    fn take_reports(&mut self) -> Vec<String> {
+        Vec::new()
+    }
 
     /// Reads an Integer variable (selectors included) (only called for such rows of the table).
     fn get_integer(&mut self, key: Self::Key) -> Result<i32, String> {

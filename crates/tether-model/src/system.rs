@@ -7,6 +7,7 @@
 
 use super::params::{Fix, ParamError, Parameters, Refusal};
 use crate::numerics::Tridiagonal;
+use crate::rotor::{RotorLoads, RotorSet};
 use std::fmt;
 
 pub use crate::signals::Inputs;
@@ -223,6 +224,18 @@ pub trait TetherSystem: Clone + Send {
     fn set_tunable(&mut self, p: &Parameters);
     /// Checks that `x` is inside the model's validity domain (finite, strains sane, ...).
     fn check_state(&self, t: f64, x: &[f64]) -> Result<(), ModelError>;
+    /// The four rotors' loads at (t, x, u), with their working state and stall flag, for the
+    /// once-per-run report of a stalled or windmilling rotor (docs/model.md §16.7). The default is
+    /// the planar point mass's: every rotor at its speed in the wind and velocity of the UAV
+    /// ([`Outputs::wind_x`], [`Outputs::uav_vx`], …) at the trim attitude, as the rotor outputs
+    /// take them (`RotorSet::planar_loads`).
+    fn rotor_loads(&mut self, t: f64, x: &[f64], u: &Inputs) -> [RotorLoads; 4] {
+        let out = self.outputs(t, x, u);
+        let p = self.parameters();
+        let set = RotorSet::new_unchecked(p);
+        let (wind, velocity) = ([out.wind_x, out.wind_y], [out.uav_vx, out.uav_vy]);
+        std::array::from_fn(|i| set.planar_loads(p, u.rotor_speeds[i], wind, velocity))
+    }
     /// The part of [`TetherSystem::check_state`] cheap enough for every fixed step, for an
     /// excursion too short for the checks every [`crate::simulation::VALIDITY_CHECK_INTERVAL`]:
     /// the lumped UAV touching the ground (docs/model.md §9.9). None by default.

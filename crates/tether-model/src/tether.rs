@@ -202,6 +202,9 @@ impl TetherSystem for AnyTether {
     fn check_restored(&self, x: &[f64]) -> Result<(), ModelError> {
         delegate!(self, m => m.check_restored(x))
     }
+    fn rotor_loads(&mut self, t: f64, x: &[f64], u: &Inputs) -> [crate::rotor::RotorLoads; 4] {
+        delegate!(self, m => m.rotor_loads(t, x, u))
+    }
     fn check_inputs(&self, t: f64, u: &Inputs) -> Result<(), ModelError> {
         match self {
             AnyTether::Spatial(_) => Ok(()),

@@ -197,6 +197,23 @@ pub struct RotorEvents {
 }
 
 impl RotorEvents {
+    /// The conditions reported, as 8 bits: bit 2i stall, bit 2i + 1 windmill of rotor i (0…3)
+    /// (what an FMU state stores).
+    pub fn bits(&self) -> u8 {
+        let mut b = 0;
+        for (i, [stall, windmill]) in self.reported.iter().enumerate() {
+            b |= u8::from(*stall) << (2 * i) | u8::from(*windmill) << (2 * i + 1);
+        }
+        b
+    }
+
+    /// The inverse of [`RotorEvents::bits`] (every u8 is one).
+    pub fn from_bits(b: u8) -> Self {
+        RotorEvents {
+            reported: std::array::from_fn(|i| [b >> (2 * i) & 1 == 1, b >> (2 * i + 1) & 1 == 1]),
+        }
+    }
+
     /// The conditions of rotor `i` (0…3) at time `t` not reported before: stall, then windmill.
     pub fn note(&mut self, t: f64, i: usize, loads: &RotorLoads) -> [Option<RotorEvent>; 2] {
         let rotor = i + 1;

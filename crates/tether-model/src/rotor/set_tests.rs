@@ -290,6 +290,10 @@ fn c117_bad_rotors_are_refused_and_states_reported_once() {
     assert_eq!(s[0].as_ref().unwrap().category, "rotor_stall");
     assert_eq!(s[0].as_ref().unwrap().rotor, 2);
     assert_eq!(events.note(3.0, 1, &stalled)[0], None);
+    // What an FMU state stores: rotor 1 stall and windmill, rotor 2 stall.
+    assert_eq!(events.bits(), 0b0111);
+    assert_eq!(RotorEvents::from_bits(events.bits()), events);
+    assert_ne!(RotorEvents::from_bits(0b0011), events);
     // Hover and the base case are neither.
     let hover = set.loads(2, 482.0, &trim_flow(&model_2(), 5.0, 0.0));
     assert!(!hover.stalled && hover.state == WorkingState::Normal);

@@ -357,6 +357,12 @@ impl<S: TetherSystem> Simulation<S> {
         self.system.outputs(self.time, &self.state, &u)
     }
 
+    /// The rotors' loads at the current time and state ([`TetherSystem::rotor_loads`]).
+    pub fn rotor_loads(&mut self, inputs: &InputSignal) -> [crate::rotor::RotorLoads; 4] {
+        let u = inputs.at(self.time);
+        self.system.rotor_loads(self.time, &self.state, &u)
+    }
+
     /// Time derivatives of the outputs at the current point, along the model's own state derivative
     /// ẋ = f(t, x, u) and the input rates: a central difference of the output map in the direction
     /// (ẋ, 1, u̇) with a step relative to the solver step. Booleans are reported as 0.

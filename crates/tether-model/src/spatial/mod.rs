@@ -225,6 +225,11 @@ impl TetherSystem for SpatialSystem {
         self.outputs_of(x, &e)
     }
 
+    fn rotor_loads(&mut self, t: f64, x: &[f64], u: &Inputs) -> [crate::rotor::RotorLoads; 4] {
+        // each rotor in its own air (the body's rates and attitude), as the derivative sees it
+        self.evaluate(t, x, u, true).loads.rotors
+    }
+
     fn statics(&self) -> &StaticSummary {
         &self.statics
     }
