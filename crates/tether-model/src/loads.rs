@@ -110,7 +110,7 @@ pub fn uav_loads_in(
     let (s, c) = p.pitch_angle.sin_cos();
     let [wind, vertical] = wind;
     let lift: f64 = if p.rotor_model == RotorModel::BladeElement {
-        blade_element_lift(p, [wind, vertical], rotor_speeds, velocity)
+        blade_element_lift(p, (s, c), [wind, vertical], rotor_speeds, velocity)
     } else if vertical == 0.0 {
         total_lift(p, wind, rotor_speeds)
     } else {
@@ -138,11 +138,12 @@ pub fn uav_loads_in(
 /// included, which the rigid body (`uav_dynamics` = 2) applies itself.
 fn blade_element_lift(
     p: &Parameters,
+    (s, c): (f64, f64),
     wind: [f64; 2],
     rotor_speeds: &[f64; 4],
     velocity: [f64; 2],
 ) -> f64 {
-    let (s, c) = p.pitch_angle.sin_cos();
+    // (s, c) = sin, cos of the pitch angle, the caller's
     let air = [wind[0] - velocity[0], wind[1] - velocity[1]];
     let flow = RotorFlow {
         wind_world: [wind[0], wind[1], 0.0],
@@ -155,7 +156,7 @@ fn blade_element_lift(
     for (i, &omega) in rotor_speeds.iter().enumerate() {
         // Equal speeds (the usual case) share one blade-element solution.
         if omega != last.0 {
-            last = (omega, rotors.loads(i, omega, &flow).thrust);
+            last = (omega, rotors.thrust(i, omega, &flow));
         }
         lift += last.1;
     }

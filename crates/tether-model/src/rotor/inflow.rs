@@ -173,6 +173,28 @@ fn momentum_thrust_positive(lambda_i: f64, lambda_c: f64, mu: f64) -> (f64, f64,
     }
 }
 
+/// [`momentum_thrust`] in the usual case, the normal working state with λ_i ≥ 0 and a non-zero
+/// air speed through the disc (hover, climb, mild descent): Glauert's C_T = 2 λ_i S with
+/// S = √(μ² + λ²), returned with S and S · dC_T/dλ_i = 2S² + 2λ_iλ, so that a Newton step takes one
+/// division; `None` elsewhere. μ ≥ 0.
+#[inline]
+pub(crate) fn normal_state_thrust(
+    lambda_i: f64,
+    lambda_c: f64,
+    mu: f64,
+) -> Option<(f64, f64, f64)> {
+    if !(lambda_i >= 0.0 && lambda_c >= BAND_ENDS.1 * lambda_i) {
+        return None;
+    }
+    let lambda = lambda_c + lambda_i;
+    let speed = (lambda * lambda + mu * mu).sqrt();
+    (speed > 0.0).then_some((
+        2.0 * lambda_i * speed,
+        speed,
+        2.0 * speed * speed + 2.0 * lambda_i * lambda,
+    ))
+}
+
 /// The momentum thrust coefficient C_T that induces the inflow λ_i at climb ratio λ_c and advance
 /// ratio μ, with dC_T/dλ_i (> 0 except at the single point λ_i = λ_c = μ = 0) and the working state.
 /// Negative thrust mirrors positive thrust: C_T(−λ_i, −λ_c) = −C_T(λ_i, λ_c). Continuous in all

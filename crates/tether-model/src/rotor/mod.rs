@@ -27,6 +27,8 @@ pub mod set;
 #[cfg(test)]
 mod set_tests;
 #[cfg(test)]
+mod solver_tests;
+#[cfg(test)]
 mod tests;
 
 pub use bemt::{rotor_loads, DiscFlow, DiscLoads};

@@ -11,7 +11,7 @@
 //!   disc) is the climb speed V_c, its x–y part the edgewise speed V_e and the direction of the
 //!   H-force.
 
-use super::bemt::{rotor_loads, DiscFlow};
+use super::bemt::{rotor_loads_with, rotor_thrust_with, BladeConstants, DiscFlow};
 use super::inflow::WorkingState;
 use super::RotorGeometry;
 use crate::params::{ParamError, Parameters, RotorModel};
@@ -50,10 +50,12 @@ pub struct RotorLoads {
 }
 
 /// The four rotors of the UAV, built once from the parameters.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RotorSet {
     model: RotorModel,
     geometry: RotorGeometry,
+    /// The geometry's combinations, computed once (model 2).
+    blade: BladeConstants,
     air_density: f64,
     lift_coefficient: f64,
     propeller_area: f64,
@@ -74,9 +76,11 @@ impl RotorSet {
     /// [`RotorSet::new`] without the check, for parameters [`Parameters::validate`] accepted
     /// (cheap: the loads of the point mass build it at every evaluation).
     pub fn new_unchecked(p: &Parameters) -> Self {
+        let geometry = RotorGeometry::from_params(p);
         RotorSet {
             model: p.rotor_model,
-            geometry: RotorGeometry::from_params(p),
+            geometry,
+            blade: BladeConstants::new(&geometry),
             air_density: p.air_density,
             lift_coefficient: p.lift_coefficient,
             propeller_area: p.propeller_area,
@@ -145,21 +149,24 @@ impl RotorSet {
         }
     }
 
+    /// The thrust alone of rotor `i` (N): [`RotorSet::loads`]'s, the same bits, without what the
+    /// point mass's lift does not use (the torque, the H-force, the stall angle).
+    pub fn thrust(&self, i: usize, omega: f64, flow: &RotorFlow) -> f64 {
+        debug_assert!(i < 4, "rotor index {i}");
+        match self.model {
+            RotorModel::MomentumEq16 => self.eq16_loads(omega, flow).thrust,
+            RotorModel::BladeElement => {
+                rotor_thrust_with(&self.blade, self.air_density, omega, disc_flow(flow))
+            }
+        }
+    }
+
     /// Blade-element momentum theory in the air through the disc (docs/model.md §16.1–16.3).
     fn blade_element_loads(&self, omega: f64, flow: &RotorFlow) -> RotorLoads {
-        let [ax, ay, az] = flow.air_body;
-        // Air moving down through the disc (+z_body) relative to it is the rotor climbing through
-        // the air: V_c = a_z; an updraft W through a level rotor gives a_z = −W, a descent.
-        let edgewise = ax.hypot(ay);
-        let disc = rotor_loads(
-            &self.geometry,
-            self.air_density,
-            omega,
-            DiscFlow {
-                climb_speed: az,
-                edgewise_speed: edgewise,
-            },
-        );
+        let [ax, ay, _] = flow.air_body;
+        let disc_flow = disc_flow(flow);
+        let edgewise = disc_flow.edgewise_speed;
+        let disc = rotor_loads_with(&self.blade, self.air_density, omega, disc_flow);
         let h_force = if edgewise > 0.0 {
             [disc.h_force * ax / edgewise, disc.h_force * ay / edgewise]
         } else {
@@ -173,6 +180,19 @@ impl RotorSet {
             state: disc.state,
             stalled: disc.stalled,
         }
+    }
+}
+
+/// The disc flow of `flow`: air moving down through the disc (+z_body) relative to it is the
+/// rotor climbing through the air, V_c = a_z (an updraft W through a level rotor gives a_z = −W,
+/// a descent); the edgewise speed is the in-plane air speed, |a_x| exactly when a_y = 0 (the
+/// point mass's), as `hypot` gives it, without its cost.
+#[inline]
+fn disc_flow(flow: &RotorFlow) -> DiscFlow {
+    let [ax, ay, az] = flow.air_body;
+    DiscFlow {
+        climb_speed: az,
+        edgewise_speed: if ay == 0.0 { ax.abs() } else { ax.hypot(ay) },
     }
 }
 
