@@ -134,7 +134,7 @@ fn tethered_uav() -> checks::FmuUnderTest {
             step: common::uav::DIVERGING_STEP,
         }),
         init_error: Some(galerkin_at_table_1),
-        held_inputs: &["wind_direction"],
+        held_inputs: &["wind_direction", "gust_direction"],
         fuzzing: fuzz::Fuzzing {
             outputs_need_initial_state: true,
             step,

@@ -74,6 +74,7 @@ pub fn reset_returns_to_the_start_values_and_reruns_identically<F: Front>(fut: &
     for v in fut.variables.iter().filter(|v| {
         v.causality == fmi_shell::variables::Causality::Parameter
             && v.variability == fmi_shell::variables::Variability::Tunable
+            && !fut.held_inputs.contains(&v.name.as_str())
     }) {
         if let Some(other) = v.other_value() {
             assert_eq!(set_value(&reused, v, other), OK, "tunable {}", v.name);

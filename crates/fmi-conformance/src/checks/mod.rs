@@ -285,9 +285,10 @@ pub struct FmuUnderTest {
     pub init_error: Option<Prepare>,
     /// The model's rules for the fuzzer ([`crate::fuzz`]).
     pub fuzzing: crate::fuzz::Fuzzing,
-    /// Inputs the deterministic checks keep at their start values: those the model in its default
-    /// configuration accepts only there (TetheredUAV's `wind_direction`, which the planar model
-    /// refuses other than 0; the fuzzer's rules say what other values do).
+    /// Inputs (and tunable parameters) the deterministic checks keep at their start values: those
+    /// the model in its default configuration accepts only there (TetheredUAV's `wind_direction`
+    /// and `gust_direction`, which the planar model refuses other than 0; the fuzzer's rules say
+    /// what other values do).
     pub held_inputs: &'static [&'static str],
 }
 
