@@ -2,7 +2,8 @@
 //! forward shooting from the anchor with Newton on the two top equations (docs/model.md §3.2).
 
 use super::ode::Y;
-use super::{integrate_forward_raw, tolerance, top_state, Rhs};
+use super::query::integrate_forward_raw;
+use super::rhs::{tolerance, top_state, Rhs};
 use crate::params::{OperatingPoint, Parameters};
 use crate::system::ModelError;
 

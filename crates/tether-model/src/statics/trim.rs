@@ -2,7 +2,8 @@
 //! static state is unphysical.
 
 use super::ode::integrate;
-use super::{ode_error, tolerance, top_state, Rhs, StaticSolution};
+use super::rhs::{ode_error, tolerance, top_state, Rhs};
+use super::StaticSolution;
 use crate::params::{
     Fix, OperatingPoint, Parameters, Refusal, Setting, TetherKind, ALL_ROTOR_SPEEDS,
 };
