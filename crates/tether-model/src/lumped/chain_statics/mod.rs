@@ -15,6 +15,7 @@
 //! Shooting down the chain is not used: through the grounded part every node multiplies an error of
 //! the UAV height by about k_g L0²/T, so it is hopelessly ill-conditioned with a stiff ground.
 
+mod globalised;
 mod guess;
 mod newton;
 
@@ -119,7 +120,7 @@ pub(crate) fn solve_statics(
         return Ok(finish(z, res));
     }
     // Continuation in the cable drag: 0 → full, each solution the next start.
-    let mut z = guess;
+    let mut z = guess.clone();
     let steps = 8;
     for k in 0..=steps {
         let mut scaled = p.clone();
@@ -136,8 +137,60 @@ pub(crate) fn solve_statics(
             None => break,
         }
     }
+    globalised_statics(c, p, static_wind, &guess, scale, tolerance).map(|(z, res)| finish(z, res))
+}
+
+/// Stage 3 of [`solve_statics`], when the Newton path fails (docs/model.md §6.3.2): ΨTC with the
+/// closed-form Jacobian from the guess; with shear, when that finds the UAV on the ground, the
+/// shear homotopy from the uniform wind's equilibrium (the branch a hovering UAV follows); then the
+/// homotopy from a soft cable in still air.
+fn globalised_statics(
+    c: &CableConstants,
+    p: &Parameters,
+    static_wind: &StaticWind,
+    guess: &[[f64; 2]],
+    scale: f64,
+    tolerance: f64,
+) -> Result<(Vec<[f64; 2]>, f64), String> {
+    let tolerance_of = |q: &CableConstants| {
+        1e-11 * scale.max(1.0) + 4.0 * f64::EPSILON * q.axial_stiffness * q.segments as f64
+    };
+    let hovers = |z: &[[f64; 2]]| z.last().is_some_and(|r| r[1] > 0.0);
+    let mut direct = Residual::new(c, p, static_wind);
+    let found = globalised::pseudo_transient(&mut direct, guess.to_vec(), tolerance);
+    let sheared = static_wind.profile != ShearProfile::Uniform;
+    if sheared && !found.as_ref().is_some_and(|(z, _)| hovers(z)) {
+        let uniform = StaticWind {
+            profile: ShearProfile::Uniform,
+            ..*static_wind
+        };
+        let mut flat = p.clone();
+        flat.wind_shear_exponent = 0.0;
+        if let Ok(shape) = solve_statics(c, &flat, &uniform) {
+            let start = shape.positions[1..].to_vec();
+            let path = globalised::Homotopy::Shear;
+            if let Some((z, res)) =
+                globalised::continuation(c, p, static_wind, path, Some(start), tolerance_of)
+            {
+                if hovers(&z) || found.is_none() {
+                    return Ok((z, res));
+                }
+            }
+        }
+    }
+    if let Some(found) = found {
+        return Ok(found);
+    }
+    let path = globalised::Homotopy::SoftAndStill { loads: scale };
+    if let Some(found) = globalised::continuation(c, p, static_wind, path, None, tolerance_of) {
+        return Ok(found);
+    }
+    let uav_force = static_wind.uav_force(p, static_wind.at_reference());
     Err(format!(
         "Newton's method on the {} node positions did not converge (net UAV load ({:.4}, {:.4}) N)",
         c.segments, uav_force[0], uav_force[1]
     ))
 }
+
+#[cfg(test)]
+mod tests;

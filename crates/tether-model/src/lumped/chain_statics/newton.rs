@@ -14,6 +14,9 @@ pub(super) struct Residual<'a> {
     pub(super) params: &'a Parameters,
     pub(super) wind: &'a StaticWind,
     pub(super) scratch: ForceScratch,
+    /// Added to every node's height where the wind is looked up (0 but in the globalised
+    /// solver's difference of the shear, [`super::globalised`]).
+    pub(super) height_shift: f64,
 }
 
 impl<'a> Residual<'a> {
@@ -30,6 +33,7 @@ impl<'a> Residual<'a> {
             params,
             wind,
             scratch,
+            height_shift: 0.0,
         }
     }
 
@@ -40,12 +44,12 @@ impl<'a> Residual<'a> {
         }
         // With shear every node sees the wind at its own height, the UAV included: its lift and
         // drag depend on its height, which the Newton iteration solves for with the rest.
-        let uav_height = z.last().map_or(0.0, |r| r[1]);
+        let uav_height = z.last().map_or(0.0, |r| r[1]) + self.height_shift;
         if self.wind.profile != ShearProfile::Uniform {
             let (wx, _) = self.scratch.wind_mut();
             wx[0] = self.wind.at(0.0);
             for (w, r) in wx[1..].iter_mut().zip(z) {
-                *w = self.wind.at(r[1]);
+                *w = self.wind.at(r[1] + self.height_shift);
             }
         }
         let uav_force = self.wind.uav_force(self.params, uav_height);
