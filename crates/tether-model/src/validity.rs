@@ -223,7 +223,8 @@ const SUGGESTION_STRAIN_FRACTION: f64 = 0.5;
 
 /// Refuses a static state whose top tension `top_tension` stretches the cable by more than
 /// `strain_bound` (the bound the model checks during a step), naming the cause and a rotor speed
-/// that keeps the static strain at half the bound.
+/// that keeps the static strain at half the bound, with the speed at which it reaches the bound
+/// (docs/model.md §9.5; both checked by C149).
 pub fn check_static_strain(
     p: &Parameters,
     op: &OperatingPoint,
@@ -238,13 +239,30 @@ pub fn check_static_strain(
     }
     let target = SUGGESTION_STRAIN_FRACTION * strain_bound * ea;
     let (cause, fix) = match largest_rotor_speed_for_tension(p, op, target) {
-        Some(w) => ("", Setting::at_most(ALL_ROTOR_SPEEDS, w)),
+        Some(w) => {
+            // The speed at which the static strain reaches the bound itself, so that the message
+            // says what the suggested speed leaves for the dynamics.
+            let limit = largest_rotor_speed_for_tension(p, op, strain_bound * ea).unwrap_or(w);
+            (
+                "",
+                Fix::set(Setting::at_most(ALL_ROTOR_SPEEDS, w)).because(format!(
+                    "(a static strain of {} %, half the bound, leaving room for the dynamics; \
+                     the static strain reaches the bound at {} rad/s)",
+                    number(100.0 * SUGGESTION_STRAIN_FRACTION * strain_bound),
+                    approx(limit)
+                )),
+            )
+        }
         None => (
             ", and the UAV's weight and drag alone exceed it",
-            Setting::at_least(
+            Fix::set(Setting::at_least(
                 "cable_elastic_modulus",
                 top_tension / (SUGGESTION_STRAIN_FRACTION * strain_bound * p.cable_area()),
-            ),
+            ))
+            .because(format!(
+                "(a static strain of {} %, half the bound)",
+                number(100.0 * SUGGESTION_STRAIN_FRACTION * strain_bound)
+            )),
         ),
     };
     Err(ModelError::Unphysical(Refusal::new(
@@ -258,7 +276,7 @@ pub fn check_static_strain(
             number(100.0 * strain_bound),
             speeds_text(&op.rotor_speeds)
         ),
-        vec![Fix::set(fix)],
+        vec![fix],
     )))
 }
 

@@ -12,4 +12,5 @@ mod galerkin_rest;
 mod integrator_accuracy;
 mod layers;
 mod lumped_vs_galerkin;
+mod message_numbers;
 mod rotor_planar;

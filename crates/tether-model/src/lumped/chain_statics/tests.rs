@@ -30,7 +30,9 @@ fn imbalance(p: &Parameters, op: &OperatingPoint) -> (f64, LumpedSystem) {
         ..Default::default()
     };
     let f = sys.node_forces(-1.0, &x, &u);
-    let largest = f.iter().fold(0.0f64, |m, v| m.max(v[0].abs()).max(v[1].abs()));
+    let largest = f
+        .iter()
+        .fold(0.0f64, |m, v| m.max(v[0].abs()).max(v[1].abs()));
     let load = p.cable_weight().max(sys.statics().top_tension);
     (largest / load, sys)
 }
@@ -47,7 +49,10 @@ fn c146_stiff_cables_reach_their_equilibrium() {
         for e in [2e11, 3.98e11, 4.47e11, 5e11, 7e11, 7.08e11, 8.91e11, 1e12] {
             let (p, op) = case("cable_elastic_modulus", e, segments);
             let (r, sys) = imbalance(&p, &op);
-            assert!(r < 1e-7, "E = {e}, N = {segments}: imbalance {r:e} of the load");
+            assert!(
+                r < 1e-7,
+                "E = {e}, N = {segments}: imbalance {r:e} of the load"
+            );
             let h = sys.statics().uav_y;
             assert!(
                 (h - soft_height).abs() < 1e-3 * soft_height && h <= soft_height + 1e-9,
@@ -70,7 +75,10 @@ fn c147_sheared_statics_follow_the_hovering_branch() {
         let (r, sys) = imbalance(&p, &op);
         assert!(r < 1e-9, "alpha = {alpha}: imbalance {r:e}");
         let h = sys.statics().uav_y;
-        assert!(h > previous, "alpha = {alpha}: UAV at {h} m, below {previous} m");
+        assert!(
+            h > previous,
+            "alpha = {alpha}: UAV at {h} m, below {previous} m"
+        );
         previous = h;
     }
 }
