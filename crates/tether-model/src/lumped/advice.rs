@@ -4,7 +4,7 @@
 //! lift) with a segment count, rotor speed or cable length that is verified or computed to work.
 
 use super::forces::CableConstants;
-use super::{chain_statics, fastest_rate};
+use super::{fastest_rate, resolution};
 use crate::params::{Fix, OperatingPoint, Parameters, Refusal, Setting, ALL_ROTOR_SPEEDS};
 use crate::system::ModelError;
 
@@ -52,19 +52,6 @@ pub(super) fn check_step(p: &Parameters, c: &CableConstants) -> Result<(), Model
     )
 }
 
-/// The height of the UAV in the discrete static equilibrium of `p` (its own `lumped_segments`), if
-/// the statics converge.
-fn static_uav_height(p: &Parameters, op: &OperatingPoint) -> Option<f64> {
-    let constants = CableConstants::new(p);
-    let static_wind = chain_statics::StaticWind {
-        mean: op.wind_speed,
-        profile: *crate::wind::WindField::new(p, op.wind_speed).profile(),
-        rotor_speeds: op.rotor_speeds,
-    };
-    let shape = chain_statics::solve_statics(&constants, p, &static_wind).ok()?;
-    shape.positions.last().map(|r| r[1])
-}
-
 /// Why the discrete statics put the UAV on the ground, and what works instead (docs/model.md
 /// §6.3): either the segments are coarser than the suspended part of the cable (a finer
 /// discretization hovers: the segment counts N·2, N·4, … up to the range's maximum are tried and
@@ -73,19 +60,28 @@ fn static_uav_height(p: &Parameters, op: &OperatingPoint) -> Option<f64> {
 /// docs/model.md §3.4, is named: the cable is then fully suspended).
 pub(super) fn grounded_uav_message(p: &Parameters, op: &OperatingPoint, uav_y: f64) -> Refusal {
     let n = p.lumped_segments;
-    let max_segments =
-        crate::params::param_spec("lumped_segments").map_or(2000.0, |s| s.max) as usize;
-    let mut candidates: Vec<usize> = std::iter::successors(Some(2 * n), |&k| Some(2 * k))
-        .take_while(|&k| k < max_segments)
-        .collect();
-    candidates.push(max_segments);
-    for k in candidates.into_iter().filter(|&k| k > n) {
+    let max_segments = resolution::max_segments();
+    // The first of 2N, 4N, … that hovers and is resolved: within 1 % of the height at four times
+    // its count (docs/model.md §6.3.3), so that the height the message names comes true.
+    // A UAV whose own net load points down cannot hover on any cable: no count can help.
+    let lifts =
+        crate::loads::uav_loads(p, op.wind_speed, &op.rotor_speeds, [0.0, 0.0]).force[1] > 0.0;
+    let resolved = || resolution::converged_segments(p, op, 2 * n).map(|(k, h)| (k, h, true));
+    // The finest count hovers but has nothing finer in the range to be checked against.
+    let finest = || {
+        resolution::static_uav_height_at(p, op, max_segments)
+            .filter(|&h| h > 0.0)
+            .map(|h| (max_segments, h, false))
+    };
+    let found = if lifts {
+        resolved().or_else(finest)
+    } else {
+        None
+    };
+    if let Some((k, height, checked)) = found.filter(|&(k, _, _)| k > n) {
         let finer = Parameters {
             lumped_segments: k,
             ..p.clone()
-        };
-        let Some(height) = static_uav_height(&finer, op).filter(|&y| y > 0.0) else {
-            continue;
         };
         let constants = CableConstants::new(&finer);
         let mut settings = vec![Setting::equal("lumped_segments", k as f64)];
@@ -99,10 +95,21 @@ pub(super) fn grounded_uav_message(p: &Parameters, op: &OperatingPoint, uav_y: f
             format!(
                 "the lumped statics put the UAV on the ground (y = {} m): lumped_segments = {n} \
                  gives segments of {} m, longer than the suspended part of the cable; with \
-                 lumped_segments = {k} the UAV hovers at y = {} m",
+                 lumped_segments = {k} the UAV hovers at y = {} m {}",
                 number_text::approx(uav_y),
                 number_text::approx(p.cable_length / n as f64),
                 number_text::number((height * 100.0).round() / 100.0),
+                if checked {
+                    format!(
+                        "(within {} % of the height at {} segments)",
+                        number_text::number(100.0 * resolution::STATIC_RESOLUTION),
+                        (4 * k).min(max_segments)
+                    )
+                } else {
+                    "(the range's finest count: its discretisation error cannot be checked \
+                     against a finer one)"
+                        .to_string()
+                },
             ),
             vec![Fix::all(settings)],
         );
@@ -141,9 +148,15 @@ pub(super) fn grounded_uav_message(p: &Parameters, op: &OperatingPoint, uav_y: f
     };
     Refusal::new(
         format!(
-            "the lumped statics put the UAV on the ground (y = {} m) at every lumped_segments up \
-             to {max_segments}: the rotor speeds {} rad/s cannot hold the UAV and cable up{cause}",
+            "the lumped statics put the UAV on the ground (y = {} m) {}: the rotor speeds {} \
+             rad/s cannot hold the UAV and cable up{cause}",
             number_text::approx(uav_y),
+            if lifts {
+                format!("at every lumped_segments up to {max_segments}")
+            } else {
+                "(its lift and drag do not carry its own weight, so no segment count can hold it)"
+                    .to_string()
+            },
             crate::validity::speeds_text(&op.rotor_speeds)
         ),
         fixes,

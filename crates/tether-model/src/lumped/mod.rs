@@ -33,6 +33,7 @@ mod node_wind;
 pub(crate) mod outputs;
 #[cfg(test)]
 pub(crate) mod reference;
+pub mod resolution;
 #[cfg(test)]
 mod tests;
 
