@@ -77,6 +77,17 @@ fn operating_point(u: &Inputs) -> OperatingPoint {
     }
 }
 
+/// The warning about the lumped static state's discretisation error above 1 % (docs/model.md
+/// §6.3.3), for the planar lumped model; `None` for the others or when resolved.
+fn static_resolution_warning(p: &Parameters, op: &tether_model::OperatingPoint) -> Option<String> {
+    if p.tether_model != tether_model::TetherKind::Lumped
+        || p.uav_dynamics != tether_model::params::UavDynamics::PointMass
+    {
+        return None;
+    }
+    tether_model::lumped::resolution::static_resolution(p, op)?.warning()
+}
+
 fn start_inputs() -> Inputs {
     Inputs::defaults()
 }
@@ -288,8 +299,10 @@ impl FmuModel for TetheredUav {
                 return Err(message);
             }
         }
+        let _ = self.warning.take(); // a provisional read's warning is not this call's
         self.ensure_built()?;
         self.initialized = true;
+        self.warning = static_resolution_warning(&self.params, &operating_point(&self.inputs));
         Ok(())
     }
 

@@ -441,3 +441,24 @@ fn print_refusals() {
         );
     }
 }
+
+/// C153: a lumped static state resolved worse than 1 % (1500 m of Table 1 cable at 20 segments:
+/// 46.78 m against 42.8 m at 40) initializes with fmi2Warning naming the figure and the count
+/// that resolves it; with that count it initializes with fmi2OK and steps (docs/model.md §6.3.3).
+#[test]
+fn c153_an_unresolved_static_state_initializes_with_a_warning_that_names_the_count() {
+    let fmu = uav_fmu();
+    let long = config(&[("cable_length", "1500")]);
+    let (inst, status, log) = initialize(&fmu, &long);
+    assert_eq!(status, WARNING, "{log}");
+    assert!(log.contains("resolved to about 9.3"), "{log}");
+    assert_eq!(inst.do_step(0.0, 0.05), OK, "{:?}", inst.take_log());
+    let named = "; lumped_segments = ";
+    let at = log.find(named).unwrap_or_else(|| panic!("{log}")) + named.len();
+    let count: String = log[at..].chars().take_while(|c| c.is_ascii_digit()).collect();
+    let mut fixed = long.clone();
+    fixed.settings.push(("lumped_segments".into(), count.clone()));
+    let (inst, status, fixed_log) = initialize(&fmu, &fixed);
+    assert_eq!(status, OK, "lumped_segments = {count}: {fixed_log}");
+    assert_eq!(inst.do_step(0.0, 0.05), OK, "{:?}", inst.take_log());
+}

@@ -215,7 +215,8 @@ impl<M: FmuModel> Instance<M> {
     }
 
     /// `fmi2ExitInitializationMode`: the model computes its initial state; a failure is an error
-    /// of the instance (state `Error`; `fmi2Reset` starts over).
+    /// of the instance (state `Error`; `fmi2Reset` starts over); a warning the model leaves about
+    /// the initialized configuration is returned as fmi2Warning (the instance runs).
     pub fn exit_initialization(&mut self) -> CallResult {
         match self.core.model.exit_initialization() {
             Ok(()) => {
@@ -223,7 +224,15 @@ impl<M: FmuModel> Instance<M> {
                 self.core.time = self.core.start_time;
                 self.core.last_successful_time = self.core.start_time;
                 self.event(&format!("initialized at t = {} s", self.core.start_time));
-                Ok(fmi2Status::fmi2OK)
+                // A warning about the initialized configuration (e.g. the discretisation error of
+                // the static state): fmi2Warning, the instance runs.
+                match self.core.model.take_warning() {
+                    None => Ok(fmi2Status::fmi2OK),
+                    Some(message) => Err(CallError {
+                        status: fmi2Status::fmi2Warning,
+                        message,
+                    }),
+                }
             }
             Err(message) => {
                 self.core.state = MachineState::Error;
