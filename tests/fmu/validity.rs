@@ -455,9 +455,14 @@ fn c153_an_unresolved_static_state_initializes_with_a_warning_that_names_the_cou
     assert_eq!(inst.do_step(0.0, 0.05), OK, "{:?}", inst.take_log());
     let named = "; lumped_segments = ";
     let at = log.find(named).unwrap_or_else(|| panic!("{log}")) + named.len();
-    let count: String = log[at..].chars().take_while(|c| c.is_ascii_digit()).collect();
+    let count: String = log[at..]
+        .chars()
+        .take_while(|c| c.is_ascii_digit())
+        .collect();
     let mut fixed = long.clone();
-    fixed.settings.push(("lumped_segments".into(), count.clone()));
+    fixed
+        .settings
+        .push(("lumped_segments".into(), count.clone()));
     let (inst, status, fixed_log) = initialize(&fmu, &fixed);
     assert_eq!(status, OK, "lumped_segments = {count}: {fixed_log}");
     assert_eq!(inst.do_step(0.0, 0.05), OK, "{:?}", inst.take_log());

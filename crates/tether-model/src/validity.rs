@@ -238,33 +238,56 @@ pub fn check_static_strain(
         return Ok(());
     }
     let target = SUGGESTION_STRAIN_FRACTION * strain_bound * ea;
-    let (cause, fix) = match largest_rotor_speed_for_tension(p, op, target) {
+    let half = number(100.0 * SUGGESTION_STRAIN_FRACTION * strain_bound);
+    // A stiffer or a thicker cable carries this tension at half the bound: the modulus if the
+    // declared range has it, else the diameter at this modulus.
+    let stiffer = {
+        let e = top_tension / (SUGGESTION_STRAIN_FRACTION * strain_bound * p.cable_area());
+        let e_max =
+            crate::params::param_spec("cable_elastic_modulus").map_or(f64::INFINITY, |s| s.max);
+        let d = (4.0 * top_tension
+            / (SUGGESTION_STRAIN_FRACTION
+                * strain_bound
+                * p.cable_elastic_modulus
+                * std::f64::consts::PI))
+            .sqrt();
+        let d_max = crate::params::param_spec("cable_diameter").map_or(f64::INFINITY, |s| s.max);
+        if e <= e_max {
+            Some(Setting::at_least("cable_elastic_modulus", e))
+        } else if d <= d_max {
+            Some(Setting::at_least("cable_diameter", d))
+        } else {
+            None
+        }
+        .map(|s| Fix::set(s).because(format!("(a static strain of {half} %, half the bound)")))
+    };
+    let (cause, mut fixes) = match largest_rotor_speed_for_tension(p, op, target) {
         Some(w) => {
             // The speed at which the static strain reaches the bound itself, so that the message
             // says what the suggested speed leaves for the dynamics.
             let limit = largest_rotor_speed_for_tension(p, op, strain_bound * ea).unwrap_or(w);
-            (
-                "",
-                Fix::set(Setting::at_most(ALL_ROTOR_SPEEDS, w)).because(format!(
-                    "(a static strain of {} %, half the bound, leaving room for the dynamics; \
-                     the static strain reaches the bound at {} rad/s)",
-                    number(100.0 * SUGGESTION_STRAIN_FRACTION * strain_bound),
-                    approx(limit)
-                )),
-            )
+            let slower = Fix::set(Setting::at_most(ALL_ROTOR_SPEEDS, w)).because(format!(
+                "(a static strain of {half} %, half the bound, leaving room for the dynamics; \
+                 the static strain reaches the bound at {} rad/s)",
+                approx(limit)
+            ));
+            // The Galerkin model has no ground: below its touch-down trim a slower rotor is
+            // refused as unphysical, so the stiffer cable comes first there.
+            let grounded = p.tether_model == crate::params::TetherKind::Galerkin
+                && crate::statics::minimum_physical_rotor_speed(p, op).is_none_or(|trim| trim > w);
+            let fixes = if grounded {
+                stiffer.into_iter().chain([slower]).collect()
+            } else {
+                [Some(slower), stiffer].into_iter().flatten().collect()
+            };
+            ("", fixes)
         }
         None => (
             ", and the UAV's weight and drag alone exceed it",
-            Fix::set(Setting::at_least(
-                "cable_elastic_modulus",
-                top_tension / (SUGGESTION_STRAIN_FRACTION * strain_bound * p.cable_area()),
-            ))
-            .because(format!(
-                "(a static strain of {} %, half the bound)",
-                number(100.0 * SUGGESTION_STRAIN_FRACTION * strain_bound)
-            )),
+            stiffer.into_iter().collect::<Vec<_>>(),
         ),
     };
+    fixes.dedup();
     Err(ModelError::Unphysical(Refusal::new(
         format!(
             "the static top tension {} N stretches the cable (EA = {} N) by {} %, beyond the \
@@ -276,7 +299,7 @@ pub fn check_static_strain(
             number(100.0 * strain_bound),
             speeds_text(&op.rotor_speeds)
         ),
-        vec![fix],
+        fixes,
     )))
 }
 

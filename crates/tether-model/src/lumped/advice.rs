@@ -142,7 +142,15 @@ pub(super) fn grounded_uav_message(p: &Parameters, op: &OperatingPoint, uav_y: f
                     "; no equal rotor speed up to {most} rad/s suspends the cable: a lighter \
                      cable (cable_linear_density) or a lighter UAV (uav_mass) is needed"
                 ),
-                Vec::new(),
+                heaviest_liftable_uav(p, op)
+                    .map(|(mass, w)| {
+                        Fix::all(vec![
+                            Setting::at_most("uav_mass", mass),
+                            Setting::at_least(ALL_ROTOR_SPEEDS, w),
+                        ])
+                    })
+                    .into_iter()
+                    .collect(),
             ),
         },
     };
@@ -189,4 +197,29 @@ fn longest_liftable_cable(p: &Parameters, op: &OperatingPoint) -> Option<(f64, f
     // The printed length is rounded down; the trim is taken at that length.
     let length: f64 = number_text::upper_limit(lo).parse().ok()?;
     trim(length).map(|w| (length, w))
+}
+
+/// The heaviest UAV (at most `p.uav_mass`) whose touch-down trim speed lies in the declared
+/// rotor-speed range, with that speed (bisection on a log scale; the trim is taken at the mass
+/// printed, rounded down), if there is one.
+fn heaviest_liftable_uav(p: &Parameters, op: &OperatingPoint) -> Option<(f64, f64)> {
+    let trim = |mass: f64| {
+        let q = Parameters {
+            uav_mass: mass,
+            ..p.clone()
+        };
+        crate::statics::minimum_physical_rotor_speed(&q, op)
+    };
+    let (mut lo, mut hi) = (1e-6 * p.uav_mass, p.uav_mass);
+    trim(lo)?;
+    for _ in 0..40 {
+        let mid = (lo * hi).sqrt();
+        if trim(mid).is_some() {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    let mass: f64 = number_text::upper_limit(lo).parse().ok()?;
+    trim(mass).map(|w| (mass, w))
 }

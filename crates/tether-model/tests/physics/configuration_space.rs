@@ -23,6 +23,11 @@ const MAX_FIXES: usize = 4;
 /// (a `solver_step` fix of 1e-8 s is correct and works, but 1 s of it is hours of CPU).
 const MAX_STEPS_RUN: f64 = 2e4;
 
+/// The largest force imbalance a static state may leave on a node, relative to the loads (the
+/// UAV's net load and the cable's weight), above the round-off of the segment forces EA·ε, about
+/// 8 ε_mach EA N of them (steel at 20 segments: 1.4e-8 of Table 1's loads).
+pub(crate) const STATIC_RESIDUAL: f64 = 1e-9;
+
 /// Seeds drawn in CI.
 const SEEDS: std::ops::Range<u64> = 0..24;
 
@@ -96,7 +101,7 @@ fn configuration(seed: u64) -> (Parameters, OperatingPoint) {
 }
 
 /// Whether `message` names a parameter or an input.
-fn names_a_setting(message: &str) -> bool {
+pub(crate) fn names_a_setting(message: &str) -> bool {
     PARAMETERS
         .iter()
         .map(|s| s.name)
@@ -113,14 +118,20 @@ fn check(seed: u64) -> Result<String, String> {
 
 /// Checks `p`, `op`, applying up to `fixes_left` fixes of its refusals in a row, each the first
 /// that does not shorten the step (cheaper to run), else the first.
-fn check_from(
+fn check_from(p: Parameters, op: OperatingPoint, fixes_left: usize) -> Result<String, String> {
+    check_from_for(p, op, fixes_left, 1.0)
+}
+
+/// [`check_from`] running `seconds` of simulated time.
+pub(crate) fn check_from_for(
     mut p: Parameters,
     mut op: OperatingPoint,
     fixes_left: usize,
+    seconds: f64,
 ) -> Result<String, String> {
     let mut history = Vec::new();
     for _ in 0..=fixes_left {
-        match check_one(&p, &op)? {
+        match check_one_for(&p, &op, seconds)? {
             Outcome::Done(text) => {
                 history.push(text);
                 return Ok(history.join(" | "));
@@ -149,8 +160,14 @@ enum Outcome {
     Refused(String, Vec<Fix>),
 }
 
-/// Builds and runs one configuration.
+/// Builds and runs one configuration for 1 s.
 fn check_one(p: &Parameters, op: &OperatingPoint) -> Result<Outcome, String> {
+    check_one_for(p, op, 1.0)
+}
+
+/// Builds one configuration, checks its static state (the lumped model's force imbalance at rest
+/// below [`STATIC_RESIDUAL`] of the loads) and runs it for `seconds`.
+fn check_one_for(p: &Parameters, op: &OperatingPoint, seconds: f64) -> Result<Outcome, String> {
     let (p, op) = (p.clone(), *op);
     let started = Instant::now();
     let built = build_simulation(&p, &op, 0.0);
@@ -172,10 +189,10 @@ fn check_one(p: &Parameters, op: &OperatingPoint) -> Result<Outcome, String> {
         }
         Ok(sim) => sim,
     };
-    if 1.0 / p.solver_step > MAX_STEPS_RUN {
+    if seconds / p.solver_step > MAX_STEPS_RUN {
         return Ok(Outcome::Done(format!(
-            "built in {init_time:.3} s; 1 s would take {:.0} steps: not run",
-            1.0 / p.solver_step
+            "built in {init_time:.3} s; {seconds} s would take {:.0} steps: not run",
+            seconds / p.solver_step
         )));
     }
     let inputs = Inputs {
@@ -183,8 +200,38 @@ fn check_one(p: &Parameters, op: &OperatingPoint) -> Result<Outcome, String> {
         rotor_speeds: op.rotor_speeds,
         ..Default::default()
     };
+    let x0 = sim.state().to_vec();
+    let mut dx = vec![0.0; x0.len()];
+    sim.system_mut().derivative(0.0, &x0, &inputs, &mut dx);
+    let largest = dx.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    // accelerations back to forces: a lumped node carries ρ l/N, a Galerkin mode the cable's ρ l
+    let cable_mass = p.cable_linear_density * p.cable_length;
+    let node_mass = match p.tether_model {
+        TetherKind::Lumped => cable_mass / p.lumped_segments as f64,
+        _ => cable_mass,
+    };
+    let load = sim
+        .system()
+        .statics()
+        .top_tension
+        .max(cable_mass * p.gravity);
+    let roundoff = 8.0 * f64::EPSILON * p.axial_stiffness() * p.lumped_segments as f64 / load;
+    let residual = largest * node_mass / load;
+    // Only the lumped statics are held to it here: the Galerkin model's q = 0 leaves up to 7.5e-4
+    // of the loads in some unphysical (allow_unphysical_statics) cases (seeds 11, 19), open.
+    // With turbulence the inputs at t = 0 are not the mean wind the static state is for.
+    let mean_wind = p.turbulence_intensity == 0.0;
+    if p.tether_model == TetherKind::Lumped
+        && mean_wind
+        && !(residual <= STATIC_RESIDUAL + roundoff)
+    {
+        return Err(format!(
+            "the static state is not at rest: a force imbalance of {residual:e} of the loads \
+             (largest state derivative {largest:e})"
+        ));
+    }
     let started = Instant::now();
-    let advanced = sim.advance(1.0, &InputSignal::constant(inputs));
+    let advanced = sim.advance(seconds, &InputSignal::constant(inputs));
     let run_time = started.elapsed().as_secs_f64();
     match advanced {
         Ok(()) => {
@@ -203,7 +250,7 @@ fn check_one(p: &Parameters, op: &OperatingPoint) -> Result<Outcome, String> {
                 return Err(format!("ran with the UAV at y = {} m", out.uav_y));
             }
             Ok(Outcome::Done(format!(
-                "ran 1 s (init {init_time:.3} s, run {run_time:.3} s): uav_y = {:.3} m, top_tension = {:.3} N",
+                "ran {seconds} s (init {init_time:.3} s, run {run_time:.3} s): uav_y = {:.3} m, top_tension = {:.3} N",
                 out.uav_y, out.top_tension
             )))
         }

@@ -13,4 +13,5 @@ mod integrator_accuracy;
 mod layers;
 mod lumped_vs_galerkin;
 mod message_numbers;
+mod parameter_ranges;
 mod rotor_planar;

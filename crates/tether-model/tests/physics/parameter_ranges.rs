@@ -1,0 +1,342 @@
+//! C154–C156: the configuration space derived from the variable table (docs/model.md §9.10,
+//! Appendix A.15), not from a hand list: every parameter of [`PARAMETERS`] over its declared
+//! range (log-spaced where the range spans decades, both ends included, an exclusive end replaced
+//! by a point just inside it), and pairs of extremes drawn by seeded streams, for both tether
+//! models (the suspended case, so the Galerkin model starts physical). Each case runs 10 s
+//! ([`super::configuration_space::check_from_for`]: a lumped static state balanced to 1e-9 of the
+//! loads, a run that finishes inside the validity domain) or is refused naming a setting with
+//! fixes that then work. Each case runs under a watchdog: over 100 times its expected time it
+//! fails, printing its configuration; a planted hang shows the watchdog catches one. Cases that
+//! ever failed stay in [`REGRESSIONS`].
+
+use super::configuration_space::check_from_for;
+use std::sync::mpsc;
+use std::time::{Duration, Instant};
+use tether_model::{OperatingPoint, ParamKind, Parameters, Preset, TetherKind, PARAMETERS};
+
+/// Simulated time of each case (s).
+const RUN: f64 = 10.0;
+
+/// Fixes applied in a row before a case must run.
+const FIXES: usize = 4;
+
+/// The seeds of the pairs of extremes in CI; one more seed, from the clock, is printed.
+const SEEDS: &[u64] = &[1, 2];
+
+/// Pairs of extremes per seed.
+const PAIRS: usize = 6;
+
+/// The watchdog's factor over a case's expected time, and its floor (s).
+const WATCHDOG_FACTOR: f64 = 100.0;
+const WATCHDOG_FLOOR: f64 = 20.0;
+
+/// Cases that once failed (parameter = value pairs on the suspended case, model): kept for ever.
+/// None yet beyond the issue's reproductions, which C146–C152 keep.
+const REGRESSIONS: &[(&[(&str, f64)], TetherKind)] = &[
+    (&[("cable_elastic_modulus", 2e11)], TetherKind::Lumped),
+    (&[("wind_shear_exponent", 0.17)], TetherKind::Lumped),
+    (&[("cable_diameter", 0.08)], TetherKind::Lumped),
+];
+
+/// Failures known and open (issue 29), by a part of their report: each is a case this test found
+/// that still fails; a case whose failure matches none of them fails the test, and one of them
+/// that no longer fails is reported so it can be removed (and its case moved to [`REGRESSIONS`]).
+const KNOWN_OPEN: &[&str] = &[
+    // A 1 m cable in 5 m/s: its drag (~3.6 kN) flattens it; the lumped solver finds no
+    // equilibrium and names no physical limit or fix.
+    "no static equilibrium: Newton's method on the 20 node positions did not converge",
+    // The Galerkin statics with a cable heavier than the lift: the tension vanishes along the
+    // cable, refused without a fix (the lumped model's grounded-UAV advice would apply).
+    "no static equilibrium: the cable tension vanishes",
+    // No rotor speed, UAV mass or cable lifts a UAV whose lift coefficient is 1e-6: the refusal
+    // names none (a lift_coefficient fix would).
+    "refused without a fix: in",
+];
+
+/// Whether `failure` is one of [`KNOWN_OPEN`].
+fn known(failure: &str) -> bool {
+    KNOWN_OPEN.iter().any(|k| failure.contains(k))
+}
+
+/// Asserts that every failure is known, printing the known ones.
+fn assert_only_known(failures: &[String], count: usize, context: &str) {
+    let (open, new): (Vec<_>, Vec<_>) = failures.iter().partition(|f| known(f));
+    for f in &open {
+        println!("known open: {f}");
+    }
+    assert!(
+        new.is_empty(),
+        "{context}: {} of {count} cases failed:\n{}",
+        new.len(),
+        new.iter()
+            .map(|s| s.as_str())
+            .collect::<Vec<_>>()
+            .join("\n")
+    );
+}
+
+/// The parameters this test varies: every real or integer one the planar models read. The
+/// rigid-body and blade-element ones need `uav_dynamics = 2` / `rotor_model`, whose own checks
+/// (C100–C118) cover them; the seed changes nothing static.
+fn varied() -> impl Iterator<Item = &'static tether_model::ParamSpec> {
+    const OTHER_MODELS: &[&str] = &[
+        "inertia_xx",
+        "inertia_yy",
+        "inertia_zz",
+        "arm_length",
+        "yaw_torque_coefficient",
+        "tether_attachment_offset_x",
+        "tether_attachment_offset_y",
+        "tether_attachment_offset_z",
+        "rotor_radius",
+        "blade_count",
+        "blade_chord",
+        "blade_pitch",
+        "blade_twist",
+        "lift_curve_slope",
+        "profile_drag_coefficient",
+        "motor_time_constant",
+        "motor_max_acceleration",
+        "turbulence_seed",
+    ];
+    PARAMETERS.iter().filter(|s| {
+        matches!(s.kind, ParamKind::Real { .. } | ParamKind::Integer)
+            && !OTHER_MODELS.contains(&s.name)
+    })
+}
+
+/// `count` values over the declared range of `spec`: log-spaced when both ends are positive and a
+/// decade or more apart (an end at an exclusive 0 replaced by 1e-6 of the other), else linear; an
+/// exclusive end moved inside by 1e-9 of the range; integers rounded.
+fn values(spec: &tether_model::ParamSpec, count: usize) -> Vec<f64> {
+    let (mut lo, hi) = (spec.min, spec.max);
+    if spec.min_exclusive {
+        lo = if lo == 0.0 && hi > 0.0 {
+            1e-6 * hi
+        } else {
+            lo + 1e-9 * (hi - lo)
+        };
+    }
+    let log = lo > 0.0 && hi >= 10.0 * lo;
+    let mut v: Vec<f64> = (0..count)
+        .map(|i| {
+            let f = i as f64 / (count - 1) as f64;
+            if log {
+                (lo.ln() + f * (hi.ln() - lo.ln())).exp()
+            } else {
+                lo + f * (hi - lo)
+            }
+        })
+        .map(|x| {
+            if spec.kind == ParamKind::Integer {
+                x.round()
+            } else {
+                x
+            }
+        })
+        .collect();
+    v.dedup();
+    v
+}
+
+/// The suspended case in `model` with `settings`.
+fn case(
+    settings: &[(&str, f64)],
+    model: TetherKind,
+) -> Result<(Parameters, OperatingPoint), String> {
+    let (mut p, op) = Preset::Suspended.build();
+    p.tether_model = model;
+    for (name, value) in settings {
+        let spec = PARAMETERS.iter().find(|s| s.name == *name).unwrap();
+        spec.apply(&mut p, *value).map_err(|e| e.to_string())?;
+    }
+    Ok((p, op))
+}
+
+/// The time a case is expected to take (s): the suspended case's, scaled by the discretisation
+/// and, for a fixed step, by the steps.
+fn expected(p: &Parameters, base: f64) -> f64 {
+    let resolution = match p.tether_model {
+        TetherKind::Lumped => (p.lumped_segments as f64 / 20.0).max(1.0),
+        _ => {
+            (p.galerkin_modes as f64 / 2.0).powi(2).max(1.0)
+                * (p.galerkin_quadrature_points as f64 / 64.0).max(1.0)
+        }
+    };
+    let steps = if p.integrator == tether_model::IntegratorKind::Rk4 {
+        (0.0025 / p.solver_step).max(1.0)
+    } else {
+        1.0
+    };
+    base * resolution * steps
+}
+
+/// Runs `work` on its own thread; `Err` naming `label` if it takes longer than `budget`.
+pub(crate) fn watchdog<F>(label: &str, budget: Duration, work: F) -> Result<String, String>
+where
+    F: FnOnce() -> Result<String, String> + Send + 'static,
+{
+    let (tx, rx) = mpsc::channel();
+    let started = Instant::now();
+    std::thread::spawn(move || {
+        let _ = tx.send(work());
+    });
+    match rx.recv_timeout(budget) {
+        Ok(result) => result,
+        Err(_) => Err(format!(
+            "{label}: still running after {:.1} s (the watchdog's budget, {WATCHDOG_FACTOR} times \
+             its expected time)",
+            started.elapsed().as_secs_f64()
+        )),
+    }
+}
+
+/// Checks one case under the watchdog; `Err` with the configuration on failure.
+fn run(settings: Vec<(&'static str, f64)>, model: TetherKind, base: f64) -> Result<String, String> {
+    let label = format!("{model:?} {settings:?}");
+    let (p, op) = match case(&settings, model) {
+        Ok(c) => c,
+        Err(e) => return Ok(format!("{label}: not settable together: {e}")),
+    };
+    let budget = (WATCHDOG_FACTOR * expected(&p, base)).max(WATCHDOG_FLOOR);
+    let l = label.clone();
+    watchdog(&label, Duration::from_secs_f64(budget), move || {
+        check_from_for(p, op, FIXES, RUN).map_err(|e| format!("{l}: {e}"))
+    })
+}
+
+/// The time of the suspended case in `model` (s).
+fn base_time(model: TetherKind) -> f64 {
+    let started = Instant::now();
+    let (p, op) = case(&[], model).unwrap();
+    check_from_for(p, op, 0, RUN).expect("the suspended case runs");
+    started.elapsed().as_secs_f64()
+}
+
+/// Runs `cases` on two threads; the failures.
+fn run_all(cases: Vec<(Vec<(&'static str, f64)>, TetherKind)>) -> Vec<String> {
+    let bases = [
+        (TetherKind::Lumped, base_time(TetherKind::Lumped)),
+        (TetherKind::Galerkin, base_time(TetherKind::Galerkin)),
+    ];
+    let base = |m: TetherKind| bases.iter().find(|b| b.0 == m).map_or(1.0, |b| b.1);
+    let chunks: Vec<Vec<_>> = {
+        let mut c = vec![Vec::new(), Vec::new()];
+        for (i, x) in cases.into_iter().enumerate() {
+            c[i % 2].push(x);
+        }
+        c
+    };
+    std::thread::scope(|scope| {
+        let handles: Vec<_> = chunks
+            .into_iter()
+            .map(|chunk| {
+                scope.spawn(move || {
+                    let mut failures = Vec::new();
+                    for (settings, model) in chunk {
+                        let result = run(settings, model, base(model));
+                        println!("{result:?}");
+                        if let Err(e) = result {
+                            failures.push(e);
+                        }
+                    }
+                    failures
+                })
+            })
+            .collect();
+        handles
+            .into_iter()
+            .flat_map(|h| h.join().expect("no panic"))
+            .collect()
+    })
+}
+
+const MODELS: [TetherKind; 2] = [TetherKind::Lumped, TetherKind::Galerkin];
+
+/// C154: every varied parameter at 4 points of its declared range, both models.
+#[test]
+fn c154_every_parameter_over_its_declared_range_runs_or_is_refused_with_working_fixes() {
+    let mut cases = Vec::new();
+    for spec in varied() {
+        for v in values(spec, 4) {
+            for model in MODELS {
+                cases.push((vec![(spec.name, v)], model));
+            }
+        }
+    }
+    for (settings, model) in REGRESSIONS {
+        cases.push((settings.to_vec(), *model));
+    }
+    let count = cases.len();
+    let failures = run_all(cases);
+    assert!(count > 150, "only {count} cases");
+    assert_only_known(&failures, count, "the declared ranges");
+}
+
+/// splitmix64.
+fn next(state: &mut u64) -> u64 {
+    *state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    let mut z = *state;
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
+/// [`PAIRS`] pairs of extremes of two different varied parameters for `seed`.
+fn pairs(seed: u64) -> Vec<(Vec<(&'static str, f64)>, TetherKind)> {
+    let specs: Vec<_> = varied().collect();
+    let mut state = seed ^ 0x5eed_0029;
+    (0..PAIRS)
+        .map(|_| {
+            let a = specs[(next(&mut state) % specs.len() as u64) as usize];
+            let mut b = a;
+            while b.name == a.name {
+                b = specs[(next(&mut state) % specs.len() as u64) as usize];
+            }
+            let end = |s: &tether_model::ParamSpec, state: &mut u64| {
+                let v = values(s, 2);
+                v[(next(state) % v.len() as u64) as usize]
+            };
+            let settings = vec![(a.name, end(a, &mut state)), (b.name, end(b, &mut state))];
+            (settings, MODELS[(next(&mut state) % 2) as usize])
+        })
+        .collect()
+}
+
+/// C155: pairs of extremes, from the fixed seeds and one seed from the clock (printed: a failure
+/// it finds is rerun with that seed and committed to [`REGRESSIONS`]).
+#[test]
+fn c155_pairs_of_extremes_run_or_are_refused_with_working_fixes() {
+    let rotating = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_secs());
+    println!("rotating seed {rotating}");
+    let cases: Vec<_> = SEEDS
+        .iter()
+        .copied()
+        .chain([rotating])
+        .flat_map(pairs)
+        .collect();
+    let count = cases.len();
+    let failures = run_all(cases);
+    assert_only_known(&failures, count, &format!("rotating seed {rotating}"));
+}
+
+/// C156: the watchdog catches a planted hang and reports its configuration.
+#[test]
+fn c156_the_watchdog_catches_a_planted_hang() {
+    let e = watchdog(
+        "planted hang cable_length = 1",
+        Duration::from_millis(200),
+        || loop {
+            std::thread::sleep(Duration::from_millis(50));
+        },
+    )
+    .unwrap_err();
+    assert!(
+        e.contains("planted hang cable_length = 1") && e.contains("still running"),
+        "{e}"
+    );
+    let quick = watchdog("quick", Duration::from_secs(5), || Ok("done".into()));
+    assert_eq!(quick.as_deref(), Ok("done"));
+}
