@@ -274,7 +274,8 @@ pub fn check_static_strain(
             // The Galerkin model has no ground: below its touch-down trim a slower rotor is
             // refused as unphysical, so the stiffer cable comes first there.
             let grounded = p.tether_model == crate::params::TetherKind::Galerkin
-                && crate::statics::minimum_physical_rotor_speed(p, op).is_none_or(|trim| trim > w);
+                && crate::statics::minimum_physical_rotor_speed(p, op)
+                    .map_or(true, |trim| trim > w);
             let fixes = if grounded {
                 stiffer.into_iter().chain([slower]).collect()
             } else {

@@ -223,7 +223,7 @@ fn check_one_for(p: &Parameters, op: &OperatingPoint, seconds: f64) -> Result<Ou
     let mean_wind = p.turbulence_intensity == 0.0;
     if p.tether_model == TetherKind::Lumped
         && mean_wind
-        && !(residual <= STATIC_RESIDUAL + roundoff)
+        && (residual.is_nan() || residual > STATIC_RESIDUAL + roundoff)
     {
         return Err(format!(
             "the static state is not at rest: a force imbalance of {residual:e} of the loads \
