@@ -115,6 +115,17 @@ impl AnyTether {
             system.statics().top_tension,
             strain_bound,
             name,
+            &|| {
+                // Only the Galerkin model has no ground: below the touch-down trim it is unphysical
+                // (unless allowed), with no trim in range at any speed.
+                (params.tether_model == TetherKind::Galerkin
+                    && params.uav_dynamics != UavDynamics::RigidBody
+                    && !params.allow_unphysical_statics)
+                    .then(|| {
+                        crate::statics::minimum_physical_rotor_speed(params, op)
+                            .unwrap_or(f64::INFINITY)
+                    })
+            },
         )?;
         let mut x0 = vec![0.0; system.state_len()];
         system.initial_state(&mut x0);

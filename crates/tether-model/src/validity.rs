@@ -224,13 +224,16 @@ const SUGGESTION_STRAIN_FRACTION: f64 = 0.5;
 /// Refuses a static state whose top tension `top_tension` stretches the cable by more than
 /// `strain_bound` (the bound the model checks during a step), naming the cause and a rotor speed
 /// that keeps the static strain at half the bound, with the speed at which it reaches the bound
-/// (docs/model.md §9.5; both checked by C149).
+/// (docs/model.md §9.5; both checked by C149). `physical_from` gives, only when the strain is
+/// exceeded, the equal rotor speed below which the model's static state is unphysical (infinite
+/// when none in range is physical; `None` when every speed is, as with the ground).
 pub fn check_static_strain(
     p: &Parameters,
     op: &OperatingPoint,
     top_tension: f64,
     strain_bound: f64,
     model: &str,
+    physical_from: &dyn Fn() -> Option<f64>,
 ) -> Result<(), ModelError> {
     let ea = p.axial_stiffness();
     let strain = top_tension / ea;
@@ -271,11 +274,9 @@ pub fn check_static_strain(
                  the static strain reaches the bound at {} rad/s)",
                 approx(limit)
             ));
-            // The Galerkin model has no ground: below its touch-down trim a slower rotor is
-            // refused as unphysical, so the stiffer cable comes first there.
-            let grounded = p.tether_model == crate::params::TetherKind::Galerkin
-                && crate::statics::minimum_physical_rotor_speed(p, op)
-                    .map_or(true, |trim| trim > w);
+            // A model without ground (Galerkin) refuses a slower rotor below its touch-down trim
+            // as unphysical, so the stiffer cable comes first there.
+            let grounded = physical_from().is_some_and(|trim| trim > w);
             let fixes = if grounded {
                 stiffer.into_iter().chain([slower]).collect()
             } else {
