@@ -443,7 +443,7 @@ fn print_refusals() {
 }
 
 /// C153: a lumped static state resolved worse than 1 % (1500 m of Table 1 cable at 20 segments:
-/// 46.78 m against 42.8 m at 40) initializes with fmi2Warning naming the figure and the count
+/// 46.78 m against 41.98 m at 80) initializes with fmi2Warning naming the figure and the count
 /// that resolves it; with that count it initializes with fmi2OK and steps (docs/model.md §6.3.3).
 #[test]
 fn c153_an_unresolved_static_state_initializes_with_a_warning_that_names_the_count() {
@@ -451,7 +451,7 @@ fn c153_an_unresolved_static_state_initializes_with_a_warning_that_names_the_cou
     let long = config(&[("cable_length", "1500")]);
     let (inst, status, log) = initialize(&fmu, &long);
     assert_eq!(status, WARNING, "{log}");
-    assert!(log.contains("resolved to about 9.3"), "{log}");
+    assert!(log.contains("resolved to about 11.4"), "{log}");
     assert_eq!(inst.do_step(0.0, 0.05), OK, "{:?}", inst.take_log());
     let named = "; lumped_segments = ";
     let at = log.find(named).unwrap_or_else(|| panic!("{log}")) + named.len();

@@ -7,7 +7,7 @@ use super::rules::StepOutcome;
 use super::run::Run;
 use super::subject::GRID_STEP;
 use crate::checks::State;
-use fmi_host::{DISCARD, ERROR, LAST_SUCCESSFUL_TIME, OK, TERMINATED};
+use fmi_host::{DISCARD, ERROR, LAST_SUCCESSFUL_TIME, OK, TERMINATED, WARNING};
 use fmi_shell::instance::TIME_TOLERANCE;
 use std::ffi::{c_char, c_int};
 use std::ptr::null;
@@ -55,7 +55,12 @@ impl Run<'_> {
     }
 
     pub(super) fn exit_init(&mut self) {
-        let got = self.inst.exit_init();
+        // fmi2Warning is a success with a notice (the model's warning about the initialized
+        // configuration, e.g. the discretisation error of its static state).
+        let got = match self.inst.exit_init() {
+            WARNING => OK,
+            other => other,
+        };
         let legal = allowed("fmi2ExitInitializationMode", self.r.state);
         let ok = legal && self.r.exits_initialization(self.subject);
         if legal {

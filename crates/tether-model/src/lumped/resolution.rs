@@ -1,6 +1,8 @@
 //! The discretisation error of the lumped static state (docs/model.md §6.3.3): the UAV height at
-//! N segments against the height at 2N (half the segment length), and the segment count whose
-//! height is within 1 % of the height at four times that count, the count every fix names.
+//! N segments against the height at 4N (a quarter of the segment length), and the segment count
+//! whose height is within 1 % of the height at four times that count, the count every fix names:
+//! one criterion for the warning and for the fixes, so a count is never both warned about and
+//! named.
 
 use super::chain_statics;
 use super::forces::CableConstants;
@@ -75,8 +77,10 @@ pub struct StaticResolution {
     pub segments: usize,
     /// The static UAV height there (m).
     pub height: f64,
-    /// The height at twice the count, half the segment length (m).
+    /// The height at four times the count (or the range's maximum) (m).
     pub refined_height: f64,
+    /// The count of `refined_height`.
+    pub refined_segments: usize,
     /// |height − refined_height| / |refined_height|: the error estimate.
     pub error: f64,
     /// The count [`converged_segments`] names, with its height, if any.
@@ -106,32 +110,33 @@ impl StaticResolution {
         };
         Some(format!(
             "the lumped static state is resolved to about {} %: the UAV hovers at y = {} m with \
-             lumped_segments = {} and at y = {} m with half the segment length ({} segments){fix}",
+             lumped_segments = {} and at y = {} m with {} segments{fix}",
             number_text::approx(100.0 * self.error),
             number_text::number((self.height * 100.0).round() / 100.0),
             self.segments,
             number_text::number((self.refined_height * 100.0).round() / 100.0),
-            2 * self.segments
+            self.refined_segments
         ))
     }
 }
 
 /// The discretisation error of the lumped static state of `p` (its `lumped_segments`) against
-/// half the segment length; `None` when the count cannot be doubled within the declared range or
-/// a static state does not converge or does not hover.
+/// four times its count (or the range's maximum); `None` when the count is the maximum or a
+/// static state does not converge or does not hover.
 pub fn static_resolution(p: &Parameters, op: &OperatingPoint) -> Option<StaticResolution> {
     let n = p.lumped_segments;
-    if 2 * n > max_segments() {
+    let refined_segments = (4 * n).min(max_segments());
+    if refined_segments <= n {
         return None;
     }
     let height = static_uav_height_at(p, op, n)?;
-    let refined_height = static_uav_height_at(p, op, 2 * n)?;
-    if refined_height <= 0.0 {
+    let refined_height = static_uav_height_at(p, op, refined_segments)?;
+    if refined_height <= 0.0 || height <= 0.0 {
         return None;
     }
     let error = (height - refined_height).abs() / refined_height;
     let enough = if error > STATIC_RESOLUTION {
-        converged_segments(p, op, n)
+        converged_segments(p, op, 2 * n)
     } else {
         Some((n, height))
     };
@@ -139,6 +144,7 @@ pub fn static_resolution(p: &Parameters, op: &OperatingPoint) -> Option<StaticRe
         segments: n,
         height,
         refined_height,
+        refined_segments,
         error,
         enough,
     })

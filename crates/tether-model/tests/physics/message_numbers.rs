@@ -123,9 +123,9 @@ fn c150_the_segment_count_a_grounded_refusal_names_is_resolved() {
 }
 
 /// C151: a long cable at the default 20 segments (1500 m: 46.78 m against 42.20 m converged) has
-/// its discretisation error estimated against half the segment length, above 1 %, and the count
-/// the warning names gives a height within 1 % of four times that count; a resolved configuration
-/// (Table 1) is not warned about.
+/// its discretisation error estimated against four times the count, above 1 %, and the count the
+/// warning names (more than 20) gives a height within 1 % of four times that count; a resolved
+/// configuration (Table 1) is not warned about.
 #[test]
 fn c151_the_static_discretisation_error_is_stated_with_the_count_that_resolves_it() {
     let op = OperatingPoint::default();
@@ -140,8 +140,9 @@ fn c151_the_static_discretisation_error_is_stated_with_the_count_that_resolves_i
     let warning = r.warning().expect("a warning");
     assert!(r.error > 0.01, "{r:?}");
     assert_eq!(r.height, height_at(&p, &op, 20));
-    assert_eq!(r.refined_height, height_at(&p, &op, 40));
+    assert_eq!(r.refined_height, height_at(&p, &op, 80));
     let (k, h) = r.enough.unwrap_or_else(|| panic!("{warning}"));
+    assert!(k > 20, "{warning}");
     assert!(
         warning.contains(&format!("lumped_segments = {k}")),
         "{warning}"
