@@ -29,7 +29,7 @@ pub use operators::{CubicOperators, Operators, PointData};
 
 use super::loads::{total_wind, uav_loads_in, UavLoads};
 use super::params::{CableDragLaw, OperatingPoint, Parameters};
-use super::statics::{unphysical_message, StaticSolution};
+use super::statics::{no_equilibrium_message, unphysical_message, StaticSolution};
 use super::wind::WindField;
 use crate::signals::Inputs;
 use crate::system::{ModelError, Outputs, StaticSummary, TetherSystem};
@@ -92,7 +92,13 @@ impl GalerkinSystem {
     pub fn new(params: &Parameters, op: &OperatingPoint) -> Result<Self, ModelError> {
         params.validate()?;
         super::params::validate_operating_point(op)?;
-        let solution = StaticSolution::solve(params, op)?;
+        // No equilibrium (the tension vanishes) is refused with the fixes that give one.
+        let solution = StaticSolution::solve(params, op).map_err(|e| match e {
+            ModelError::NoEquilibrium(reason) => {
+                ModelError::Unphysical(no_equilibrium_message(params, op, &reason))
+            }
+            other => other,
+        })?;
         if !solution.is_physical() && !params.allow_unphysical_statics {
             return Err(ModelError::Unphysical(unphysical_message(
                 params, op, &solution,

@@ -26,7 +26,9 @@ pub use query::{ForwardResidual, StaticPoint};
 pub use rhs::STATIC_RTOL;
 #[cfg(test)]
 pub use shooting::{shoot_forward, ShootingResult};
-pub use trim::{minimum_physical_rotor_speed, trim_rotor_speed, unphysical_message};
+pub use trim::{
+    minimum_physical_rotor_speed, no_equilibrium_message, trim_rotor_speed, unphysical_message,
+};
 
 use super::params::{OperatingPoint, Parameters};
 use super::system::{ModelError, StaticSummary};

@@ -181,3 +181,25 @@ pub fn unphysical_message(p: &Parameters, op: &OperatingPoint, sol: &StaticSolut
             .collect(),
     )
 }
+
+/// The refusal of the Galerkin model when its statics have no equilibrium (`reason`: the tension
+/// vanishes along the cable, docs/model.md §3.2): the rotor speed of the touch-down trim, at which
+/// the continuous cable is fully suspended, if one in range exists, and the lumped model, which
+/// lays the part the rotors cannot hold on the ground.
+pub fn no_equilibrium_message(p: &Parameters, op: &OperatingPoint, reason: &str) -> Refusal {
+    let rotors = minimum_physical_rotor_speed(p, op).map(|w| {
+        Fix::set(Setting::at_least(ALL_ROTOR_SPEEDS, w)).because(format!(
+            "(the trim to anchor angle 0 at wind {} m/s)",
+            number_text::approx(op.wind_speed)
+        ))
+    });
+    let lumped = Fix::set(Setting::equal(
+        "tether_model",
+        TetherKind::Lumped as i64 as f64,
+    ))
+    .because("(which models the cable on the ground)");
+    Refusal::new(
+        format!("no static equilibrium of the Galerkin model: {reason}"),
+        [rotors, Some(lumped)].into_iter().flatten().collect(),
+    )
+}

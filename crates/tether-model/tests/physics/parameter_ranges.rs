@@ -31,8 +31,21 @@ const WATCHDOG_FACTOR: f64 = 100.0;
 const WATCHDOG_FLOOR: f64 = 20.0;
 
 /// Cases that once failed (parameter = value pairs on the suspended case, model): kept for ever.
-/// None yet beyond the reproductions, which C146–C152 keep.
+/// The reproductions are kept by C146–C152 too.
 const REGRESSIONS: &[(&[(&str, f64)], TetherKind)] = &[
+    // refused without a fix: the Galerkin statics' tension vanished (now the trim or lumped)
+    (&[("cable_linear_density", 1e3)], TetherKind::Galerkin),
+    (
+        &[("lumped_axial_damping", 1e9), ("cable_linear_density", 1e3)],
+        TetherKind::Galerkin,
+    ),
+    // refused without a fix: a UAV of 1000 kg no rotor speed lifts (now the heaviest that is)
+    (&[("uav_mass", 1e3)], TetherKind::Lumped),
+    // a strain fix out of range (E > 1e13 Pa for a 1 µm cable): now a thicker cable
+    (&[("cable_diameter", 1e-6)], TetherKind::Lumped),
+    (&[("cable_diameter", 1e-6)], TetherKind::Galerkin),
+    // the strain fix cycled with the Galerkin unphysical refusal: now the stiffer cable first
+    (&[("cable_elastic_modulus", 1e7)], TetherKind::Galerkin),
     (&[("cable_elastic_modulus", 2e11)], TetherKind::Lumped),
     (&[("wind_shear_exponent", 0.17)], TetherKind::Lumped),
     (&[("cable_diameter", 0.08)], TetherKind::Lumped),
@@ -45,9 +58,6 @@ const KNOWN_OPEN: &[&str] = &[
     // A 1 m cable in 5 m/s: its drag (~3.6 kN) flattens it; the lumped solver finds no
     // equilibrium and names no physical limit or fix.
     "no static equilibrium: Newton's method on the 20 node positions did not converge",
-    // The Galerkin statics with a cable heavier than the lift: the tension vanishes along the
-    // cable, refused without a fix (the lumped model's grounded-UAV advice would apply).
-    "no static equilibrium: the cable tension vanishes",
     // No rotor speed, UAV mass or cable lifts a UAV whose lift coefficient is 1e-6: the refusal
     // names none (a lift_coefficient fix would).
     "refused without a fix: in",
@@ -121,7 +131,11 @@ fn values(spec: &tether_model::ParamSpec, count: usize) -> Vec<f64> {
     let mut v: Vec<f64> = (0..count)
         .map(|i| {
             let f = i as f64 / (count - 1) as f64;
-            if log {
+            if i == 0 {
+                lo
+            } else if i == count - 1 {
+                hi // the end itself, not exp(ln hi) a rounding above it
+            } else if log {
                 (lo.ln() + f * (hi.ln() - lo.ln())).exp()
             } else {
                 lo + f * (hi - lo)
