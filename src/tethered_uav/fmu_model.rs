@@ -3,7 +3,8 @@
 //! bodies are [`super::derivatives`]' and [`super::state`]'s.
 
 use super::{
-    changed_fixed_parameter, check_inputs, start_inputs, TetheredUav, INFO,
+    changed_fixed_parameter, check_inputs, operating_point, start_inputs,
+    static_resolution_warning, TetheredUav, INFO,
     MAX_SOLVER_STEPS_PER_CALL,
 };
 use crate::variables::{build_table, UavKey};
@@ -63,9 +64,11 @@ impl FmuModel for TetheredUav {
                 return Err(message);
             }
         }
+        let _ = self.warning.take(); // a provisional read's warning is not this call's
         self.ensure_built()?;
         self.initialized = true;
         self.note_rotor_events();
+        self.warning = static_resolution_warning(&self.params, &operating_point(&self.inputs));
         Ok(())
     }
 

@@ -88,6 +88,17 @@ fn operating_point(u: &Inputs) -> OperatingPoint {
     }
 }
 
+/// The warning about the lumped static state's discretisation error above 1 % (docs/model.md
+/// §6.3.3), for the planar lumped model; `None` for the others or when resolved.
+fn static_resolution_warning(p: &Parameters, op: &tether_model::OperatingPoint) -> Option<String> {
+    if p.tether_model != tether_model::TetherKind::Lumped
+        || p.uav_dynamics != tether_model::params::UavDynamics::PointMass
+    {
+        return None;
+    }
+    tether_model::lumped::resolution::static_resolution(p, op)?.warning()
+}
+
 fn start_inputs() -> Inputs {
     Inputs::defaults()
 }

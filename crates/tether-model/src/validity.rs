@@ -223,13 +223,17 @@ const SUGGESTION_STRAIN_FRACTION: f64 = 0.5;
 
 /// Refuses a static state whose top tension `top_tension` stretches the cable by more than
 /// `strain_bound` (the bound the model checks during a step), naming the cause and a rotor speed
-/// that keeps the static strain at half the bound.
+/// that keeps the static strain at half the bound, with the speed at which it reaches the bound
+/// (docs/model.md §9.5; both checked by C149). `physical_from` gives, only when the strain is
+/// exceeded, the equal rotor speed below which the model's static state is unphysical (infinite
+/// when none in range is physical; `None` when every speed is, as with the ground).
 pub fn check_static_strain(
     p: &Parameters,
     op: &OperatingPoint,
     top_tension: f64,
     strain_bound: f64,
     model: &str,
+    physical_from: &dyn Fn() -> Option<f64>,
 ) -> Result<(), ModelError> {
     let ea = p.axial_stiffness();
     let strain = top_tension / ea;
@@ -237,16 +241,55 @@ pub fn check_static_strain(
         return Ok(());
     }
     let target = SUGGESTION_STRAIN_FRACTION * strain_bound * ea;
-    let (cause, fix) = match largest_rotor_speed_for_tension(p, op, target) {
-        Some(w) => ("", Setting::at_most(ALL_ROTOR_SPEEDS, w)),
+    let half = number(100.0 * SUGGESTION_STRAIN_FRACTION * strain_bound);
+    // A stiffer or a thicker cable carries this tension at half the bound: the modulus if the
+    // declared range has it, else the diameter at this modulus.
+    let stiffer = {
+        let e = top_tension / (SUGGESTION_STRAIN_FRACTION * strain_bound * p.cable_area());
+        let e_max =
+            crate::params::param_spec("cable_elastic_modulus").map_or(f64::INFINITY, |s| s.max);
+        let d = (4.0 * top_tension
+            / (SUGGESTION_STRAIN_FRACTION
+                * strain_bound
+                * p.cable_elastic_modulus
+                * std::f64::consts::PI))
+            .sqrt();
+        let d_max = crate::params::param_spec("cable_diameter").map_or(f64::INFINITY, |s| s.max);
+        if e <= e_max {
+            Some(Setting::at_least("cable_elastic_modulus", e))
+        } else if d <= d_max {
+            Some(Setting::at_least("cable_diameter", d))
+        } else {
+            None
+        }
+        .map(|s| Fix::set(s).because(format!("(a static strain of {half} %, half the bound)")))
+    };
+    let (cause, mut fixes) = match largest_rotor_speed_for_tension(p, op, target) {
+        Some(w) => {
+            // The speed at which the static strain reaches the bound itself, so that the message
+            // says what the suggested speed leaves for the dynamics.
+            let limit = largest_rotor_speed_for_tension(p, op, strain_bound * ea).unwrap_or(w);
+            let slower = Fix::set(Setting::at_most(ALL_ROTOR_SPEEDS, w)).because(format!(
+                "(a static strain of {half} %, half the bound, leaving room for the dynamics; \
+                 the static strain reaches the bound at {} rad/s)",
+                approx(limit)
+            ));
+            // A model without ground (Galerkin) refuses a slower rotor below its touch-down trim
+            // as unphysical, so the stiffer cable comes first there.
+            let grounded = physical_from().is_some_and(|trim| trim > w);
+            let fixes = if grounded {
+                stiffer.into_iter().chain([slower]).collect()
+            } else {
+                [Some(slower), stiffer].into_iter().flatten().collect()
+            };
+            ("", fixes)
+        }
         None => (
             ", and the UAV's weight and drag alone exceed it",
-            Setting::at_least(
-                "cable_elastic_modulus",
-                top_tension / (SUGGESTION_STRAIN_FRACTION * strain_bound * p.cable_area()),
-            ),
+            stiffer.into_iter().collect::<Vec<_>>(),
         ),
     };
+    fixes.dedup();
     Err(ModelError::Unphysical(Refusal::new(
         format!(
             "the static top tension {} N stretches the cable (EA = {} N) by {} %, beyond the \
@@ -258,7 +301,7 @@ pub fn check_static_strain(
             number(100.0 * strain_bound),
             speeds_text(&op.rotor_speeds)
         ),
-        vec![Fix::set(fix)],
+        fixes,
     )))
 }
 
