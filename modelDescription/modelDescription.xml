@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TetheredUAV" guid="{e7d9c03a-6035-a5c3-7042-3ce3df0877d5}" description="Tethered quadrotor UAV in transient wind: lumped-mass or Galerkin tether, 1-cos gust" version="0.1.0" generationTool="tethered-uav-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TetheredUAV" guid="{3549a798-fbdc-116e-37f4-c3bff0d25694}" description="Tethered quadrotor UAV in transient wind: lumped-mass or Galerkin tether, 1-cos gust" version="0.1.0" generationTool="tethered-uav-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TetheredUAV" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1/rad">
@@ -492,7 +492,7 @@
       <Real unit="s" min="0.001" max="10.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="integrator" valueReference="239" description="Time integrator; with rk4 solver_step is the fixed step, with the adaptive ones the first step tried. 0 = automatic: esdirk for the Galerkin model, bdf2 for the lumped one; 1 = rk4: classical RK4 at the fixed step solver_step; 2 = dopri5: Dormand-Prince 5(4), explicit, adaptive step; 3 = trbdf2: TR-BDF2, implicit, adaptive step (lumped model only); 4 = esdirk: ESDIRK4(3)6L[2]SA, implicit, fourth order, adaptive step; 5 = bdf2: variable-step BDF2, implicit, one stage per step, adaptive step" causality="parameter" variability="fixed">
+    <ScalarVariable name="integrator" valueReference="239" description="Time integrator; with rk4 solver_step is the fixed step, with the adaptive ones the first step tried. 0 = automatic: esdirk for the Galerkin model, bdf2 for the lumped one (esdirk under turbulence), with the accuracy contract: the axial forces in the error test, RK4 steps for communication steps within RK4&apos;s stable step; 1 = rk4: classical RK4 at the fixed step solver_step; 2 = dopri5: Dormand-Prince 5(4), explicit, adaptive step; 3 = trbdf2: TR-BDF2, implicit, adaptive step (lumped model only); 4 = esdirk: ESDIRK4(3)6L[2]SA, implicit, fourth order, adaptive step; 5 = bdf2: variable-step BDF2, implicit, one stage per step, adaptive step" causality="parameter" variability="fixed">
       <Integer min="0" max="5" start="0"/>
     </ScalarVariable>
     <!-- index 105 -->
