@@ -4,8 +4,7 @@
 
 use super::{
     changed_fixed_parameter, check_inputs, operating_point, start_inputs,
-    static_resolution_warning, TetheredUav, INFO,
-    MAX_SOLVER_STEPS_PER_CALL,
+    static_resolution_warning, TetheredUav, INFO, MAX_SOLVER_STEPS_PER_CALL,
 };
 use crate::variables::{build_table, UavKey};
 use crate::variables_fmi3::{build_fmi3_table, DEFAULT_CABLE_POINTS};
@@ -13,8 +12,8 @@ use fmi_shell::model_interface::{FmuModel, ModelInfo, StepFailure};
 use fmi_shell::serialization::{ByteReader, ByteWriter};
 use fmi_shell::variables::{key_error, Variable};
 use std::path::PathBuf;
-use tether_model::simulation::VALIDITY_CHECK_INTERVAL;
 use tether_model::rotor::RotorEvents;
+use tether_model::simulation::VALIDITY_CHECK_INTERVAL;
 use tether_model::{Inputs, ModelError, Parameters, TetherSystem, PARAMETERS};
 
 impl FmuModel for TetheredUav {

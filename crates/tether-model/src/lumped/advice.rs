@@ -66,10 +66,13 @@ pub(super) fn grounded_uav_message(p: &Parameters, op: &OperatingPoint, uav_y: f
     // A UAV whose own net load points down cannot hover on any cable: no count can help.
     let lifts =
         crate::loads::uav_loads(p, op.wind_speed, &op.rotor_speeds, [0.0, 0.0]).force[1] > 0.0;
-    let resolved = || resolution::converged_segments(p, op, 2 * n).map(|(k, h)| (k, h, true));
+    let resolved = || {
+        resolution::converged_segments(p, op, 2 * n, resolution::Effort::Full)
+            .map(|(k, h)| (k, h, true))
+    };
     // The finest count hovers but has nothing finer in the range to be checked against.
     let finest = || {
-        resolution::static_uav_height_at(p, op, max_segments)
+        resolution::static_uav_height_at(p, op, max_segments, resolution::Effort::Full)
             .filter(|&h| h > 0.0)
             .map(|h| (max_segments, h, false))
     };

@@ -12,12 +12,21 @@ use crate::params::{OperatingPoint, Parameters};
 /// four times that count, and above which a configuration is warned about.
 pub const STATIC_RESOLUTION: f64 = 0.01;
 
+/// How hard [`static_uav_height_at`] tries: the whole solver of a fix (which is applied and must
+/// come true), or its Newton path alone for the estimate every initialization makes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Effort {
+    Full,
+    NewtonOnly,
+}
+
 /// The height of the UAV in the discrete static equilibrium of `p` at `segments` segments, if the
 /// statics converge.
 pub(crate) fn static_uav_height_at(
     p: &Parameters,
     op: &OperatingPoint,
     segments: usize,
+    effort: Effort,
 ) -> Option<f64> {
     let q = Parameters {
         lumped_segments: segments,
@@ -29,7 +38,10 @@ pub(crate) fn static_uav_height_at(
         profile: *crate::wind::WindField::new(&q, op.wind_speed).profile(),
         rotor_speeds: op.rotor_speeds,
     };
-    let shape = chain_statics::solve_statics(&constants, &q, &static_wind).ok()?;
+    let shape = match effort {
+        Effort::Full => chain_statics::solve_statics(&constants, &q, &static_wind).ok()?,
+        Effort::NewtonOnly => chain_statics::solve_statics_by_newton(&constants, &q, &static_wind)?,
+    };
     shape.positions.last().map(|r| r[1])
 }
 
@@ -46,13 +58,14 @@ pub(crate) fn converged_segments(
     p: &Parameters,
     op: &OperatingPoint,
     from: usize,
+    effort: Effort,
 ) -> Option<(usize, f64)> {
     let most = max_segments();
     let mut heights = std::collections::BTreeMap::new();
     let mut height = |k: usize| -> Option<f64> {
         *heights
             .entry(k)
-            .or_insert_with(|| static_uav_height_at(p, op, k))
+            .or_insert_with(|| static_uav_height_at(p, op, k, effort))
     };
     let mut k = from.max(2);
     while k <= most {
@@ -122,21 +135,24 @@ impl StaticResolution {
 
 /// The discretisation error of the lumped static state of `p` (its `lumped_segments`) against
 /// four times its count (or the range's maximum); `None` when the count is the maximum or a
-/// static state does not converge or does not hover.
+/// static state does not converge by the Newton path or does not hover. Every initialization of
+/// the planar lumped FMU makes this estimate, so it takes the Newton path only: a configuration
+/// that needs the globalised solver is not estimated (its fixes, which are applied, take the full
+/// solver).
 pub fn static_resolution(p: &Parameters, op: &OperatingPoint) -> Option<StaticResolution> {
     let n = p.lumped_segments;
     let refined_segments = (4 * n).min(max_segments());
     if refined_segments <= n {
         return None;
     }
-    let height = static_uav_height_at(p, op, n)?;
-    let refined_height = static_uav_height_at(p, op, refined_segments)?;
+    let height = static_uav_height_at(p, op, n, Effort::NewtonOnly)?;
+    let refined_height = static_uav_height_at(p, op, refined_segments, Effort::NewtonOnly)?;
     if refined_height <= 0.0 || height <= 0.0 {
         return None;
     }
     let error = (height - refined_height).abs() / refined_height;
     let enough = if error > STATIC_RESOLUTION {
-        converged_segments(p, op, 2 * n)
+        converged_segments(p, op, 2 * n, Effort::NewtonOnly)
     } else {
         Some((n, height))
     };

@@ -81,6 +81,26 @@ pub(crate) fn solve_statics(
     p: &Parameters,
     static_wind: &StaticWind,
 ) -> Result<StaticShape, String> {
+    solve_statics_with(c, p, static_wind, true)
+}
+
+/// [`solve_statics`]' Newton path alone, without the globalised stage 3: `None` where that stage
+/// would be needed. What the discretisation estimate of an initialization uses (docs/model.md
+/// §6.3.3), so that an instance's start never pays for the continuations a second time.
+pub(crate) fn solve_statics_by_newton(
+    c: &CableConstants,
+    p: &Parameters,
+    static_wind: &StaticWind,
+) -> Option<StaticShape> {
+    solve_statics_with(c, p, static_wind, false).ok()
+}
+
+fn solve_statics_with(
+    c: &CableConstants,
+    p: &Parameters,
+    static_wind: &StaticWind,
+    globalise: bool,
+) -> Result<StaticShape, String> {
     // the guesses take the wind at the reference height (the Newton iteration then sees the profile)
     let wind = static_wind.mean;
     let uav_force = static_wind.uav_force(p, static_wind.at_reference());
@@ -136,6 +156,9 @@ pub(crate) fn solve_statics(
             }
             None => break,
         }
+    }
+    if !globalise {
+        return Err("the Newton path did not converge".into());
     }
     globalised_statics(c, p, static_wind, &guess, scale, tolerance).map(|(z, res)| finish(z, res))
 }
