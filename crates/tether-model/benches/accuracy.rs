@@ -7,7 +7,7 @@
 //! `cargo bench -p tether-model --bench accuracy` prints a Markdown table (README's speed section
 //! and docs/integrators.md §6 quote it). CPU time is the thread's ([`common::time_of`]), the least
 //! of up to five repetitions within half a second. Under `cargo test` (no `--bench`) it runs one
-//! shortened case as a smoke test.
+//! shortened case as a smoke test. `ACCURACY_CASES=<text>` keeps the cases whose name holds it.
 
 mod common;
 
@@ -173,7 +173,12 @@ fn main() {
     let bench = std::env::args().any(|a| a == "--bench");
     println!("| case | h (s) | default: tension error (% of peak) | position error (m) | velocity error (m/s) | default CPU | cheapest RK4 meeting the limit (step) | its error (%) | its CPU | default / RK4 CPU | contract met |");
     println!("|---|---|---|---|---|---|---|---|---|---|---|");
-    for case in cases(!bench) {
+    // `ACCURACY_CASES=gust` runs the cases whose name contains it (side-by-side measurements)
+    let only = std::env::var("ACCURACY_CASES").unwrap_or_default();
+    for case in cases(!bench)
+        .into_iter()
+        .filter(|c| c.name.contains(only.as_str()))
+    {
         let fine = Parameters {
             integrator: IntegratorKind::Rk4,
             solver_step: case.reference_step,

@@ -261,6 +261,13 @@ pub trait TetherSystem: Clone + Send {
     fn axial_force_error(&self, _x: &[f64], _err: &[f64], _rtol: f64) -> Option<f64> {
         None
     }
+    /// Whether a step from state `a` to state `b` crossed a kink of the model's force law that
+    /// the step's error estimate does not see, a cable segment snapping slack or taut
+    /// (docs/model.md §7.15): the accuracy contract then integrates the step again with RK4
+    /// under step doubling. False (the default): the model has no such kink.
+    fn crossed_kink(&self, _a: &[f64], _b: &[f64]) -> bool {
+        false
+    }
     /// The largest step fixed-step RK4 is stable at on this model (s), where the model knows it
     /// (docs/model.md §7.2): the accuracy contract's rule by rate (§7.15) runs communication steps
     /// no longer than it (and than `solver_step`) as RK4 steps. `None` (the default): never.

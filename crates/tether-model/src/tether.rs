@@ -180,6 +180,9 @@ impl TetherSystem for AnyTether {
     fn explicit_stable_step(&self) -> Option<f64> {
         delegate!(self, m => m.explicit_stable_step())
     }
+    fn crossed_kink(&self, a: &[f64], b: &[f64]) -> bool {
+        delegate!(self, m => m.crossed_kink(a, b))
+    }
     fn chain_jacobian(
         &mut self,
         t: f64,

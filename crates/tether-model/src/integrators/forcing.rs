@@ -32,6 +32,19 @@ pub(crate) fn forcing_step_limit(p: &Parameters, t: f64, h: f64) -> f64 {
     h
 }
 
+/// Whether the gust blows somewhere in (`t0`, `t1`) (docs/model.md §7.9): its forcing changes
+/// there at the rate of the gust period, not of the solution.
+pub(crate) fn gust_blows(p: &Parameters, t0: f64, t1: f64) -> bool {
+    if p.gust_amplitude == 0.0 || p.gust_period <= 0.0 {
+        return false;
+    }
+    let end = match p.gust_mode {
+        GustMode::Single => p.gust_start + p.gust_period,
+        GustMode::Periodic => f64::INFINITY,
+    };
+    t1 > p.gust_start && t0 < end
+}
+
 /// Under the accuracy contract (docs/model.md §7.15): the step `h` at time `t` shortened to end on
 /// the next turbulence sample, the grid t_k = `origin` + k·`turbulence_sample_period` the field
 /// is linear between (§14.3). The wind has a kink at every sample; a step across one is not what

@@ -52,3 +52,25 @@ pub(crate) fn axial_force_error(c: &CableConstants, x: &[f64], err: &[f64], rtol
     }
     (sum / n as f64).sqrt()
 }
+
+/// Whether a segment is stretched (l > L0) in one of the states `a`, `b` and not in the other:
+/// the step between them crossed the force law's kink at zero strain (§6.2, a segment snapping
+/// slack or taut), where an error estimate that assumes a smooth solution does not hold (§7.15).
+/// Squared lengths and one pass, as it runs after every step: a twentieth of an evaluation of f
+/// at N = 20. (A taut segment whose damping cancels its stiffness also carries nothing; that
+/// second kink is left to the error estimate.)
+pub(crate) fn tautness_changed(c: &CableConstants, a: &[f64], b: &[f64]) -> bool {
+    let n = c.segments;
+    let l0_squared = c.segment_length * c.segment_length;
+    let stretched = |x: &[f64], i: usize| -> bool {
+        // node i − 1 to node i; node 0, the anchor, at the origin
+        let (x0, y0) = if i == 1 {
+            (0.0, 0.0)
+        } else {
+            (x[2 * (i - 2)], x[2 * (i - 2) + 1])
+        };
+        let (dx, dy) = (x[2 * (i - 1)] - x0, x[2 * (i - 1) + 1] - y0);
+        dx * dx + dy * dy > l0_squared
+    };
+    (1..=n).any(|i| stretched(a, i) != stretched(b, i))
+}

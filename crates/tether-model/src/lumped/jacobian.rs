@@ -384,6 +384,9 @@ mod tests {
         fn explicit_stable_step(&self) -> Option<f64> {
             self.0.explicit_stable_step()
         }
+        fn crossed_kink(&self, a: &[f64], b: &[f64]) -> bool {
+            self.0.crossed_kink(a, b)
+        }
         fn cable_position(&self, x: &[f64], s: f64) -> [f64; 2] {
             self.0.cable_position(x, s)
         }

@@ -390,6 +390,10 @@ impl TetherSystem for LumpedSystem {
         Some(self.max_stable_step())
     }
 
+    fn crossed_kink(&self, a: &[f64], b: &[f64]) -> bool {
+        accuracy::tautness_changed(&self.cable.constants, a, b)
+    }
+
     fn axial_force_error(&self, x: &[f64], err: &[f64], rtol: f64) -> Option<f64> {
         Some(accuracy::axial_force_error(
             &self.cable.constants,

@@ -98,6 +98,29 @@ impl<S: TetherSystem> Simulation<S> {
                             return Err(e);
                         }
                     }
+                    let snaps = self.contract
+                        && (self.sharp_gust_blows(self.time, t1)
+                            || self
+                                .system
+                                .crossed_kink(&self.state, self.workspace.ends().0));
+                    if snaps {
+                        // a segment snapped slack or taut within the step, or a sharp gust blows:
+                        // the estimate assumed a smooth solution, so the step and the rest of the
+                        // call are taken in the snapping regime (docs/model.md §7.15)
+                        // the attempt is discarded, counted as a rejection
+                        self.stats.rejected_steps += 1;
+                        self.snapping_until = t1 + super::kinks::SNAP_HOLD;
+                        if let Err(e) =
+                            self.advance_through_kinks(t_end, inputs, (attempts, budget))
+                        {
+                            self.restore(start);
+                            (self.next_step, self.last_error) = (saved_step, saved_error);
+                            return Err(e);
+                        }
+                        self.restart_from_current_state();
+                        self.next_step = self.next_step.min(h);
+                        break;
+                    }
                     self.accept_attempt(h);
                     self.time = t1;
                     self.stats.accepted_steps += 1;

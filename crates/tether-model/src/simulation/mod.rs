@@ -2,6 +2,7 @@
 //! RK4 or one of the adaptive integrators of [`crate::integrators`] (docs/model.md §7).
 
 mod adaptive;
+mod kinks;
 
 use super::integrators::rk4::Rk4;
 use super::integrators::workspace::Workspace;
@@ -81,6 +82,10 @@ pub struct Simulation<S: TetherSystem> {
     next_step: f64,
     /// The error norm of the last accepted adaptive step (the PI controller's memory).
     last_error: f64,
+    /// Under the accuracy contract: the end of the snapping regime (s), the last snap of a cable
+    /// segment or sharp-gust step plus [`kinks::SNAP_HOLD`] (docs/model.md §7.15); −f64::MAX
+    /// (finite, for the FMU state) before any. Part of the integrator's state.
+    snapping_until: f64,
     workspace: Workspace,
     stats: IntegrationStats,
     /// [`ADAPTIVE_ATTEMPTS_PER_CALL`] and [`ADAPTIVE_ATTEMPTS_PER_INTERVAL`] (lowered by tests only).
@@ -100,6 +105,7 @@ impl<S: TetherSystem> Simulation<S> {
         Simulation {
             next_step: system.parameters().solver_step,
             last_error: 1.0,
+            snapping_until: -f64::MAX,
             system,
             time: start_time,
             start_time,
@@ -138,9 +144,9 @@ impl<S: TetherSystem> Simulation<S> {
     pub fn integrator_state(&self) -> Vec<f64> {
         match self.method {
             Method::Rk4 => Vec::new(),
-            Method::Dopri5 => vec![self.next_step, self.last_error],
+            Method::Dopri5 => vec![self.next_step, self.last_error, self.snapping_until],
             Method::TrBdf2 | Method::Esdirk | Method::Bdf2 => {
-                let mut v = vec![self.next_step, self.last_error];
+                let mut v = vec![self.next_step, self.last_error, self.snapping_until];
                 v.extend(
                     self.workspace
                         .implicit()
@@ -163,19 +169,20 @@ impl<S: TetherSystem> Simulation<S> {
         }
         match self.method {
             Method::Rk4 if v.is_empty() => Ok(()),
-            Method::Dopri5 if v.len() == 2 && v[0] > 0.0 && v[1] >= 0.0 => {
+            Method::Dopri5 if v.len() == 3 && v[0] > 0.0 && v[1] >= 0.0 => {
                 self.next_step = v[0];
                 self.last_error = v[1];
+                self.snapping_until = v[2];
                 Ok(())
             }
             Method::TrBdf2 | Method::Esdirk | Method::Bdf2
-                if v.len() >= 2 && v[0] > 0.0 && v[1] >= 0.0 =>
+                if v.len() >= 3 && v[0] > 0.0 && v[1] >= 0.0 =>
             {
                 let history = self.workspace.bdf2().map_or(0, |b| b.history_len());
-                if v.len() < 2 + history {
+                if v.len() < 3 + history {
                     return bad("too few values for the BDF2 history");
                 }
-                let (stages, past) = v[2..].split_at(v.len() - 2 - history);
+                let (stages, past) = v[3..].split_at(v.len() - 3 - history);
                 if let Some(b) = self.workspace.bdf2_mut() {
                     b.set_history_values(past).or_else(bad)?;
                 }
@@ -186,6 +193,7 @@ impl<S: TetherSystem> Simulation<S> {
                     .or_else(bad)?;
                 self.next_step = v[0];
                 self.last_error = v[1];
+                self.snapping_until = v[2];
                 Ok(())
             }
             _ => bad(&format!(
@@ -301,13 +309,14 @@ impl<S: TetherSystem> Simulation<S> {
             _ if t_end - self.time < self.smallest_adaptive_step(t_end) => {
                 // a span below the smallest step the adaptive control may take (h = 5e-324 from
                 // a master): one RK4 step of it, stable and exact to rounding there
-                self.advance_one_rk4_step(t_end, inputs)
+                self.advance_one_rk4_step(t_end, inputs, false)
             }
+            _ if self.snapping() => self.advance_snapping(t_end, inputs),
             _ if self.explicit_by_rate(t_end) => {
                 // the accuracy contract's rule by rate (docs/model.md §7.15): a communication
                 // step no longer than RK4's stable step is one RK4 step, four evaluations of f
-                // and no Newton iteration
-                self.advance_one_rk4_step(t_end, inputs)
+                // and no Newton iteration, unless it snaps a segment slack or taut
+                self.advance_one_rk4_step(t_end, inputs, true)
             }
             Method::Dopri5 | Method::TrBdf2 | Method::Esdirk | Method::Bdf2 => {
                 self.advance_adaptive(t_end, inputs)
@@ -318,7 +327,14 @@ impl<S: TetherSystem> Simulation<S> {
     /// An adaptive integrator's call to `t_end` as one RK4 step of the whole span. The multistep
     /// history does not span it and is dropped; it is saved first only if there is one (a run of
     /// such calls then copies nothing), and a failed call drops it again after the restore.
-    fn advance_one_rk4_step(&mut self, t_end: f64, inputs: &InputSignal) -> Result<(), ModelError> {
+    /// With `kinks`, a step that snaps a segment slack or taut is integrated again under step
+    /// doubling ([`Simulation::advance_through_kinks`]).
+    fn advance_one_rk4_step(
+        &mut self,
+        t_end: f64,
+        inputs: &InputSignal,
+        kinks: bool,
+    ) -> Result<(), ModelError> {
         let had_history = match self.workspace.bdf2_mut() {
             Some(b) if b.has_history() => {
                 b.save();
@@ -326,7 +342,19 @@ impl<S: TetherSystem> Simulation<S> {
             }
             _ => false,
         };
-        let result = self.advance_fixed(t_end, inputs, t_end - self.time);
+        let start = self.time;
+        let mut result = self.advance_fixed(t_end, inputs, t_end - self.time);
+        let snaps = kinks
+            && result.is_ok()
+            && (self.sharp_gust_blows(start, t_end)
+                || self.system.crossed_kink(&self.saved, &self.state));
+        if snaps {
+            // a segment snapped or a sharp gust blows: the step again, in the snapping regime
+            // (docs/model.md §7.15); `saved` holds the state at `start` (advance_fixed)
+            self.restore(start);
+            self.snapping_until = t_end + kinks::SNAP_HOLD;
+            result = self.advance_snapping(t_end, inputs);
+        }
         if result.is_ok() || !had_history {
             self.restart_from_current_state();
         }
