@@ -194,6 +194,9 @@ impl TetherSystem for AnyTether {
     fn bordered_chain(&self) -> Option<(usize, usize)> {
         delegate!(self, m => m.bordered_chain())
     }
+    fn crossed_kink(&self, a: &[f64], b: &[f64]) -> bool {
+        delegate!(self, m => m.crossed_kink(a, b))
+    }
     fn chain_jacobian(
         &mut self,
         t: f64,
