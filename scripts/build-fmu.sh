@@ -89,26 +89,57 @@ if [ "$all_platforms" -eq 1 ]; then
   tools_bin=$(./scripts/setup-cross.sh | tail -n 1)
   # A second toolchain: Debian's rustc-web, whose std cargo compiles for each target (-Zbuild-std,
   # unlocked by RUSTC_BOOTSTRAP), in a target dir of its own so it never invalidates target/release.
+  # That dir is kept per machine, not per clone (like fmi-sim, scripts/setup-fmi-sim.sh): the four
+  # standard libraries and the dependencies are most of the cost, and a fresh clone reuses them
+  # (only the workspace's own crates, whose paths differ, are compiled again).
   # No stripping: it would need rust-objcopy, which rustc-web lacks (and debug is off anyway).
+  # macOS: zig's Mach-O linker ignores the export list rustc hands it, so the Rust symbols are
+  # hidden in the objects instead (-Zdefault-visibility=hidden: the #[no_mangle] FMI functions keep
+  # default visibility; std is compiled with it too); the install name comes from the build scripts
+  # (fmi_shell::header::build_script).
+  cache="${TUAV_TOOL_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/tethered-uav-fmu}"
+  cross_cache="${TUAV_CROSS_TARGET_DIR:-$cache/cross-target}"
   cross_dir="$target_dir/cross"
+  mkdir -p "$cross_cache" "$cross_dir"
   cross_cargo() {
-    PATH="$tools_bin:$PATH" RUSTC=/usr/bin/rustc RUSTC_BOOTSTRAP=1 CARGO_TARGET_DIR="$cross_dir" \
+    PATH="$tools_bin:$PATH" RUSTC=/usr/bin/rustc RUSTC_BOOTSTRAP=1 CARGO_TARGET_DIR="$cross_cache" \
       CARGO_PROFILE_RELEASE_STRIP=none \
-      CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER=x86_64-w64-mingw32-gcc "$@"
+      CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER=x86_64-w64-mingw32-gcc \
+      CARGO_TARGET_X86_64_APPLE_DARWIN_RUSTFLAGS=-Zdefault-visibility=hidden \
+      CARGO_TARGET_AARCH64_APPLE_DARWIN_RUSTFLAGS=-Zdefault-visibility=hidden "$@"
   }
+  # The boundary probe (crates/boundary-probe) is for scripts/test-cross.sh only, never packed.
+  crates=(-p tethered-uav-fmu -p tether-controller -p flight-controller -p boundary-probe --lib)
   std=(-Zbuild-std=std,panic_abort)
-  cross_cargo cargo build --release "${std[@]}" --target x86_64-pc-windows-gnu \
-    -p tethered-uav-fmu -p tether-controller -p flight-controller --lib
-  cross_cargo cargo zigbuild --release "${std[@]}" --target aarch64-unknown-linux-gnu.2.17 \
-    -p tethered-uav-fmu -p tether-controller -p flight-controller --lib
-  # macOS: one link per library, to give each the install name of its file in the archive
-  # (ld64 would record the build path otherwise).
-  for mac in x86_64-apple-darwin aarch64-apple-darwin; do
-    for crate in tethered-uav-fmu:TetheredUAV tether-controller:TetherController \
-      flight-controller:FlightController; do
-      cross_cargo cargo-zigbuild rustc --release "${std[@]}" --target "$mac" -p "${crate%%:*}" \
-        --lib --crate-type cdylib -- -C "link-arg=-Wl,-install_name,@rpath/${crate#*:}.dylib"
+  # One target at a time, all three FMU crates in one invocation (std built once per target).
+  # copy_out TRIPLE FILE...: this clone's copies of the cached libraries, in target/cross/TRIPLE.
+  copy_out() {
+    local triple=$1
+    shift
+    mkdir -p "$cross_dir/$triple/release"
+    for f in "$@"; do
+      cp "$cross_cache/$triple/release/$f" "$cross_dir/$triple/release/$f"
     done
+  }
+  # timed LABEL COMMAND...: runs it and says how long it took (docs/platforms.md, "Costs").
+  timed() {
+    local label=$1 t0=$SECONDS
+    shift
+    "$@"
+    echo "build-fmu.sh: $label built in $((SECONDS - t0)) s" >&2
+  }
+  timed x86_64-pc-windows-gnu cross_cargo cargo build --release "${std[@]}" \
+    --target x86_64-pc-windows-gnu "${crates[@]}"
+  copy_out x86_64-pc-windows-gnu tethered_uav_fmu.dll tether_controller.dll flight_controller.dll \
+    boundary_probe.dll
+  timed aarch64-unknown-linux-gnu cross_cargo cargo zigbuild --release "${std[@]}" \
+    --target aarch64-unknown-linux-gnu.2.17 "${crates[@]}"
+  copy_out aarch64-unknown-linux-gnu libtethered_uav_fmu.so libtether_controller.so \
+    libflight_controller.so libboundary_probe.so
+  for mac in x86_64-apple-darwin aarch64-apple-darwin; do
+    timed "$mac" cross_cargo cargo zigbuild --release "${std[@]}" --target "$mac" "${crates[@]}"
+    copy_out "$mac" libtethered_uav_fmu.dylib libtether_controller.dylib libflight_controller.dylib \
+      libboundary_probe.dylib
   done
   # FMI 2.0 has one folder for both Macs: a universal dylib (fat header, FAT_MAGIC, big-endian;
   # slices aligned to 2^14, arm64's page), as lipo -create writes it.

@@ -7,8 +7,8 @@
 #     qemu-user and libc6-arm64-cross (run the aarch64 Linux harness);
 #   - rsbegin.o and rsend.o for x86_64-pc-windows-gnu, which rustc-web does not ship, compiled from
 #     rust-web-src's library/rtstartup into rustc-web's sysroot;
-#   - pip: ziglang and cargo-zigbuild (the versions of requirements-test.txt) in the ignored
-#     ./.tools/cross-venv: zig links the macOS and aarch64 Linux libraries.
+#   - pip: ziglang and cargo-zigbuild (the versions of requirements-test.txt) in the ignored ./.venv
+#     (scripts/setup-venv.sh): zig links the macOS and aarch64 Linux libraries.
 # Idempotent and quick once done (it only looks). Needs root (or sudo) the first time, for apt and
 # the sysroot. Prints the venv's bin directory on the last line.
 set -euo pipefail
@@ -46,16 +46,11 @@ for obj in rsbegin rsend; do
   fi
 done
 
-# zig and cargo-zigbuild at the versions the portable Linux build pins (one place for them).
-venv=.tools/cross-venv
-pins=$(grep -E '^(ziglang|cargo-zigbuild)==' requirements-test.txt)
-stamp="$venv/.pins"
-if [ ! -x "$venv/bin/python" ]; then
-  python3 -m venv "$venv" >&2
-fi
-if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$pins" ]; then
-  # shellcheck disable=SC2086 # one requirement per word
-  "$venv/bin/python" -m pip install --quiet --disable-pip-version-check $pins >&2
-  echo "$pins" > "$stamp"
-fi
-echo "$PWD/$venv/bin"
+# zig and cargo-zigbuild: the versions requirements-test.txt pins, in ./.venv (scripts/setup-venv.sh,
+# which the portable Linux build uses too).
+python=$(./scripts/setup-venv.sh | tail -n 1)
+venv_bin=$(dirname "$python")
+for tool in cargo-zigbuild python; do
+  [ -x "$venv_bin/$tool" ] || { echo "setup-cross.sh: $venv_bin/$tool missing" >&2; exit 1; }
+done
+echo "$venv_bin"

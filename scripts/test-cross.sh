@@ -2,13 +2,16 @@
 # Tests the other platforms' libraries of `scripts/build-fmu.sh --all-platforms` on this x86-64
 # Linux machine (docs/platforms.md), taken out of the packed .fmu files:
 #   - Windows x86-64: tests/cross/harness.c, built with mingw, run by wine: the base case (120 s,
-#     lumped and Galerkin) through the FMI 2.0 and FMI 3.0 APIs and the hardening checks;
-#   - Linux aarch64: the same harness, built by zig, run by qemu-aarch64;
-#   - both trajectories compared with the same harness on the x86-64 Linux library
-#     (tests/cross/compare_trajectories.py: within 1e-9, libm differs);
+#     lumped and Galerkin) through the FMI 2.0 and FMI 3.0 APIs and the hardening checks, and
+#     tests/cross/closed_loop.c: TetheredUAV with TetherController in closed loop (60 s), both APIs;
+#   - Linux aarch64: the same programs, built by zig, run by qemu-aarch64;
+#   - both platforms' trajectories compared with the same programs on the x86-64 Linux library
+#     (tests/cross/compare_trajectories.py: within 1e-9, libm differs; docs/platforms.md);
 #   - macOS x86-64 and arm64 (NOT run, there is no Mac): tests/cross/check_macho.py checks
 #     architecture, exports, dependencies and install name, and the C headers compile for macOS;
-#   - every library exports the x86-64 Linux library's FMI functions and nothing else.
+#   - every library of the three FMUs exports the x86-64 Linux library's FMI functions (the
+#     standard's 34 + 75) and nothing else, and the archives pass fmpy's validate_fmu.
+# Prints how long each part took (docs/platforms.md, "Costs").
 # Installs its toolchain with scripts/setup-cross.sh. Exits non-zero if a check fails.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -16,7 +19,10 @@ target_dir="${CARGO_TARGET_DIR:-target}"
 
 tools_bin=$(./scripts/setup-cross.sh | tail -n 1)
 zig=("$tools_bin/python" -m ziglang)
+t0=$SECONDS
 ./scripts/build-fmu.sh --all-platforms
+echo "test-cross.sh: build-fmu.sh --all-platforms took $((SECONDS - t0)) s"
+t_checks=$SECONDS
 
 work="$target_dir/cross/test"
 rm -rf "$work"
@@ -28,7 +34,8 @@ fail() {
 }
 
 # The archives, unpacked, and their platform folders.
-for fmu in TetheredUAV TetherController; do
+fmus=(TetheredUAV TetherController FlightController)
+for fmu in "${fmus[@]}"; do
   for std in fmi2 fmi3; do
     archive="$target_dir/fmu/$fmu.fmu"
     want="linux64 win64 darwin64"
@@ -51,10 +58,18 @@ if ! cmp -s "$work/TetheredUAV-fmi2/binaries/win64/TetheredUAV.dll" \
   fail "the FMI 2.0 and FMI 3.0 archives hold different Windows libraries"
 fi
 
-# Exports: the x86-64 Linux library's FMI functions are the reference.
-for fmu in TetheredUAV TetherController; do
+# Exports: the x86-64 Linux library's FMI functions are the reference (C54 checks them against the
+# standard's headers on Linux); here: 34 fmi2 and 75 fmi3 functions and nothing else.
+for fmu in "${fmus[@]}"; do
   linux_so="$work/$fmu-fmi3/binaries/x86_64-linux/$fmu.so"
   nm -D --defined-only "$linux_so" | awk '$2 == "T" { print $3 }' | sort > "$work/$fmu.symbols"
+  n2=$(grep -c '^fmi2[A-Z]' "$work/$fmu.symbols" || true)
+  n3=$(grep -c '^fmi3[A-Z]' "$work/$fmu.symbols" || true)
+  if [ "$n2" -eq 34 ] && [ "$n3" -eq 75 ] && [ "$(wc -l < "$work/$fmu.symbols")" -eq 109 ]; then
+    echo "ok: $linux_so exports the 34 FMI 2.0 and 75 FMI 3.0 functions and nothing else"
+  else
+    fail "$linux_so exports $n2 fmi2, $n3 fmi3 and $(wc -l < "$work/$fmu.symbols") symbols in all"
+  fi
   for so in "$work/$fmu-fmi3/binaries/aarch64-linux/$fmu.so"; do
     if [ "$(readelf -h "$so" | awk -F: '/Machine/ { gsub(/^ +/, "", $2); print $2 }')" != AArch64 ]; then
       fail "$so is not an AArch64 ELF"
@@ -98,31 +113,91 @@ for mac in aarch64-macos x86_64-macos; do
   fi
 done
 
-# The harness on three platforms, each on the library of its folder.
-md="$work/TetheredUAV-fmi2/modelDescription.xml"
-guid=$(grep -o 'guid="[^"]*"' "$md" | cut -d'"' -f2)
-token=$(grep -o 'instantiationToken="[^"]*"' "$work/TetheredUAV-fmi3/modelDescription.xml" | cut -d'"' -f2)
-cflags=(-std=c99 -O1 -Wall -Wextra -Werror -Iinclude)
-gcc "${cflags[@]}" -o "$work/harness-linux" tests/cross/harness.c -ldl
-"$work/harness-linux" "$work/TetheredUAV-fmi3/binaries/x86_64-linux/TetheredUAV.so" "$guid" "$token" \
-  > "$work/x86_64-linux.txt" || fail "the harness on x86-64 Linux (see $work/x86_64-linux.txt)"
+# fmpy's validate_fmu on the merged archives (the model descriptions and the folder names).
+python=$(./scripts/setup-venv.sh | tail -n 1)
+for fmu in "${fmus[@]}"; do
+  for archive in "$target_dir/fmu/$fmu.fmu" "$target_dir/fmu/fmi3/$fmu.fmu"; do
+    if problems=$("$python" -c 'import sys; from fmpy.validation import validate_fmu
+p = validate_fmu(sys.argv[1]); print("; ".join(p)); sys.exit(1 if p else 0)' "$archive"); then
+      echo "ok: fmpy validate_fmu $archive: no problem"
+    else
+      fail "fmpy validate_fmu $archive: $problems"
+    fi
+  done
+done
 
+# The programs on three platforms, each on the libraries of its folders.
+attr() { grep -o "$2=\"[^\"]*\"" "$work/$1/modelDescription.xml" | head -n 1 | cut -d'"' -f2; }
+guid=$(attr TetheredUAV-fmi2 guid)
+token=$(attr TetheredUAV-fmi3 instantiationToken)
+c_guid=$(attr TetherController-fmi2 guid)
+c_token=$(attr TetherController-fmi3 instantiationToken)
+uav_names=(rotor_speed_1 rotor_speed_2 rotor_speed_3 rotor_speed_4 uav_y top_tension gust_start)
+controller_names=(uav_height top_tension height_setpoint rotor_speed_1 rotor_speed_2 rotor_speed_3
+  rotor_speed_4)
+u_vrs=$(python3 tests/cross/vrs.py "$work/TetheredUAV-fmi2/modelDescription.xml" "${uav_names[@]}")
+c_vrs=$(python3 tests/cross/vrs.py "$work/TetherController-fmi2/modelDescription.xml" \
+  "${controller_names[@]}")
+# closed_loop.c passes the same value references to both APIs.
+if [ "$u_vrs" != "$(python3 tests/cross/vrs.py "$work/TetheredUAV-fmi3/modelDescription.xml" \
+  "${uav_names[@]}")" ] || [ "$c_vrs" != "$(python3 tests/cross/vrs.py \
+  "$work/TetherController-fmi3/modelDescription.xml" "${controller_names[@]}")" ]; then
+  fail "the FMI 2.0 and FMI 3.0 model descriptions give the connected variables other value references"
+fi
+# The closed loop of docs/closed-loop.md: h = 0.01 s, 60 s, the gust from 5 s.
+loop_args=(0.01 6000 5 "$u_vrs" "$c_vrs")
+cflags=(-std=c99 -O1 -Wall -Wextra -Werror -Iinclude)
+# The boundary probe's GUID and token (crates/boundary-probe: panics on request, never packed).
+cargo build --release -p boundary-probe --lib --bin probe_tokens
+mapfile -t probe_tokens < <("$target_dir/release/probe_tokens")
+# run_programs PLATFORM RUNNER HARNESS CLOSED_LOOP UAV_LIB CONTROLLER_LIB PROBE_LIB: both programs,
+# their output (api, case, t and three values a line; the checks) in $work/PLATFORM.txt.
+run_programs() {
+  local platform=$1 runner=$2 harness=$3 loop=$4 uav=$5 ctrl=$6 probe=$7 t0=$SECONDS
+  # shellcheck disable=SC2086 # the runner is a command line (empty natively)
+  $runner "$harness" "$uav" "$guid" "$token" "$probe" "${probe_tokens[@]}" | tr -d '\r' \
+    > "$work/$platform.txt" ||
+    fail "the harness on $platform (see $work/$platform.txt)"
+  # shellcheck disable=SC2086
+  $runner "$loop" "$uav" "$guid" "$token" "$ctrl" "$c_guid" "$c_token" "${loop_args[@]}" |
+    tr -d '\r' >> "$work/$platform.txt" || fail "the closed loop on $platform"
+  echo "test-cross.sh: the programs on $platform took $((SECONDS - t0)) s"
+}
+
+gcc "${cflags[@]}" -o "$work/harness-linux" tests/cross/harness.c -ldl
+gcc "${cflags[@]}" -o "$work/closed-loop-linux" tests/cross/closed_loop.c -ldl
+run_programs x86_64-linux "" "$work/harness-linux" "$work/closed-loop-linux" \
+  "$work/TetheredUAV-fmi3/binaries/x86_64-linux/TetheredUAV.so" \
+  "$work/TetherController-fmi3/binaries/x86_64-linux/TetherController.so" \
+  "$target_dir/release/libboundary_probe.so"
+
+# Windows: the programs and the DLLs in one folder (LoadLibrary looks there first), run from it.
 mkdir -p "$work/win"
 x86_64-w64-mingw32-gcc "${cflags[@]}" -o "$work/win/harness.exe" tests/cross/harness.c
+x86_64-w64-mingw32-gcc "${cflags[@]}" -o "$work/win/closed_loop.exe" tests/cross/closed_loop.c
 x86_64-w64-mingw32-gcc -O2 -Wall -Werror -shared -o "$work/win/bcryptprimitives.dll" \
   tests/cross/processprng.c -ladvapi32
-cp "$work/TetheredUAV-fmi2/binaries/win64/TetheredUAV.dll" "$work/win/"
-# A prefix of its own, kept between runs (creating one costs half a minute).
-(cd "$work/win" && WINEPREFIX="$PWD/../../wine-prefix" WINEDEBUG=-all \
-  WINEDLLOVERRIDES="bcryptprimitives=n;mscoree,mshtml=" \
-  /usr/lib/wine/wine64 harness.exe TetheredUAV.dll "$guid" "$token") | tr -d '\r' \
-  > "$work/x86_64-windows.txt" || fail "the harness under wine (see $work/x86_64-windows.txt)"
+cp "$work/TetheredUAV-fmi2/binaries/win64/TetheredUAV.dll" \
+  "$work/TetherController-fmi2/binaries/win64/TetherController.dll" "$work/win/"
+cp "$target_dir/cross/x86_64-pc-windows-gnu/release/boundary_probe.dll" "$work/win/BoundaryProbe.dll"
+# A prefix per machine, kept between runs (creating one costs half a minute).
+wine_prefix="${TUAV_TOOL_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/tethered-uav-fmu}/wine-prefix"
+wine_run() {
+  (cd "$work/win" && WINEPREFIX="$wine_prefix" WINEDEBUG=-all \
+    WINEDLLOVERRIDES="bcryptprimitives=n;mscoree,mshtml=" /usr/lib/wine/wine64 "$(basename "$1")" \
+    "${@:2}")
+}
+run_programs x86_64-windows wine_run harness.exe closed_loop.exe TetheredUAV.dll \
+  TetherController.dll BoundaryProbe.dll
 
 "${zig[@]}" cc -target aarch64-linux-gnu.2.17 "${cflags[@]}" -o "$work/harness-aarch64" \
   tests/cross/harness.c -ldl
-qemu-aarch64 -L /usr/aarch64-linux-gnu "$work/harness-aarch64" \
-  "$work/TetheredUAV-fmi3/binaries/aarch64-linux/TetheredUAV.so" "$guid" "$token" \
-  > "$work/aarch64-linux.txt" || fail "the harness under qemu-aarch64 (see $work/aarch64-linux.txt)"
+"${zig[@]}" cc -target aarch64-linux-gnu.2.17 "${cflags[@]}" -o "$work/closed-loop-aarch64" \
+  tests/cross/closed_loop.c -ldl
+run_programs aarch64-linux "qemu-aarch64 -L /usr/aarch64-linux-gnu" "$work/harness-aarch64" \
+  "$work/closed-loop-aarch64" "$work/TetheredUAV-fmi3/binaries/aarch64-linux/TetheredUAV.so" \
+  "$work/TetherController-fmi3/binaries/aarch64-linux/TetherController.so" \
+  "$target_dir/cross/aarch64-unknown-linux-gnu/release/libboundary_probe.so"
 
 for platform in x86_64-windows aarch64-linux; do
   grep -E '^(ok|FAILED):' "$work/$platform.txt" | sed "s/^/$platform: /" || true
@@ -130,6 +205,7 @@ for platform in x86_64-windows aarch64-linux; do
     "$platform" || fail "the $platform trajectories differ from x86-64 Linux's"
 done
 
+echo "test-cross.sh: the checks and runs took $((SECONDS - t_checks)) s"
 if [ "$failures" -ne 0 ]; then
   echo "test-cross.sh: $failures check(s) failed" >&2
   exit 1

@@ -1,5 +1,6 @@
 """Checks a cross-built macOS dylib without a Mac (docs/platforms.md): it is a Mach-O dynamic
-library of the expected architecture(s), exports exactly the given FMI functions, links nothing
+library of the expected architecture(s), exports exactly the given FMI functions (in its symbol
+table and in dyld's export trie, which is what dlsym searches), links nothing
 but libSystem, and its install name is the given one (not the build machine's path).
 
 Usage: python3 check_macho.py DYLIB ARCHS INSTALL_NAME SYMBOLS.txt
@@ -15,6 +16,7 @@ CPU_TYPES = {0x01000007: "x86_64", 0x0100000C: "arm64"}
 MH_MAGIC_64, FAT_MAGIC, MH_DYLIB = 0xFEEDFACF, 0xCAFEBABE, 6
 LC_SYMTAB, LC_LOAD_DYLIB, LC_ID_DYLIB = 0x2, 0xC, 0xD
 LC_LOAD_WEAK_DYLIB, LC_REEXPORT_DYLIB = 0x80000018, 0x8000001F
+LC_DYLD_INFO_ONLY, LC_DYLD_EXPORTS_TRIE = 0x80000022, 0x80000033
 N_STAB, N_PEXT, N_TYPE, N_EXT, N_SECT = 0xE0, 0x10, 0x0E, 0x01, 0x0E
 
 
@@ -31,11 +33,42 @@ def slices(data):
     return [(CPU_TYPES.get(cpu, hex(cpu)), data)]
 
 
+def uleb(data, at):
+    """An unsigned LEB128 number at `at`: (value, the offset after it)."""
+    value, shift = 0, 0
+    while True:
+        byte = data[at]
+        at += 1
+        value |= (byte & 0x7F) << shift
+        shift += 7
+        if byte < 0x80:
+            return value, at
+
+
+def trie_names(trie):
+    """The names of dyld's export trie: what dyld (and dlsym) can find, whatever the symbol table says."""
+    names, stack = set(), [(0, "")]
+    while stack:
+        at, prefix = stack.pop()
+        terminal, at = uleb(trie, at)
+        if terminal:
+            names.add(prefix)
+        at += terminal
+        children = trie[at]
+        at += 1
+        for _ in range(children):
+            end = trie.index(b"\0", at)
+            edge = trie[at:end].decode()
+            child, at = uleb(trie, end + 1)
+            stack.append((child, prefix + edge))
+    return {n[1:] if n.startswith("_") else n for n in names}
+
+
 def inspect(image):
     magic, _, _, filetype, ncmds, _, _, _ = struct.unpack_from("<IiiIIIII", image)
     if magic != MH_MAGIC_64:
         return None
-    install_name, needed, exported = None, [], set()
+    install_name, needed, exported, trie = None, [], set(), None
     at = 32
     for _ in range(ncmds):
         cmd, size = struct.unpack_from("<II", image, at)
@@ -46,6 +79,9 @@ def inspect(image):
                 install_name = name
             else:
                 needed.append(name)
+        elif cmd in (LC_DYLD_INFO_ONLY, LC_DYLD_EXPORTS_TRIE):
+            off, n = struct.unpack_from("<II", image, at + (40 if cmd == LC_DYLD_INFO_ONLY else 8))
+            trie = trie_names(image[off : off + n]) if n else set()
         elif cmd == LC_SYMTAB:
             symoff, nsyms, stroff, _ = struct.unpack_from("<IIII", image, at + 8)
             for i in range(nsyms):
@@ -56,7 +92,7 @@ def inspect(image):
                     name = image[stroff + strx :].split(b"\0")[0].decode()
                     exported.add(name[1:] if name.startswith("_") else name)
         at += size
-    return filetype, install_name, needed, exported
+    return filetype, install_name, needed, exported, trie
 
 
 def main():
@@ -81,13 +117,17 @@ def main():
         check(info is not None, f"{arch}: a 64-bit Mach-O image")
         if info is None:
             continue
-        filetype, install_name, needed, exported = info
+        filetype, install_name, needed, exported, trie = info
         check(filetype == MH_DYLIB, f"{arch}: a dynamic library (MH_DYLIB), filetype {filetype}")
         check(install_name == want_name, f"{arch}: install name {install_name!r}")
         check(needed == ["/usr/lib/libSystem.B.dylib"], f"{arch}: links only libSystem: {needed}")
         check(exported == want_symbols,
               f"{arch}: exports the {len(want_symbols)} FMI functions and nothing else "
               f"(missing {sorted(want_symbols - exported)[:5]}, extra {sorted(exported - want_symbols)[:5]})")
+        check(trie == want_symbols,
+              f"{arch}: dyld's export trie holds the same {len(want_symbols)} names "
+              + ("(no export trie)" if trie is None else
+                 f"(missing {sorted(want_symbols - trie)[:5]}, extra {sorted(trie - want_symbols)[:5]})"))
     sys.exit(1 if failures else 0)
 
 

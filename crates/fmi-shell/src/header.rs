@@ -130,6 +130,13 @@ pub fn build_script(model: &str, fmi2_header: &str, fmi3_header: &str) {
     ]) {
         println!("cargo:rerun-if-changed={}", source.display());
     }
+    // macOS: the dylib's install name is its file name in the archive (`binaries/*darwin*/<id>.dylib`,
+    // loaded through @rpath), not the build machine's output path that ld64 records by default
+    // (docs/platforms.md). A cdylib-only argument, so the tests' rlibs never see it.
+    if std::env::var("CARGO_CFG_TARGET_OS").as_deref() == Ok("macos") {
+        let id = fmi2_header.trim_end_matches(".h");
+        println!("cargo:rustc-cdylib-link-arg=-Wl,-install_name,@rpath/{id}.dylib");
+    }
     let crate_dir = std::env::var("CARGO_MANIFEST_DIR").expect("CARGO_MANIFEST_DIR");
     let out_dir = std::env::var("OUT_DIR").expect("OUT_DIR");
     let (crate_dir, out_dir) = (Path::new(&crate_dir), Path::new(&out_dir));
