@@ -33,6 +33,12 @@ fail() {
   failures=$((failures + 1))
 }
 
+# rustc 1.85 (Debian 12's rustc-web before its security updates) must keep building the cross
+# crates' dependency tree: no declared rust-version newer (tests/cross/msrv.py).
+cargo metadata --format-version 1 --locked > "$work/metadata.json"
+python3 tests/cross/msrv.py "$work/metadata.json" | sed "s/^/C185: /" ||
+  fail "C185: a dependency needs a rustc newer than 1.85"
+
 # The archives, unpacked, and their platform folders.
 fmus=(TetheredUAV TetherController FlightController)
 for fmu in "${fmus[@]}"; do
@@ -46,17 +52,20 @@ for fmu in "${fmus[@]}"; do
     python3 -m zipfile -e "$archive" "$work/$fmu-$std"
     have=$(find "$work/$fmu-$std/binaries" -mindepth 1 -maxdepth 1 -printf '%f\n' | sort | xargs)
     if [ "$have" = "$(echo "$want" | tr ' ' '\n' | sort | xargs)" ]; then
-      echo "ok: $archive carries binaries/{${have// /,}}"
+      echo "ok: C176: $archive carries binaries/{${have// /,}}"
     else
-      fail "$archive carries binaries/{$have}, expected {$want}"
+      fail "C176: $archive carries binaries/{$have}, expected {$want}"
     fi
   done
 done
 # The FMI 2.0 and 3.0 archives hold the same library (it exports both APIs).
-if ! cmp -s "$work/TetheredUAV-fmi2/binaries/win64/TetheredUAV.dll" \
-  "$work/TetheredUAV-fmi3/binaries/x86_64-windows/TetheredUAV.dll"; then
-  fail "the FMI 2.0 and FMI 3.0 archives hold different Windows libraries"
-fi
+for fmu in "${fmus[@]}"; do
+  for pair in win64:x86_64-windows:dll linux64:x86_64-linux:so; do
+    IFS=: read -r f2 f3 ext <<< "$pair"
+    cmp -s "$work/$fmu-fmi2/binaries/$f2/$fmu.$ext" "$work/$fmu-fmi3/binaries/$f3/$fmu.$ext" ||
+      fail "C176: the FMI 2.0 and FMI 3.0 $fmu.fmu hold different libraries in $f2 and $f3"
+  done
+done
 
 # Exports: the x86-64 Linux library's FMI functions are the reference (C54 checks them against the
 # standard's headers on Linux); here: 34 fmi2 and 75 fmi3 functions and nothing else.
@@ -66,16 +75,18 @@ for fmu in "${fmus[@]}"; do
   n2=$(grep -c '^fmi2[A-Z]' "$work/$fmu.symbols" || true)
   n3=$(grep -c '^fmi3[A-Z]' "$work/$fmu.symbols" || true)
   if [ "$n2" -eq 34 ] && [ "$n3" -eq 75 ] && [ "$(wc -l < "$work/$fmu.symbols")" -eq 109 ]; then
-    echo "ok: $linux_so exports the 34 FMI 2.0 and 75 FMI 3.0 functions and nothing else"
+    echo "ok: C177: $linux_so exports the 34 FMI 2.0 and 75 FMI 3.0 functions and nothing else"
   else
-    fail "$linux_so exports $n2 fmi2, $n3 fmi3 and $(wc -l < "$work/$fmu.symbols") symbols in all"
+    fail "C177: $linux_so exports $n2 fmi2, $n3 fmi3 and $(wc -l < "$work/$fmu.symbols") symbols in all"
   fi
   for so in "$work/$fmu-fmi3/binaries/aarch64-linux/$fmu.so"; do
     if [ "$(readelf -h "$so" | awk -F: '/Machine/ { gsub(/^ +/, "", $2); print $2 }')" != AArch64 ]; then
-      fail "$so is not an AArch64 ELF"
+      fail "C178: $so is not an AArch64 ELF"
     fi
     if ! nm -D --defined-only "$so" | awk '$2 == "T" { print $3 }' | sort | cmp -s - "$work/$fmu.symbols"; then
-      fail "$so exports other functions than $linux_so"
+      fail "C177: $so exports other functions than $linux_so"
+    else
+      echo "ok: C177: $so (AArch64) exports the same $(wc -l < "$work/$fmu.symbols") FMI functions"
     fi
   done
   dll="$work/$fmu-fmi2/binaries/win64/$fmu.dll"
@@ -83,34 +94,41 @@ for fmu in "${fmus[@]}"; do
   sed -n '/\[Ordinal\/Name Pointer\] Table/,/^$/p' "$work/$fmu.dll.txt" \
     | awk '/\[/ && NR > 1 { print $NF }' | sort > "$work/$fmu.dll.symbols"
   if cmp -s "$work/$fmu.dll.symbols" "$work/$fmu.symbols"; then
-    echo "ok: $dll exports the $(wc -l < "$work/$fmu.symbols") FMI functions of $linux_so"
+    echo "ok: C177: $dll exports the $(wc -l < "$work/$fmu.symbols") FMI functions of $linux_so"
   else
-    fail "$dll exports other functions than $linux_so: $(diff "$work/$fmu.symbols" "$work/$fmu.dll.symbols" | head -5 | xargs)"
+    fail "C177: $dll exports other functions than $linux_so: $(diff "$work/$fmu.symbols" "$work/$fmu.dll.symbols" | head -5 | xargs)"
   fi
   # Only DLLs every Windows since 8 has (bcryptprimitives: Rust's std's random seed).
   imports=$(awk '/DLL Name:/ { print tolower($3) }' "$work/$fmu.dll.txt" | sort -u | xargs)
   extra=$(echo "$imports" | tr ' ' '\n' | grep -vE '^(kernel32|ntdll|msvcrt|bcryptprimitives|advapi32|userenv|ws2_32|api-ms-win-[a-z0-9-]+)\.dll$' || true)
   if [ -z "$extra" ]; then
-    echo "ok: $dll imports only system DLLs ($imports)"
+    echo "ok: C178: $dll imports only system DLLs ($imports)"
   else
-    fail "$dll imports $extra"
+    fail "C178: $dll imports $extra"
   fi
   for mac in "darwin64:$fmu-fmi2:x86_64,arm64" "x86_64-darwin:$fmu-fmi3:x86_64" \
     "aarch64-darwin:$fmu-fmi3:arm64"; do
     IFS=: read -r folder dir archs <<< "$mac"
     python3 tests/cross/check_macho.py "$work/$dir/binaries/$folder/$fmu.dylib" "$archs" \
-      "@rpath/$fmu.dylib" "$work/$fmu.symbols" || fail "$work/$dir/binaries/$folder/$fmu.dylib"
+      "@rpath/$fmu.dylib" "$work/$fmu.symbols" | sed "s/^\(ok\|FAILED\): /\1: C177-C178: /" ||
+      fail "C177-C178: $work/$dir/binaries/$folder/$fmu.dylib"
   done
 done
 
-# The C headers compile for both Macs (with the harness, which includes both).
+# The C headers of the three FMUs compile for both Macs, each on its own, and the harness (which
+# includes TetheredUAV's two) and the closed loop compile too.
+headers=(include/TetheredUAV.h include/TetheredUAV_fmi3.h
+  crates/tether-controller/include/TetherController.h
+  crates/tether-controller/include/TetherController_fmi3.h
+  crates/flight-controller/include/FlightController.h
+  crates/flight-controller/include/FlightController_fmi3.h)
 for mac in aarch64-macos x86_64-macos; do
-  if "${zig[@]}" cc -target "$mac" -std=c99 -Wall -Werror -Iinclude -c -o "$work/harness-$mac.o" \
-    tests/cross/harness.c; then
-    echo "ok: include/TetheredUAV.h and TetheredUAV_fmi3.h compile for $mac (zig cc)"
-  else
-    fail "the headers do not compile for $mac"
-  fi
+  ok=1
+  for h in "${headers[@]}" tests/cross/harness.c tests/cross/closed_loop.c; do
+    "${zig[@]}" cc -target "$mac" -std=c99 -Wall -Werror -Iinclude -x c -c \
+      -o "$work/$(basename "$h").$mac.o" "$h" || { ok=0; fail "C179: $h does not compile for $mac"; }
+  done
+  [ "$ok" -eq 1 ] && echo "ok: C179: the six headers and both test programs compile for $mac (zig cc)"
 done
 
 # fmpy's validate_fmu on the merged archives (the model descriptions and the folder names).
@@ -119,9 +137,9 @@ for fmu in "${fmus[@]}"; do
   for archive in "$target_dir/fmu/$fmu.fmu" "$target_dir/fmu/fmi3/$fmu.fmu"; do
     if problems=$("$python" -c 'import sys; from fmpy.validation import validate_fmu
 p = validate_fmu(sys.argv[1]); print("; ".join(p)); sys.exit(1 if p else 0)' "$archive"); then
-      echo "ok: fmpy validate_fmu $archive: no problem"
+      echo "ok: C184: fmpy validate_fmu $archive: no problem"
     else
-      fail "fmpy validate_fmu $archive: $problems"
+      fail "C184: fmpy validate_fmu $archive: $problems"
     fi
   done
 done
@@ -199,10 +217,11 @@ run_programs aarch64-linux "qemu-aarch64 -L /usr/aarch64-linux-gnu" "$work/harne
   "$work/TetherController-fmi3/binaries/aarch64-linux/TetherController.so" \
   "$target_dir/cross/aarch64-unknown-linux-gnu/release/libboundary_probe.so"
 
-for platform in x86_64-windows aarch64-linux; do
+for pair in x86_64-windows:C180 aarch64-linux:C181; do
+  IFS=: read -r platform id <<< "$pair"
   grep -E '^(ok|FAILED):' "$work/$platform.txt" | sed "s/^/$platform: /" || true
   python3 tests/cross/compare_trajectories.py "$work/x86_64-linux.txt" "$work/$platform.txt" \
-    "$platform" || fail "the $platform trajectories differ from x86-64 Linux's"
+    "$id: $platform" || fail "$id: the $platform trajectories differ from x86-64 Linux's"
 done
 
 echo "test-cross.sh: the checks and runs took $((SECONDS - t_checks)) s"

@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # Runs every test of the project; `.ci/run` runs exactly this.
 #
-#   scripts/test.sh          everything: fmt, clippy, every cargo test and doctest, the FMU build
-#                            and pytest
+#   scripts/test.sh          everything: fmt, clippy, every cargo test and doctest, the FMU build,
+#                            the other platforms (scripts/test-cross.sh) and pytest
 #   scripts/test.sh --quick  fmt, clippy and the unit tests of the physics (tether-model) and the
 #                            FMI shell (fmi-shell): under a minute with a warm target/
 #
 # Needs only Rust (cargo with rustfmt and clippy), gcc and Python 3.11: the Python packages are
-# installed into the ignored ./.venv by scripts/setup-venv.sh. Every step runs even when an earlier
+# installed into the ignored ./.venv by scripts/setup-venv.sh, the cross toolchain (Debian packages,
+# zig) by scripts/setup-cross.sh (root or sudo the first time on a machine). Every step runs even when an earlier
 # one failed (except those that need a failed step's product), a summary table closes the run, and
 # the exit status is non-zero if any step failed or was skipped.
 set -uo pipefail
@@ -106,9 +107,16 @@ if [ "$fmu_ok" -eq 1 ] && [ ! -f target/fmu/TetheredUAV.fmu ]; then
   fmu_ok=0
 fi
 
-# The other platforms (scripts/test-cross.sh: Windows under wine, aarch64 Linux under qemu, macOS
-# checked, not run) are not a step yet: the macOS exports and the Windows lumped comparison do not
-# pass (docs/platforms.md, "Status").
+# The other platforms (docs/platforms.md): scripts/test-cross.sh cross-builds every FMU for
+# Windows x86-64, Linux arm64 and macOS x86-64 and arm64 (build-fmu.sh --all-platforms, its
+# toolchain from scripts/setup-cross.sh, the cross target dir cached per machine), runs the Windows
+# DLLs under wine and the arm64 libraries under qemu against the x86-64 Linux ones, and checks the
+# macOS dylibs without running them (there is no Mac).
+if [ "$fmu_ok" -eq 1 ]; then
+  run_step "cross platforms" ./scripts/test-cross.sh
+else
+  skip_step "cross platforms" "no FMU"
+fi
 
 venv_ok=0
 venv_python=""

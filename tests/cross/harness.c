@@ -173,58 +173,58 @@ static void hardening(const char *guid, const char *token) {
     fmi3Instance c3;
 
     check(p_fmi2Instantiate(NULL, fmi2CoSimulation, guid, NULL, &callbacks, 0, 0) == NULL,
-          "fmi2Instantiate with a NULL instance name is refused");
+          "C182: fmi2Instantiate with a NULL instance name is refused");
     check(p_fmi2Instantiate("x", fmi2CoSimulation, NULL, NULL, &callbacks, 0, 0) == NULL,
-          "fmi2Instantiate with a NULL GUID is refused");
+          "C182: fmi2Instantiate with a NULL GUID is refused");
     check(p_fmi2Instantiate("x", fmi2CoSimulation, guid, NULL, NULL, 0, 0) == NULL,
-          "fmi2Instantiate with NULL callbacks is refused");
+          "C182: fmi2Instantiate with NULL callbacks is refused");
     check(p_fmi2Instantiate("x", fmi2CoSimulation, "{not-the-guid}", NULL, &callbacks, 0, 0) ==
               NULL,
-          "fmi2Instantiate with a wrong GUID is refused");
+          "C182: fmi2Instantiate with a wrong GUID is refused");
     c2 = p_fmi2Instantiate("x", fmi2CoSimulation, guid, NULL, &callbacks, 0, 0);
-    check(c2 != NULL, "a correct fmi2Instantiate works afterwards");
+    check(c2 != NULL, "C182: a correct fmi2Instantiate works afterwards");
     if (c2 != NULL) {
         check(p_fmi2DoStep(c2, 0.0, STEP, fmi2True) == fmi2Error,
-              "fmi2DoStep before initialization is an error");
+              "C182: fmi2DoStep before initialization is an error");
         check(p_fmi2GetReal(c2, NULL, 1, &y2) == fmi2Error,
-              "fmi2GetReal with a NULL value-reference array is an error");
+              "C182: fmi2GetReal with a NULL value-reference array is an error");
         check(p_fmi2GetReal(c2, &vr2, 1, NULL) == fmi2Error,
-              "fmi2GetReal with a NULL value array is an error");
+              "C182: fmi2GetReal with a NULL value array is an error");
         check(p_fmi2EnterInitializationMode(c2) == fmi2OK &&
                   p_fmi2ExitInitializationMode(c2) == fmi2OK &&
                   p_fmi2DoStep(c2, 0.0, STEP, fmi2True) == fmi2OK,
-              "and the instance still runs");
+              "C182: and the instance still runs");
         p_fmi2FreeInstance(c2);
     }
     p_fmi2FreeInstance(NULL);
     check(p_fmi2DoStep(NULL, 0.0, STEP, fmi2True) == fmi2Error,
-          "fmi2DoStep on a NULL instance is an error");
+          "C182: fmi2DoStep on a NULL instance is an error");
 
     check(p_fmi3InstantiateCoSimulation(NULL, token, NULL, 0, 0, 0, 0, NULL, 0, NULL, logger3,
                                         NULL) == NULL,
-          "fmi3InstantiateCoSimulation with a NULL instance name is refused");
+          "C182: fmi3InstantiateCoSimulation with a NULL instance name is refused");
     check(p_fmi3InstantiateCoSimulation("x", NULL, NULL, 0, 0, 0, 0, NULL, 0, NULL, logger3,
                                         NULL) == NULL,
-          "fmi3InstantiateCoSimulation with a NULL token is refused");
+          "C182: fmi3InstantiateCoSimulation with a NULL token is refused");
     c3 = p_fmi3InstantiateCoSimulation("x", token, NULL, 0, 0, 0, 0, NULL, 0, NULL, logger3,
                                        NULL);
-    check(c3 != NULL, "a correct fmi3InstantiateCoSimulation works afterwards");
+    check(c3 != NULL, "C182: a correct fmi3InstantiateCoSimulation works afterwards");
     if (c3 != NULL) {
         check(p_fmi3DoStep(c3, 0.0, STEP, 1, &event, &terminate, &early, &last_time) == fmi3Error,
-              "fmi3DoStep before initialization is an error");
+              "C182: fmi3DoStep before initialization is an error");
         check(p_fmi3GetFloat64(c3, &vr3, 1, NULL, 1) == fmi3Error,
-              "fmi3GetFloat64 with a NULL value array is an error");
+              "C182: fmi3GetFloat64 with a NULL value array is an error");
         check(p_fmi3EnterInitializationMode(c3, 0, 0.0, 0.0, 0, 0.0) == fmi3OK &&
                   p_fmi3ExitInitializationMode(c3) == fmi3OK &&
                   p_fmi3DoStep(c3, 0.0, STEP, 1, &event, &terminate, &early, &last_time) ==
                       fmi3OK &&
                   p_fmi3GetFloat64(c3, &vr3, 1, &y3, 1) == fmi3OK,
-              "and the instance still runs");
+              "C182: and the instance still runs");
         p_fmi3FreeInstance(c3);
     }
     p_fmi3FreeInstance(NULL);
     check(p_fmi3DoStep(NULL, 0.0, STEP, 1, &event, &terminate, &early, &last_time) == fmi3Error,
-          "fmi3DoStep on a NULL instance is an error");
+          "C182: fmi3DoStep on a NULL instance is an error");
 }
 
 /* A panic inside the model (the probe's step with u = 13) is fatal for that instance only: the
@@ -243,7 +243,7 @@ static void panic_checks(const char *path, const char *guid, const char *token) 
     __typeof__(&name) q_##name = (__typeof__(&name))symbol(lib, #name); \
     (void)q_##name;
     if (lib == NULL) {
-        check(0, "the boundary probe loads");
+        check(0, "C183: the boundary probe loads");
         return;
     }
     FMI_FUNCTIONS(PROBE)
@@ -251,12 +251,12 @@ static void panic_checks(const char *path, const char *guid, const char *token) 
     PROBE(fmi3SetFloat64)
     if (!q_fmi2Instantiate || !q_fmi2SetReal || !q_fmi3InstantiateCoSimulation ||
         !q_fmi3SetFloat64) {
-        check(0, "the boundary probe exports the FMI functions");
+        check(0, "C183: the boundary probe exports the FMI functions");
         return;
     }
     a2 = q_fmi2Instantiate("a", fmi2CoSimulation, guid, NULL, &callbacks, 0, 0);
     b2 = q_fmi2Instantiate("b", fmi2CoSimulation, guid, NULL, &callbacks, 0, 0);
-    check(a2 != NULL && b2 != NULL, "fmi2: two probe instances");
+    check(a2 != NULL && b2 != NULL, "C183: fmi2: two probe instances");
     if (a2 != NULL && b2 != NULL) {
         q_fmi2EnterInitializationMode(a2);
         q_fmi2ExitInitializationMode(a2);
@@ -266,19 +266,19 @@ static void panic_checks(const char *path, const char *guid, const char *token) 
         check(q_fmi2SetReal(a2, &u, 1, &panic_input) == fmi2OK &&
                   q_fmi2DoStep(a2, 0.0, 0.5, fmi2True) == fmi2Fatal &&
                   strstr(last_message, "panicked on purpose") != NULL,
-              "fmi2: a panic in fmi2DoStep is caught: fmi2Fatal, its message logged");
+              "C183: fmi2: a panic in fmi2DoStep is caught: fmi2Fatal, its message logged");
         check(q_fmi2DoStep(a2, 0.5, 0.5, fmi2True) != fmi2OK,
-              "fmi2: the panicked instance refuses further steps");
+              "C183: fmi2: the panicked instance refuses further steps");
         check(q_fmi2SetReal(b2, &u, 1, &one) == fmi2OK &&
                   q_fmi2DoStep(b2, 0.0, 0.5, fmi2True) == fmi2OK &&
                   q_fmi2GetReal(b2, &y, 1, &value) == fmi2OK && value == 0.5,
-              "fmi2: the other instance goes on (y = 0.5 after 0.5 s of u = 1)");
+              "C183: fmi2: the other instance goes on (y = 0.5 after 0.5 s of u = 1)");
     }
     q_fmi2FreeInstance(a2);
     q_fmi2FreeInstance(b2);
     a3 = q_fmi3InstantiateCoSimulation("a", token, NULL, 0, 0, 0, 0, NULL, 0, NULL, logger3, NULL);
     b3 = q_fmi3InstantiateCoSimulation("b", token, NULL, 0, 0, 0, 0, NULL, 0, NULL, logger3, NULL);
-    check(a3 != NULL && b3 != NULL, "fmi3: two probe instances");
+    check(a3 != NULL && b3 != NULL, "C183: fmi3: two probe instances");
     if (a3 != NULL && b3 != NULL) {
         q_fmi3EnterInitializationMode(a3, 0, 0.0, 0.0, 0, 0.0);
         q_fmi3ExitInitializationMode(a3);
@@ -289,14 +289,14 @@ static void panic_checks(const char *path, const char *guid, const char *token) 
                   q_fmi3DoStep(a3, 0.0, 0.5, 1, &event, &terminate, &early, &last_time) ==
                       fmi3Fatal &&
                   strstr(last_message, "panicked on purpose") != NULL,
-              "fmi3: a panic in fmi3DoStep is caught: fmi3Fatal, its message logged");
+              "C183: fmi3: a panic in fmi3DoStep is caught: fmi3Fatal, its message logged");
         check(q_fmi3DoStep(a3, 0.5, 0.5, 1, &event, &terminate, &early, &last_time) != fmi3OK,
-              "fmi3: the panicked instance refuses further steps");
+              "C183: fmi3: the panicked instance refuses further steps");
         check(q_fmi3SetFloat64(b3, &u, 1, &one, 1) == fmi3OK &&
                   q_fmi3DoStep(b3, 0.0, 0.5, 1, &event, &terminate, &early, &last_time) ==
                       fmi3OK &&
                   q_fmi3GetFloat64(b3, &y, 1, &value, 1) == fmi3OK && value == 0.5,
-              "fmi3: the other instance goes on (y = 0.5 after 0.5 s of u = 1)");
+              "C183: fmi3: the other instance goes on (y = 0.5 after 0.5 s of u = 1)");
     }
     q_fmi3FreeInstance(a3);
     q_fmi3FreeInstance(b3);
