@@ -128,7 +128,9 @@ for mac in aarch64-macos x86_64-macos; do
     "${zig[@]}" cc -target "$mac" -std=c99 -Wall -Werror -Iinclude -x c -c \
       -o "$work/$(basename "$h").$mac.o" "$h" || { ok=0; fail "C179: $h does not compile for $mac"; }
   done
-  [ "$ok" -eq 1 ] && echo "ok: C179: the six headers and both test programs compile for $mac (zig cc)"
+  if [ "$ok" -eq 1 ]; then
+    echo "ok: C179: the six headers and both test programs compile for $mac (zig cc)"
+  fi
 done
 
 # fmpy's validate_fmu on the merged archives (the model descriptions and the folder names).
