@@ -4,6 +4,7 @@
 #   - Windows x86-64: tests/cross/harness.c, built with mingw, run by wine: the base case (120 s,
 #     lumped and Galerkin) through the FMI 2.0 and FMI 3.0 APIs and the hardening checks, and
 #     tests/cross/closed_loop.c: TetheredUAV with TetherController in closed loop (60 s), both APIs;
+#     tests/cross/step_fmu.c: FlightController on its own, a hover off its setpoint (10 s), both APIs;
 #   - Linux aarch64: the same programs, built by zig, run by qemu-aarch64;
 #   - both platforms' trajectories compared with the same programs on the x86-64 Linux library
 #     (tests/cross/compare_trajectories.py: within 1e-9, libm differs; docs/platforms.md);
@@ -152,6 +153,8 @@ guid=$(attr TetheredUAV-fmi2 guid)
 token=$(attr TetheredUAV-fmi3 instantiationToken)
 c_guid=$(attr TetherController-fmi2 guid)
 c_token=$(attr TetherController-fmi3 instantiationToken)
+f_guid=$(attr FlightController-fmi2 guid)
+f_token=$(attr FlightController-fmi3 instantiationToken)
 uav_names=(rotor_speed_1 rotor_speed_2 rotor_speed_3 rotor_speed_4 uav_y top_tension gust_start)
 controller_names=(uav_height top_tension height_setpoint rotor_speed_1 rotor_speed_2 rotor_speed_3
   rotor_speed_4)
@@ -166,14 +169,28 @@ if [ "$u_vrs" != "$(python3 tests/cross/vrs.py "$work/TetheredUAV-fmi3/modelDesc
 fi
 # The closed loop of docs/closed-loop.md: h = 0.01 s, 60 s, the gust from 5 s.
 loop_args=(0.01 6000 5 "$u_vrs" "$c_vrs")
+# FlightController on its own (tests/cross/step_fmu.c): 10 s at h = 0.01 s of a hover measured off
+# its setpoint (x 5 cm, z -2 cm, vy 1 cm/s, tilted 0.02 rad about x, rolling at 0.05 rad/s), the
+# rotor speeds 1 and 2 and the collective thrust every second.
+f_md="$work/FlightController-fmi2/modelDescription.xml"
+f_sets=$(python3 tests/cross/vrs.py "$f_md" uav_x uav_z uav_vy uav_qw uav_qx uav_roll_rate |
+  python3 -c 'import sys; vrs = sys.stdin.read().strip().split(",")
+print(",".join(f"{v}={x}" for v, x in zip(vrs, ["0.05", "-0.02", "0.01", "0.99995", "0.01", "0.05"])))')
+f_outs=$(python3 tests/cross/vrs.py "$f_md" rotor_speed_1 rotor_speed_2 collective_thrust)
+[ "$f_outs" = "$(python3 tests/cross/vrs.py "$work/FlightController-fmi3/modelDescription.xml" \
+  rotor_speed_1 rotor_speed_2 collective_thrust)" ] ||
+  fail "FlightController's FMI 2.0 and FMI 3.0 value references differ"
 cflags=(-std=c99 -O1 -Wall -Wextra -Werror -Iinclude)
 # The boundary probe's GUID and token (crates/boundary-probe: panics on request, never packed).
 cargo build --release -p boundary-probe --lib --bin probe_tokens
 mapfile -t probe_tokens < <("$target_dir/release/probe_tokens")
-# run_programs PLATFORM RUNNER HARNESS CLOSED_LOOP UAV_LIB CONTROLLER_LIB PROBE_LIB: both programs,
-# their output (api, case, t and three values a line; the checks) in $work/PLATFORM.txt.
+# run_programs PLATFORM RUNNER DIR UAV_LIB CONTROLLER_LIB FLIGHT_LIB PROBE_LIB: the three programs
+# (DIR/harness, DIR/closed_loop, DIR/step_fmu, with .exe on Windows), their output (api, case, t
+# and three values a line; the checks) in $work/PLATFORM.txt.
 run_programs() {
-  local platform=$1 runner=$2 harness=$3 loop=$4 uav=$5 ctrl=$6 probe=$7 t0=$SECONDS
+  local platform=$1 runner=$2 dir=$3 uav=$4 ctrl=$5 flight=$6 probe=$7 t0=$SECONDS exe=""
+  [ "$platform" = x86_64-windows ] && exe=.exe
+  local harness=$dir/harness$exe loop=$dir/closed_loop$exe step=$dir/step_fmu$exe
   # shellcheck disable=SC2086 # the runner is a command line (empty natively)
   $runner "$harness" "$uav" "$guid" "$token" "$probe" "${probe_tokens[@]}" | tr -d '\r' \
     > "$work/$platform.txt" ||
@@ -181,24 +198,32 @@ run_programs() {
   # shellcheck disable=SC2086
   $runner "$loop" "$uav" "$guid" "$token" "$ctrl" "$c_guid" "$c_token" "${loop_args[@]}" |
     tr -d '\r' >> "$work/$platform.txt" || fail "the closed loop on $platform"
+  # shellcheck disable=SC2086
+  $runner "$step" "$flight" "$f_guid" "$f_token" flight 0.01 1000 "$f_sets" "$f_outs" |
+    tr -d '\r' >> "$work/$platform.txt" || fail "FlightController on $platform"
   echo "test-cross.sh: the programs on $platform took $((SECONDS - t0)) s"
 }
 
-gcc "${cflags[@]}" -o "$work/harness-linux" tests/cross/harness.c -ldl
-gcc "${cflags[@]}" -o "$work/closed-loop-linux" tests/cross/closed_loop.c -ldl
-run_programs x86_64-linux "" "$work/harness-linux" "$work/closed-loop-linux" \
+programs=(harness closed_loop step_fmu)
+mkdir -p "$work/linux" "$work/win" "$work/aarch64"
+for p in "${programs[@]}"; do
+  gcc "${cflags[@]}" -o "$work/linux/$p" "tests/cross/$p.c" -ldl
+done
+run_programs x86_64-linux "" "$work/linux" \
   "$work/TetheredUAV-fmi3/binaries/x86_64-linux/TetheredUAV.so" \
   "$work/TetherController-fmi3/binaries/x86_64-linux/TetherController.so" \
+  "$work/FlightController-fmi3/binaries/x86_64-linux/FlightController.so" \
   "$target_dir/release/libboundary_probe.so"
 
 # Windows: the programs and the DLLs in one folder (LoadLibrary looks there first), run from it.
-mkdir -p "$work/win"
-x86_64-w64-mingw32-gcc "${cflags[@]}" -o "$work/win/harness.exe" tests/cross/harness.c
-x86_64-w64-mingw32-gcc "${cflags[@]}" -o "$work/win/closed_loop.exe" tests/cross/closed_loop.c
+for p in "${programs[@]}"; do
+  x86_64-w64-mingw32-gcc "${cflags[@]}" -o "$work/win/$p.exe" "tests/cross/$p.c"
+done
 x86_64-w64-mingw32-gcc -O2 -Wall -Werror -shared -o "$work/win/bcryptprimitives.dll" \
   tests/cross/processprng.c -ladvapi32
 cp "$work/TetheredUAV-fmi2/binaries/win64/TetheredUAV.dll" \
-  "$work/TetherController-fmi2/binaries/win64/TetherController.dll" "$work/win/"
+  "$work/TetherController-fmi2/binaries/win64/TetherController.dll" \
+  "$work/FlightController-fmi2/binaries/win64/FlightController.dll" "$work/win/"
 cp "$target_dir/cross/x86_64-pc-windows-gnu/release/boundary_probe.dll" "$work/win/BoundaryProbe.dll"
 # A prefix per machine, kept between runs (creating one costs half a minute).
 wine_prefix="${TUAV_TOOL_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/tethered-uav-fmu}/wine-prefix"
@@ -207,16 +232,17 @@ wine_run() {
     WINEDLLOVERRIDES="bcryptprimitives=n;mscoree,mshtml=" /usr/lib/wine/wine64 "$(basename "$1")" \
     "${@:2}")
 }
-run_programs x86_64-windows wine_run harness.exe closed_loop.exe TetheredUAV.dll \
-  TetherController.dll BoundaryProbe.dll
+run_programs x86_64-windows wine_run . TetheredUAV.dll TetherController.dll FlightController.dll \
+  BoundaryProbe.dll
 
-"${zig[@]}" cc -target aarch64-linux-gnu.2.17 "${cflags[@]}" -o "$work/harness-aarch64" \
-  tests/cross/harness.c -ldl
-"${zig[@]}" cc -target aarch64-linux-gnu.2.17 "${cflags[@]}" -o "$work/closed-loop-aarch64" \
-  tests/cross/closed_loop.c -ldl
-run_programs aarch64-linux "qemu-aarch64 -L /usr/aarch64-linux-gnu" "$work/harness-aarch64" \
-  "$work/closed-loop-aarch64" "$work/TetheredUAV-fmi3/binaries/aarch64-linux/TetheredUAV.so" \
+for p in "${programs[@]}"; do
+  "${zig[@]}" cc -target aarch64-linux-gnu.2.17 "${cflags[@]}" -o "$work/aarch64/$p" \
+    "tests/cross/$p.c" -ldl
+done
+run_programs aarch64-linux "qemu-aarch64 -L /usr/aarch64-linux-gnu" "$work/aarch64" \
+  "$work/TetheredUAV-fmi3/binaries/aarch64-linux/TetheredUAV.so" \
   "$work/TetherController-fmi3/binaries/aarch64-linux/TetherController.so" \
+  "$work/FlightController-fmi3/binaries/aarch64-linux/FlightController.so" \
   "$target_dir/cross/aarch64-unknown-linux-gnu/release/libboundary_probe.so"
 
 for pair in x86_64-windows:C180 aarch64-linux:C181; do
