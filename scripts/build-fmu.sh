@@ -93,9 +93,10 @@ if [ "$all_platforms" -eq 1 ]; then
   # standard libraries and the dependencies are most of the cost, and a fresh clone reuses them
   # (only the workspace's own crates, whose paths differ, are compiled again).
   # No stripping: it would need rust-objcopy, which rustc-web lacks (and debug is off anyway).
-  # macOS: zig's Mach-O linker ignores the export list rustc hands it, so the Rust symbols are
-  # hidden in the objects instead (-Zdefault-visibility=hidden: the #[no_mangle] FMI functions keep
-  # default visibility; std is compiled with it too); the install name comes from the build scripts
+  # macOS: linked by LLVM's ld64.lld (scripts/macos-ld64.py, installed by setup-cross.sh into the
+  # cache): zig's Mach-O linker ignores the export list rustc hands it and exports linker and std
+  # symbols beyond the FMI functions. The Rust symbols are hidden in the objects as well
+  # (-Zdefault-visibility=hidden, std included). The install name comes from the build scripts
   # (fmi_shell::header::build_script).
   cache="${TUAV_TOOL_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/tethered-uav-fmu}"
   cross_cache="${TUAV_CROSS_TARGET_DIR:-$cache/cross-target}"
@@ -106,7 +107,9 @@ if [ "$all_platforms" -eq 1 ]; then
       CARGO_PROFILE_RELEASE_STRIP=none \
       CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER=x86_64-w64-mingw32-gcc \
       CARGO_TARGET_X86_64_APPLE_DARWIN_RUSTFLAGS=-Zdefault-visibility=hidden \
-      CARGO_TARGET_AARCH64_APPLE_DARWIN_RUSTFLAGS=-Zdefault-visibility=hidden "$@"
+      CARGO_TARGET_AARCH64_APPLE_DARWIN_RUSTFLAGS=-Zdefault-visibility=hidden \
+      CARGO_TARGET_X86_64_APPLE_DARWIN_LINKER="$cache/macos-ld/ld64.lld" \
+      CARGO_TARGET_AARCH64_APPLE_DARWIN_LINKER="$cache/macos-ld/ld64.lld" "$@"
   }
   # The boundary probe (crates/boundary-probe) is for scripts/test-cross.sh only, never packed.
   crates=(-p tethered-uav-fmu -p tether-controller -p flight-controller -p boundary-probe --lib)
@@ -137,7 +140,7 @@ if [ "$all_platforms" -eq 1 ]; then
   copy_out aarch64-unknown-linux-gnu libtethered_uav_fmu.so libtether_controller.so \
     libflight_controller.so libboundary_probe.so
   for mac in x86_64-apple-darwin aarch64-apple-darwin; do
-    timed "$mac" cross_cargo cargo zigbuild --release "${std[@]}" --target "$mac" "${crates[@]}"
+    timed "$mac" cross_cargo cargo build --release "${std[@]}" --target "$mac" "${crates[@]}"
     copy_out "$mac" libtethered_uav_fmu.dylib libtether_controller.dylib libflight_controller.dylib \
       libboundary_probe.dylib
   done

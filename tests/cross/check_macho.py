@@ -1,7 +1,8 @@
 """Checks a cross-built macOS dylib without a Mac (docs/platforms.md): it is a Mach-O dynamic
 library of the expected architecture(s), exports exactly the given FMI functions (in its symbol
 table and in dyld's export trie, which is what dlsym searches), links nothing
-but libSystem, and its install name is the given one (not the build machine's path).
+but libSystem, its install name is the given one (not the build machine's path), and an arm64
+image carries a code signature (arm64 macOS refuses unsigned code; the linker signs ad hoc).
 
 Usage: python3 check_macho.py DYLIB ARCHS INSTALL_NAME SYMBOLS.txt
 ARCHS: x86_64, arm64 or x86_64,arm64 (a universal dylib with exactly those slices).
@@ -17,6 +18,7 @@ MH_MAGIC_64, FAT_MAGIC, MH_DYLIB = 0xFEEDFACF, 0xCAFEBABE, 6
 LC_SYMTAB, LC_LOAD_DYLIB, LC_ID_DYLIB = 0x2, 0xC, 0xD
 LC_LOAD_WEAK_DYLIB, LC_REEXPORT_DYLIB = 0x80000018, 0x8000001F
 LC_DYLD_INFO_ONLY, LC_DYLD_EXPORTS_TRIE = 0x80000022, 0x80000033
+LC_CODE_SIGNATURE = 0x1D
 N_STAB, N_PEXT, N_TYPE, N_EXT, N_SECT = 0xE0, 0x10, 0x0E, 0x01, 0x0E
 
 
@@ -68,7 +70,7 @@ def inspect(image):
     magic, _, _, filetype, ncmds, _, _, _ = struct.unpack_from("<IiiIIIII", image)
     if magic != MH_MAGIC_64:
         return None
-    install_name, needed, exported, trie = None, [], set(), None
+    install_name, needed, exported, trie, signed = None, [], set(), None, False
     at = 32
     for _ in range(ncmds):
         cmd, size = struct.unpack_from("<II", image, at)
@@ -79,6 +81,8 @@ def inspect(image):
                 install_name = name
             else:
                 needed.append(name)
+        elif cmd == LC_CODE_SIGNATURE:
+            signed = True
         elif cmd in (LC_DYLD_INFO_ONLY, LC_DYLD_EXPORTS_TRIE):
             off, n = struct.unpack_from("<II", image, at + (40 if cmd == LC_DYLD_INFO_ONLY else 8))
             trie = trie_names(image[off : off + n]) if n else set()
@@ -92,7 +96,7 @@ def inspect(image):
                     name = image[stroff + strx :].split(b"\0")[0].decode()
                     exported.add(name[1:] if name.startswith("_") else name)
         at += size
-    return filetype, install_name, needed, exported, trie
+    return filetype, install_name, needed, exported, trie, signed
 
 
 def main():
@@ -117,13 +121,15 @@ def main():
         check(info is not None, f"{arch}: a 64-bit Mach-O image")
         if info is None:
             continue
-        filetype, install_name, needed, exported, trie = info
+        filetype, install_name, needed, exported, trie, signed = info
         check(filetype == MH_DYLIB, f"{arch}: a dynamic library (MH_DYLIB), filetype {filetype}")
         check(install_name == want_name, f"{arch}: install name {install_name!r}")
         check(needed == ["/usr/lib/libSystem.B.dylib"], f"{arch}: links only libSystem: {needed}")
         check(exported == want_symbols,
               f"{arch}: exports the {len(want_symbols)} FMI functions and nothing else "
               f"(missing {sorted(want_symbols - exported)[:5]}, extra {sorted(exported - want_symbols)[:5]})")
+        if arch == "arm64":  # arm64 macOS loads only signed code (ad hoc suffices)
+            check(signed, f"{arch}: carries a code signature (LC_CODE_SIGNATURE)")
         check(trie == want_symbols,
               f"{arch}: dyld's export trie holds the same {len(want_symbols)} names "
               + ("(no export trie)" if trie is None else
