@@ -1,13 +1,13 @@
 //! `documentation/index.html` inside the `.fmu`: what the model is, its limits, and the variable
 //! list generated from the variable table.
 
-use crate::variables::variable_table;
+use crate::variables::build_table;
 use crate::INFO;
 use fmi_shell::documentation::documentation_page;
 
 /// The complete HTML page (the shell's layout).
 pub fn documentation_html() -> String {
-    documentation_page(&INFO, SECTIONS, variable_table())
+    documentation_page(&INFO, SECTIONS, &build_table())
 }
 
 /// The model's own sections of the page.

@@ -12,7 +12,7 @@
 //! - Directional derivatives ∂outputs/∂inputs at the current state are a Richardson-extrapolated
 //!   central difference of the output map with the state held fixed (error O(h⁴), h = 10⁻³·max(1, |u|)).
 
-use crate::variables::{build_table, variable_table, UavKey, STATICS};
+use crate::variables::{build_table, UavKey, STATICS};
 use crate::variables_fmi3::{build_fmi3_table, DEFAULT_CABLE_POINTS, MAX_CABLE_POINTS};
 use fmi_shell::fmi2::model_description::guid_of;
 use fmi_shell::model_interface::{FmuModel, ModelInfo, StepFailure};
@@ -203,7 +203,7 @@ impl TetheredUav {
 /// command line; the FMU entry points compute their own per instance).
 pub fn guid() -> &'static str {
     static GUID: OnceLock<String> = OnceLock::new();
-    GUID.get_or_init(|| guid_of(&INFO, variable_table()))
+    GUID.get_or_init(|| guid_of(&INFO, &build_table()))
 }
 
 /// The refusal of a fixed parameter that differs between the restored simulation `running` and

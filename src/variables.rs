@@ -11,7 +11,6 @@ pub use fmi_shell::variables::describe;
 use fmi_shell::variables::{
     markdown_table, Causality, Dependency, Initial, Variability, Variable, VariableType,
 };
-use std::sync::OnceLock;
 use tether_model::{OutputKind, ParamKind, Parameters, StaticSummary, INPUTS, OUTPUTS, PARAMETERS};
 
 /// How the model reads and writes a variable of the table.
@@ -113,7 +112,7 @@ fn parameter_variable(index: usize, defaults: &Parameters) -> Variable<UavKey> {
         ParamKind::Boolean => VariableType::Boolean {
             start: Some(start != 0.0),
         },
-        ParamKind::Enumeration {
+        ParamKind::Selector {
             type_name,
             items,
             first,
@@ -147,7 +146,10 @@ fn parameter_variable(index: usize, defaults: &Parameters) -> Variable<UavKey> {
     }
 }
 
-/// Builds the variable table (the FMU builds it once per instance; see [`variable_table`]).
+/// Builds the variable table. Everyone reaches it through one door, [`fmi_shell::FmuModel::variables`]
+/// (`TetheredUav::variables()`): the FMU builds it once per instance, library users (tests, the
+/// command line) when they need it. No static caches it: a heap-allocated static of a shared library
+/// leaks every time a master unloads it.
 pub fn build_table() -> Vec<Variable<UavKey>> {
     let defaults = Parameters::default();
     let every_known: Vec<&'static str> = INPUTS
@@ -239,17 +241,9 @@ pub fn build_table() -> Vec<Variable<UavKey>> {
     table
 }
 
-/// The variable table, in `ModelVariables` order, built once and cached for library users (tests,
-/// the command line). The FMU entry points never touch this cache: they use [`build_table`] per
-/// instance, so that unloading the shared library leaks nothing.
-pub fn variable_table() -> &'static [Variable<UavKey>] {
-    static TABLE: OnceLock<Vec<Variable<UavKey>>> = OnceLock::new();
-    TABLE.get_or_init(build_table)
-}
-
 /// The variable list as a Markdown table (for the README and the FMU's documentation).
 pub fn variables_markdown() -> String {
-    markdown_table(variable_table())
+    markdown_table(&build_table())
 }
 
 #[cfg(test)]

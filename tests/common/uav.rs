@@ -3,8 +3,9 @@
 
 use super::{Instance, OK};
 use fmi_shell::variables::VariableType;
+use fmi_shell::FmuModel;
 use tether_model::{build_simulation, OperatingPoint, Parameters, TetherKind};
-use tethered_uav_fmu::variable_table;
+use tethered_uav_fmu::TetheredUav;
 
 /// The FMU's GUID.
 pub fn guid() -> &'static str {
@@ -13,8 +14,8 @@ pub fn guid() -> &'static str {
 
 /// The value reference of the variable `name`.
 pub fn vr(name: &str) -> u32 {
-    variable_table()
-        .iter()
+    TetheredUav::variables()
+        .into_iter()
         .find(|v| v.name == name)
         .unwrap_or_else(|| panic!("no variable {name}"))
         .value_reference
@@ -22,8 +23,8 @@ pub fn vr(name: &str) -> u32 {
 
 /// Value references of every Real output, in table order, with their names.
 pub fn real_outputs() -> Vec<(u32, &'static str)> {
-    variable_table()
-        .iter()
+    TetheredUav::variables()
+        .into_iter()
         .filter(|v| v.causality.as_str() == "output" && matches!(v.kind, VariableType::Real { .. }))
         .map(|v| (v.value_reference, v.name))
         .collect()

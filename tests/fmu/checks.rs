@@ -125,7 +125,9 @@ fn tethered_uav() -> checks::FmuUnderTest {
     checks::FmuUnderTest {
         library: common::library_path(),
         guid: common::uav::guid().to_string(),
-        variables: checks::variables_of(tethered_uav_fmu::variable_table()),
+        variables: checks::variables_of(
+            &<tethered_uav_fmu::TetheredUav as fmi_shell::FmuModel>::variables(),
+        ),
         capabilities: checks::Capabilities::of(&tethered_uav_fmu::INFO),
         step: 0.05,
         discard: Some(checks::Discard {

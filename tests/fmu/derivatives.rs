@@ -6,9 +6,10 @@ use crate::common;
 
 use common::uav::*;
 use common::*;
+use fmi_shell::FmuModel;
 use std::ffi::c_void;
 use std::ptr::null_mut;
-use tethered_uav_fmu::variable_table;
+use tethered_uav_fmu::TetheredUav;
 
 const RAMP: f64 = 0.4; // m/s per s
 
@@ -140,7 +141,7 @@ fn directional_derivatives_match_finite_differences_and_declared_dependencies() 
     }
     if cases.len() == 3 {
         // Every declared feed-through is real in at least one of the three models.
-        for v in variable_table() {
+        for v in TetheredUav::variables() {
             for d in &v.output_dependencies {
                 assert!(
                     nonzero.contains(&(v.name, d.name)),
@@ -169,7 +170,7 @@ fn directional_derivatives_match(case: &Case) -> Vec<(&'static str, &'static str
     let out_vrs: Vec<u32> = outs.iter().map(|(v, _)| *v).collect();
     let (_, base_vec) = inst.get_real(&inputs());
     let base: [f64; 7] = base_vec.try_into().unwrap();
-    let table = variable_table();
+    let table = TetheredUav::variables();
     let input_names = [
         "wind_speed",
         "rotor_speed_1",
@@ -301,7 +302,10 @@ fn input_rates_beyond_the_range_are_refused_and_output_derivatives_stay_linear_u
         .iter()
         .find(|r| r.message.contains("input derivative of wind_speed = 1e300"))
         .unwrap_or_else(|| panic!("{log:?}"));
-    let (min, max) = match variable_table().iter().find(|v| v.name == "wind_speed") {
+    let (min, max) = match TetheredUav::variables()
+        .iter()
+        .find(|v| v.name == "wind_speed")
+    {
         Some(v) => match v.kind {
             fmi_shell::variables::VariableType::Real { min, max, .. } => (min, max),
             _ => unreachable!("wind_speed is Real"),

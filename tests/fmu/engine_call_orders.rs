@@ -11,13 +11,14 @@ use common::uav::{guid, vr};
 use common::{uav_fmu, Instance, ERROR, OK};
 use fmi_host::fmi3::{Fmu3, Instance3Handle};
 use fmi_host::WARNING;
-use tethered_uav_fmu::variable_table;
+use fmi_shell::FmuModel;
+use tethered_uav_fmu::TetheredUav;
 
 const RUNNABLE: f64 = 555.0;
 
 /// Every Real variable's value reference (parameters, inputs, outputs, calculated parameters).
 fn real_vrs() -> Vec<u32> {
-    variable_table()
+    TetheredUav::variables()
         .iter()
         .filter(|v| matches!(v.kind, fmi_shell::variables::VariableType::Real { .. }))
         .map(|v| v.value_reference)

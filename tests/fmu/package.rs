@@ -4,10 +4,11 @@
 
 use crate::common;
 
+use fmi_shell::FmuModel;
 use std::io::Read;
 use std::path::PathBuf;
 use std::process::Command;
-use tethered_uav_fmu::{tethered_uav_model_description, variable_table};
+use tethered_uav_fmu::{tethered_uav_model_description, TetheredUav};
 
 #[test]
 fn fmu_archive_holds_exactly_the_three_entries() {
@@ -39,7 +40,7 @@ fn fmu_archive_holds_exactly_the_three_entries() {
         tethered_uav_model_description()
     );
     let html = String::from_utf8(read("documentation/index.html")).unwrap();
-    for v in variable_table() {
+    for v in TetheredUav::variables() {
         assert!(
             html.contains(&format!("<code>{}</code>", v.name)),
             "{}",

@@ -5,10 +5,11 @@
 //! README cannot drift from the code. Its prose may not count the inputs or outputs differently.
 
 use fmi_shell::variables::{Causality, VariableType};
+use fmi_shell::FmuModel;
 use std::collections::BTreeSet;
 use tether_model::params::DEFAULT_RELATIVE_TOLERANCE;
 use tether_model::{build_simulation, OperatingPoint, Parameters, Preset, TetherKind};
-use tethered_uav_fmu::variable_table;
+use tethered_uav_fmu::TetheredUav;
 
 fn readme() -> String {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/README.md");
@@ -54,8 +55,8 @@ fn backticked(cell: &str) -> Vec<&str> {
 
 /// The FMU's variable names of one causality.
 fn names_of(causality: Causality) -> BTreeSet<&'static str> {
-    variable_table()
-        .iter()
+    TetheredUav::variables()
+        .into_iter()
         .filter(|v| v.causality == causality)
         .map(|v| v.name)
         .collect()
@@ -157,7 +158,7 @@ fn readme_states_the_default_relative_tolerance() {
         "README against the physics"
     );
     assert_eq!(Parameters::default().relative_tolerance, stated);
-    let start = variable_table()
+    let start = TetheredUav::variables()
         .iter()
         .find(|v| v.name == "relative_tolerance")
         .map(|v| match v.kind {
@@ -166,7 +167,8 @@ fn readme_states_the_default_relative_tolerance() {
         })
         .expect("the FMU has relative_tolerance");
     assert_eq!(start, Some(stated), "README against the FMU's start value");
-    let integrator = variable_table()
+    let table = TetheredUav::variables();
+    let integrator = table
         .iter()
         .find(|v| v.name == "integrator")
         .expect("the FMU has integrator");
@@ -180,4 +182,69 @@ fn readme_states_the_default_relative_tolerance() {
         _ => panic!("integrator is a selector with a start"),
     };
     assert_eq!(automatic, "automatic", "the FMU's default integrator");
+}
+
+/// The paths in backticks of the first cells of README's "Project layout" table.
+fn layout_paths(readme: &str) -> Vec<String> {
+    let start = readme
+        .find("## Project layout")
+        .expect("README.md has a Project layout section");
+    readme[start..]
+        .lines()
+        .skip(1)
+        .skip_while(|l| !l.starts_with('|'))
+        .take_while(|l| l.starts_with('|'))
+        .skip(2) // the header and the rule
+        .flat_map(|l| {
+            let first = l.trim_matches('|').split('|').next().unwrap_or("");
+            backticked(first)
+                .into_iter()
+                .map(str::to_string)
+                .collect::<Vec<_>>()
+        })
+        .collect()
+}
+
+/// Issue 24: the layout table lists every crate of the workspace (the `members` of the root
+/// Cargo.toml) and every top-level folder a clone holds (hidden ones and what `.gitignore` leaves
+/// out of a clone aside, `.ci` included), so the table cannot fall behind the tree.
+#[test]
+fn readme_layout_lists_every_crate_and_top_level_folder() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let paths = layout_paths(&readme());
+    let listed = |dir: &str| paths.iter().any(|p| p.starts_with(&format!("{dir}/")));
+    let manifest = std::fs::read_to_string(root.join("Cargo.toml")).unwrap();
+    let members = manifest
+        .split("members = [")
+        .nth(1)
+        .and_then(|m| m.split(']').next())
+        .expect("the root Cargo.toml lists its members");
+    let crates: Vec<&str> = members
+        .split(',')
+        .map(|m| m.trim().trim_matches('"'))
+        .filter(|m| !m.is_empty() && *m != ".")
+        .collect();
+    assert!(crates.len() >= 9, "{crates:?}");
+    for member in &crates {
+        assert!(
+            listed(member),
+            "README's layout table omits the crate {member}: {paths:?}"
+        );
+    }
+    let ignored = ["target", "out", "__pycache__"];
+    let mut folders = 0;
+    for entry in std::fs::read_dir(root).unwrap() {
+        let entry = entry.unwrap();
+        let name = entry.file_name().to_string_lossy().into_owned();
+        let hidden = name.starts_with('.') && name != ".ci";
+        if !entry.path().is_dir() || hidden || ignored.contains(&name.as_str()) {
+            continue;
+        }
+        folders += 1;
+        assert!(
+            listed(&name),
+            "README's layout table omits the folder {name}/: {paths:?}"
+        );
+    }
+    assert!(folders >= 10, "{folders} top-level folders");
 }

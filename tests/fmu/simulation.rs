@@ -375,7 +375,8 @@ fn calculated_parameters_depend_only_on_their_declared_knowns() {
         read(&|i| assert_eq!(i.set_real(&[vr("wind_speed")], &[6.0]), OK)),
         base
     );
-    let declared = &tethered_uav_fmu::variable_table()
+    let table = <tethered_uav_fmu::TetheredUav as fmi_shell::FmuModel>::variables();
+    let declared = &table
         .iter()
         .find(|v| v.name == "static_top_tension")
         .unwrap()

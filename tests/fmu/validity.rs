@@ -9,10 +9,11 @@ use crate::common;
 use common::uav::*;
 use common::*;
 use fmi_shell::variables::VariableType;
+use fmi_shell::FmuModel;
 use std::sync::Arc;
 use tether_model::params::{input_spec, param_spec, ALL_ROTOR_SPEEDS};
 use tether_model::{build_simulation, Fix, OperatingPoint, ParamKind, Parameters, Setting};
-use tethered_uav_fmu::variable_table;
+use tethered_uav_fmu::TetheredUav;
 
 /// A configuration: parameter or input settings (`rotor_speeds` sets all four rotors) by name, and
 /// the start time.
@@ -32,14 +33,15 @@ fn config(settings: &[(&str, &str)]) -> Config {
     }
 }
 
-/// Writes `value` (a number, `true`/`false` or an enumeration item's name) to the variable `name`.
+/// Writes `value` (a number, `true`/`false` or a selector item's name) to the variable `name`.
 fn set(inst: &Instance, name: &str, value: &str) -> Status {
     if name == "rotor_speeds" {
         let v: f64 = value.parse().unwrap();
         let rotors = &inputs()[1..5];
         return inst.set_real(rotors, &[v; 4]);
     }
-    let var = variable_table()
+    let table = TetheredUav::variables();
+    let var = table
         .iter()
         .find(|v| v.name == name)
         .unwrap_or_else(|| panic!("a fix names an unknown variable {name}"));
@@ -96,7 +98,7 @@ fn model_of(cfg: &Config) -> (Parameters, OperatingPoint) {
             Some(ParamKind::Boolean) if text == "true" || text == "false" => {
                 (text == "true") as i32 as f64
             }
-            Some(ParamKind::Enumeration { items, first, .. }) => items
+            Some(ParamKind::Selector { items, first, .. }) => items
                 .iter()
                 .position(|(item, _)| item == text)
                 .map(|i| (i as i64 + first) as f64)

@@ -2,12 +2,12 @@
 //! the variable list generated from the variable table.
 
 use crate::fmu::INFO;
-use crate::variables::variable_table;
+use crate::variables::build_table;
 use fmi_shell::documentation::documentation_page;
 
 /// The complete HTML page (the shell's layout).
 pub fn documentation_html() -> String {
-    documentation_page(&INFO, SECTIONS, variable_table())
+    documentation_page(&INFO, SECTIONS, &build_table())
 }
 
 /// The model's own sections of the page.

@@ -18,7 +18,7 @@
 use crate::controller::{Command, Controller, Measurements};
 use crate::law::pid::PidState;
 use crate::settings::Settings;
-use crate::variables::{build_table, start_measurements, variable_table, ControllerKey, INPUTS};
+use crate::variables::{build_table, start_measurements, ControllerKey, INPUTS};
 use crate::variables::{integrator_start_of, integrator_start_value};
 use crate::variables::{PARAMETERS, REAL_OUTPUTS};
 use fmi_shell::fmi2::model_description::guid_of;
@@ -50,7 +50,7 @@ pub const MAX_SAMPLES_PER_CALL: f64 = 1e6;
 /// The GUID of the controller's model description.
 pub fn guid() -> &'static str {
     static GUID: OnceLock<String> = OnceLock::new();
-    GUID.get_or_init(|| guid_of(&INFO, variable_table()))
+    GUID.get_or_init(|| guid_of(&INFO, &build_table()))
 }
 
 /// One controller instance.

@@ -10,7 +10,6 @@ use crate::settings::Settings;
 use fmi_shell::variables::{
     markdown_table, Causality, Dependency, Initial, Variability, Variable, VariableType,
 };
-use std::sync::OnceLock;
 
 /// How the model reads and writes a variable of the table.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -253,7 +252,8 @@ fn output(
     }
 }
 
-/// Builds the variable table (the FMU builds it once per instance; see [`variable_table`]).
+/// Builds the variable table, reached through [`fmi_shell::FmuModel::variables`] (the one door; no
+/// static caches it, since a heap-allocated static of a shared library leaks at every unload).
 pub fn build_table() -> Vec<Variable<ControllerKey>> {
     let mut defaults = Settings::default();
     let mut table = Vec::new();
@@ -345,16 +345,9 @@ pub fn build_table() -> Vec<Variable<ControllerKey>> {
     table
 }
 
-/// The variable table, built once and cached for library users (tests, tools); the FMU entry
-/// points use [`build_table`] per instance, so that unloading the library leaks nothing.
-pub fn variable_table() -> &'static [Variable<ControllerKey>] {
-    static TABLE: OnceLock<Vec<Variable<ControllerKey>>> = OnceLock::new();
-    TABLE.get_or_init(build_table)
-}
-
 /// The variable list as a Markdown table (for the README and the FMU's documentation).
 pub fn variables_markdown() -> String {
-    markdown_table(variable_table())
+    markdown_table(&build_table())
 }
 
 #[cfg(test)]

@@ -15,7 +15,7 @@ pub fn documentation_page<K>(info: &ModelInfo, sections: &str, table: &[Variable
 <style>body{{font-family:sans-serif;max-width:70em;margin:auto}}table{{border-collapse:collapse}}td,th{{border:1px solid #ccc;padding:2px 6px;font-size:90%}}</style>
 </head>
 <body>
-<h1>{name} &mdash; FMI 2.0 Co-Simulation FMU, version {version}</h1>
+<h1>{name} &mdash; FMI 2.0 and FMI 3.0 Co-Simulation FMU, version {version}</h1>
 <p>{description}.</p>
 {sections}<h2>Variables</h2>
 <table>

@@ -1,4 +1,4 @@
-//! The one small interface a model implements to become an FMI 2.0 Co-Simulation FMU.
+//! The one small interface a model implements to become an FMI 2.0 and FMI 3.0 Co-Simulation FMU.
 //!
 //! Everything generic (state machine, argument and null checks, logging, FMU states, serialization,
 //! the C entry points) is written once in [`crate::instance`] and [`crate::boundary`]; a
@@ -45,7 +45,7 @@ pub enum StepFailure {
     Error(String),
 }
 
-/// A model the generic FMI 2.0 shell can run.
+/// A model the generic shell can run behind both its FMI 2.0 and its FMI 3.0 entry points.
 ///
 /// Snapshots for `fmi2GetFMUstate` are owned clones of the model (`Clone`), so they hold no pointer
 /// into the instance and stay valid after any restore.

@@ -1,6 +1,6 @@
 //! The generic description of one FMU variable: the rows of a model's variable table.
 //!
-//! A model's table (for the tethered UAV: `tethered_uav_fmu::fmi2::variable_table`) is the single
+//! A model's table (for the tethered UAV: `TetheredUav::variables()`, [`crate::FmuModel::variables`]) is the single
 //! source of truth for value references, names, causality, variability, initial, units, start values,
 //! descriptions, `fmi2Get*`/`fmi2Set*` dispatch (the `key`) and the `ModelStructure` dependencies.
 
@@ -143,7 +143,7 @@ pub enum VariableType {
         dimension: &'static str,
     },
     /// A choice among named items, values `first`, `first` + 1, … (the tether-model crate's
-    /// `ParamKind::Enumeration`; called a selector everywhere in the shell). Declared in
+    /// `ParamKind::Selector`, the same concept under the same name). Declared in
     /// `modelDescription.xml` as an Integer (`fmi2Integer`, FMI 3.0 `Int32`) with `min` = `first`,
     /// `max` the last item's value and each value's meaning in the description
     /// ([`Variable::declared_description`]), so that Ecos and libcosim, which set Integers, can

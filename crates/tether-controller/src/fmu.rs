@@ -12,7 +12,7 @@
 use crate::law::{Command, Controller, Measurements, Settings};
 use crate::variables::{
     build_table, controlled_variable_of, controlled_variable_value, start_measurements,
-    variable_table, ControllerKey, INPUTS, PARAMETERS, REAL_OUTPUTS,
+    ControllerKey, INPUTS, PARAMETERS, REAL_OUTPUTS,
 };
 use fmi_shell::fmi2::model_description::guid_of;
 use fmi_shell::model_interface::{FmuModel, ModelInfo, StepFailure};
@@ -43,7 +43,7 @@ pub const MAX_SAMPLES_PER_CALL: f64 = 1e7;
 /// The GUID of the controller's model description.
 pub fn guid() -> &'static str {
     static GUID: OnceLock<String> = OnceLock::new();
-    GUID.get_or_init(|| guid_of(&INFO, variable_table()))
+    GUID.get_or_init(|| guid_of(&INFO, &build_table()))
 }
 
 /// One controller instance.

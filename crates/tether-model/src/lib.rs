@@ -6,7 +6,7 @@
 //! ## Layers
 //!
 //! The top-level modules are layered: each uses only modules of its own layer or of the layers
-//! before it, and none forms a cycle with another (`tests/physics/layers.rs` reads this table and the
+//! before it, and none forms a cycle with another (`tests/physics/layers/` reads this table and the
 //! `crate::`/`super::` paths of `src/` and fails naming any cycle or upward use).
 //!
 //! 1. quantities: [`numerics`], [`signals`], [`params`] — the block-tridiagonal matrix, the

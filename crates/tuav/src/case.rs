@@ -1,7 +1,7 @@
 //! The case to simulate: a preset, `--set name=value` overrides and the tether model.
 //!
 //! Names are the FMU's: every entry of [`PARAMETERS`] and of [`INPUTS`] (and `rotor_speed` or
-//! `rotor_speeds`, the name the models' fixes use, for all four rotors at once). Enumerations take
+//! `rotor_speeds`, the name the models' fixes use, for all four rotors at once). Selectors take
 //! their number or their item name (`tether_model=galerkin`), Booleans 0/1 or true/false.
 
 use crate::error::CliError;
@@ -146,7 +146,7 @@ fn usage(e: ParamError) -> CliError {
     CliError::Usage(e.to_string())
 }
 
-/// The unit of a settable name ("" for integers, Booleans and enumerations).
+/// The unit of a settable name ("" for integers, Booleans and selectors).
 pub fn unit_of(name: &str) -> &'static str {
     if let Some((_, input)) = input_spec(name) {
         return input.unit;
@@ -185,7 +185,7 @@ pub fn split_assignment(text: &str) -> Result<(&str, &str), CliError> {
     }
 }
 
-/// Parses a value for `name`: a number, an enumeration item name, or true/false.
+/// Parses a value for `name`: a number, a selector item name, or true/false.
 pub fn parse_value(name: &str, text: &str) -> Result<f64, CliError> {
     if !is_known_name(name) {
         return Err(CliError::Usage(format!(
@@ -202,7 +202,7 @@ pub fn parse_value(name: &str, text: &str) -> Result<f64, CliError> {
             "false" | "no" | "off" => return Ok(0.0),
             _ => {}
         },
-        Some(ParamKind::Enumeration { items, first, .. }) => {
+        Some(ParamKind::Selector { items, first, .. }) => {
             if let Some(i) = items.iter().position(|(item, _)| *item == text) {
                 return Ok((i as i64 + first) as f64);
             }
@@ -282,7 +282,7 @@ mod tests {
     }
 
     #[test]
-    fn set_reaches_parameters_inputs_and_enumerations() {
+    fn set_reaches_parameters_inputs_and_selectors() {
         let c = Case::from_args(&args(&[
             "cable_length=150",
             "wind_speed=7",

@@ -109,7 +109,7 @@ mod tests {
     }
 
     #[test]
-    fn lists_and_enumeration_names() {
+    fn lists_and_selector_item_names() {
         let a = Axis::parse("tether_model=lumped,galerkin", &base()).unwrap();
         assert_eq!(a.values, vec![1.0, 2.0]);
         let a = Axis::parse("wind_speed=3, 5", &base()).unwrap();

@@ -9,8 +9,8 @@ use fmi_host::{Host, OK};
 
 /// The value reference of the controller variable `name`.
 pub fn vr(name: &str) -> u32 {
-    flight_controller::variable_table()
-        .iter()
+    <flight_controller::FlightControllerFmu as fmi_shell::FmuModel>::variables()
+        .into_iter()
         .find(|v| v.name == name)
         .unwrap_or_else(|| panic!("no variable {name}"))
         .value_reference
@@ -70,7 +70,9 @@ pub fn flight_controller() -> checks::FmuUnderTest {
     checks::FmuUnderTest {
         library: fmi_host::cdylib_beside_executable("flight_controller"),
         guid: flight_controller::guid().to_string(),
-        variables: checks::variables_of(flight_controller::variable_table()),
+        variables: checks::variables_of(
+            &<flight_controller::FlightControllerFmu as fmi_shell::FmuModel>::variables(),
+        ),
         capabilities: checks::Capabilities::of(&flight_controller::fmu::INFO),
         step: 0.01,
         // The controller never fails a step numerically: no fmi2Discard path.

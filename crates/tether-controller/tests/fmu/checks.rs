@@ -8,8 +8,8 @@ use tether_controller::fmu::MAX_SAMPLES_PER_CALL;
 
 /// The value reference of the controller variable `name`.
 fn vr(name: &str) -> u32 {
-    tether_controller::variable_table()
-        .iter()
+    <tether_controller::TetherControllerFmu as fmi_shell::FmuModel>::variables()
+        .into_iter()
         .find(|v| v.name == name)
         .unwrap_or_else(|| panic!("no variable {name}"))
         .value_reference
@@ -48,7 +48,9 @@ fn tether_controller() -> checks::FmuUnderTest {
     checks::FmuUnderTest {
         library: fmi_host::cdylib_beside_executable("tether_controller"),
         guid: tether_controller::guid().to_string(),
-        variables: checks::variables_of(tether_controller::variable_table()),
+        variables: checks::variables_of(
+            &<tether_controller::TetherControllerFmu as fmi_shell::FmuModel>::variables(),
+        ),
         capabilities: checks::Capabilities::of(&tether_controller::fmu::INFO),
         step: 0.01,
         // The controller never fails a step numerically: no fmi2Discard path.

@@ -1,4 +1,4 @@
-//! The model choices that are enumerations, each with the items the FMU and the command line
+//! The model choices that are selectors, each with the items the FMU and the command line
 //! name (in value order) and the conversion from its number.
 
 /// Which tether model integrates the cable.

@@ -35,7 +35,7 @@ pub struct Setting {
     pub name: &'static str,
     /// Whether `value` is exact or a bound.
     pub relation: Relation,
-    /// The value in the FMU's encoding (Booleans 0/1, enumerations their number).
+    /// The value in the FMU's encoding (Booleans 0/1, selectors their number).
     pub value: f64,
 }
 
@@ -82,11 +82,11 @@ impl Setting {
     }
 
     /// The value as the FMU's variable takes it and the command line's `--set` accepts it: a
-    /// number, `true`/`false`, or an enumeration item's name.
+    /// number, `true`/`false`, or a selector item's name.
     pub fn value_text(&self) -> String {
         match param_spec(self.name).map(|s| s.kind) {
             Some(ParamKind::Boolean) => (self.value != 0.0).to_string(),
-            Some(ParamKind::Enumeration { items, first, .. }) => {
+            Some(ParamKind::Selector { items, first, .. }) => {
                 match items.get((self.value as i64 - first) as usize) {
                     Some((item, _)) => item.to_string(),
                     None => number_text::number(self.value),
@@ -132,7 +132,7 @@ impl fmt::Display for Setting {
             Relation::AtLeast => ">=",
         };
         let value = match param_spec(self.name).map(|s| s.kind) {
-            Some(ParamKind::Enumeration { .. }) => {
+            Some(ParamKind::Selector { .. }) => {
                 format!(
                     "{} ({})",
                     number_text::number(self.value),

@@ -6,7 +6,7 @@
 //! the FMU's variable table, the command line and the validation all read them, so nothing about a
 //! parameter or an input is written twice.
 //!
-//! - [`choices`]: the enumerations (tether model, drag laws, integrator, gust, wind, turbulence);
+//! - [`choices`]: the selectors (tether model, drag laws, integrator, gust, wind, turbulence);
 //! - [`presets`]: the operating point and the ready-made cases;
 //! - [`rotor_geometry`]: the blade-element rotor's geometry and its check as a whole;
 //! - [`spec`]: what describes one parameter ([`ParamSpec`], [`ParamKind`]);

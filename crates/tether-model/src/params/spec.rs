@@ -16,9 +16,13 @@ pub enum ParamKind {
     Integer,
     /// A Boolean (carried as 0.0 / 1.0).
     Boolean,
-    /// An enumeration: its type name and its items (name, description), numbered from `first`.
-    Enumeration {
-        /// The enumeration type's name.
+    /// A selector: a choice among named items (name, description), numbered from `first` — one
+    /// concept with one name in every crate (the shell's `VariableType::Selector`). The model
+    /// descriptions declare it as an Integer (`fmi2Integer`, FMI 3.0 `Int32`) with `min` = `first`,
+    /// `max` the last item and each value's meaning in the description, not as an Enumeration:
+    /// Ecos and libcosim set Integers and drop FMI 2.0 Enumerations at load (docs/model.md §12).
+    Selector {
+        /// The selector's type name (`TetherModel`), for the documentation.
         type_name: &'static str,
         /// The items in order of their value, starting at `first`.
         items: &'static [(&'static str, &'static str)],
@@ -27,7 +31,7 @@ pub enum ParamKind {
     },
 }
 
-/// The description of one parameter. Values travel as `f64` (integers, Booleans and enumeration
+/// The description of one parameter. Values travel as `f64` (integers, Booleans and selector
 /// values are exact in it).
 #[derive(Clone, Copy)]
 pub struct ParamSpec {
@@ -62,11 +66,11 @@ impl fmt::Debug for ParamSpec {
 }
 
 impl ParamSpec {
-    /// The allowed range as text, e.g. "> 0", "0 ..= 1e6" or one of the enumeration names.
+    /// The allowed range as text, e.g. "> 0", "0 ..= 1e6" or one of the selector item names.
     pub fn allowed(&self) -> String {
         match self.kind {
             ParamKind::Boolean => "0 (false) or 1 (true)".to_string(),
-            ParamKind::Enumeration { items, first, .. } => items
+            ParamKind::Selector { items, first, .. } => items
                 .iter()
                 .enumerate()
                 .map(|(i, (n, _))| format!("{} ({n})", i as i64 + first))
@@ -84,7 +88,7 @@ impl ParamSpec {
         }
     }
 
-    /// Checks a value against the range and the type (finite; integral for integers and enumerations).
+    /// Checks a value against the range and the type (finite; integral for integers and selectors).
     pub fn check(&self, value: f64) -> Result<(), ParamError> {
         let above_min = if self.min_exclusive {
             value > self.min

@@ -55,15 +55,15 @@ macro_rules! boolean {
     };
 }
 
-macro_rules! enumeration {
+macro_rules! selector {
     ($name:ident, $type:expr, $items:expr, $tun:expr, $from:ident, $desc:expr) => {
-        enumeration!($name, $type, $items, 1, $tun, $from, $desc)
+        selector!($name, $type, $items, 1, $tun, $from, $desc)
     };
     ($name:ident, $type:expr, $items:expr, $first:expr, $tun:expr, $from:ident, $desc:expr) => {
         ParamSpec {
             name: stringify!($name),
             symbol: "",
-            kind: ParamKind::Enumeration {
+            kind: ParamKind::Selector {
                 type_name: $type,
                 items: $items,
                 first: $first,
@@ -98,10 +98,10 @@ pub static PARAMETERS: &[ParamSpec] = &[
     real!(gust_amplitude, "V_A (eq 26)", "m/s", WIND_SPEED_RANGE.0, false, WIND_SPEED_RANGE.1, true, "Gust amplitude of the 1-cos pulse"),
     real!(gust_period, "T (eq 26)", "s", 0.0, true, 1e6, true, "Gust period (pulse duration); with a non-zero amplitude at least 20 solver steps (shorter gusts are refused)"),
     real!(gust_start, "", "s", -1e9, false, 1e9, true, "Time at which the gust pulse starts"),
-    enumeration!(gust_mode, "GustMode", GUST_ITEMS, true, gust_from, "Single pulse or periodic gust"),
-    enumeration!(tether_model, "TetherModel", TETHER_ITEMS, false, tether_from, "Tether model"),
-    enumeration!(cable_drag_law, "CableDragLaw", DRAG_LAW_ITEMS, false, drag_law_from, "Cable normal-drag law of the Galerkin model"),
-    enumeration!(uav_drag_projection, "UavDragProjection", PROJECTION_ITEMS, false, projection_from, "Projection of the UAV drag velocity"),
+    selector!(gust_mode, "GustMode", GUST_ITEMS, true, gust_from, "Single pulse or periodic gust"),
+    selector!(tether_model, "TetherModel", TETHER_ITEMS, false, tether_from, "Tether model"),
+    selector!(cable_drag_law, "CableDragLaw", DRAG_LAW_ITEMS, false, drag_law_from, "Cable normal-drag law of the Galerkin model"),
+    selector!(uav_drag_projection, "UavDragProjection", PROJECTION_ITEMS, false, projection_from, "Projection of the UAV drag velocity"),
     integer!(galerkin_modes, 1.0, 64.0, "Galerkin modes per direction (paper: 2; converged: >= 8)"),
     integer!(galerkin_quadrature_points, 8.0, 1024.0, "Gauss-Legendre points along the cable for the Galerkin integrals"),
     integer!(lumped_segments, 2.0, 2000.0, "Number of lumped-mass cable segments"),
@@ -111,7 +111,7 @@ pub static PARAMETERS: &[ParamSpec] = &[
     real!(ground_damping, "", "N.s/m2", 0.0, false, 1e9, false, "Ground penalty damping per unit cable length (with integrator = rk4 the lumped model refuses c/rho*solver_step > 2.8)"),
     real!(solver_step, "dt", "s", 0.0, true, 10.0, false, "Fixed internal integration step of integrator = rk4, where both tether models refuse a step beyond the RK4 stability limit of their fastest rate, naming the largest allowed; the first step the adaptive integrators try"),
     boolean!(allow_unphysical_statics, "Accept a static state with the cable or UAV below the anchor (never a lumped UAV on the ground with ground_contact)"),
-    enumeration!(wind_profile, "WindProfile", WIND_PROFILE_ITEMS, 1, false, wind_profile_from, "Law of the mean wind over the height (docs/model.md section 14.1)"),
+    selector!(wind_profile, "WindProfile", WIND_PROFILE_ITEMS, 1, false, wind_profile_from, "Law of the mean wind over the height (docs/model.md section 14.1)"),
     real!(wind_shear_exponent, "alpha", "1", 0.0, false, 1.0, false, "Power-law shear exponent: wind at height z is wind_speed*(z/wind_reference_height)^alpha; 0 = uniform"),
     real!(wind_reference_height, "z_ref", "m", 0.0, true, 1e4, false, "Height above the anchor at which wind_speed is the mean wind"),
     real!(wind_roughness_length, "z_0", "m", 0.0, true, 10.0, false, "Roughness length of the log law (must be below wind_reference_height)"),
@@ -131,10 +131,10 @@ pub static PARAMETERS: &[ParamSpec] = &[
     },
     real!(turbulence_vertical_ratio, "sigma_w/sigma_u", "1", 0.0, false, 2.0, false, "Standard deviation of the vertical turbulence relative to the longitudinal one"),
     real!(turbulence_sample_period, "Delta", "s", 1e-3, false, 10.0, false, "Period of the turbulence's own time grid (independent of the communication step); at least 1 ms (the samples are generated from t = 0) and at most L_u/(20*|wind_speed|)"),
-    enumeration!(integrator, "Integrator", INTEGRATOR_ITEMS, 0, false, integrator_from, "Time integrator; with rk4 solver_step is the fixed step, with the adaptive ones the first step tried"),
+    selector!(integrator, "Integrator", INTEGRATOR_ITEMS, 0, false, integrator_from, "Time integrator; with rk4 solver_step is the fixed step, with the adaptive ones the first step tried"),
     real!(relative_tolerance, "", "1", 1e-12, false, 1e-2, false, "Relative local-error tolerance of the adaptive integrators (absolute: the same number in each state value's unit)"),
-    enumeration!(turbulence_spectrum, "TurbulenceSpectrum", TURBULENCE_SPECTRUM_ITEMS, 1, false, turbulence_spectrum_from, "Spectrum of the turbulence (docs/model.md sections 14.3 and 14.6)"),
-    enumeration!(uav_dynamics, "UavDynamics", UAV_DYNAMICS_ITEMS, false, uav_dynamics_from, "UAV dynamics: the paper's point mass with fixed attitude in the plane, or a rigid body on the 3-D lumped tether (docs/model.md section 15)"),
+    selector!(turbulence_spectrum, "TurbulenceSpectrum", TURBULENCE_SPECTRUM_ITEMS, 1, false, turbulence_spectrum_from, "Spectrum of the turbulence (docs/model.md sections 14.3 and 14.6)"),
+    selector!(uav_dynamics, "UavDynamics", UAV_DYNAMICS_ITEMS, false, uav_dynamics_from, "UAV dynamics: the paper's point mass with fixed attitude in the plane, or a rigid body on the 3-D lumped tether (docs/model.md section 15)"),
     real!(inertia_xx, "I_xx", "kg.m2", 0.0, true, 1e6, false, "Principal moment of inertia about body x (forward), rigid body only; no moment above the sum of the other two"),
     real!(inertia_yy, "I_yy", "kg.m2", 0.0, true, 1e6, false, "Principal moment of inertia about body y (right), rigid body only"),
     real!(inertia_zz, "I_zz", "kg.m2", 0.0, true, 1e6, false, "Principal moment of inertia about body z (down), rigid body only"),
@@ -143,7 +143,7 @@ pub static PARAMETERS: &[ParamSpec] = &[
     real!(tether_attachment_offset_x, "d_x", "m", -10.0, false, 10.0, false, "Tether attachment point from the centre of mass along body x (forward), rigid body only"),
     real!(tether_attachment_offset_y, "d_y", "m", -10.0, false, 10.0, false, "Tether attachment point from the centre of mass along body y (right), rigid body only"),
     real!(tether_attachment_offset_z, "d_z", "m", -10.0, false, 10.0, false, "Tether attachment point from the centre of mass along body z (down), rigid body only"),
-    enumeration!(rotor_model, "RotorModel", ROTOR_MODEL_ITEMS, false, rotor_model_from, "Rotor thrust and torque model (docs/model.md section 16)"),
+    selector!(rotor_model, "RotorModel", ROTOR_MODEL_ITEMS, false, rotor_model_from, "Rotor thrust and torque model (docs/model.md section 16)"),
     real!(rotor_radius, "R", "m", 0.0, true, 10.0, false, "Rotor radius of the blade-element rotor (rotor_model = blade_element)"),
     integer!(blade_count, 1.0, 12.0, "Number of blades per rotor (rotor_model = blade_element); solidity blade_count*blade_chord/(pi*rotor_radius) < 1"),
     real!(blade_chord, "c", "m", 0.0, true, 10.0, false, "Blade chord, constant along the span (rotor_model = blade_element)"),

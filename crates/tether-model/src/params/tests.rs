@@ -108,8 +108,8 @@ fn bad_operating_point_is_named() {
 #[test]
 fn integrator_numbers_and_names_come_from_one_table() {
     let spec = param_spec("integrator").unwrap();
-    let ParamKind::Enumeration { items, first, .. } = spec.kind else {
-        panic!("integrator is an enumeration");
+    let ParamKind::Selector { items, first, .. } = spec.kind else {
+        panic!("integrator is a selector");
     };
     assert_eq!(first, 0);
     assert_eq!(items.len(), IntegratorKind::ALL.len());

@@ -5,6 +5,7 @@
 //! The field is a function of (t, height) only, evaluated wherever a model needs it: at every
 //! node (lumped), at every quadrature point of the reference shape (Galerkin), at the UAV.
 
+mod dryden;
 pub mod rational;
 pub mod rng;
 pub mod turbulence;

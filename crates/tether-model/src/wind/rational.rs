@@ -302,3 +302,42 @@ pub fn approximation_spectrum(shape: &RationalShape, x: f64) -> f64 {
     let variance = quadratic(&c, &unscaled.p, n);
     shape.gain_squared(x) / (core::f64::consts::PI * variance)
 }
+
+/// x = L n: a state drawn with the covariance L Lᵀ from the noise streams `first` … of channel `j`.
+pub(super) fn rational_draw(
+    f: &DiscreteRational,
+    l: &[[f64; 3]; 3],
+    n: &[Vec<f64>],
+    first: usize,
+    j: usize,
+    x: &mut [f64],
+) {
+    for (i, xi) in x.iter_mut().enumerate().take(f.order) {
+        *xi = (0..=i).map(|k| l[i][k] * n[first + k][j]).sum();
+    }
+}
+
+/// x ← Φ x + G n, with the noise streams `first` … of channel `j`.
+pub(super) fn rational_step(
+    f: &DiscreteRational,
+    n: &[Vec<f64>],
+    first: usize,
+    j: usize,
+    x: &mut [f64],
+) {
+    let old = [
+        x[0],
+        x.get(1).copied().unwrap_or(0.0),
+        x.get(2).copied().unwrap_or(0.0),
+    ];
+    for (i, xi) in x.iter_mut().enumerate().take(f.order) {
+        let mut s = 0.0;
+        for (k, o) in old.iter().enumerate().take(f.order) {
+            s += f.phi[i][k] * o;
+        }
+        for k in 0..=i {
+            s += f.g[i][k] * n[first + k][j];
+        }
+        *xi = s;
+    }
+}

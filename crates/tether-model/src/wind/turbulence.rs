@@ -22,7 +22,8 @@
 //!   function of the seed, the parameters, t and z, so any integrator stage, any communication step
 //!   and any restored FMU state see the same wind.
 
-use super::rational::{DiscreteRational, VON_KARMAN_U, VON_KARMAN_W};
+use super::dryden::DiscreteDryden;
+use super::rational::{rational_draw, rational_step, DiscreteRational, VON_KARMAN_U, VON_KARMAN_W};
 use super::rng::standard_normal;
 use crate::params::TurbulenceSpectrum;
 
@@ -63,70 +64,6 @@ enum Filters {
     /// The longitudinal, the vertical and the lateral filter; the noise streams of u are
     /// 0 … n_u − 1, those of w follow, those of v start at [`LATERAL_STREAM`].
     Rational(Box<[DiscreteRational; 3]>),
-}
-
-/// The exact discrete Dryden filters of one (σ, L, V, Δ).
-#[derive(Debug, Clone, PartialEq)]
-struct DiscreteDryden {
-    /// x_u ← a_u x_u + b_u n.
-    a_u: f64,
-    b_u: f64,
-    /// x_w ← Φ x_w + G n (G lower triangular).
-    phi_w: [[f64; 2]; 2],
-    g_w: [[f64; 2]; 2],
-    /// Cholesky factor of the stationary covariance P of x_w.
-    p_w: [[f64; 2]; 2],
-    /// w' = σ_w (√3 x_w1 + (1 − √3) x_w2): unit variance for unit σ_w.
-    c_w: [f64; 2],
-}
-
-fn cholesky2(m: [[f64; 2]; 2]) -> [[f64; 2]; 2] {
-    let l11 = libm::sqrt(m[0][0].max(0.0));
-    let l21 = if l11 > 0.0 { m[1][0] / l11 } else { 0.0 };
-    let l22 = libm::sqrt((m[1][1] - l21 * l21).max(0.0));
-    [[l11, 0.0], [l21, l22]]
-}
-
-impl DiscreteDryden {
-    /// `tau_u` = L_u / V, `tau_w` = L_w / V, `dt` = Δ.
-    fn new(tau_u: f64, tau_w: f64, dt: f64) -> Self {
-        // First order, unit variance: x' = −x/τ + √(2/τ) ξ.
-        let a_u = libm::exp(-dt / tau_u);
-        let b_u = libm::sqrt(1.0 - a_u * a_u);
-        // Second order: x1' = (ξ − x1)/τ, x2' = (x1 − x2)/τ with noise intensity τ, whose
-        // stationary covariance is P = [[1/2, 1/4], [1/4, 1/4]] and whose output √3 x1 + (1 − √3) x2
-        // = (1 + √3 τ d/dt) x2 has unit variance and Dryden's vertical spectrum.
-        let r = dt / tau_w;
-        let e = libm::exp(-r);
-        let phi = [[e, 0.0], [r * e, e]];
-        let p = [[0.5, 0.25], [0.25, 0.25]];
-        // Q = P − Φ P Φᵀ
-        let mut php = [[0.0; 2]; 2];
-        for (i, row) in php.iter_mut().enumerate() {
-            for (j, v) in row.iter_mut().enumerate() {
-                let mut s = 0.0;
-                for a in 0..2 {
-                    for b in 0..2 {
-                        s += phi[i][a] * p[a][b] * phi[j][b];
-                    }
-                }
-                *v = s;
-            }
-        }
-        let q = [
-            [p[0][0] - php[0][0], p[0][1] - php[0][1]],
-            [p[1][0] - php[1][0], p[1][1] - php[1][1]],
-        ];
-        let sqrt3 = libm::sqrt(3.0);
-        DiscreteDryden {
-            a_u,
-            b_u,
-            phi_w: phi,
-            g_w: cholesky2(q),
-            p_w: cholesky2(p),
-            c_w: [sqrt3, 1.0 - sqrt3],
-        }
-    }
 }
 
 /// The turbulence generator of one parameter set.
@@ -515,92 +452,6 @@ impl Turbulence {
     }
 }
 
-/// x = L n: a state drawn with the covariance L Lᵀ from the noise streams `first` … of channel `j`.
-fn rational_draw(
-    f: &DiscreteRational,
-    l: &[[f64; 3]; 3],
-    n: &[Vec<f64>],
-    first: usize,
-    j: usize,
-    x: &mut [f64],
-) {
-    for (i, xi) in x.iter_mut().enumerate().take(f.order) {
-        *xi = (0..=i).map(|k| l[i][k] * n[first + k][j]).sum();
-    }
-}
-
-/// x ← Φ x + G n, with the noise streams `first` … of channel `j`.
-fn rational_step(f: &DiscreteRational, n: &[Vec<f64>], first: usize, j: usize, x: &mut [f64]) {
-    let old = [
-        x[0],
-        x.get(1).copied().unwrap_or(0.0),
-        x.get(2).copied().unwrap_or(0.0),
-    ];
-    for (i, xi) in x.iter_mut().enumerate().take(f.order) {
-        let mut s = 0.0;
-        for (k, o) in old.iter().enumerate().take(f.order) {
-            s += f.phi[i][k] * o;
-        }
-        for k in 0..=i {
-            s += f.g[i][k] * n[first + k][j];
-        }
-        *xi = s;
-    }
-}
-
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn spec() -> TurbulenceSpec {
-        TurbulenceSpec {
-            seed: 11,
-            sigma_u: 1.0,
-            sigma_w: 0.5,
-            sigma_v: 0.0,
-            lateral: false,
-            length_scale: 50.0,
-            convection_speed: 10.0,
-            sample_period: 0.1,
-            top_height: 200.0,
-            spectrum: TurbulenceSpectrum::Dryden,
-        }
-    }
-
-    /// Random access gives the bits of sequential generation: a fresh generator asked for a late
-    /// time first, or after jumping back past its cache, returns the same numbers.
-    #[test]
-    fn random_access_reproduces_sequential_generation() {
-        let mut sequential = Turbulence::new(&spec());
-        let times: Vec<f64> = (0..4000).map(|i| i as f64 * 0.037).collect();
-        let values: Vec<[f64; 2]> = times.iter().map(|&t| sequential.at(t, 73.0)).collect();
-        let mut jumping = Turbulence::new(&spec());
-        for (i, &t) in times.iter().enumerate().rev().step_by(97) {
-            assert_eq!(jumping.at(t, 73.0), values[i], "t = {t}");
-        }
-        // and again after the cache moved far ahead
-        jumping.at(1000.0, 10.0);
-        assert_eq!(jumping.at(times[5], 73.0), values[5]);
-    }
-
-    /// The exact discretisation: the lag-one correlation of the longitudinal samples is e^{−Δ V/L}
-    /// and the variance σ² (one long record, within the sampling error of a correlated series).
-    #[test]
-    fn samples_have_the_filters_variance_and_correlation() {
-        let mut s = spec();
-        s.length_scale = 5.0; // τ = 0.5 s: many correlation times in a short record
-        let mut turb = Turbulence::new(&s);
-        let n = 200_000;
-        let u: Vec<f64> = (0..n).map(|k| turb.sample(k, 3)[0]).collect();
-        let w: Vec<f64> = (0..n).map(|k| turb.sample(k, 3)[1]).collect();
-        let var = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>() / v.len() as f64;
-        assert!((var(&u) - 1.0).abs() < 0.03, "var u {}", var(&u));
-        assert!((var(&w) - 0.25).abs() < 0.0075, "var w {}", var(&w));
-        let lag: f64 = u.windows(2).map(|p| p[0] * p[1]).sum::<f64>() / (n - 1) as f64;
-        let expected = (-0.1f64 * 10.0 / 5.0).exp();
-        assert!(
-            (lag / var(&u) - expected).abs() < 0.01,
-            "{lag} vs {expected}"
-        );
-    }
-}
+#[path = "turbulence_tests.rs"]
+mod tests;
