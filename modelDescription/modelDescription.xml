@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TetheredUAV" guid="{cfeccf5e-0a4f-2030-0784-65eeb0efcf97}" description="Tethered quadrotor UAV in transient wind: lumped-mass or Galerkin tether, 1-cos gust" version="0.1.0" generationTool="tethered-uav-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TetheredUAV" guid="{6d91f186-2c33-a6c3-7ec9-00e71a7a96ab}" description="Tethered quadrotor UAV in transient wind: lumped-mass or Galerkin tether, 1-cos gust" version="0.1.0" generationTool="tethered-uav-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TetheredUAV" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1/rad">
@@ -396,7 +396,7 @@
       <Real unit="m/s" min="-100.0" max="100.0" start="6.0"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="gust_period" valueReference="215" description="Gust period (pulse duration); with a non-zero amplitude at least 20 solver steps (shorter gusts are refused) [T (eq 26)]" causality="parameter" variability="tunable">
+    <ScalarVariable name="gust_period" valueReference="215" description="Gust period (pulse duration); with a non-zero amplitude and integrator = rk4 at least 20 solver steps, with the adaptive integrators (which shorten their steps to 1/20 of it while the gust blows) at least 1 ms; shorter gusts are refused [T (eq 26)]" causality="parameter" variability="tunable">
       <Real unit="s" min="0.0" max="1000000.0" start="6.0"/>
     </ScalarVariable>
     <!-- index 81 -->
@@ -468,7 +468,7 @@
       <Real unit="m" min="0.0" max="10000.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="wind_roughness_length" valueReference="233" description="Roughness length of the log law (must be below wind_reference_height) [z_0]" causality="parameter" variability="fixed">
+    <ScalarVariable name="wind_roughness_length" valueReference="233" description="Roughness length of the log law (with wind_profile = log it must be below wind_reference_height) [z_0]" causality="parameter" variability="fixed">
       <Real unit="m" min="0.0" max="10.0" start="0.03"/>
     </ScalarVariable>
     <!-- index 99 -->

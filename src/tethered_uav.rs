@@ -213,10 +213,10 @@ fn changed_fixed_parameter(running: &Parameters, set: &Parameters) -> Option<Str
         .iter()
         .find(|spec| !spec.tunable && (spec.get)(running) != (spec.get)(set))?;
     Some(format!(
-        "{} = {} was set after fmi2SetFMUstate restored a running state with {} = {}: the restored \
+        "{} = {} was set after SetFMUState restored a running state with {} = {}: the restored \
          motion belongs to the old value, so the new one cannot apply to it. To start from the \
-         static state with the new value, call fmi2Reset (or restore a state saved before \
-         initialization) and set it before fmi2ExitInitializationMode; to continue the restored \
+         static state with the new value, call Reset (or restore a state saved before \
+         initialization) and set it before ExitInitializationMode; to continue the restored \
          motion, set {} back to {}",
         spec.name,
         number((spec.get)(set)),
@@ -303,7 +303,11 @@ impl FmuModel for TetheredUav {
         let solver_steps = (t_end - sim.time()) / solver_step;
         if solver_steps.is_nan() || solver_steps > MAX_SOLVER_STEPS_PER_CALL {
             return Err(StepFailure::Error(format!(
-                "a step to t = {t_end} s would take {solver_steps:e} solver steps of {solver_step} s; at most {MAX_SOLVER_STEPS_PER_CALL:e} per fmi2DoStep (split it into several communication steps)"
+                "a step to t = {} s would take {} solver steps of {} s; at most {} per DoStep call (split it into several communication steps)",
+                number(t_end),
+                number(solver_steps),
+                number(solver_step),
+                number(MAX_SOLVER_STEPS_PER_CALL)
             )));
         }
         // Input interpolation must not carry an input outside its declared range during the step:

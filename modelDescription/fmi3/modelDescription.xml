@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="TetheredUAV" instantiationToken="{799a00b7-7e1e-8879-b51b-a6c1f02c5abb}" description="Tethered quadrotor UAV in transient wind: lumped-mass or Galerkin tether, 1-cos gust" version="0.1.0" generationTool="tethered-uav-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="TetheredUAV" instantiationToken="{0d04f399-512d-d007-9364-9ed7cb3182aa}" description="Tethered quadrotor UAV in transient wind: lumped-mass or Galerkin tether, 1-cos gust" version="0.1.0" generationTool="tethered-uav-fmu 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="TetheredUAV" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="1/rad">
@@ -95,10 +95,10 @@
     <Float64Type name="s" unit="s"/>
   </TypeDefinitions>
   <LogCategories>
-    <Category name="logStatusError" description="Calls that return fmi2Error or fmi2Fatal"/>
-    <Category name="logStatusWarning" description="Calls that return fmi2Warning or fmi2Discard"/>
+    <Category name="logStatusError" description="Calls that return fmi3Error or fmi3Fatal"/>
+    <Category name="logStatusWarning" description="Calls that return fmi3Warning or fmi3Discard"/>
     <Category name="logEvents" description="Initialization, steps, resets and FMU-state operations"/>
-    <Category name="logFmiCalls" description="Every fmi2 function call, by name"/>
+    <Category name="logFmiCalls" description="Every fmi3 function call, by name"/>
     <Category name="logAll" description="All of the above"/>
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="120.0" tolerance="0.0001" stepSize="0.01"/>
@@ -183,7 +183,7 @@
     <Float64 name="pitch_angle" valueReference="212" description="UAV pitch angle; lift along (sin phi, cos phi) [phi (Table 1)]" causality="parameter" variability="fixed" declaredType="rad" min="-1.4" max="1.4" start="0.08726646259971647"/>
     <Float64 name="gravity" valueReference="213" description="Gravitational acceleration [g]" causality="parameter" variability="fixed" declaredType="m/s2" min="0.0" max="100.0" start="9.81"/>
     <Float64 name="gust_amplitude" valueReference="214" description="Gust amplitude of the 1-cos pulse [V_A (eq 26)]" causality="parameter" variability="tunable" declaredType="m/s" min="-100.0" max="100.0" start="6.0"/>
-    <Float64 name="gust_period" valueReference="215" description="Gust period (pulse duration); with a non-zero amplitude at least 20 solver steps (shorter gusts are refused) [T (eq 26)]" causality="parameter" variability="tunable" declaredType="s" min="0.0" max="1000000.0" start="6.0"/>
+    <Float64 name="gust_period" valueReference="215" description="Gust period (pulse duration); with a non-zero amplitude and integrator = rk4 at least 20 solver steps, with the adaptive integrators (which shorten their steps to 1/20 of it while the gust blows) at least 1 ms; shorter gusts are refused [T (eq 26)]" causality="parameter" variability="tunable" declaredType="s" min="0.0" max="1000000.0" start="6.0"/>
     <Float64 name="gust_start" valueReference="216" description="Time at which the gust pulse starts" causality="parameter" variability="tunable" declaredType="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     <Int32 name="gust_mode" valueReference="217" description="Single pulse or periodic gust. 1 = single: one 1-cos pulse; 2 = periodic: the pulse repeated with period T" causality="parameter" variability="tunable" min="1" max="2" start="1"/>
     <Int32 name="tether_model" valueReference="218" description="Tether model. 1 = lumped: lumped-mass segments with ground contact; 2 = galerkin: the paper&apos;s Galerkin model (no ground, no slack)" causality="parameter" variability="fixed" min="1" max="2" start="1"/>
@@ -201,7 +201,7 @@
     <Int32 name="wind_profile" valueReference="230" description="Law of the mean wind over the height (docs/model.md section 14.1). 1 = power: power law (z/z_ref)^alpha; 2 = log: log law ln(z/z0)/ln(z_ref/z0)" causality="parameter" variability="fixed" min="1" max="2" start="1"/>
     <Float64 name="wind_shear_exponent" valueReference="231" description="Power-law shear exponent: wind at height z is wind_speed*(z/wind_reference_height)^alpha; 0 = uniform [alpha]" causality="parameter" variability="fixed" min="0.0" max="1.0" start="0.0"/>
     <Float64 name="wind_reference_height" valueReference="232" description="Height above the anchor at which wind_speed is the mean wind [z_ref]" causality="parameter" variability="fixed" declaredType="m" min="0.0" max="10000.0" start="10.0"/>
-    <Float64 name="wind_roughness_length" valueReference="233" description="Roughness length of the log law (must be below wind_reference_height) [z_0]" causality="parameter" variability="fixed" declaredType="m" min="0.0" max="10.0" start="0.03"/>
+    <Float64 name="wind_roughness_length" valueReference="233" description="Roughness length of the log law (with wind_profile = log it must be below wind_reference_height) [z_0]" causality="parameter" variability="fixed" declaredType="m" min="0.0" max="10.0" start="0.03"/>
     <Float64 name="turbulence_intensity" valueReference="234" description="Turbulence intensity sigma_u/|wind_speed| at the start; 0 = no turbulence [I]" causality="parameter" variability="fixed" min="0.0" max="2.0" start="0.0"/>
     <Float64 name="turbulence_length_scale" valueReference="235" description="Longitudinal length scale of the turbulence spectrum; vertical L_w = L_u/2; also the coherence decay length between heights (at least 1 m: the height channels are L_u/4 apart) [L_u]" causality="parameter" variability="fixed" declaredType="m" min="1.0" max="100000.0" start="150.0"/>
     <Int32 name="turbulence_seed" valueReference="236" description="Seed of the turbulence&apos;s random numbers (the same seed gives the same wind on every platform)" causality="parameter" variability="fixed" min="0" max="2147483647" start="1"/>

@@ -327,7 +327,7 @@ fn a_fixed_parameter_changed_after_a_warm_start_is_refused_and_its_fixes_work() 
             for needle in [
                 "tether_model = 2",
                 "tether_model = 1",
-                "fmi2Reset",
+                "call Reset",
                 "set tether_model back to 1",
             ] {
                 assert!(log.contains(needle), "{how}: {needle:?} missing from {log}");

@@ -205,11 +205,11 @@ fn layout_paths(readme: &str) -> Vec<String> {
         .collect()
 }
 
-/// Issue 24: the layout table lists every crate of the workspace (the `members` of the root
+/// C195 (issue 24): the layout table lists every crate of the workspace (the `members` of the root
 /// Cargo.toml) and every top-level folder a clone holds (hidden ones and what `.gitignore` leaves
 /// out of a clone aside, `.ci` included), so the table cannot fall behind the tree.
 #[test]
-fn readme_layout_lists_every_crate_and_top_level_folder() {
+fn c195_readme_layout_lists_every_crate_and_top_level_folder() {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
     let paths = layout_paths(&readme());
     let listed = |dir: &str| paths.iter().any(|p| p.starts_with(&format!("{dir}/")));

@@ -25,6 +25,7 @@ use fmi_shell::fmi2::model_description::guid_of;
 use fmi_shell::model_interface::{FmuModel, ModelInfo, StepFailure};
 use fmi_shell::serialization::{ByteReader, ByteWriter};
 use fmi_shell::variables::{key_error, Variable};
+use number_text::number;
 use std::path::PathBuf;
 use std::sync::OnceLock;
 
@@ -116,7 +117,11 @@ impl FmuModel for FlightControllerFmu {
         let samples = (t_end - controller.sample_time(controller.next_sample)) / period;
         if samples.is_nan() || samples > MAX_SAMPLES_PER_CALL {
             return Err(StepFailure::Error(format!(
-                "a step to t = {t_end} s would take {samples:e} samples of {period} s; at most {MAX_SAMPLES_PER_CALL:e} per fmi2DoStep (split it into several communication steps)"
+                "a step to t = {} s would take {} samples of {} s; at most {} per DoStep call (split it into several communication steps)",
+                number(t_end),
+                number(samples),
+                number(period),
+                number(MAX_SAMPLES_PER_CALL)
             )));
         }
         controller

@@ -379,6 +379,9 @@ fn default_methods_refuse_with_an_internal_error() {
     ];
     for refusal in refusals {
         let message = refusal.expect_err("a default method refuses");
-        assert!(message.starts_with("internal: fmi2"), "{message}");
+        assert!(
+            message.starts_with("internal: the shell called FmuModel::"),
+            "{message}"
+        );
     }
 }

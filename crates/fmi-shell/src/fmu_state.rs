@@ -86,7 +86,7 @@ impl<M: FmuModel> Instance<M> {
         self.store(slot, core)?;
         self.event(&format!(
             "FMU state saved at t = {} s ({} alive)",
-            self.core.time,
+            number_text::number(self.core.time),
             self.snapshots.len()
         ));
         Ok(fmi2Status::fmi2OK)
@@ -109,15 +109,19 @@ impl<M: FmuModel> Instance<M> {
                 return Err(CallError::error(format!(
                     "FMU state {handle:p} was saved in state '{}'; in initialization mode only a \
                      state saved before initialization or after a completed step can be \
-                     restored (restore it after fmi2ExitInitializationMode)",
-                    core.state.name()
+                     restored (restore it after {}ExitInitializationMode)",
+                    core.state.name(),
+                    self.standard.prefix()
                 )));
             }
             core.state = MachineState::InitializationMode;
             core.start_time = core.time;
         }
         self.core = core;
-        self.event(&format!("FMU state restored to t = {} s", self.core.time));
+        self.event(&format!(
+            "FMU state restored to t = {} s",
+            number_text::number(self.core.time)
+        ));
         Ok(fmi2Status::fmi2OK)
     }
 

@@ -8,6 +8,7 @@ use crate::logging::{Category, Logger};
 use crate::machine_state::MachineState;
 use crate::model_interface::{FmuModel, StepFailure};
 use crate::variables::Variable;
+use number_text::number;
 use std::collections::HashMap;
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -186,13 +187,16 @@ impl<M: FmuModel> Instance<M> {
     ) -> CallResult {
         if !start_time.is_finite() {
             return Err(CallError::error(format!(
-                "startTime = {start_time} is not finite"
+                "startTime = {} is not finite",
+                number(start_time)
             )));
         }
         let stop = if stop_time_defined {
             if !(stop_time.is_finite() && stop_time >= start_time) {
                 return Err(CallError::error(format!(
-                    "stopTime = {stop_time} must be finite and >= startTime = {start_time}"
+                    "stopTime = {} must be finite and >= startTime = {}",
+                    number(stop_time),
+                    number(start_time)
                 )));
             }
             Some(stop_time)
@@ -222,7 +226,10 @@ impl<M: FmuModel> Instance<M> {
                 self.core.state = MachineState::StepComplete;
                 self.core.time = self.core.start_time;
                 self.core.last_successful_time = self.core.start_time;
-                self.event(&format!("initialized at t = {} s", self.core.start_time));
+                self.event(&format!(
+                    "initialized at t = {} s",
+                    number(self.core.start_time)
+                ));
                 Ok(fmi2Status::fmi2OK)
             }
             Err(message) => {
@@ -251,21 +258,26 @@ impl<M: FmuModel> Instance<M> {
     pub fn do_step(&mut self, current: f64, step: f64) -> CallResult {
         if !(step.is_finite() && step > 0.0) {
             return Err(CallError::error(format!(
-                "communicationStepSize = {step} must be finite and > 0"
+                "communicationStepSize = {} must be finite and > 0",
+                number(step)
             )));
         }
         let time = self.core.time;
         let tolerance = TIME_TOLERANCE * time.abs().max(step).max(1.0);
         if !current.is_finite() || (current - time).abs() > tolerance {
             return Err(CallError::error(format!(
-                "currentCommunicationPoint = {current} s does not match the instance's time {time} s"
+                "currentCommunicationPoint = {} s does not match the instance's time {} s",
+                number(current),
+                number(time)
             )));
         }
         let t_end = current + step;
         if let Some(stop) = self.core.stop_time {
             if t_end > stop + TIME_TOLERANCE * stop.abs().max(1.0) {
                 return Err(CallError::error(format!(
-                    "step to t = {t_end} s passes stopTime = {stop} s"
+                    "step to t = {} s passes stopTime = {} s",
+                    number(t_end),
+                    number(stop)
                 )));
             }
         }

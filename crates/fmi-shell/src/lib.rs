@@ -14,6 +14,7 @@
 //!   null checks, state check), [`export_source`] (the exported functions' source),
 //!   [`package`] (the `.fmu` archive), [`documentation`] (its HTML page) and [`header`] (feature
 //!   `header`, for build scripts: the cbindgen C headers);
+//! - [`words`]: each standard's names of types and functions, for the messages of the shared code;
 //! - [`fmi2`]: the FMI 2.0 types, state table, variable access and `modelDescription.xml`;
 //! - [`fmi3`]: the FMI 3.0 types, state table (with Configuration Mode), lifecycle, variable
 //!   access and `modelDescription.xml`.
@@ -47,6 +48,7 @@ pub mod resource;
 pub mod serialization;
 pub mod units;
 pub mod variables;
+pub mod words;
 
 pub use model_interface::{FmuModel, ModelInfo, StepFailure};
 

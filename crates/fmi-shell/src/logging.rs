@@ -5,18 +5,23 @@ use crate::fmi2::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Statu
 use crate::fmi3::types::{fmi3LogMessageCallback, fmi3Status};
 use std::ffi::CString;
 
-/// The log categories of every FMU built on this shell, with their descriptions.
+/// The log categories of every FMU built on this shell, with their descriptions; `{fmi}` stands for
+/// the prefix of the standard whose model description declares them (`fmi2`, `fmi3`: each names
+/// its own status values and functions, [`crate::model_description::log_categories`]).
 pub const LOG_CATEGORIES: &[(&str, &str)] = &[
-    ("logStatusError", "Calls that return fmi2Error or fmi2Fatal"),
+    (
+        "logStatusError",
+        "Calls that return {fmi}Error or {fmi}Fatal",
+    ),
     (
         "logStatusWarning",
-        "Calls that return fmi2Warning or fmi2Discard",
+        "Calls that return {fmi}Warning or {fmi}Discard",
     ),
     (
         "logEvents",
         "Initialization, steps, resets and FMU-state operations",
     ),
-    ("logFmiCalls", "Every fmi2 function call, by name"),
+    ("logFmiCalls", "Every {fmi} function call, by name"),
     ("logAll", "All of the above"),
 ];
 

@@ -3,6 +3,7 @@
 //! units and their definitions, the log categories, the default experiment and the hash that
 //! makes the GUID (FMI 2.0) or `instantiationToken` (FMI 3.0) of a description.
 
+use crate::instance::Standard;
 use crate::logging::LOG_CATEGORIES;
 use crate::model_interface::ModelInfo;
 use crate::units::{base_unit, base_unit_attributes, DISPLAY_UNITS};
@@ -74,14 +75,14 @@ pub fn unit_definitions(units: &BTreeSet<&'static str>) -> String {
     x
 }
 
-/// `<LogCategories>` of [`LOG_CATEGORIES`].
-pub fn log_categories() -> String {
+/// `<LogCategories>` of [`LOG_CATEGORIES`], described in the words of `standard`.
+pub fn log_categories(standard: Standard) -> String {
     let mut x = String::from("  <LogCategories>\n");
     for (name, desc) in LOG_CATEGORIES {
         let _ = writeln!(
             x,
             "    <Category name=\"{name}\" description=\"{}\"/>",
-            xml_escape(desc)
+            xml_escape(&desc.replace("{fmi}", standard.prefix()))
         );
     }
     x.push_str("  </LogCategories>\n");

@@ -91,31 +91,31 @@ pub trait FmuModel: Clone + Send + Sized + 'static {
 
     /// Reads an Integer variable (selectors included) (only called for such rows of the table).
     fn get_integer(&mut self, key: Self::Key) -> Result<i32, String> {
-        Err(unreachable_call("fmi2GetInteger", key))
+        Err(unreachable_call("get_integer", key))
     }
     /// Writes an Integer variable (selectors included) (range checked by the shell; only called for
     /// settable such rows).
     fn set_integer(&mut self, key: Self::Key, _value: i32) -> Result<(), String> {
-        Err(unreachable_call("fmi2SetInteger", key))
+        Err(unreachable_call("set_integer", key))
     }
     /// Reads a Boolean variable (only called for Boolean rows).
     fn get_boolean(&mut self, key: Self::Key) -> Result<bool, String> {
-        Err(unreachable_call("fmi2GetBoolean", key))
+        Err(unreachable_call("get_boolean", key))
     }
     /// Writes a Boolean variable (only called for settable Boolean rows).
     fn set_boolean(&mut self, key: Self::Key, _value: bool) -> Result<(), String> {
-        Err(unreachable_call("fmi2SetBoolean", key))
+        Err(unreachable_call("set_boolean", key))
     }
 
     /// Sets the first time derivative of a Real input for the next step (only called when
     /// [`ModelInfo::can_interpolate_inputs`]).
     fn set_input_derivative(&mut self, key: Self::Key, _value: f64) -> Result<(), String> {
-        Err(unreachable_call("fmi2SetRealInputDerivatives", key))
+        Err(unreachable_call("set_input_derivative", key))
     }
     /// The first time derivative of a Real output at the current communication point (only called
     /// when [`ModelInfo::max_output_derivative_order`] is at least 1).
     fn output_derivative(&mut self, key: Self::Key) -> Result<f64, String> {
-        Err(unreachable_call("fmi2GetRealOutputDerivatives", key))
+        Err(unreachable_call("output_derivative", key))
     }
     /// Directional derivative Σ_j ∂unknown_i/∂known_j · seed_j for each unknown, at the current point
     /// (only called when [`ModelInfo::provides_directional_derivative`]).
@@ -126,7 +126,7 @@ pub trait FmuModel: Clone + Send + Sized + 'static {
         _seed: &[f64],
         _result: &mut [f64],
     ) -> Result<(), String> {
-        Err(unreachable_call("fmi2GetDirectionalDerivative", unknowns))
+        Err(unreachable_call("directional_derivative", unknowns))
     }
 
     /// The FMI 3.0 variable table: [`FmuModel::variables`] followed by the rows FMI 2.0 cannot
@@ -137,16 +137,16 @@ pub trait FmuModel: Clone + Send + Sized + 'static {
     }
     /// Reads a UInt64 structural parameter (FMI 3.0 only; only called for such rows).
     fn get_uint64(&mut self, key: Self::Key) -> Result<u64, String> {
-        Err(unreachable_call("fmi3GetUInt64", key))
+        Err(unreachable_call("get_uint64", key))
     }
     /// Writes a UInt64 structural parameter (range checked by the shell; only before
     /// initialization).
     fn set_uint64(&mut self, key: Self::Key, _value: u64) -> Result<(), String> {
-        Err(unreachable_call("fmi3SetUInt64", key))
+        Err(unreachable_call("set_uint64", key))
     }
     /// Reads a Float64 array output (FMI 3.0 only), as many values as its dimension says.
     fn get_real_array(&mut self, key: Self::Key) -> Result<Vec<f64>, String> {
-        Err(unreachable_call("fmi3GetFloat64 (array)", key))
+        Err(unreachable_call("get_real_array", key))
     }
 
     /// Writes the model's part of a serialized FMU state (explicit little-endian values).
@@ -157,6 +157,7 @@ pub trait FmuModel: Clone + Send + Sized + 'static {
 
 /// The message of a default method: reaching it means the shell let through a call the model
 /// does not serve, a bug of the shell or of the model's declarations, reported instead of panicking.
-fn unreachable_call(function: &str, key: impl std::fmt::Debug) -> String {
-    format!("internal: {function} reached the model for {key:?}, which does not implement it")
+/// It names the model's method, not an API function: the same default serves both standards.
+fn unreachable_call(method: &str, key: impl std::fmt::Debug) -> String {
+    format!("internal: the shell called FmuModel::{method} for {key:?}, which the model does not implement")
 }

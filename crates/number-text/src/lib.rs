@@ -1,8 +1,8 @@
 //! How every message of the tethered-UAV FMUs prints a number, so that a user can paste it back.
 //!
 //! * [`number`]: the shortest text that parses back to the same `f64`, in plain notation for
-//!   1e-3 ≤ |x| < 1e6 and in short scientific notation otherwise (`1e308`, not 309 digits;
-//!   `2.5e-6`, not `0.0000025`).
+//!   1e-4 ≤ |x| < 1e6 and in short scientific notation otherwise, past 1e6 and below 1e-4
+//!   (`1e308`, not 309 digits; `2.5e-6`, not `0.0000025`; docs/model.md Appendix A.18).
 //! * [`approx`]: a computed quantity to 4 significant digits, in the same notation.
 //! * [`upper_limit`] / [`lower_limit`]: a bound rounded to [`LIMIT_DIGITS`] significant digits
 //!   *toward the allowed side*, so that the printed largest (smallest) allowed value is itself
@@ -16,7 +16,7 @@ pub const LIMIT_DIGITS: usize = 4;
 /// The shortest text that parses back to `x` (see the crate documentation for the notation).
 pub fn number(x: f64) -> String {
     let magnitude = x.abs();
-    if x == 0.0 || !x.is_finite() || (1e-3..1e6).contains(&magnitude) {
+    if x == 0.0 || !x.is_finite() || (1e-4..1e6).contains(&magnitude) {
         format!("{x}")
     } else {
         format!("{x:e}")
@@ -94,6 +94,10 @@ mod tests {
     #[test]
     fn plain_in_the_middle_scientific_outside() {
         assert_eq!(number(0.0025), "0.0025");
+        assert_eq!(number(2.5e-4), "0.00025");
+        assert_eq!(number(1e-4), "0.0001");
+        assert_eq!(number(9.9e-5), "9.9e-5");
+        assert_eq!(number(999999.5), "999999.5");
         assert_eq!(number(200.0), "200");
         assert_eq!(number(-3.0), "-3");
         assert_eq!(number(1e308), "1e308");

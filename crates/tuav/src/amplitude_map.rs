@@ -116,7 +116,6 @@ pub fn run(args: &AmplitudeMapArgs) -> Result<(), CliError> {
         )));
     }
     crate::progress::check_jobs(args.jobs)?;
-    std::fs::create_dir_all(&args.out).map_err(|e| CliError::io(&args.out, e))?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.jobs.unwrap_or(0))
         .build()
@@ -139,6 +138,9 @@ pub fn run(args: &AmplitudeMapArgs) -> Result<(), CliError> {
         }
         return Err(CliError::Usage("empty grid".into()));
     }
+    // The folder is made only once some run has succeeded: a refused case leaves nothing behind
+    // (docs/model.md check C189).
+    std::fs::create_dir_all(&args.out).map_err(|e| CliError::io(&args.out, e))?;
     write_map(&args.out.join("amplitude_map.csv"), &axis, &columns)?;
     write_maxima(&args.out.join("amplitude_max.csv"), &axis, &columns)?;
     if !args.no_plots {

@@ -139,7 +139,6 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
         )));
     }
     let points = product(&axes);
-    std::fs::create_dir_all(&args.out).map_err(|e| CliError::io(&args.out, e))?;
 
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.jobs.unwrap_or(0))
@@ -167,6 +166,9 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
         }
         return Err(CliError::Usage("empty grid".into()));
     }
+    // The folder is made only once some run has succeeded: a refused case leaves nothing behind
+    // (docs/model.md check C189).
+    std::fs::create_dir_all(&args.out).map_err(|e| CliError::io(&args.out, e))?;
     write_rows(
         &args.out.join("sweep.csv"),
         &axes,

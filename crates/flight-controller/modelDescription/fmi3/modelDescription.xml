@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FlightController" instantiationToken="{c6dedd0a-7e62-764b-30bc-9812d69d15fb}" description="Cascaded multirotor position controller for the rigid-body tethered UAV: position P, velocity PID, thrust vector, quaternion attitude P, body-rate PID, quad-X mixer; four rotor speeds" version="0.1.0" generationTool="tethered-uav-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="FlightController" instantiationToken="{eafb6b9d-2080-c085-3555-a91fcecd350e}" description="Cascaded multirotor position controller for the rigid-body tethered UAV: position P, velocity PID, thrust vector, quaternion attitude P, body-rate PID, quad-X mixer; four rotor speeds" version="0.1.0" generationTool="tethered-uav-fmu 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="FlightController" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="1/s">
@@ -75,10 +75,10 @@
     <Float64Type name="s" unit="s"/>
   </TypeDefinitions>
   <LogCategories>
-    <Category name="logStatusError" description="Calls that return fmi2Error or fmi2Fatal"/>
-    <Category name="logStatusWarning" description="Calls that return fmi2Warning or fmi2Discard"/>
+    <Category name="logStatusError" description="Calls that return fmi3Error or fmi3Fatal"/>
+    <Category name="logStatusWarning" description="Calls that return fmi3Warning or fmi3Discard"/>
     <Category name="logEvents" description="Initialization, steps, resets and FMU-state operations"/>
-    <Category name="logFmiCalls" description="Every fmi2 function call, by name"/>
+    <Category name="logFmiCalls" description="Every fmi3 function call, by name"/>
     <Category name="logAll" description="All of the above"/>
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="60.0" stepSize="0.01"/>

@@ -5,13 +5,14 @@
 //! rejected call leaves every previous value in place.
 
 use crate::fmi2::types::{fmi2Status, fmi2ValueReference};
-use crate::instance::{CallError, CallResult, Description, Instance};
+use crate::instance::{CallError, CallResult, Description, Instance, Standard};
 use crate::machine_state::MachineState;
 use crate::model_interface::FmuModel;
 use crate::variables::{
     largest_input_rate, Causality, Variability, Variable, VariableType,
     INPUT_RATE_SCALES_PER_SECOND,
 };
+use crate::words::with_article;
 use number_text::number;
 use std::sync::Arc;
 
@@ -39,20 +40,45 @@ impl Access {
     }
 }
 
-/// Finds the variable of base type `access` with value reference `vr`.
+/// Finds the variable of base type `access` with value reference `vr`. A refusal is worded for
+/// `standard` ([`crate::words`]) and, when `vr` is a variable of another type, names it, its type
+/// and the functions that serve it.
 pub fn lookup<K>(
     table: &[Variable<K>],
     vr: fmi2ValueReference,
     access: Access,
+    standard: Standard,
 ) -> Result<&Variable<K>, CallError> {
     table
         .iter()
         .find(|v| v.value_reference == vr && access.matches(&v.kind))
-        .ok_or_else(|| {
-            CallError::error(format!(
-                "value reference {vr} is not a {access:?} variable of this FMU"
-            ))
-        })
+        .ok_or_else(|| not_of_type(table, vr, standard.type_word(access), standard))
+}
+
+/// "value reference 218 is not a Float64 variable of this FMU: it is tether_model, an Int32
+/// (fmi3GetInt32 / fmi3SetInt32)", or "… of this FMU" alone for an unknown value reference.
+pub fn not_of_type<K>(
+    table: &[Variable<K>],
+    vr: fmi2ValueReference,
+    type_word: &str,
+    standard: Standard,
+) -> CallError {
+    let other = table.iter().find(|v| {
+        v.value_reference == vr && !(standard == Standard::Fmi2 && v.kind.is_fmi3_only())
+    });
+    let what = match other {
+        Some(v) => format!(
+            ": it is {}, {} ({})",
+            v.name,
+            with_article(standard.kind_word(&v.kind)),
+            standard.accessors(&v.kind)
+        ),
+        None => String::new(),
+    };
+    CallError::error(format!(
+        "value reference {vr} is not {} variable of this FMU{what}",
+        with_article(type_word)
+    ))
 }
 
 impl<M: FmuModel> Instance<M> {
@@ -63,7 +89,7 @@ impl<M: FmuModel> Instance<M> {
 
     /// Checks that `variable` may be set in the current state (FMI 2.0 section 4.2.4 and the
     /// causality/variability rules).
-    fn check_settable(&self, variable: &Variable<M::Key>) -> Result<(), CallError> {
+    pub(crate) fn check_settable(&self, variable: &Variable<M::Key>) -> Result<(), CallError> {
         let state = self.state();
         let before_init = matches!(
             state,
@@ -118,7 +144,7 @@ impl<M: FmuModel> Instance<M> {
         let _ = self.core.model.take_warning();
         let table = self.table();
         for (vr, out) in vrs.iter().zip(values.iter_mut()) {
-            let v = lookup(&table.variables, *vr, Access::Real)?;
+            let v = lookup(&table.variables, *vr, Access::Real, self.standard)?;
             *out = self.core.model.get_real(v.key).map_err(CallError::error)?;
         }
         self.provisional_warning()
@@ -130,7 +156,7 @@ impl<M: FmuModel> Instance<M> {
         let _ = self.core.model.take_warning();
         let table = self.table();
         for (vr, out) in vrs.iter().zip(values.iter_mut()) {
-            let v = lookup(&table.variables, *vr, Access::Integer)?;
+            let v = lookup(&table.variables, *vr, Access::Integer, self.standard)?;
             *out = self
                 .core
                 .model
@@ -146,7 +172,7 @@ impl<M: FmuModel> Instance<M> {
         let _ = self.core.model.take_warning();
         let table = self.table();
         for (vr, out) in vrs.iter().zip(values.iter_mut()) {
-            let v = lookup(&table.variables, *vr, Access::Boolean)?;
+            let v = lookup(&table.variables, *vr, Access::Boolean, self.standard)?;
             *out = self
                 .core
                 .model
@@ -161,7 +187,7 @@ impl<M: FmuModel> Instance<M> {
         let table = self.table();
         let mut checked = Vec::with_capacity(vrs.len());
         for (vr, value) in vrs.iter().zip(values) {
-            let v = lookup(&table.variables, *vr, Access::Real)?;
+            let v = lookup(&table.variables, *vr, Access::Real, self.standard)?;
             self.check_settable(v)?;
             v.check_real(*value).map_err(CallError::error)?;
             checked.push((v, *value));
@@ -180,7 +206,7 @@ impl<M: FmuModel> Instance<M> {
         let table = self.table();
         let mut checked = Vec::with_capacity(vrs.len());
         for (vr, value) in vrs.iter().zip(values) {
-            let v = lookup(&table.variables, *vr, Access::Integer)?;
+            let v = lookup(&table.variables, *vr, Access::Integer, self.standard)?;
             self.check_settable(v)?;
             v.check_integer(*value).map_err(CallError::error)?;
             checked.push((v, *value));
@@ -199,7 +225,7 @@ impl<M: FmuModel> Instance<M> {
         let table = self.table();
         let mut checked = Vec::with_capacity(vrs.len());
         for (vr, value) in vrs.iter().zip(values) {
-            let v = lookup(&table.variables, *vr, Access::Boolean)?;
+            let v = lookup(&table.variables, *vr, Access::Boolean, self.standard)?;
             self.check_settable(v)?;
             if *value != 0 && *value != 1 {
                 return Err(CallError::error(format!(
@@ -246,7 +272,7 @@ impl<M: FmuModel> Instance<M> {
         let table = self.table();
         let mut checked = Vec::with_capacity(vrs.len());
         for ((vr, order), value) in vrs.iter().zip(orders).zip(values) {
-            let v = lookup(&table.variables, *vr, Access::Real)?;
+            let v = lookup(&table.variables, *vr, Access::Real, self.standard)?;
             if v.causality != Causality::Input {
                 return Err(CallError::error(format!(
                     "{} is not an input: input derivatives are for inputs only",
@@ -305,7 +331,7 @@ impl<M: FmuModel> Instance<M> {
         }
         let table = self.table();
         for ((vr, order), out) in vrs.iter().zip(orders).zip(values.iter_mut()) {
-            let v = lookup(&table.variables, *vr, Access::Real)?;
+            let v = lookup(&table.variables, *vr, Access::Real, self.standard)?;
             if v.causality != Causality::Output {
                 return Err(CallError::error(format!(
                     "{} is not an output: output derivatives are for outputs only",
@@ -344,7 +370,7 @@ impl<M: FmuModel> Instance<M> {
         let table = self.table();
         let mut unknown_keys = Vec::with_capacity(unknowns.len());
         for vr in unknowns {
-            let v = lookup(&table.variables, *vr, Access::Real)?;
+            let v = lookup(&table.variables, *vr, Access::Real, self.standard)?;
             if v.causality != Causality::Output {
                 return Err(CallError::error(format!(
                     "directional derivative of {}: unknowns must be Real outputs",
@@ -355,7 +381,7 @@ impl<M: FmuModel> Instance<M> {
         }
         let mut known_keys = Vec::with_capacity(knowns.len());
         for vr in knowns {
-            let v = lookup(&table.variables, *vr, Access::Real)?;
+            let v = lookup(&table.variables, *vr, Access::Real, self.standard)?;
             if v.causality != Causality::Input {
                 return Err(CallError::error(format!(
                     "directional derivative with respect to {}: knowns must be Real inputs",

@@ -2,6 +2,7 @@
 //! and its GUID (the SHA-256 of the description written with a zero GUID); the parts FMI 3.0
 //! shares are [`crate::model_description`]'s.
 
+use crate::instance::Standard;
 use crate::model_description::{
     default_experiment, log_categories, token_of, unit_definitions, units_used, xml_escape,
     xml_real, ZERO_TOKEN,
@@ -122,7 +123,7 @@ fn description_with_guid<K>(info: &ModelInfo, variables: &[Variable<K>], guid: &
         info.provides_directional_derivative
     );
     x.push_str(&unit_definitions(&units_used(variables)));
-    x.push_str(&log_categories());
+    x.push_str(&log_categories(Standard::Fmi2));
     x.push_str(&default_experiment(info));
     x.push_str("  <ModelVariables>\n");
     for (i, v) in variables.iter().enumerate() {

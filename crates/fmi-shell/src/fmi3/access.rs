@@ -3,24 +3,20 @@
 //! arrays, variable dependencies and adjoint derivatives. Scalars go through the FMI 2.0 access
 //! code ([`crate::fmi2::access`]), so range checks, settability and all-or-nothing sets are shared.
 
-use crate::fmi2::access::{lookup, Access};
+use crate::fmi2::access::{lookup, not_of_type, Access};
 use crate::fmi2::types::fmi2Status;
 use crate::fmi3::model_description::TIME_VALUE_REFERENCE;
 use crate::fmi3::types::{fmi3DependencyKind, fmi3Dependent, fmi3Fixed, fmi3Tunable};
-use crate::instance::{CallError, CallResult, Instance};
+use crate::instance::{CallError, CallResult, Instance, Standard};
 use crate::machine_state::MachineState;
 use crate::model_interface::FmuModel;
 use crate::variables::{Causality, Dependency, Variable, VariableType};
-
-fn not_of_type(vr: u32, type_name: &str) -> CallError {
-    CallError::error(format!(
-        "value reference {vr} is not a {type_name} variable of this FMU"
-    ))
-}
+use crate::words::{values, with_article};
 
 fn count_mismatch(function: &str, n_values: usize, needed: usize) -> CallError {
     CallError::error(format!(
-        "nValues = {n_values}, but the value references given to {function} hold {needed} values (arrays count every element)"
+        "nValues = {n_values}, but the value references given to {function} hold {} (arrays count every element)",
+        values(needed)
     ))
 }
 
@@ -52,7 +48,7 @@ impl<M: FmuModel> Instance<M> {
         let table = self.description.clone();
         vrs.iter()
             .map(|vr| {
-                let row = lookup(&table.variables, *vr, access)?;
+                let row = lookup(&table.variables, *vr, access, Standard::Fmi3)?;
                 self.check_configuration_mode(row)?;
                 Ok(row.clone())
             })
@@ -75,9 +71,13 @@ impl<M: FmuModel> Instance<M> {
         usize::try_from(n).map_err(|_| CallError::error(format!("{dimension} = {n} is too large")))
     }
 
-    /// `fmi3GetFloat64`: scalars and arrays, `values` holding exactly `nValues` elements.
-    pub fn get_float64(&mut self, vrs: &[u32], values: &mut [f64]) -> CallResult {
-        let _ = self.core.model.take_warning();
+    /// The Float64 rows of `vrs` (`None` for the independent variable `time`), each with the
+    /// number of values it holds (an array its current length), and their sum.
+    #[allow(clippy::type_complexity)]
+    fn float64_rows(
+        &mut self,
+        vrs: &[u32],
+    ) -> Result<(Vec<(Option<Variable<M::Key>>, usize)>, usize), CallError> {
         let table = self.description.clone();
         let mut rows = Vec::with_capacity(vrs.len());
         let mut needed = 0usize;
@@ -97,15 +97,22 @@ impl<M: FmuModel> Instance<M> {
                             VariableType::Real { .. } | VariableType::RealArray { .. }
                         )
                 })
-                .ok_or_else(|| not_of_type(*vr, "Float64"))?;
+                .ok_or_else(|| not_of_type(&table.variables, *vr, "Float64", Standard::Fmi3))?;
             self.check_configuration_mode(row)?;
             let length = match &row.kind {
                 VariableType::RealArray { dimension, .. } => self.array_length(dimension)?,
                 _ => 1,
             };
             needed += length;
-            rows.push((Some(row), length));
+            rows.push((Some(row.clone()), length));
         }
+        Ok((rows, needed))
+    }
+
+    /// `fmi3GetFloat64`: scalars and arrays, `values` holding exactly `nValues` elements.
+    pub fn get_float64(&mut self, vrs: &[u32], values: &mut [f64]) -> CallResult {
+        let _ = self.core.model.take_warning();
+        let (rows, needed) = self.float64_rows(vrs)?;
         if needed != values.len() {
             return Err(count_mismatch("fmi3GetFloat64", values.len(), needed));
         }
@@ -145,12 +152,24 @@ impl<M: FmuModel> Instance<M> {
         self.provisional_warning()
     }
 
-    /// `fmi3SetFloat64` (no settable array exists, so `nValues` must equal `nValueReferences`).
+    /// `fmi3SetFloat64`: `nValues` counts every element of an array as `fmi3GetFloat64` does;
+    /// no array is settable (the cable shape is an output), so such a call is refused naming it.
     pub fn set_float64(&mut self, vrs: &[u32], values: &[f64]) -> CallResult {
-        if values.len() != vrs.len() {
-            return Err(count_mismatch("fmi3SetFloat64", values.len(), vrs.len()));
+        let (rows, needed) = self.float64_rows(vrs)?;
+        if values.len() != needed {
+            return Err(count_mismatch("fmi3SetFloat64", values.len(), needed));
         }
-        self.rows(vrs, Access::Real)?;
+        for (row, _) in &rows {
+            match row {
+                Some(row) => self.check_settable(row)?,
+                None => {
+                    return Err(CallError::error(format!(
+                        "value reference {TIME_VALUE_REFERENCE} is the independent variable time: \
+                         it cannot be set (the master sets time with fmi3DoStep)"
+                    )))
+                }
+            }
+        }
         self.set_real(vrs, values)
     }
 
@@ -205,7 +224,7 @@ impl<M: FmuModel> Instance<M> {
             .variables
             .iter()
             .find(|v| v.value_reference == vr && matches!(v.kind, VariableType::UInt64 { .. }))
-            .ok_or_else(|| not_of_type(vr, "UInt64"))?;
+            .ok_or_else(|| not_of_type(&table.variables, vr, "UInt64", Standard::Fmi3))?;
         self.check_configuration_mode(row)?;
         Ok(row.clone())
     }
@@ -266,7 +285,8 @@ impl<M: FmuModel> Instance<M> {
         match vrs.first() {
             None => Ok(fmi2Status::fmi2OK),
             Some(vr) => Err(CallError::error(format!(
-                "value reference {vr} is not a {type_name} variable of this FMU (it has none)"
+                "value reference {vr} is not {} variable of this FMU (it has none)",
+                with_article(type_name)
             ))),
         }
     }

@@ -10,6 +10,7 @@
 //! 0.7.0's parser refuses the attribute on `<Float64>` (docs/model.md §13.4). Each type is named
 //! after its unit, the one fact the variable table holds about it.
 
+use crate::instance::Standard;
 use crate::model_description::{
     default_experiment, log_categories, token_of, unit_definitions, units_used, xml_escape,
     xml_real, ZERO_TOKEN,
@@ -176,7 +177,7 @@ fn description_with_token<K>(info: &ModelInfo, variables: &[Variable<K>], token:
         );
     }
     x.push_str("  </TypeDefinitions>\n");
-    x.push_str(&log_categories());
+    x.push_str(&log_categories(Standard::Fmi3));
     x.push_str(&default_experiment(info));
     x.push_str("  <ModelVariables>\n");
     assert!(

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="TetherController" instantiationToken="{511939d2-eb9e-d37f-b49f-6dc49fd08a55}" description="Sampled PI height or top-tension controller with rate damping and anti-windup for the tethered UAV: four rotor speeds" version="0.1.0" generationTool="tethered-uav-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="TetherController" instantiationToken="{01fbdc33-cff4-bf76-b5b6-4f89a8e63ce6}" description="Sampled PI height or top-tension controller with rate damping and anti-windup for the tethered UAV: four rotor speeds" version="0.1.0" generationTool="tethered-uav-fmu 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="TetherController" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -46,10 +46,10 @@
     <Float64Type name="s" unit="s"/>
   </TypeDefinitions>
   <LogCategories>
-    <Category name="logStatusError" description="Calls that return fmi2Error or fmi2Fatal"/>
-    <Category name="logStatusWarning" description="Calls that return fmi2Warning or fmi2Discard"/>
+    <Category name="logStatusError" description="Calls that return fmi3Error or fmi3Fatal"/>
+    <Category name="logStatusWarning" description="Calls that return fmi3Warning or fmi3Discard"/>
     <Category name="logEvents" description="Initialization, steps, resets and FMU-state operations"/>
-    <Category name="logFmiCalls" description="Every fmi2 function call, by name"/>
+    <Category name="logFmiCalls" description="Every fmi3 function call, by name"/>
     <Category name="logAll" description="All of the above"/>
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="60.0" stepSize="0.01"/>

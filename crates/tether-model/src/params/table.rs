@@ -96,7 +96,7 @@ pub static PARAMETERS: &[ParamSpec] = &[
     real!(pitch_angle, "phi (Table 1)", "rad", -1.4, false, 1.4, false, "UAV pitch angle; lift along (sin phi, cos phi)"),
     real!(gravity, "g", "m/s2", 0.0, false, 100.0, false, "Gravitational acceleration"),
     real!(gust_amplitude, "V_A (eq 26)", "m/s", WIND_SPEED_RANGE.0, false, WIND_SPEED_RANGE.1, true, "Gust amplitude of the 1-cos pulse"),
-    real!(gust_period, "T (eq 26)", "s", 0.0, true, 1e6, true, "Gust period (pulse duration); with a non-zero amplitude at least 20 solver steps (shorter gusts are refused)"),
+    real!(gust_period, "T (eq 26)", "s", 0.0, true, 1e6, true, "Gust period (pulse duration); with a non-zero amplitude and integrator = rk4 at least 20 solver steps, with the adaptive integrators (which shorten their steps to 1/20 of it while the gust blows) at least 1 ms; shorter gusts are refused"),
     real!(gust_start, "", "s", -1e9, false, 1e9, true, "Time at which the gust pulse starts"),
     selector!(gust_mode, "GustMode", GUST_ITEMS, true, gust_from, "Single pulse or periodic gust"),
     selector!(tether_model, "TetherModel", TETHER_ITEMS, false, tether_from, "Tether model"),
@@ -114,7 +114,7 @@ pub static PARAMETERS: &[ParamSpec] = &[
     selector!(wind_profile, "WindProfile", WIND_PROFILE_ITEMS, 1, false, wind_profile_from, "Law of the mean wind over the height (docs/model.md section 14.1)"),
     real!(wind_shear_exponent, "alpha", "1", 0.0, false, 1.0, false, "Power-law shear exponent: wind at height z is wind_speed*(z/wind_reference_height)^alpha; 0 = uniform"),
     real!(wind_reference_height, "z_ref", "m", 0.0, true, 1e4, false, "Height above the anchor at which wind_speed is the mean wind"),
-    real!(wind_roughness_length, "z_0", "m", 0.0, true, 10.0, false, "Roughness length of the log law (must be below wind_reference_height)"),
+    real!(wind_roughness_length, "z_0", "m", 0.0, true, 10.0, false, "Roughness length of the log law (with wind_profile = log it must be below wind_reference_height)"),
     real!(turbulence_intensity, "I", "1", 0.0, false, 2.0, false, "Turbulence intensity sigma_u/|wind_speed| at the start; 0 = no turbulence"),
     real!(turbulence_length_scale, "L_u", "m", 1.0, false, 1e5, false, "Longitudinal length scale of the turbulence spectrum; vertical L_w = L_u/2; also the coherence decay length between heights (at least 1 m: the height channels are L_u/4 apart)"),
     ParamSpec {

@@ -158,3 +158,54 @@ fn a_refused_case_leaves_no_output_folder() {
         &["allow_unphysical_statics"],
     );
 }
+
+/// C189: a sweep or an amplitude map whose every run is refused (rotor speeds that cannot hold the
+/// UAV up, at every point of the grid) reports the model's refusal once, with its fix, and leaves no
+/// output folder behind, as `simulate` and `turbulence` do.
+#[test]
+fn c189_refused_sweeps_and_amplitude_maps_leave_no_output_folder() {
+    refused(
+        &[
+            "sweep",
+            "--param",
+            "rotor_speeds=100,110",
+            "--t-end",
+            "1",
+            "--transient",
+            "0",
+        ],
+        &["unphysical static state", "set rotor_speeds >="],
+    );
+    refused(
+        &[
+            "amplitude-map",
+            "--over",
+            "rotor_speeds=100,110",
+            "--t-end",
+            "1",
+        ],
+        &["unphysical static state", "set rotor_speeds >="],
+    );
+    refused(
+        &[
+            "turbulence",
+            "--set",
+            "rotor_speeds=100",
+            "--t-end",
+            "1",
+            "--transient",
+            "0",
+        ],
+        &["unphysical static state"],
+    );
+}
+
+/// C190: `--intensity -1` is read as a number and refused with the flag's range, not as an unknown
+/// argument.
+#[test]
+fn c190_a_negative_intensity_gets_the_range_message() {
+    refused(
+        &["turbulence", "--intensity", "-1", "--t-end", "1"],
+        &["--intensity = -1 is out of range: allowed > 0 and <= 2"],
+    );
+}
