@@ -19,6 +19,7 @@ mod fmi3;
 mod fmi3_messages;
 mod generated_files;
 mod hardening;
+mod load;
 mod package;
 mod readme;
 mod simulation;
