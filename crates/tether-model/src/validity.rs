@@ -324,7 +324,7 @@ mod tests {
         ];
         assert_eq!(
             crate::params::fixes_text(&fixes),
-            "set lumped_segments = 160 and solver_step <= 5.004e-4 s, or set rotor_speeds >= \
+            "set lumped_segments = 160 and solver_step <= 0.0005004 s, or set rotor_speeds >= \
              548.2 rad/s each, or set tether_model = 1 (lumped) (the ground carries it), or set \
              ground_contact = true"
         );
