@@ -11,6 +11,7 @@ use crate::variables_fmi3::{build_fmi3_table, DEFAULT_CABLE_POINTS};
 use fmi_shell::model_interface::{FmuModel, ModelInfo, StepFailure};
 use fmi_shell::serialization::{ByteReader, ByteWriter};
 use fmi_shell::variables::{key_error, Variable};
+use number_text::number;
 use std::path::PathBuf;
 use tether_model::rotor::RotorEvents;
 use tether_model::simulation::VALIDITY_CHECK_INTERVAL;
@@ -86,7 +87,10 @@ impl FmuModel for TetheredUav {
             let solver_step = sim.system().parameters().solver_step;
             (
                 span / solver_step,
-                format!("RK4 solver steps of solver_step = {solver_step} s (integrator = 1)"),
+                format!(
+                    "RK4 solver steps of solver_step = {} s (integrator = 1)",
+                    number(solver_step)
+                ),
             )
         } else {
             (
@@ -100,9 +104,11 @@ impl FmuModel for TetheredUav {
         };
         if count.is_nan() || count > MAX_SOLVER_STEPS_PER_CALL {
             return Err(StepFailure::Error(format!(
-                "a step to t = {t_end} s would take {count:e} {unit}; at most \
-                 {MAX_SOLVER_STEPS_PER_CALL:e} per doStep call (fmi2DoStep, fmi3DoStep): split it \
-                 into several communication steps"
+                "a step to t = {} s would take {} {unit}; at most {} per DoStep call: split it \
+                 into several communication steps",
+                number(t_end),
+                number(count),
+                number(MAX_SOLVER_STEPS_PER_CALL)
             )));
         }
         // Input interpolation must not carry an input outside its declared range during the step:

@@ -21,7 +21,7 @@ mod derivatives;
 mod fmu_model;
 mod state;
 
-use crate::variables::{variable_table, STATICS};
+use crate::variables::{build_table, STATICS};
 use fmi_shell::fmi2::model_description::guid_of;
 use fmi_shell::model_interface::ModelInfo;
 use number_text::number;
@@ -250,7 +250,7 @@ impl TetheredUav {
 /// command line; the FMU entry points compute their own per instance).
 pub fn guid() -> &'static str {
     static GUID: OnceLock<String> = OnceLock::new();
-    GUID.get_or_init(|| guid_of(&INFO, variable_table()))
+    GUID.get_or_init(|| guid_of(&INFO, &build_table()))
 }
 
 /// The refusal of a fixed parameter that differs between the restored simulation `running` and
@@ -260,10 +260,10 @@ fn changed_fixed_parameter(running: &Parameters, set: &Parameters) -> Option<Str
         .iter()
         .find(|spec| !spec.tunable && (spec.get)(running) != (spec.get)(set))?;
     Some(format!(
-        "{} = {} was set after fmi2SetFMUstate restored a running state with {} = {}: the restored \
+        "{} = {} was set after SetFMUState restored a running state with {} = {}: the restored \
          motion belongs to the old value, so the new one cannot apply to it. To start from the \
-         static state with the new value, call fmi2Reset (or restore a state saved before \
-         initialization) and set it before fmi2ExitInitializationMode; to continue the restored \
+         static state with the new value, call Reset (or restore a state saved before \
+         initialization) and set it before ExitInitializationMode; to continue the restored \
          motion, set {} back to {}",
         spec.name,
         number((spec.get)(set)),

@@ -18,13 +18,14 @@
 use crate::controller::{Command, Controller, Measurements};
 use crate::law::pid::PidState;
 use crate::settings::Settings;
-use crate::variables::{build_table, start_measurements, variable_table, ControllerKey, INPUTS};
+use crate::variables::{build_table, start_measurements, ControllerKey, INPUTS};
 use crate::variables::{integrator_start_of, integrator_start_value};
 use crate::variables::{PARAMETERS, REAL_OUTPUTS};
 use fmi_shell::fmi2::model_description::guid_of;
 use fmi_shell::model_interface::{FmuModel, ModelInfo, StepFailure};
 use fmi_shell::serialization::{ByteReader, ByteWriter};
 use fmi_shell::variables::{key_error, Variable};
+use number_text::number;
 use std::path::PathBuf;
 use std::sync::OnceLock;
 
@@ -50,7 +51,7 @@ pub const MAX_SAMPLES_PER_CALL: f64 = 1e6;
 /// The GUID of the controller's model description.
 pub fn guid() -> &'static str {
     static GUID: OnceLock<String> = OnceLock::new();
-    GUID.get_or_init(|| guid_of(&INFO, variable_table()))
+    GUID.get_or_init(|| guid_of(&INFO, &build_table()))
 }
 
 /// One controller instance.
@@ -116,7 +117,11 @@ impl FmuModel for FlightControllerFmu {
         let samples = (t_end - controller.sample_time(controller.next_sample)) / period;
         if samples.is_nan() || samples > MAX_SAMPLES_PER_CALL {
             return Err(StepFailure::Error(format!(
-                "a step to t = {t_end} s would take {samples:e} samples of {period} s; at most {MAX_SAMPLES_PER_CALL:e} per fmi2DoStep (split it into several communication steps)"
+                "a step to t = {} s would take {} samples of {} s; at most {} per DoStep call (split it into several communication steps)",
+                number(t_end),
+                number(samples),
+                number(period),
+                number(MAX_SAMPLES_PER_CALL)
             )));
         }
         controller
