@@ -124,7 +124,7 @@ fn start_time_open_end_and_inexact_communication_points() {
         ERROR,
         "a huge step is refused, not run for ages"
     );
-    assert!(inst.logged("per doStep call"));
+    assert!(inst.logged("per DoStep call"));
     assert_eq!(inst.do_step(now, 0.1), OK, "refused steps changed nothing");
     // With a stop time, a step beyond it is refused.
     let bounded = case.initialized(&fmu, "stop", 0.0, Some(0.2));
