@@ -107,7 +107,7 @@ fn tunnel_at_zero_wind_dips_below_the_anchor() {
 }
 
 #[test]
-fn item_1_top_force_balance() {
+fn c1_top_force_balance() {
     for (p, op) in [base(), tunnel()] {
         let sol = StaticSolution::solve(&p, &op).unwrap();
         let s = sol.summary();
@@ -129,7 +129,7 @@ fn item_1_top_force_balance() {
 }
 
 #[test]
-fn item_2_forward_shooting_closes() {
+fn c2_forward_shooting_closes() {
     let mut cases = vec![base(), tunnel()];
     let (p, mut op) = base();
     op.wind_speed = 0.0;
@@ -166,7 +166,7 @@ fn item_2_forward_shooting_closes() {
 }
 
 #[test]
-fn item_3_catenary_identities() {
+fn c3_catenary_identities() {
     for (p, op) in [base(), tunnel()] {
         let sol = StaticSolution::solve(&p, &op).unwrap();
         let s = sol.summary();
