@@ -32,6 +32,7 @@ mod host_sequences;
 mod lifecycle_calls;
 mod null_calls;
 mod ops;
+pub use ops::{HandleSel, Op};
 mod reference;
 mod rules;
 mod run;
@@ -90,6 +91,14 @@ pub fn random_call_sequences_follow_the_fmi2_state_machine(fut: &FmuUnderTest) {
     if let Some(stats) = &subject.stats {
         eprintln!("{}: {:#?}", fut.library.display(), stats.lock().unwrap());
     }
+}
+
+/// One call sequence checked as [`random_call_sequences_follow_the_fmi2_state_machine`] checks
+/// each of its random ones: how a sequence that once failed is kept as a regression that runs in
+/// every test run, whatever the random seed of the day.
+pub fn replay_call_sequence(fut: &FmuUnderTest, ops: &[Op]) {
+    let subject = Subject::new(fut);
+    run::check_sequence(&subject, ops);
 }
 
 /// Forged serialized states are refused or run without a panic, and leave the instance usable.

@@ -73,6 +73,9 @@ fn tether_controller() -> checks::FmuUnderTest {
             // A sequence costs a fifth of TetheredUAV's: together the two take what TetheredUAV
             // alone took at 10 000 sequences.
             cases: 6_000,
+            // A warm start continues the restored controller and refuses a fixed setting changed
+            // since the state was saved (docs/closed-loop.md), as TetheredUAV does.
+            warm_start_keeps_fixed_parameters: true,
             ..Fuzzing::new(initializes)
         },
     }
@@ -80,6 +83,25 @@ fn tether_controller() -> checks::FmuUnderTest {
 
 fmi_conformance::whole_fmu_checks!(tether_controller);
 fmi_conformance::whole_fmu_fuzzing!(tether_controller);
+
+/// A sequence the fuzzer once shrank to (CI, after the warm start began to continue the restored
+/// controller): a state saved in Step Mode, Reset, restored in Initialization Mode, a fixed setting
+/// changed (`controlled_variable`, the third preset), then ExitInitializationMode, which refuses it
+/// by name. Kept as a regression: the reference model must predict that refusal.
+#[test]
+fn a_warm_start_with_a_changed_fixed_setting_is_refused_as_predicted() {
+    use fmi_conformance::fuzz::{HandleSel, Op};
+    let ops = [
+        Op::Init,
+        Op::GetState(HandleSel::Null),
+        Op::Reset,
+        Op::EnterInit,
+        Op::SetState(HandleSel::Live(0)),
+        Op::Preset(47),
+        Op::Init,
+    ];
+    fmi_conformance::fuzz::replay_call_sequence(&tether_controller(), &ops);
+}
 
 /// The same state-table and get/set checks with the other way into state error: rotor limits the
 /// wrong way round. (`Command::initial` once clamped with min > max, which panicked in
