@@ -12,6 +12,7 @@ use fmi_host::Host;
 use fuzz::{Configuration, Preset, StepOutcome};
 use std::collections::HashMap;
 use std::sync::{Mutex, OnceLock};
+use tether_model::simulation::VALIDITY_CHECK_INTERVAL;
 use tether_model::{build_simulation, OperatingPoint, Parameters, PARAMETERS};
 use tethered_uav_fmu::MAX_SOLVER_STEPS_PER_CALL;
 
@@ -67,20 +68,29 @@ fn accepts_while_running(c: &Configuration) -> bool {
         && params.validate_gust_direction().is_ok()
 }
 
-/// A step of more than [`MAX_SOLVER_STEPS_PER_CALL`] solver steps, or to a time beyond the
-/// turbulence's horizon after the start time (docs/model.md §14.3), is refused; one may be
+/// A step of more than [`MAX_SOLVER_STEPS_PER_CALL`] units of work (RK4's fixed steps of
+/// `solver_step`; for the adaptive integrators the validity checks, one per
+/// [`VALIDITY_CHECK_INTERVAL`] of simulated time, as the model counts them), or to a time beyond the
+/// turbulence's horizon after the start time (docs/model.md §14.3), or to a time that cannot
+/// resolve `solver_step` (§9.7, whatever the integrator), is refused; one may be
 /// discarded after an extreme setting, with input derivatives that take an input out of range,
 /// with fast input ramps, with a `wind_direction` other than 0 on the planar model (refused,
 /// docs/model.md §17.1), or with the rigid body (open loop it may tumble to the ground).
 fn step(c: &Configuration, t_end: f64) -> StepOutcome {
-    let solver_steps = (t_end - c.time) / c.value("solver_step");
     let mut params = Parameters::default();
     for spec in PARAMETERS {
         (spec.set)(&mut params, c.value(spec.name));
     }
+    let unit = if params.integrator == tether_model::IntegratorKind::Rk4 {
+        c.value("solver_step")
+    } else {
+        VALIDITY_CHECK_INTERVAL
+    };
+    let solver_steps = (t_end - c.time) / unit;
     if solver_steps.is_nan()
         || solver_steps > MAX_SOLVER_STEPS_PER_CALL
         || tether_model::validity::check_turbulence_horizon(t_end - c.start_time, &params).is_err()
+        || tether_model::validity::check_time_resolution(t_end, params.solver_step).is_err()
     {
         StepOutcome::Refused
     } else if c.extreme
@@ -163,6 +173,42 @@ fn tethered_uav() -> checks::FmuUnderTest {
 
 fmi_conformance::whole_fmu_checks!(tethered_uav);
 fmi_conformance::whole_fmu_fuzzing!(tethered_uav);
+
+/// A sequence the fuzzer once shrank to (CI, after the adaptive integrators' step bound became
+/// their validity checks, docs/model.md §7.15): `solver_step` set to 1e-12 (the tame value at
+/// u = 0.92; the variable index is taken modulo the table's length, as the fuzzer takes it), then a
+/// grid step with the default integrator, which runs (it would be 3e10 RK4 steps, but the default
+/// does not take them). Kept as a regression: the reference must predict the model's bound.
+#[test]
+fn a_tiny_solver_step_does_not_bound_the_adaptive_integrator() {
+    use fmi_conformance::fuzz::{CurrentSel, Op, StepSel, ValKind, ValSel};
+    let ops = [
+        Op::SetReal(vec![(
+            17112,
+            ValSel {
+                kind: ValKind::Valid,
+                u: 0.9189667629357857,
+            },
+        )]),
+        Op::Init,
+        Op::DoStep(CurrentSel::Exact, StepSel::Grid(1)),
+    ];
+    fmi_conformance::fuzz::replay_call_sequence(&tethered_uav(), &ops);
+    // ... and a solver_step the time cannot resolve (the smallest normal double) is refused at
+    // any step, as the model's time-resolution check says (docs/model.md §9.7).
+    let tiny = [
+        Op::SetReal(vec![(
+            62696,
+            ValSel {
+                kind: ValKind::Tiny,
+                u: 0.0,
+            },
+        )]),
+        Op::Init,
+        Op::DoStep(CurrentSel::Exact, StepSel::Grid(1)),
+    ];
+    fmi_conformance::fuzz::replay_call_sequence(&tethered_uav(), &tiny);
+}
 
 /// The shared checks on the FMI 3.0 front of the same library (docs/model.md §13.5, check C74):
 /// the same descriptor with the FMI 3.0 token and table (its scalar rows; the arrays and

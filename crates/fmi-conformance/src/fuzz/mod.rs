@@ -32,7 +32,7 @@ mod host_sequences;
 mod lifecycle_calls;
 mod null_calls;
 mod ops;
-pub use ops::{HandleSel, Op};
+pub use ops::{CurrentSel, HandleSel, Op, StepSel, ValKind, ValSel};
 mod reference;
 mod rules;
 mod run;

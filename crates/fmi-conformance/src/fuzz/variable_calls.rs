@@ -74,11 +74,14 @@ impl Run<'_> {
                 State::Instantiated | State::InitializationMode
             )
         {
-            let mut after = self.r.clone();
-            after.apply(vrs, values);
-            ok = (self.subject.fut.fuzzing.accepts_while_running)(
-                &after.configuration(self.subject),
-            );
+            // The model takes the values one by one and checks each against those set so far
+            // (a turned gust before the amplitude that would allow it is refused), so every
+            // prefix of the call must be accepted, not only the whole.
+            ok = (1..=vrs.len()).all(|k| {
+                let mut after = self.r.clone();
+                after.apply(&vrs[..k], &values[..k]);
+                (self.subject.fut.fuzzing.accepts_while_running)(&after.configuration(self.subject))
+            });
         }
         if ok {
             self.r.apply(vrs, values);
