@@ -3,8 +3,8 @@
 //! bodies are [`super::derivatives`]' and [`super::state`]'s.
 
 use super::{
-    changed_fixed_parameter, check_inputs, operating_point, start_inputs,
-    static_resolution_warning, TetheredUav, INFO, MAX_SOLVER_STEPS_PER_CALL,
+    check_inputs, operating_point, start_inputs, static_resolution_warning, TetheredUav, INFO,
+    MAX_SOLVER_STEPS_PER_CALL,
 };
 use crate::variables::{build_table, UavKey};
 use crate::variables_fmi3::{build_fmi3_table, DEFAULT_CABLE_POINTS};
@@ -56,14 +56,8 @@ impl FmuModel for TetheredUav {
     fn exit_initialization(&mut self) -> Result<(), String> {
         self.initializing = false;
         // After a warm start (a running state restored in initialization mode) the restored
-        // motion belongs to the fixed parameters it was computed with: a changed one would
-        // silently not apply, so it is refused with the way that does apply it.
-        if let Some((sim, _)) = self.simulation.as_ref().filter(|_| self.initialized) {
-            if let Some(message) = changed_fixed_parameter(sim.system().parameters(), &self.params)
-            {
-                return Err(message);
-            }
-        }
+        // motion continues: its fixed parameters cannot have changed (set_parameter refuses
+        // that), the inputs and tunable parameters set since act on it.
         let _ = self.warning.take(); // a provisional read's warning is not this call's
         self.ensure_built()?;
         self.initialized = true;

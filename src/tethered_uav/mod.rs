@@ -28,7 +28,7 @@ use number_text::number;
 use std::sync::OnceLock;
 use tether_model::{
     build_simulation, output_array, rotor::RotorEvents, InputSignal, Inputs, OperatingPoint,
-    Parameters, RotorModel, TetherSimulation, TetherSystem, OUTPUT_COUNT, PARAMETERS,
+    ParamSpec, Parameters, RotorModel, TetherSimulation, TetherSystem, OUTPUT_COUNT, PARAMETERS,
 };
 
 /// The facts of the tethered-UAV FMU for its model description.
@@ -192,16 +192,30 @@ impl TetheredUav {
     }
 
     fn set_parameter(&mut self, index: usize, value: f64) -> Result<(), String> {
+        let spec = &PARAMETERS[index];
         let mut changed = self.params.clone();
-        PARAMETERS[index]
-            .apply(&mut changed, value)
-            .map_err(|e| e.to_string())?;
+        spec.apply(&mut changed, value).map_err(|e| e.to_string())?;
+        // A value set again changes nothing, so it restarts nothing (a master that sets every
+        // parameter again, or a warm start's fixed values, keeps the integrator's history).
+        if changed == self.params {
+            return Ok(());
+        }
+        // The shell takes a fixed parameter only before initialization, so one arriving while
+        // initialized comes after a warm start (docs/model.md §9.11): it must equal the value the
+        // restored motion runs with.
+        if let Some((sim, _)) = self.simulation.as_ref().filter(|_| self.initialized) {
+            let running = (spec.get)(sim.system().parameters());
+            let wanted = (spec.get)(&changed);
+            if !spec.tunable && wanted != running {
+                return Err(fixed_parameter_after_warm_start(spec, wanted, running));
+            }
+        }
         // Before initialization parameters may pass through combinations on the way to the final
         // one (checked at fmi2ExitInitializationMode); a tunable change during the run must keep
         // the gust resolved by the solver step on its own. A fixed parameter changes only in
         // initialization mode (also after a warm start from a restored state, when the instance
         // is already initialized) and is checked at its exit.
-        if self.initialized && PARAMETERS[index].tunable {
+        if self.initialized && spec.tunable {
             tether_model::validity::check_gust_resolution(&changed).map_err(|e| e.to_string())?;
             // ... and a turned gust on the rigid body only (docs/model.md §15.5)
             changed
@@ -253,25 +267,21 @@ pub fn guid() -> &'static str {
     GUID.get_or_init(|| guid_of(&INFO, &build_table()))
 }
 
-/// The refusal of a fixed parameter that differs between the restored simulation `running` and
-/// the values set since (`set`), naming the first such parameter; `None` when none differs.
-fn changed_fixed_parameter(running: &Parameters, set: &Parameters) -> Option<String> {
-    let spec = PARAMETERS
-        .iter()
-        .find(|spec| !spec.tunable && (spec.get)(running) != (spec.get)(set))?;
-    Some(format!(
-        "{} = {} was set after SetFMUState restored a running state with {} = {}: the restored \
-         motion belongs to the old value, so the new one cannot apply to it. To start from the \
-         static state with the new value, call Reset (or restore a state saved before \
-         initialization) and set it before ExitInitializationMode; to continue the restored \
-         motion, set {} back to {}",
-        spec.name,
-        number((spec.get)(set)),
-        spec.name,
-        number((spec.get)(running)),
-        spec.name,
-        number((spec.get)(running)),
-    ))
+/// The refusal of setting the fixed parameter `spec` to `wanted` after a warm start whose
+/// restored simulation runs with `running` (docs/model.md §9.11): the restored motion belongs to
+/// the old value, so the new one could not apply to it. The set is refused and changes nothing,
+/// so both ways out the message names work from where the instance stands.
+fn fixed_parameter_after_warm_start(spec: &ParamSpec, wanted: f64, running: f64) -> String {
+    format!(
+        "{name} = {wanted} cannot be set now: SetFMUState restored a running state with {name} = \
+         {running}, and the restored motion belongs to that value (nothing changed). \
+         ExitInitializationMode continues the restored motion with {name} = {running}; to start \
+         from the static state with {name} = {wanted}, call Reset (or restore a state saved \
+         before initialization) and set it before ExitInitializationMode",
+        name = spec.name,
+        wanted = number(wanted),
+        running = number(running),
+    )
 }
 
 /// Checks every input against its declared range ([`tether_model::INPUTS`]).

@@ -210,6 +210,39 @@ fn a_tiny_solver_step_does_not_bound_the_adaptive_integrator() {
     fmi_conformance::fuzz::replay_call_sequence(&tethered_uav(), &tiny);
 }
 
+/// The sequence CI's fuzzer found next (shrunk by hand to its core): a state saved after a step,
+/// Reset, restored in initialization mode (a warm start), `tether_model` set to 2, then
+/// ExitInitializationMode and a read. The exit used to refuse the changed fixed parameter,
+/// leaving the instance in state error with the restored motion still readable (the reference
+/// predicted no outputs there); now the set call itself is refused and changes nothing, so the
+/// exit continues the restored motion and the read gives its outputs (docs/model.md §9.11).
+#[test]
+fn a_fixed_parameter_set_after_a_warm_start_is_refused_by_the_set_call() {
+    use fmi_conformance::fuzz::{CurrentSel, HandleSel, Op, StepSel, ValKind, ValSel};
+    let fut = tethered_uav();
+    let index = |name: &str| fut.variables.iter().position(|v| v.name == name).unwrap() as u16;
+    // u = 0.9 picks the selector's second item: 2 (galerkin)
+    let galerkin = ValSel {
+        kind: ValKind::Valid,
+        u: 0.9,
+    };
+    let reads = vec![index("top_tension"), index("uav_y")];
+    let ops = [
+        Op::Init,
+        Op::DoStep(CurrentSel::Exact, StepSel::Grid(3)),
+        Op::GetState(HandleSel::Null),
+        Op::Reset,
+        Op::EnterInit,
+        Op::SetState(HandleSel::Live(0)),
+        Op::SetInteger(vec![(index("tether_model"), galerkin)]),
+        Op::GetReal(reads.clone()),
+        Op::ExitInit,
+        Op::GetReal(reads),
+        Op::DoStep(CurrentSel::Exact, StepSel::Grid(1)),
+    ];
+    fmi_conformance::fuzz::replay_call_sequence(&fut, &ops);
+}
+
 /// The shared checks on the FMI 3.0 front of the same library (docs/model.md §13.5, check C74):
 /// the same descriptor with the FMI 3.0 token and table (its scalar rows; the arrays and
 /// `cable_points` are tests/fmu/fmi3.rs's).

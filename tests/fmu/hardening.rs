@@ -271,10 +271,12 @@ fn hostile_c_master_with_a_printf_logger() {
 }
 
 /// A warm start (a running state restored in initialization mode, docs/model.md §9.11) continues
-/// the restored motion; a fixed parameter changed before fmi2ExitInitializationMode would not
-/// apply to it, so the exit is refused naming the parameter and both ways out, and each way out
-/// then works: setting it back continues the restored motion, fmi2Reset applies it.
-/// (The fuzzer found the silent case: `tether_model` = 2 after a warm start ran the lumped model.)
+/// the restored motion; a fixed parameter set to another value there would not apply to it, so
+/// the set call is refused naming the parameter, both values and both ways out, changes nothing,
+/// and each way out then works: fmi2ExitInitializationMode continues the restored motion bit for
+/// bit, fmi2Reset applies the new value. (The fuzzer found the silent case, `tether_model` = 2
+/// after a warm start running the lumped model, and later that refusing it only at the exit left
+/// the instance in state error, where the advice "set it back" could no longer be followed.)
 #[test]
 fn a_fixed_parameter_changed_after_a_warm_start_is_refused_and_its_fixes_work() {
     let fmu = uav_fmu();
@@ -295,58 +297,55 @@ fn a_fixed_parameter_changed_after_a_warm_start_is_refused_and_its_fixes_work() 
         .fold(0.0, f64::max);
     assert!(moved > 1e-2, "the UAV moved by {moved} relative");
     let tether_model = vr("tether_model");
-    for (value, how) in [(1, "set back"), (2, "changed")] {
-        assert_eq!(inst.reset(), OK);
-        assert_eq!(inst.setup(0.0, None), OK);
-        assert_eq!(inst.enter_init(), OK);
-        assert_eq!(inst.set_fmu_state(saved), OK);
-        assert_eq!(inst.set_integer(&[tether_model], &[2]), OK);
-        if value == 1 {
-            assert_eq!(inst.set_integer(&[tether_model], &[1]), OK);
-            assert_eq!(inst.exit_init(), OK, "{how}: {:?}", inst.take_log());
-            // the restored motion (1e-2 away from the static state), not a new start from it;
-            // the set restarts the integrator's history (as every parameter set during a run
-            // does), so not bit for bit but within the default tolerance's reach
-            for (a, b) in run(&inst, 4)
-                .iter()
-                .flatten()
-                .zip(continued.iter().flatten())
-            {
-                assert!(
-                    (a - b).abs() <= 1e-3 * b.abs().max(1.0),
-                    "{how}: {a} vs {b}"
-                );
-            }
-        } else {
-            assert_eq!(inst.exit_init(), ERROR, "{how}");
-            let log: String = inst
-                .take_log()
-                .into_iter()
-                .map(|r| r.message + "\n")
-                .collect();
-            for needle in [
-                "tether_model = 2",
-                "tether_model = 1",
-                "call Reset",
-                "set tether_model back to 1",
-            ] {
-                assert!(log.contains(needle), "{how}: {needle:?} missing from {log}");
-            }
-            // the first fix: fmi2Reset, then the new value applies (and the Galerkin model at the
-            // default rotor speeds is refused for its own reason, not silently run as lumped)
-            assert_eq!(inst.reset(), OK);
-            assert_eq!(inst.setup(0.0, None), OK);
-            assert_eq!(inst.enter_init(), OK);
-            assert_eq!(inst.set_integer(&[tether_model], &[2]), OK);
-            assert_eq!(inst.exit_init(), ERROR);
-            let log: String = inst
-                .take_log()
-                .into_iter()
-                .map(|r| r.message + "\n")
-                .collect();
-            assert!(log.contains("Galerkin"), "{log}");
-        }
+
+    assert_eq!(inst.reset(), OK);
+    assert_eq!(inst.setup(0.0, None), OK);
+    assert_eq!(inst.enter_init(), OK);
+    assert_eq!(inst.set_fmu_state(saved), OK);
+    // the same value is no change and is taken
+    assert_eq!(inst.set_integer(&[tether_model], &[1]), OK);
+    let _ = inst.take_log();
+    assert_eq!(inst.set_integer(&[tether_model], &[2]), ERROR);
+    let log: String = inst
+        .take_log()
+        .into_iter()
+        .map(|r| r.message + "\n")
+        .collect();
+    for needle in [
+        "tether_model = 2",
+        "tether_model = 1",
+        "nothing changed",
+        "ExitInitializationMode continues the restored motion",
+        "call Reset",
+    ] {
+        assert!(log.contains(needle), "{needle:?} missing from {log}");
     }
+    // ... nothing changed, also with other values in the same call
+    let (status, values) = inst.get_integer(&[tether_model]);
+    assert_eq!((status, values), (OK, vec![1]));
+    let (gust, length) = (vr("gust_amplitude"), vr("cable_length"));
+    let (_, before) = inst.get_real(&[gust, length]);
+    assert_eq!(
+        inst.set_real(&[gust, length], &[before[0] + 1.0, 2.0 * before[1]]),
+        ERROR
+    );
+    assert_eq!(inst.get_real(&[gust, length]), (OK, before));
+    // the first way out: leaving initialization continues the restored motion, bit for bit
+    assert_eq!(inst.exit_init(), OK, "{:?}", inst.take_log());
+    assert_eq!(run(&inst, 4), continued);
+    // the second: fmi2Reset, then the new value applies (and the Galerkin model at the default
+    // rotor speeds is refused for its own reason, not silently run as lumped)
+    assert_eq!(inst.reset(), OK);
+    assert_eq!(inst.setup(0.0, None), OK);
+    assert_eq!(inst.enter_init(), OK);
+    assert_eq!(inst.set_integer(&[tether_model], &[2]), OK);
+    assert_eq!(inst.exit_init(), ERROR);
+    let log: String = inst
+        .take_log()
+        .into_iter()
+        .map(|r| r.message + "\n")
+        .collect();
+    assert!(log.contains("Galerkin"), "{log}");
     let mut slot = saved;
     assert_eq!(inst.reset(), OK);
     assert_eq!(inst.free_fmu_state(&mut slot), OK);

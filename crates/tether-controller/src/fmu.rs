@@ -96,28 +96,9 @@ impl FmuModel for TetherControllerFmu {
         self.settings.check()?;
         // A warm start (a running state restored in Initialization Mode) brings its controller:
         // it continues (its integral, its pending command, its sample grid) with the gains set
-        // since; rebuilding it restarted the integrator. A changed fixed setting would not apply
-        // to it, so it is refused naming the setting.
+        // since; rebuilding it restarted the integrator. Its fixed settings cannot have changed
+        // (the set calls refuse that, docs/model.md §9.11).
         if let Some(running) = self.controller.as_mut() {
-            let (mut old, mut new) = (running.settings, self.settings);
-            if old.controlled != new.controlled {
-                return Err(
-                    "controlled_variable differs from the restored state's: it is fixed \
-                            once the controller runs; set it before the state was saved, or \
-                            start without the state"
-                        .into(),
-                );
-            }
-            for spec in PARAMETERS.iter().filter(|spec| !spec.tunable) {
-                let (was, is) = (*(spec.field)(&mut old), *(spec.field)(&mut new));
-                if was.to_bits() != is.to_bits() {
-                    return Err(format!(
-                        "{} = {is} differs from the restored state's {was}: it is fixed once the \
-                         controller runs; set {} = {was}, or start without the state",
-                        spec.name, spec.name
-                    ));
-                }
-            }
             running.settings = self.settings;
             return Ok(());
         }
@@ -160,6 +141,14 @@ impl FmuModel for TetherControllerFmu {
         match key {
             ControllerKey::Input(i) => *(INPUTS[i].field)(&mut self.measurements) = value,
             ControllerKey::Parameter(i) => {
+                // The shell takes a fixed setting only before initialization, so one arriving
+                // with a controller comes after a warm start: it must be the restored one's.
+                if let Some(c) = self.controller.as_mut().filter(|_| !PARAMETERS[i].tunable) {
+                    let was = *(PARAMETERS[i].field)(&mut c.settings);
+                    if was != value {
+                        return Err(fixed_after_warm_start(PARAMETERS[i].name, value, was));
+                    }
+                }
                 *(PARAMETERS[i].field)(&mut self.settings) = value;
                 // A tunable gain reaches a running controller at its next sample.
                 if let Some(c) = self.controller.as_mut() {
@@ -183,9 +172,19 @@ impl FmuModel for TetherControllerFmu {
     fn set_integer(&mut self, key: ControllerKey, value: i32) -> Result<(), String> {
         match key {
             ControllerKey::ControlledVariable => {
-                self.settings.controlled = controlled_variable_of(value).ok_or_else(|| {
+                let controlled = controlled_variable_of(value).ok_or_else(|| {
                     format!("controlled_variable = {value} is out of range: allowed 1 (height), 2 (tension)")
                 })?;
+                if let Some(c) = self.controller.as_ref() {
+                    if c.settings.controlled != controlled {
+                        return Err(fixed_after_warm_start(
+                            "controlled_variable",
+                            f64::from(value),
+                            f64::from(controlled_variable_value(c.settings.controlled)),
+                        ));
+                    }
+                }
+                self.settings.controlled = controlled;
                 Ok(())
             }
             _ => Err(key_error(key, "Integer")),
@@ -340,6 +339,19 @@ fn read_command(input: &mut ByteReader<'_>, settings: &Settings) -> Result<Comma
     })
 }
 
+/// The refusal of setting the fixed setting `name` to `wanted` after a warm start whose restored
+/// controller runs with `running` (docs/model.md §9.11): the set changes nothing, so both ways out
+/// work from where the instance stands.
+fn fixed_after_warm_start(name: &str, wanted: f64, running: f64) -> String {
+    format!(
+        "{name} = {wanted} cannot be set now: SetFMUState restored a running controller with \
+         {name} = {running}, which is fixed once the controller runs (nothing changed). \
+         ExitInitializationMode continues the restored controller; to start a controller with \
+         {name} = {wanted}, call Reset (or restore a state saved before initialization) and set \
+         it before ExitInitializationMode"
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -368,7 +380,7 @@ mod tests {
     /// A warm start (issue 29 item 6): a running controller restored in Initialization Mode (the
     /// shell replaces the model with the snapshot's) continues at exit instead of starting anew,
     /// so its commands equal those of the run it was saved from; a changed fixed setting is
-    /// refused naming it.
+    /// refused at its set call naming it, and changes nothing.
     #[test]
     fn a_warm_start_continues_the_restored_controller() {
         let mut run = initialized();
@@ -388,8 +400,27 @@ mod tests {
         );
 
         let mut changed = snapshot;
-        changed.settings.sample_period = 0.02;
-        let message = changed.exit_initialization().unwrap_err();
+        let index = PARAMETERS
+            .iter()
+            .position(|spec| spec.name == "sample_period")
+            .unwrap();
+        let was = changed.settings.sample_period;
+        let message = changed
+            .set_real(ControllerKey::Parameter(index), 0.02)
+            .unwrap_err();
         assert!(message.contains("sample_period = 0.02"), "{message}");
+        assert_eq!(changed.settings.sample_period, was, "nothing changed");
+        let message = changed
+            .set_integer(ControllerKey::ControlledVariable, 2)
+            .unwrap_err();
+        assert!(message.contains("controlled_variable = 2"), "{message}");
+        // the same value is no change, and the restored controller continues
+        assert_eq!(
+            changed.set_real(ControllerKey::Parameter(index), was),
+            Ok(())
+        );
+        changed.exit_initialization().unwrap();
+        assert_eq!(changed.do_step(1.0), Ok(()));
+        assert_eq!(changed.command(), run.command());
     }
 }

@@ -24,6 +24,12 @@
 //! the forged-state property runs a fifth of that). `FMU_PROPTEST_STATS=1` prints how often each
 //! function returned what in which state (a coverage check of the generator).
 //!
+//! The sequences come from a committed seed ([`COMMITTED_SEED`]), so every CI run checks the same
+//! ones and a failure reproduces; `FUZZ_SEED=random` draws a new seed (to explore, as
+//! `scripts/fuzz-loop.sh` does), `FUZZ_SEED=<u64>` replays one. A failure names its seed, and a
+//! sequence found that way is kept as a regression replayed in every run
+//! ([`replay_call_sequence`]).
+//!
 //! An FMU's test file runs the three tests with
 //! [`whole_fmu_fuzzing!`](crate::whole_fmu_fuzzing)`(descriptor)`.
 
@@ -60,24 +66,48 @@ fn cases(fut: &FmuUnderTest) -> u32 {
         .unwrap_or(fut.fuzzing.cases)
 }
 
+/// The seed of the sequences CI checks (any fixed number: what matters is that it is committed).
+pub const COMMITTED_SEED: u64 = 0x7e7e_ed0a_f00d_2026;
+
+/// The seed of this run: [`COMMITTED_SEED`], or `FUZZ_SEED` (`random` or a number).
+fn seed() -> u64 {
+    match std::env::var("FUZZ_SEED").ok().as_deref().map(str::trim) {
+        None | Some("") => COMMITTED_SEED,
+        Some("random") => {
+            let clock = std::time::SystemTime::now()
+                .duration_since(std::time::UNIX_EPOCH)
+                .map_or(1, |d| d.as_nanos() as u64);
+            clock ^ u64::from(std::process::id()).rotate_left(32)
+        }
+        Some(s) => s.parse().unwrap_or_else(|_| {
+            panic!("FUZZ_SEED = {s:?} is neither `random` nor a number (u64): unset it for the committed seed")
+        }),
+    }
+}
+
 /// Runs `test` on `cases` values of `strategy` and panics with the shrunk failing value.
 fn run_property<S: proptest::strategy::Strategy>(cases: u32, strategy: S, test: impl Fn(S::Value))
 where
     S::Value: std::fmt::Debug,
 {
+    let seed = seed();
     let mut runner = TestRunner::new(Config {
         cases,
         failure_persistence: None,
         max_shrink_iters: 2000,
+        rng_seed: proptest::test_runner::RngSeed::Fixed(seed),
         ..Config::default()
     });
+    let replay = format!("FUZZ_SEED={seed} reproduces it");
     match runner.run(&strategy, |value| {
         test(value);
         Ok(())
     }) {
         Ok(()) => {}
-        Err(TestError::Fail(why, value)) => panic!("{why}\nminimal failing input: {value:#?}"),
-        Err(TestError::Abort(why)) => panic!("proptest aborted: {why}"),
+        Err(TestError::Fail(why, value)) => {
+            panic!("{why}\n{replay}; minimal failing input: {value:#?}")
+        }
+        Err(TestError::Abort(why)) => panic!("proptest aborted ({replay}): {why}"),
     }
 }
 

@@ -68,6 +68,16 @@ impl Run<'_> {
                     .var(*vr)
                     .is_some_and(|v| Base::of(v) == base && self.r.settable(v) && v.accepts(*x))
             });
+        if let (true, Some(fixed)) = (ok, &self.r.warm_fixed) {
+            // After a warm start a fixed parameter keeps the restored motion's value: another
+            // one is refused at the set call, and changes nothing (docs/model.md §9.11).
+            ok = vrs.iter().zip(values).all(|(vr, (x, _))| {
+                fixed
+                    .iter()
+                    .find(|(f, _)| f == vr)
+                    .map_or(true, |(_, was)| *was == Some(*x))
+            });
+        }
         if ok
             && !matches!(
                 self.r.state,

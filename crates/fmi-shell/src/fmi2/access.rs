@@ -1,7 +1,8 @@
 //! `fmi2Get*`/`fmi2Set*` and the derivative functions: value-reference lookup, causality and
 //! variability rules, range checks, then dispatch to the model through the table's key.
 //!
-//! A set call is all or nothing: every value is checked before the first one is written, so a
+//! A set call is all or nothing: every value is checked before the first one is written, and a
+//! value the model refuses by those set before it in the same call rolls the call back, so a
 //! rejected call leaves every previous value in place.
 
 use crate::fmi2::types::{fmi2Status, fmi2ValueReference};
@@ -192,13 +193,7 @@ impl<M: FmuModel> Instance<M> {
             v.check_real(*value).map_err(CallError::error)?;
             checked.push((v, *value));
         }
-        for (v, value) in checked {
-            self.core
-                .model
-                .set_real(v.key, value)
-                .map_err(CallError::error)?;
-        }
-        Ok(fmi2Status::fmi2OK)
+        self.hand_to_model(checked, M::set_real)
     }
 
     /// `fmi2SetInteger` (also selectors).
@@ -211,13 +206,7 @@ impl<M: FmuModel> Instance<M> {
             v.check_integer(*value).map_err(CallError::error)?;
             checked.push((v, *value));
         }
-        for (v, value) in checked {
-            self.core
-                .model
-                .set_integer(v.key, value)
-                .map_err(CallError::error)?;
-        }
-        Ok(fmi2Status::fmi2OK)
+        self.hand_to_model(checked, M::set_integer)
     }
 
     /// `fmi2SetBoolean`: any value other than fmi2False (0) or fmi2True (1) is refused.
@@ -236,11 +225,31 @@ impl<M: FmuModel> Instance<M> {
             }
             checked.push((v, *value == 1));
         }
+        self.hand_to_model(checked, M::set_boolean)
+    }
+
+    /// Hands checked values to the model one by one. The model may refuse a value by those set
+    /// before it (a tunable gust turned before the amplitude that allows it, a fixed parameter
+    /// after a warm start); the call then changes nothing: a call that sets a parameter next to
+    /// other values works on a copy kept for the roll-back. An input alone is never refused after
+    /// its checks, so a master's input sets of every step cost no copy.
+    fn hand_to_model<T: Copy>(
+        &mut self,
+        checked: Vec<(&Variable<M::Key>, T)>,
+        set: fn(&mut M, M::Key, T) -> Result<(), String>,
+    ) -> CallResult {
+        let needs_roll_back = checked.len() > 1
+            && checked
+                .iter()
+                .any(|(v, _)| v.causality == Causality::Parameter);
+        let before = needs_roll_back.then(|| self.core.model.clone());
         for (v, value) in checked {
-            self.core
-                .model
-                .set_boolean(v.key, value)
-                .map_err(CallError::error)?;
+            if let Err(message) = set(&mut self.core.model, v.key, value) {
+                if let Some(model) = before {
+                    self.core.model = model;
+                }
+                return Err(CallError::error(message));
+            }
         }
         Ok(fmi2Status::fmi2OK)
     }

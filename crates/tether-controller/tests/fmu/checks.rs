@@ -86,8 +86,10 @@ fmi_conformance::whole_fmu_fuzzing!(tether_controller);
 
 /// A sequence the fuzzer once shrank to (CI, after the warm start began to continue the restored
 /// controller): a state saved in Step Mode, Reset, restored in Initialization Mode, a fixed setting
-/// changed (`controlled_variable`, the third preset), then ExitInitializationMode, which refuses it
-/// by name. Kept as a regression: the reference model must predict that refusal.
+/// changed (`controlled_variable`, the third preset), then ExitInitializationMode. The set call
+/// refuses the changed setting by name and changes nothing (it was once the exit that refused it,
+/// leaving the instance in state error), so the exit continues the restored controller. Kept as
+/// a regression: the reference model must predict that refusal.
 #[test]
 fn a_warm_start_with_a_changed_fixed_setting_is_refused_as_predicted() {
     use fmi_conformance::fuzz::{HandleSel, Op};
