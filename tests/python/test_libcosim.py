@@ -62,7 +62,10 @@ def test_libcosim_sees_every_selector_as_an_integer(fmu_path, controller_path):
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimSlave import CosimLocalSlave
 
-    for path, selectors in ((fmu_path, list(SELECTORS)), (controller_path, ["controlled_variable"])):
+    for path in (fmu_path, controller_path):
+        # every selector the model description declares (a new one is checked without a list here)
+        selectors = [v.name for v in read_model_description(path).modelVariables if selector_items(v)]
+        assert set(selectors) >= (set(SELECTORS) if path == fmu_path else {"controlled_variable"}), selectors
         execution = CosimExecution.from_step_size(10_000_000)
         slave = CosimLocalSlave(fmu_path=path, instance_name="fmu")
         index = execution.add_local_slave(slave)
