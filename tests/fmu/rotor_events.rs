@@ -68,9 +68,11 @@ fn c131_a_windmilling_rotor_is_reported_once_through_the_logger() {
         assert_eq!(rotors, [1, 2, 3, 4], "{category} once per rotor: {found:?}");
     }
     for (_, time, _) in &found {
-        // at a communication point after the cut
+        // at a communication point after the cut, printed as that point (0.15, not the sum of
+        // steps 0.15000000000000002)
         let k = time / h;
         assert!(*time > 0.0 && (k - k.round()).abs() < 1e-9, "{found:?}");
+        assert_eq!(*time, (time * 1e6).round() / 1e6, "{found:?}");
     }
 }
 

@@ -260,10 +260,16 @@ impl RotorEvents {
                     category,
                     time: t,
                     rotor,
-                    message: format!("t = {t} s, rotor {rotor}: {what}"),
+                    message: format!("t = {} s, rotor {rotor}: {what}", time_text(t)),
                 });
             }
         }
         out
     }
+}
+
+/// A communication time for reading: 12 significant digits, so the sum of steps that reached it
+/// (0.15000000000000002) reads as the point it is (0.15).
+fn time_text(t: f64) -> String {
+    number_text::number(format!("{t:.11e}").parse().unwrap_or(t))
 }
