@@ -49,15 +49,20 @@ pub(crate) fn gust_blows(p: &Parameters, t0: f64, t1: f64) -> bool {
 /// the next turbulence sample, the grid t_k = `origin` + k·`turbulence_sample_period` the field
 /// is linear between (§14.3). The wind has a kink at every sample; a step across one is not what
 /// its error estimate assumes, and the tension under 15 % turbulence was 1.1 % of its peak off
-/// at the default tolerance. A sample closer than 1e-9 of the period counts as reached.
+/// at the default tolerance. A sample closer than 1e-9 of the period, or than a few units of the
+/// time's last place, counts as reached: late in absolute time (1.2e-7 s resolution at 1e9 s) a
+/// step that lands on a sample lands only as near as the time resolves, and what was left was
+/// taken as a sliver of a step, again and again (a turbulent run started at 1e9 s failed after
+/// 40 000 such attempts).
 pub(crate) fn turbulence_landing(p: &Parameters, origin: f64, t: f64, h: f64) -> f64 {
     if p.turbulence_intensity <= 0.0 {
         return h;
     }
     let dt = p.turbulence_sample_period;
     let elapsed = t - origin;
+    let resolution = 4.0 * f64::EPSILON * t.abs().max(origin.abs());
     let mut next = ((elapsed / dt).floor() + 1.0) * dt;
-    if next - elapsed <= 1e-9 * dt {
+    if next - elapsed <= 1e-9 * dt + resolution {
         next += dt;
     }
     h.min(next - elapsed)

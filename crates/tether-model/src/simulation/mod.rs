@@ -361,10 +361,20 @@ impl<S: TetherSystem> Simulation<S> {
         result
     }
 
-    /// The smallest step the adaptive control takes on a call to `t_end`, 1e-12 of the larger
-    /// of |t| and 1 s (docs/model.md §7.4): below it the tolerance cannot be met in floating point.
+    /// The smallest step the adaptive control takes on a call to `t_end` (docs/model.md §7.4):
+    /// 1e-12 of the larger of the elapsed time and 1 s, and no less than 8 units in the last
+    /// place of the time (a step the clock resolves to within 1/8 of itself). The state moves by
+    /// the step itself; the clock, which only places the inputs and the wind, rounds to its own
+    /// resolution, so late in absolute time (1.2e-7 s at 1e9 s) the floor is that resolution,
+    /// not 1e-12·|t| (1e-3 s there, and 64 units, 1.4e-5 s, were still longer than the RK4 steps
+    /// of the snapping regime as a slack segment snaps taut under turbulence: a run started at
+    /// 1e9 s failed where the same run from 0 went on).
     pub(crate) fn smallest_adaptive_step(&self, t_end: f64) -> f64 {
-        1e-12 * self.time.abs().max(t_end.abs()).max(1.0)
+        let elapsed = (self.time - self.start_time)
+            .abs()
+            .max((t_end - self.start_time).abs());
+        let clock = 8.0 * f64::EPSILON * self.time.abs().max(t_end.abs());
+        (1e-12 * elapsed.max(1.0)).max(clock)
     }
 
     /// Whether the call to `t_end` is an RK4 step under the accuracy contract's rule by rate

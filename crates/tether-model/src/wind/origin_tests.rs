@@ -71,7 +71,7 @@ fn c95_the_wind_starts_with_the_experiment_at_any_time() {
 /// absolute time) started at 1e9 s runs (it was refused beyond the 8.3-day horizon) and moves the
 /// UAV as the same run started at 0 does, shifted: the same wind at the same elapsed times. RK4 at
 /// the fixed solver step: the time's own rounding at 1e9 s (1.2e-7 s) keeps the trajectories within
-/// 1e-6 m rather than bit for bit, and limits the adaptive integrators' steps there (§14.3).
+/// 1e-6 m rather than bit for bit (§14.3).
 #[test]
 fn c95_a_turbulent_run_at_1e9_s_is_the_run_at_0_shifted() {
     let p = Parameters {
@@ -107,4 +107,74 @@ fn c95_a_turbulent_run_at_1e9_s_is_the_run_at_0_shifted() {
     for (a, b) in heights[0].iter().zip(&heights[1]) {
         assert!((a - b).abs() < 1e-6, "{a} vs {b}");
     }
+}
+
+/// C95 with the default (adaptive) integrator: the suspended case (555 rad/s) under 15 %
+/// turbulence, the gust off, started at 1e9 s, runs 60 s as the run started at 0 does, shifted,
+/// and with the same work (steps and evaluations within ±20 %). It failed twice before: steps
+/// that land on a turbulence sample landed only as near as the clock resolves (1.2e-7 s at
+/// 1e9 s), and the rest was taken as a sliver of a step again and again (40 000 attempts in the
+/// first 0.05 s); then the smallest step, 1e-12·|t| = 1e-3 s there, was longer than the snapping
+/// regime's RK4 steps need as a slack segment snaps taut (docs/model.md §7.4, §14.3).
+#[test]
+fn c95_the_default_integrator_runs_at_1e9_s_as_at_0() {
+    let p = Parameters {
+        turbulence_intensity: 0.15,
+        gust_amplitude: 0.0,
+        ..Parameters::default()
+    };
+    let op = OperatingPoint {
+        rotor_speeds: [555.0; 4],
+        ..OperatingPoint::default()
+    };
+    let u = Inputs {
+        wind_speed: op.wind_speed,
+        rotor_speeds: op.rotor_speeds,
+        ..Default::default()
+    };
+    let mut runs = Vec::new();
+    for start in [0.0, 1e9] {
+        let mut sim = build_simulation(&p, &op, start).expect("builds");
+        let mut track = Vec::new();
+        for k in 1..=600 {
+            sim.advance(start + 0.1 * k as f64, &InputSignal::constant(u))
+                .unwrap_or_else(|e| panic!("start {start} s, step {k}: {e}"));
+            let (t, x) = (sim.time(), sim.state().to_vec());
+            track.push(sim.system_mut().outputs(t, &x, &u).uav_y);
+        }
+        runs.push((track, sim.stats(), sim.method()));
+    }
+    let (zero, late) = (&runs[0], &runs[1]);
+    assert_ne!(
+        zero.2,
+        crate::integrators::Method::Rk4,
+        "an adaptive method runs"
+    );
+    let spread = zero
+        .0
+        .iter()
+        .fold(0.0f64, |m, y| m.max((y - zero.0[0]).abs()));
+    assert!(spread > 0.1, "the turbulence moves the UAV: {spread} m");
+    let off = zero
+        .0
+        .iter()
+        .zip(&late.0)
+        .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+    let work = |s: &crate::integrators::IntegrationStats| {
+        [
+            (s.accepted_steps + s.rejected_steps) as f64,
+            s.evaluations as f64,
+        ]
+    };
+    let ratios: Vec<f64> = work(&late.1)
+        .iter()
+        .zip(work(&zero.1))
+        .map(|(l, z)| l / z)
+        .collect();
+    eprintln!(
+        "C95: default integrator from 1e9 s: UAV height within {off:.2e} m of the run from 0 \
+         (the turbulence moves it {spread:.2} m); work ratio (steps, evaluations) {ratios:.3?}"
+    );
+    assert!(off < 1e-3, "{off} m");
+    assert!(ratios.iter().all(|r| (0.8..=1.2).contains(r)), "{ratios:?}");
 }
