@@ -21,10 +21,11 @@
 //! 4. interface: [`system`], [`outputs`] — the one trait every tether model implements, the values
 //!    it exchanges and its errors; the table that describes every output;
 //! 5. domain: [`validity`] — the ranges, step rules and fixes every model checks against;
-//! 6. models: [`statics`], [`galerkin`], [`lumped`], [`spatial`] — the static equilibrium of the
-//!    continuous cable (docs/model.md §3) and the trim helper; the paper's Galerkin model (§4–5);
-//!    the lumped-mass model with ground contact; the rigid-body UAV on the 3-D lumped tether
-//!    (§15–16);
+//! 6. models: [`statics`], [`galerkin`], [`lumped`], [`spatial`], [`motors`] — the static
+//!    equilibrium of the continuous cable (docs/model.md §3) and the trim helper; the paper's
+//!    Galerkin model (§4–5); the lumped-mass model with ground contact; the rigid-body UAV on the
+//!    3-D lumped tether (§15–16); the planar models with lagging motors, their four rotor speeds
+//!    as states (§16.8);
 //! 7. integrators: [`integrators`] — RK4 and the adaptive integrators (Dormand–Prince 5(4),
 //!    TR-BDF2, …) with the automatic rule, generic over [`TetherSystem`];
 //! 8. simulation: [`simulation`] — the integration loop (landing on communication points, checks,
@@ -38,6 +39,7 @@ pub mod galerkin;
 pub mod integrators;
 pub mod loads;
 pub mod lumped;
+pub mod motors;
 pub mod numerics;
 pub mod outputs;
 pub mod params;

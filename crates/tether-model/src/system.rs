@@ -250,6 +250,16 @@ pub trait TetherSystem: Clone + Send {
     fn chain_nodes(&self) -> Option<usize> {
         None
     }
+    /// For a chain ([`TetherSystem::chain_nodes`]): the number m of lagging motors that close it
+    /// (docs/model.md §16.8), 0 (the default) for none. The positions are then the n node pairs
+    /// followed by the m rotor angles, the velocities the n node velocities followed by the m
+    /// actual rotor speeds Ω_j (the angles' rates); nothing depends on an angle, Ω̇_j depends on
+    /// Ω_j (and its command) only, and Ω_j reaches the chain through the top node's acceleration
+    /// only. The implicit integrators then keep the chain's O(n) Newton solve
+    /// ([`crate::integrators::chain`]).
+    fn chain_motors(&self) -> usize {
+        0
+    }
     /// `Some((n, b))` when the model is a chain of n point masses in 3-D carrying a body of b
     /// position values (docs/model.md §7.16): the positions are the n node triples then the b
     /// body values, the velocities their rates in the same order; each node's acceleration
@@ -260,7 +270,8 @@ pub trait TetherSystem: Clone + Send {
         None
     }
     /// For a chain ([`TetherSystem::chain_nodes`]): writes ∂a/∂r (`positions`) and ∂a/∂v
-    /// (`velocities`) at (t, x, u) and returns true, where the model gives them at about the cost
+    /// (`velocities`) of the nodes (not of the motors of [`TetherSystem::chain_motors`], which
+    /// the integrator differences itself) at (t, x, u) and returns true, where the model gives them at about the cost
     /// of one evaluation of f (docs/model.md §7.14). False (the default): the implicit integrators
     /// difference f instead, 12 evaluations.
     fn chain_jacobian(

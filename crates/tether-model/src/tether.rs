@@ -2,6 +2,7 @@
 
 use super::galerkin::GalerkinSystem;
 use super::lumped::LumpedSystem;
+use super::motors::WithMotors;
 use super::params::{
     validate_operating_point, Fix, IntegratorKind, OperatingPoint, ParamError, Parameters, Setting,
     TetherKind, UavDynamics,
@@ -22,6 +23,10 @@ pub enum AnyTether {
     Lumped(LumpedSystem),
     /// The rigid-body UAV on the 3-D lumped tether (`uav_dynamics` = rigid_body).
     Spatial(SpatialSystem),
+    /// The Galerkin model with lagging motors (`motor_time_constant` > 0, docs/model.md §16.8).
+    GalerkinMotors(WithMotors<GalerkinSystem>),
+    /// The lumped-mass model with lagging motors.
+    LumpedMotors(WithMotors<LumpedSystem>),
 }
 
 /// A planar model's refusal of a wind direction other than 0 (docs/model.md §17.1), naming
@@ -89,22 +94,33 @@ impl AnyTether {
         if params.uav_dynamics == UavDynamics::PointMass {
             planar_wind_direction(params, op.wind_direction)?;
         }
+        validity::check_motor_step(params)?;
+        // the rigid body carries its own motors; a planar model takes them from the wrapper
+        let motors = params.motor_time_constant > 0.0;
         let (system, strain_bound, name) = match params.tether_model {
             _ if params.uav_dynamics == UavDynamics::RigidBody => (
                 AnyTether::Spatial(SpatialSystem::new(params, op)?),
                 crate::lumped::MAX_STRAIN,
                 "rigid-body lumped",
             ),
-            TetherKind::Galerkin => (
-                AnyTether::Galerkin(GalerkinSystem::new(params, op)?),
-                crate::galerkin::STRAIN_LIMIT,
-                "Galerkin",
-            ),
-            TetherKind::Lumped => (
-                AnyTether::Lumped(LumpedSystem::new(params, op)?),
-                crate::lumped::MAX_STRAIN,
-                "lumped",
-            ),
+            TetherKind::Galerkin => {
+                let planar = GalerkinSystem::new(params, op)?;
+                let system = if motors {
+                    AnyTether::GalerkinMotors(WithMotors::new(planar, op.rotor_speeds))
+                } else {
+                    AnyTether::Galerkin(planar)
+                };
+                (system, crate::galerkin::STRAIN_LIMIT, "Galerkin")
+            }
+            TetherKind::Lumped => {
+                let planar = LumpedSystem::new(params, op)?;
+                let system = if motors {
+                    AnyTether::LumpedMotors(WithMotors::new(planar, op.rotor_speeds))
+                } else {
+                    AnyTether::Lumped(planar)
+                };
+                (system, crate::lumped::MAX_STRAIN, "lumped")
+            }
         };
         validity::check_gust_resolution(params)?;
         // The validity domain of a step holds at the start too (docs/model.md §9.5): the strain
@@ -146,6 +162,8 @@ macro_rules! delegate {
             AnyTether::Galerkin($m) => $e,
             AnyTether::Lumped($m) => $e,
             AnyTether::Spatial($m) => $e,
+            AnyTether::GalerkinMotors($m) => $e,
+            AnyTether::LumpedMotors($m) => $e,
         }
     };
 }
@@ -184,6 +202,9 @@ impl TetherSystem for AnyTether {
     }
     fn chain_nodes(&self) -> Option<usize> {
         delegate!(self, m => m.chain_nodes())
+    }
+    fn chain_motors(&self) -> usize {
+        delegate!(self, m => m.chain_motors())
     }
     fn axial_force_error(&self, x: &[f64], err: &[f64], rtol: f64) -> Option<f64> {
         delegate!(self, m => m.axial_force_error(x, err, rtol))
@@ -231,7 +252,10 @@ impl TetherSystem for AnyTether {
     fn check_inputs(&self, t: f64, u: &Inputs) -> Result<(), ModelError> {
         match self {
             AnyTether::Spatial(_) => Ok(()),
-            AnyTether::Galerkin(_) | AnyTether::Lumped(_) => {
+            AnyTether::Galerkin(_)
+            | AnyTether::Lumped(_)
+            | AnyTether::GalerkinMotors(_)
+            | AnyTether::LumpedMotors(_) => {
                 planar_wind_direction(self.parameters(), u.wind_direction).map_err(|e| {
                     ModelError::OutOfDomain {
                         time: t,

@@ -81,6 +81,47 @@ pub fn max_solver_step(fastest_rate: f64) -> f64 {
     RK4_STABILITY_LIMIT / fastest_rate
 }
 
+/// RK4's stability limit on the negative real axis, h λ > −2.785 (the motor lag's eigenvalue
+/// −1/τ is real; [`RK4_STABILITY_LIMIT`] is the imaginary axis' 2√2 for the cable's modes).
+pub const RK4_REAL_AXIS_LIMIT: f64 = 2.78;
+
+/// The largest stable RK4 step for a motor of time constant `tau` > 0 (s), docs/model.md §16.8.
+pub fn max_motor_step(tau: f64) -> f64 {
+    RK4_REAL_AXIS_LIMIT * tau
+}
+
+/// Refuses, with the fixed-step RK4, a `solver_step` beyond the stability of the motors' lag
+/// (docs/model.md §16.8): the motor speeds are states wherever τ > 0 (rigid body and point mass
+/// alike), and RK4 at h > 2.78 τ makes them grow without bound. The adaptive integrators choose
+/// their own step.
+pub fn check_motor_step(p: &Parameters) -> Result<(), ModelError> {
+    let tau = p.motor_time_constant;
+    if p.integrator != IntegratorKind::Rk4 || tau <= 0.0 || p.solver_step <= max_motor_step(tau) {
+        return Ok(());
+    }
+    let dt_max = max_motor_step(tau);
+    Err(ModelError::Parameter(
+        ParamError::new(
+            "solver_step",
+            p.solver_step,
+            format!(
+                "> 0 and <= {} for motor_time_constant = {} s with integrator = rk4 (RK4 \
+                 stability of the motor lag: {RK4_REAL_AXIS_LIMIT} tau)",
+                upper_limit(dt_max),
+                number(tau)
+            ),
+        )
+        .with_fixes(vec![
+            Fix::set(Setting::at_most("solver_step", dt_max)),
+            Fix::set(Setting::at_least(
+                "motor_time_constant",
+                p.solver_step / RK4_REAL_AXIS_LIMIT,
+            )),
+            automatic_integrator("which has no stability limit"),
+        ]),
+    ))
+}
+
 /// Refuses a gust whose period is shorter than [`GUST_MIN_STEPS`] solver steps of RK4 (a gust of
 /// zero amplitude is never refused). The adaptive integrators are not held to it: `solver_step` is
 /// only their first step, and their steps stay within 1/[`GUST_MIN_STEPS`] of the gust period

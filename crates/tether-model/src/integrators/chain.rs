@@ -12,6 +12,19 @@
 //! residual is G(V) = V − B_v − hγ a(R, V), and its Newton matrix
 //! M = I − hγ ∂a/∂v − (hγ)² ∂a/∂r is block-tridiagonal; block Gaussian elimination (the Thomas
 //! algorithm on 2×2 blocks) factors and solves it in O(n).
+//!
+//! **Lagging motors** ([`crate::TetherSystem::chain_motors`], docs/model.md §16.8): m rotor angles
+//! close the positions and m actual speeds Ω_j the velocities. Nothing depends on an angle, Ω̇_j on
+//! Ω_j alone, and Ω_j moves only the top node, so with F_j = ∂a_top/∂Ω_j and d_j = ∂Ω̇_j/∂Ω_j
+//! (−1/τ, or 0 at the acceleration limit) the Newton matrix is block upper triangular,
+//!
+//! ```text
+//! M = [ T   −hγ F ]      T the chain's block-tridiagonal matrix,
+//!     [ 0    D    ]      D = diag(1 − hγ d_j) ≥ 1,
+//! ```
+//!
+//! and M y = b is y_Ω = D⁻¹ b_Ω, then T y_c = b_c + hγ F y_Ω at the top node: still O(n). F and d
+//! come from m + 1 more evaluations of f (each speed perturbed on its own).
 
 use crate::numerics::tridiagonal::{inverse, mul, mul_vec, Block};
 use crate::signals::InputSignal;
@@ -43,26 +56,43 @@ pub(crate) struct ChainJacobian {
     newton_upper: Vec<Block>,
     /// pivot_inverse_i · M_{i,i+1} (zero for the last node).
     upper_solved: Vec<Block>,
+    /// F_j = ∂a_top/∂Ω_j of the m lagging motors (module docs).
+    motor_force: Vec<[f64; 2]>,
+    /// d_j = ∂Ω̇_j/∂Ω_j.
+    motor_rate: Vec<f64>,
 }
 
 impl ChainJacobian {
-    pub fn new(nodes: usize) -> Self {
+    /// For a chain of `nodes` point masses closed by `motors` lagging motors.
+    pub fn new(nodes: usize, motors: usize) -> Self {
+        let len = 4 * nodes + 2 * motors;
         ChainJacobian {
             positions: Tridiagonal::new(nodes),
             velocities: Tridiagonal::new(nodes),
-            f0: vec![0.0; 4 * nodes],
-            f1: vec![0.0; 4 * nodes],
-            perturbed: vec![0.0; 4 * nodes],
+            f0: vec![0.0; len],
+            f1: vec![0.0; len],
+            perturbed: vec![0.0; len],
             factored_for: f64::NAN,
             pivot_inverse: vec![[0.0; 4]; nodes],
             multiplier: vec![[0.0; 4]; nodes],
             newton_upper: vec![[0.0; 4]; nodes],
             upper_solved: vec![[0.0; 4]; nodes],
+            motor_force: vec![[0.0; 2]; motors],
+            motor_rate: vec![0.0; motors],
         }
     }
 
     fn nodes(&self) -> usize {
         self.pivot_inverse.len()
+    }
+
+    fn motors(&self) -> usize {
+        self.motor_rate.len()
+    }
+
+    /// The positions (= velocities) count: the node pairs, then the motors.
+    fn half(&self) -> usize {
+        2 * self.nodes() + self.motors()
     }
 
     /// Evaluates the Jacobian at (t, x): the model's own ([`TetherSystem::chain_jacobian`], one
@@ -78,9 +108,37 @@ impl ChainJacobian {
         let u = inputs.at(t);
         self.factored_for = f64::NAN;
         if sys.chain_jacobian(t, x, &u, &mut self.positions, &mut self.velocities) {
-            return 1;
+            if self.motors() == 0 {
+                return 1;
+            }
+            sys.derivative(t, x, &u, &mut self.f0);
+            return 2 + self.motor_columns(sys, t, x, &u);
         }
         self.evaluate_by_differences(sys, t, x, inputs)
+    }
+
+    /// The motors' border F_j, d_j by forward differences of f in Ω_j, `f0` holding f(t, x):
+    /// one evaluation per motor (returned).
+    fn motor_columns<S: TetherSystem>(
+        &mut self,
+        sys: &mut S,
+        t: f64,
+        x: &[f64],
+        u: &crate::signals::Inputs,
+    ) -> u64 {
+        let (n, half) = (self.nodes(), self.half());
+        let top = half + 2 * (n - 1);
+        for j in 0..self.motors() {
+            let k = half + 2 * n + j;
+            self.perturbed.copy_from_slice(x);
+            self.perturbed[k] = x[k] + 1.5e-8 * x[k].abs().max(1.0);
+            let step = self.perturbed[k] - x[k];
+            sys.derivative(t, &self.perturbed, u, &mut self.f1);
+            let difference = |i: usize| (self.f1[i] - self.f0[i]) / step;
+            self.motor_force[j] = [difference(top), difference(top + 1)];
+            self.motor_rate[j] = difference(k);
+        }
+        self.motors() as u64
     }
 
     /// The Jacobian at (t, x) by coloured finite differences of f: 13 evaluations (returned).
@@ -91,11 +149,11 @@ impl ChainJacobian {
         x: &[f64],
         inputs: &InputSignal,
     ) -> u64 {
-        let n = self.nodes();
+        let (n, half) = (self.nodes(), self.half());
         let u = inputs.at(t);
         sys.derivative(t, x, &u, &mut self.f0);
         let mut evaluations = 1;
-        for (offset, matrix) in [(0, 0usize), (2 * n, 1usize)] {
+        for (offset, matrix) in [(0, 0usize), (half, 1usize)] {
             for colour in 0..3 {
                 for coordinate in 0..2 {
                     self.perturbed.copy_from_slice(x);
@@ -122,13 +180,14 @@ impl ChainJacobian {
                         let step = self.perturbed[kj] - x[kj];
                         let block = target.block_mut(i, j);
                         for row in 0..2 {
-                            let k = 2 * n + 2 * i + row;
+                            let k = half + 2 * i + row;
                             block[2 * row + coordinate] = (self.f1[k] - self.f0[k]) / step;
                         }
                     }
                 }
             }
         }
+        evaluations += self.motor_columns(sys, t, x, &u);
         self.factored_for = f64::NAN;
         evaluations
     }
@@ -155,6 +214,10 @@ impl ChainJacobian {
                 id - hg * v[3] - hg2 * r[3],
             ]
         };
+        if self.motor_rate.iter().any(|d| 1.0 - hg * d == 0.0) {
+            self.factored_for = f64::NAN;
+            return false;
+        }
         let (p, v) = (&self.positions, &self.velocities);
         for i in 0..n {
             self.newton_upper[i] = combine(&v.upper[i], &p.upper[i], false);
@@ -192,7 +255,25 @@ impl ChainJacobian {
     /// c_i = b_i − W_i c_{i−1}, then back substitution y_i = P_i c_i − G_i y_{i+1} with
     /// G_i = P_i U_i precomputed, so that each node's update depends on its neighbour through one
     /// 2×2 product only (the loop is latency-bound: the solve runs once per Newton iteration).
+    /// With motors, first y_Ω = D⁻¹ b_Ω and their part of the top node's right-hand side (module
+    /// docs).
     pub fn solve(&self, b: &mut [f64]) {
+        let n = self.nodes();
+        let (b, motors) = b.split_at_mut(2 * n);
+        if !motors.is_empty() {
+            let hg = self.factored_for;
+            let mut top = [0.0; 2];
+            for ((y, d), f) in motors
+                .iter_mut()
+                .zip(&self.motor_rate)
+                .zip(&self.motor_force)
+            {
+                *y /= 1.0 - hg * d;
+                top = [top[0] + f[0] * *y, top[1] + f[1] * *y];
+            }
+            b[2 * n - 2] += hg * top[0];
+            b[2 * n - 1] += hg * top[1];
+        }
         let mut previous = [0.0; 2];
         for (bi, w) in b.chunks_exact_mut(2).zip(&self.multiplier) {
             // multiplier[0] is zero: node 0 has no lower neighbour
@@ -215,30 +296,46 @@ impl ChainJacobian {
         }
     }
 
-    /// Whether every entry is finite (f may overflow far outside the model's domain).
-    pub fn is_finite(&self) -> bool {
-        self.positions
-            .values()
-            .chain(self.velocities.values())
-            .all(f64::is_finite)
+    /// y = ∂a/∂r x over the whole positions half: the nodes' blocks, zero for the motors (nothing
+    /// depends on a rotor angle, and a speed's rate on no position).
+    pub fn apply_positions(&self, x: &[f64], y: &mut [f64]) {
+        let n = self.nodes();
+        self.positions.apply(&x[..2 * n], &mut y[..2 * n]);
+        y[2 * n..].iter_mut().for_each(|v| *v = 0.0);
     }
 
-    /// The Jacobian's values, for FMU-state serialization (the factorization is recomputed).
-    pub fn values(&self) -> Vec<f64> {
+    /// Whether every entry is finite (f may overflow far outside the model's domain).
+    pub fn is_finite(&self) -> bool {
+        self.values_iter().all(f64::is_finite)
+    }
+
+    fn values_iter(&self) -> impl Iterator<Item = f64> + '_ {
         self.positions
             .values()
             .chain(self.velocities.values())
-            .collect()
+            .chain(self.motor_force.iter().flatten().copied())
+            .chain(self.motor_rate.iter().copied())
+    }
+
+    /// The Jacobian's values, for FMU-state serialization (the factorization is recomputed): the
+    /// blocks, then the motors' F_j and d_j.
+    pub fn values(&self) -> Vec<f64> {
+        self.values_iter().collect()
     }
 
     /// Restores [`ChainJacobian::values`]; false on a wrong length.
     pub fn set_values(&mut self, v: &[f64]) -> bool {
-        let half = 12 * self.nodes();
-        if v.len() != 2 * half {
+        let (half, m) = (12 * self.nodes(), self.motors());
+        if v.len() != 2 * half + 3 * m {
             return false;
         }
         self.positions.set_values(&v[..half]);
-        self.velocities.set_values(&v[half..]);
+        self.velocities.set_values(&v[half..2 * half]);
+        let (force, rate) = v[2 * half..].split_at(2 * m);
+        for (f, c) in self.motor_force.iter_mut().zip(force.chunks_exact(2)) {
+            *f = [c[0], c[1]];
+        }
+        self.motor_rate.copy_from_slice(rate);
         self.factored_for = f64::NAN;
         true
     }

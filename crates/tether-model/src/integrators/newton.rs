@@ -46,7 +46,7 @@ impl StageJacobian {
     /// The chain's Jacobian when the model is a chain, else the dense one over `half` positions.
     pub fn for_system<S: TetherSystem>(system: &S) -> Self {
         match system.chain_nodes() {
-            Some(nodes) => StageJacobian::Chain(ChainJacobian::new(nodes)),
+            Some(nodes) => StageJacobian::Chain(ChainJacobian::new(nodes, system.chain_motors())),
             None => match system.bordered_chain() {
                 Some((nodes, border)) => {
                     StageJacobian::Bordered(Box::new(BorderedJacobian::new(nodes, border)))
@@ -116,7 +116,7 @@ impl StageJacobian {
 
     fn apply_positions(&self, x: &[f64], y: &mut [f64]) {
         match self {
-            StageJacobian::Chain(j) => j.positions.apply(x, y),
+            StageJacobian::Chain(j) => j.apply_positions(x, y),
             StageJacobian::Dense(j) => j.apply_positions(x, y),
             StageJacobian::Bordered(j) => j.positions.apply(x, y),
         }

@@ -242,7 +242,7 @@ mod tests {
     /// either matrix.
     fn mismatch(sys: &mut LumpedSystem, x: &[f64], u: Inputs) -> f64 {
         let n = sys.segments();
-        let mut differences = ChainJacobian::new(n);
+        let mut differences = ChainJacobian::new(n, 0);
         differences.evaluate_by_differences(sys, 0.0, x, &InputSignal::constant(u));
         let (mut positions, mut velocities) = (Tridiagonal::new(n), Tridiagonal::new(n));
         assert!(sys.chain_jacobian(0.0, x, &u, &mut positions, &mut velocities));

@@ -69,8 +69,8 @@ impl Parameters {
     }
 
     /// The blade-element rotor's geometry as a whole (solidity below 1; the ranges of the table
-    /// hold already) when `rotor_model` = blade_element, and the motor lag, a state of the rigid
-    /// body only (docs/model.md §16.5).
+    /// hold already) when `rotor_model` = blade_element, and the motor lag (docs/model.md §16.5):
+    /// an acceleration limit needs a time constant.
     fn validate_rotors(&self) -> Result<(), ParamError> {
         if self.rotor_model == RotorModel::BladeElement {
             super::RotorGeometry::from_params(self)
@@ -83,9 +83,8 @@ impl Parameters {
                     e.with_fixes(fixes)
                 })?;
         }
-        // The motor lag (docs/model.md §16.5) is a state of the rigid body (its rotor speeds, in the
-        // second-order form as the rotor angles' rates); the point mass integrates the planar chain
-        // on its own block-tridiagonal Jacobian, which a motor state would break.
+        // The motor lag (docs/model.md §16.5, §16.8) makes the four rotor speeds states of every
+        // model; an acceleration limit without a lag has nothing to limit.
         let lagging = self.motor_time_constant > 0.0;
         if self.motor_max_acceleration != 0.0 && !lagging {
             return Err(ParamError::new(
@@ -95,30 +94,10 @@ impl Parameters {
                  with instantaneous motors the rotor speed inputs act at once)"
                     .into(),
             )
-            .with_fixes(
-                [
-                    Some(Fix::set(Setting::equal("motor_max_acceleration", 0.0))),
-                    (self.uav_dynamics == UavDynamics::RigidBody).then(|| {
-                        Fix::set(Setting::at_least("motor_time_constant", 0.03))
-                            .because("(a 30 ms motor, as multirotor simulators use)")
-                    }),
-                ]
-                .into_iter()
-                .flatten()
-                .collect(),
-            ));
-        }
-        if lagging && self.uav_dynamics != UavDynamics::RigidBody {
-            return Err(ParamError::new(
-                "motor_time_constant",
-                self.motor_time_constant,
-                "0 with the point-mass UAV (uav_dynamics = 1): the motor lag is a state of the \
-                 rigid-body UAV"
-                    .into(),
-            )
             .with_fixes(vec![
-                Fix::set(Setting::equal("uav_dynamics", 2.0)),
-                Fix::set(Setting::equal("motor_time_constant", 0.0)),
+                Fix::set(Setting::equal("motor_max_acceleration", 0.0)),
+                Fix::set(Setting::at_least("motor_time_constant", 0.03))
+                    .because("(a 30 ms motor, as multirotor simulators use)"),
             ]));
         }
         Ok(())

@@ -10,7 +10,7 @@
 //! limit while the lag asks for more, then the exponential), so a caller can take it in place of
 //! integrating [`MotorLag::derivative`].
 
-use crate::params::ParamError;
+use crate::params::{ParamError, Parameters};
 
 /// A motor's speed response.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -27,6 +27,25 @@ impl MotorLag {
         time_constant: 0.0,
         max_acceleration: f64::INFINITY,
     };
+
+    /// The motors the parameters describe: `motor_time_constant` τ and `motor_max_acceleration`
+    /// α_max, 0 read as no limit (docs/model.md §16.5). Every model whose rotor speeds are states
+    /// (the rigid body, the planar models with lagging motors, §16.8) takes its law from here.
+    pub fn from_params(p: &Parameters) -> MotorLag {
+        MotorLag {
+            time_constant: p.motor_time_constant,
+            max_acceleration: if p.motor_max_acceleration > 0.0 {
+                p.motor_max_acceleration
+            } else {
+                f64::INFINITY
+            },
+        }
+    }
+
+    /// Whether the motors lag (τ > 0), so that their speeds are states of the model.
+    pub fn lags(&self) -> bool {
+        self.time_constant > 0.0
+    }
 
     /// Refuses a negative or non-finite time constant and a non-positive acceleration limit.
     pub fn validate(&self) -> Result<(), ParamError> {

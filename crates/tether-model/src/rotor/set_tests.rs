@@ -247,30 +247,29 @@ fn c117_bad_rotors_are_refused_and_states_reported_once() {
     }
     .validate()
     .unwrap();
-    for name in ["motor_time_constant", "motor_max_acceleration"] {
-        let mut p = model_2();
-        p.set_by_name(name, 0.05).unwrap();
-        let e = p.validate().unwrap_err();
-        assert_eq!(e.name, name);
-        // the point mass refuses the lag, naming the rigid body; a limit without a lag is refused
-        // naming the lag
-        let why = if name == "motor_time_constant" {
-            "rigid-body"
-        } else {
-            "motor_time_constant = 0"
+    // The point mass takes a lagging motor (docs/model.md §16.8), as the rigid body does; an
+    // acceleration limit without a lag is refused naming the lag, and each fix validates.
+    for uav_dynamics in [
+        crate::params::UavDynamics::PointMass,
+        crate::params::UavDynamics::RigidBody,
+    ] {
+        let mut p = Parameters {
+            uav_dynamics,
+            ..model_2()
         };
-        assert!(e.allowed.contains(why), "{e}");
+        p.set_by_name("motor_time_constant", 0.05).unwrap();
+        p.validate().expect("a lagging motor is taken");
+        p.motor_time_constant = 0.0;
+        p.set_by_name("motor_max_acceleration", 0.05).unwrap();
+        let e = p.validate().unwrap_err();
+        assert_eq!(e.name, "motor_max_acceleration");
+        assert!(e.allowed.contains("motor_time_constant = 0"), "{e}");
+        assert_eq!(e.fixes.len(), 2, "{e}");
         for fix in &e.fixes {
             let (mut q, mut op) = (p.clone(), OperatingPoint::default());
             fix.apply(&mut q, &mut op).unwrap();
             q.validate().unwrap_or_else(|e| panic!("{fix}: {e}"));
         }
-        let mut rigid = p.clone();
-        rigid.uav_dynamics = crate::params::UavDynamics::RigidBody;
-        rigid.motor_time_constant = 0.05;
-        rigid
-            .validate()
-            .expect("the rigid body takes a lagging motor");
     }
     // Windmill: air up through the disc at 40 m/s (6 hover induced velocities; at 3 the rotor,
     // whose thrust rises in the descent, is still in the vortex-ring band, docs/model.md §16.3).

@@ -206,14 +206,7 @@ impl TetherSystem for SpatialSystem {
         dx[a..a + 4].copy_from_slice(&x[ar..ar + 4]);
         dx[ar..ar + 4].copy_from_slice(&[q_ddot.w, q_ddot.i, q_ddot.j, q_ddot.k]);
         if lay.motors {
-            let motor = crate::rotor::MotorLag {
-                time_constant: self.params.motor_time_constant,
-                max_acceleration: if self.params.motor_max_acceleration > 0.0 {
-                    self.params.motor_max_acceleration
-                } else {
-                    f64::INFINITY
-                },
-            };
+            let motor = crate::rotor::MotorLag::from_params(&self.params);
             for (i, &command) in u.rotor_speeds.iter().enumerate() {
                 let (angle, speed) = (lay.rotor_angle(i), lay.rotor_speed(i));
                 dx[angle] = x[speed];

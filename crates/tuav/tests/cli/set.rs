@@ -28,14 +28,9 @@ fn simulate(set: &[String]) -> Csv {
     Csv::read(&dir.path().join("timeseries.csv"))
 }
 
-/// The parameters whose values other than the default only the rigid-body UAV accepts (the motor
-/// lag is its state, docs/model.md §16.5; a turned gust leaves the plane, §15.5): the point mass
-/// refuses them naming `uav_dynamics`.
-const NEED_THE_RIGID_BODY: [&str; 3] = [
-    "motor_time_constant",
-    "motor_max_acceleration",
-    "gust_direction",
-];
+/// The parameters whose values other than the default only the rigid-body UAV accepts (a turned
+/// gust leaves the plane, docs/model.md §15.5): the point mass refuses them naming `uav_dynamics`.
+const NEED_THE_RIGID_BODY: [&str; 1] = ["gust_direction"];
 
 /// The usage error of `tuav simulate` with `set` (exit 2), as its message.
 fn refused(set: &[String]) -> String {
@@ -101,8 +96,9 @@ fn every_input_and_every_parameter_is_settable() {
     let baseline = simulate(&[]);
     let mut changed = Vec::new();
     for (name, value) in settings {
-        if NEED_THE_RIGID_BODY.contains(&name) {
-            // the point mass refuses a motor lag naming the rigid body, which then runs it
+        if NEED_THE_RIGID_BODY.contains(&name) || name == "motor_max_acceleration" {
+            // the point mass refuses a turned gust naming the rigid body, which then runs it; an
+            // acceleration limit alone is refused naming the lag it needs (docs/model.md §16.5)
             let err = refused(&[format!("{name}={value}")]);
             assert!(err.contains(name), "{err}");
         }

@@ -39,9 +39,9 @@ fn coloured_jacobian_is_the_dense_one_and_block_tridiagonal() {
     let n = 8;
     let (mut sys, x, u) = moving_lumped(n);
     let t = 3.0;
-    let mut coloured = ChainJacobian::new(n);
+    let mut coloured = ChainJacobian::new(n, 0);
     assert_eq!(coloured.evaluate_by_differences(&mut sys, t, &x, &u), 13);
-    let mut own = ChainJacobian::new(n);
+    let mut own = ChainJacobian::new(n, 0);
     assert_eq!(
         own.evaluate(&mut sys, t, &x, &u),
         1,
@@ -105,7 +105,7 @@ fn dense_comparison(
 fn block_solver_solves_the_newton_matrix() {
     let n = 30;
     let (mut sys, x, u) = moving_lumped(n);
-    let mut jac = ChainJacobian::new(n);
+    let mut jac = ChainJacobian::new(n, 0);
     jac.evaluate(&mut sys, 3.0, &x, &u);
     let hg = 0.2;
     assert!(jac.factor(hg));
