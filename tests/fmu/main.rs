@@ -20,6 +20,7 @@ mod fmi3_messages;
 mod generated_files;
 mod hardening;
 mod load;
+mod motor_lag;
 mod package;
 mod readme;
 mod rotor_events;
