@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TetheredUAV" guid="{a885b698-3975-5322-e572-cd02fdcc6e89}" description="Tethered quadrotor UAV in transient wind: lumped-mass or Galerkin tether, 1-cos gust" version="0.1.0" generationTool="tethered-uav-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TetheredUAV" guid="{c1281fba-3dac-87e9-306d-15abadcff644}" description="Tethered quadrotor UAV in transient wind: lumped-mass or Galerkin tether, 1-cos gust" version="0.1.0" generationTool="tethered-uav-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TetheredUAV" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1/rad">
@@ -320,7 +320,7 @@
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="rotor_speed_actual_1" valueReference="154" description="Actual speed of rotor 1 (the input without motor lag)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rotor_speed_actual_1" valueReference="154" description="Actual speed of rotor 1: the input without motor lag, the motor&apos;s state with motor_time_constant &gt; 0" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 62 -->
@@ -572,11 +572,11 @@
       <Real min="0.0" max="0.5" start="0.03"/>
     </ScalarVariable>
     <!-- index 124 -->
-    <ScalarVariable name="motor_time_constant" valueReference="259" description="Time constant of the motors&apos; first-order lag from the rotor speed command to the actual speed; 0 = instantaneous; &gt; 0 needs uav_dynamics = 2 (the motor speeds are then states, docs/model.md section 16.5) [tau_m]" causality="parameter" variability="fixed">
+    <ScalarVariable name="motor_time_constant" valueReference="259" description="Time constant of the motors&apos; first-order lag from the rotor speed command (the rotor_speed inputs) to the actual speed (rotor_speed_actual outputs); 0 = instantaneous; &gt; 0 makes the four actual speeds states of every model, the point mass on either tether and the rigid body (docs/model.md sections 16.5, 16.8) [tau_m]" causality="parameter" variability="fixed">
       <Real unit="s" min="0.0" max="10.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 125 -->
-    <ScalarVariable name="motor_max_acceleration" valueReference="260" description="Acceleration limit of the lagging motors (motor_time_constant &gt; 0); 0 = unlimited [alpha_max]" causality="parameter" variability="fixed">
+    <ScalarVariable name="motor_max_acceleration" valueReference="260" description="Acceleration limit of the lagging motors (needs motor_time_constant &gt; 0): the actual speed ramps at this rate while the lag asks for more; 0 = unlimited [alpha_max]" causality="parameter" variability="fixed">
       <Real unit="rad/s2" min="0.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 126 -->

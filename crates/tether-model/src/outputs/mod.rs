@@ -211,7 +211,7 @@ pub const OUTPUTS: &[OutputSpec] = &[
     rotor!(rotor_h_force, 1, 2, "N", NONE, "In-plane H-force of rotor 2"),
     rotor!(rotor_h_force, 2, 3, "N", NONE, "In-plane H-force of rotor 3"),
     rotor!(rotor_h_force, 3, 4, "N", NONE, "In-plane H-force of rotor 4"),
-    rotor!(rotor_speed_actual, 0, 1, "rad/s", ROTOR[0], "Actual speed of rotor 1 (the input without motor lag)"),
+    rotor!(rotor_speed_actual, 0, 1, "rad/s", ROTOR[0], "Actual speed of rotor 1: the input without motor lag, the motor's state with motor_time_constant > 0"),
     rotor!(rotor_speed_actual, 1, 2, "rad/s", ROTOR[1], "Actual speed of rotor 2"),
     rotor!(rotor_speed_actual, 2, 3, "rad/s", ROTOR[2], "Actual speed of rotor 3"),
     rotor!(rotor_speed_actual, 3, 4, "rad/s", ROTOR[3], "Actual speed of rotor 4"),

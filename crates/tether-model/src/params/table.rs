@@ -151,8 +151,8 @@ pub static PARAMETERS: &[ParamSpec] = &[
     real!(blade_twist, "theta_tw", "rad", -0.8, false, 0.8, false, "Linear blade twist, tip minus root (rotor_model = blade_element)"),
     real!(lift_curve_slope, "a", "1/rad", 0.0, true, 7.0, false, "Blade section lift-curve slope (rotor_model = blade_element; thin-airfoil theory: 2 pi)"),
     real!(profile_drag_coefficient, "C_d0", "1", 0.0, false, 0.5, false, "Blade section profile drag coefficient (rotor_model = blade_element)"),
-    real!(motor_time_constant, "tau_m", "s", 0.0, false, 10.0, false, "Time constant of the motors' first-order lag from the rotor speed command to the actual speed; 0 = instantaneous; > 0 needs uav_dynamics = 2 (the motor speeds are then states, docs/model.md section 16.5)"),
-    real!(motor_max_acceleration, "alpha_max", "rad/s2", 0.0, false, 1e9, false, "Acceleration limit of the lagging motors (motor_time_constant > 0); 0 = unlimited"),
+    real!(motor_time_constant, "tau_m", "s", 0.0, false, 10.0, false, "Time constant of the motors' first-order lag from the rotor speed command (the rotor_speed inputs) to the actual speed (rotor_speed_actual outputs); 0 = instantaneous; > 0 makes the four actual speeds states of every model, the point mass on either tether and the rigid body (docs/model.md sections 16.5, 16.8)"),
+    real!(motor_max_acceleration, "alpha_max", "rad/s2", 0.0, false, 1e9, false, "Acceleration limit of the lagging motors (needs motor_time_constant > 0): the actual speed ramps at this rate while the lag asks for more; 0 = unlimited"),
     real!(gust_direction, "psi_g", "rad", WIND_DIRECTION_RANGE.0, false, WIND_DIRECTION_RANGE.1, true, "Horizontal direction of the gust relative to the mean wind, from +x towards +z like wind_direction (0 = along the mean wind, the paper; pi/2 = a crosswind gust); other than 0 with a gust only with uav_dynamics = 2 (docs/model.md section 15.5)"),
 ];
 

@@ -14,7 +14,8 @@
 //! - [`motor`]: the first-order motor lag with an optional acceleration limit (docs/model.md §16.5).
 //!
 //! The point-mass UAV (`uav_dynamics` = 1) takes its lift from [`RotorSet`] when `rotor_model` = 2
-//! (`crate::loads::uav_loads_in`); the motor lag is the rigid body's (docs/model.md §16.6).
+//! (`crate::loads::uav_loads_in`); the motor lag's law ([`MotorLag`]) is every model's: the rigid
+//! body's rotor speeds and the planar models' (`crate::motors`, docs/model.md §16.8).
 //! - [`set`]: the one interface the UAV asks its rotors through: eq (16) or blade-element per rotor
 //!   in body axes (docs/model.md §15.2, §16).
 
