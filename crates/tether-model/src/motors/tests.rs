@@ -38,8 +38,8 @@ fn step_error(p: &Parameters, op: &OperatingPoint, speeds: [f64; 4], times: &[f6
     for &t in times {
         sim.advance(t, &u).unwrap();
         let out = sim.outputs(&u);
-        for i in 0..MOTORS {
-            let (start, command) = (op.rotor_speeds[i], speeds[i]);
+        for (i, &command) in speeds.iter().enumerate() {
+            let start = op.rotor_speeds[i];
             let expect = command + (start - command) * (-t / tau).exp();
             let error = (out.rotor_speed_actual[i] - expect).abs() / (command - start).abs();
             worst = worst.max(error);
@@ -218,8 +218,8 @@ fn c203_the_acceleration_limit_gives_a_ramp_of_the_stated_slope() {
         for (t, on_ramp) in [(0.01, true), (0.025, true), (0.05, false), (0.15, false)] {
             sim.advance(t, &u).unwrap();
             let out = sim.outputs(&u);
-            for i in 0..MOTORS {
-                let (start, cmd) = (op.rotor_speeds[i], command[i]);
+            for (i, &cmd) in command.iter().enumerate() {
+                let start = op.rotor_speeds[i];
                 let step = (cmd - start).abs();
                 let exact = lag.advance(start, cmd, t);
                 let error = (out.rotor_speed_actual[i] - exact).abs() / step;
