@@ -6,7 +6,7 @@
 //! ESDIRK4(3) otherwise; RK4 at the fixed `solver_step` on request.
 
 use super::params::{Fix, ParamError, Parameters, Refusal};
-use crate::numerics::Tridiagonal;
+use crate::numerics::{Bordered, Tridiagonal};
 use crate::rotor::{RotorLoads, RotorSet};
 use std::fmt;
 
@@ -272,6 +272,20 @@ pub trait TetherSystem: Clone + Send {
         _velocities: &mut Tridiagonal,
     ) -> bool {
         false
+    }
+    /// For a bordered chain ([`TetherSystem::bordered_chain`]): writes ∂a/∂r (`positions`) and
+    /// ∂a/∂v (`velocities`) at (t, x, u) and returns the evaluations of f it counts as, where the
+    /// model gives them for less than the coloured differences' 1 + 2 (9 + b − 3) evaluations
+    /// (docs/model.md §7.16). `None` (the default): the implicit integrators difference f.
+    fn bordered_jacobian(
+        &mut self,
+        _t: f64,
+        _x: &[f64],
+        _u: &Inputs,
+        _positions: &mut Bordered,
+        _velocities: &mut Bordered,
+    ) -> Option<u64> {
+        None
     }
     /// The error norm, in the tolerance's units, of the axial forces a state error `err` makes in
     /// state `x` (docs/model.md §7.15, the accuracy contract): the root mean square over the

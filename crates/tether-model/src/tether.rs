@@ -9,7 +9,7 @@ use super::params::{
 use super::simulation::Simulation;
 use super::spatial::SpatialSystem;
 use super::validity;
-use crate::numerics::Tridiagonal;
+use crate::numerics::{Bordered, Tridiagonal};
 use crate::signals::Inputs;
 use crate::system::{ModelError, Outputs, StaticSummary, TetherSystem};
 
@@ -206,6 +206,16 @@ impl TetherSystem for AnyTether {
         velocities: &mut Tridiagonal,
     ) -> bool {
         delegate!(self, m => m.chain_jacobian(t, x, u, positions, velocities))
+    }
+    fn bordered_jacobian(
+        &mut self,
+        t: f64,
+        x: &[f64],
+        u: &Inputs,
+        positions: &mut Bordered,
+        velocities: &mut Bordered,
+    ) -> Option<u64> {
+        delegate!(self, m => m.bordered_jacobian(t, x, u, positions, velocities))
     }
     fn cable_position(&self, x: &[f64], s: f64) -> [f64; 2] {
         delegate!(self, m => m.cable_position(x, s))

@@ -7,7 +7,9 @@
 //! top of the chain). So ∂a/∂r and ∂a/∂v are block-tridiagonal with 3×3 blocks, closed by a
 //! b × b block coupled to the last node only: an arrow whose border touches one block.
 //!
-//! * The Jacobian by finite differences with three colours, as the planar chain's
+//! * The Jacobian: the model's own where it gives one ([`TetherSystem::bordered_jacobian`]: the
+//!   rigid body's cable blocks in closed form, its body by differences of the body alone), else
+//!   by finite differences with three colours, as the planar chain's
 //!   ([`super::chain`]): nodes i ≡ c (mod 3) are perturbed together, 3 coordinates × 3 colours per
 //!   half; each body column rides along with the colour that holds neither of the last two
 //!   nodes (so the rows it moves, the last node's and the body's, are moved by nothing else),
@@ -19,102 +21,10 @@
 
 use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
 
+pub(crate) use crate::numerics::Bordered;
+
 use crate::signals::InputSignal;
 use crate::system::TetherSystem;
-
-/// ∂a/∂(positions) or ∂a/∂(velocities) in the bordered shape.
-#[derive(Debug, Clone, PartialEq)]
-pub(crate) struct Bordered {
-    /// ∂a_i/∂(node i − 1), ∂a_i/∂(node i), ∂a_i/∂(node i + 1) (lower[0], upper[n − 1] zero).
-    pub lower: Vec<Matrix3<f64>>,
-    pub diagonal: Vec<Matrix3<f64>>,
-    pub upper: Vec<Matrix3<f64>>,
-    /// ∂a_(last node)/∂(body): 3 × b.
-    pub node_body: DMatrix<f64>,
-    /// ∂a_(body)/∂(last node): b × 3.
-    pub body_node: DMatrix<f64>,
-    /// ∂a_(body)/∂(body): b × b.
-    pub body: DMatrix<f64>,
-}
-
-impl Bordered {
-    fn new(n: usize, b: usize) -> Self {
-        Bordered {
-            lower: vec![Matrix3::zeros(); n],
-            diagonal: vec![Matrix3::zeros(); n],
-            upper: vec![Matrix3::zeros(); n],
-            node_body: DMatrix::zeros(3, b),
-            body_node: DMatrix::zeros(b, 3),
-            body: DMatrix::zeros(b, b),
-        }
-    }
-
-    /// y = A x (x, y: n node triples, then b body values).
-    pub fn apply(&self, x: &[f64], y: &mut [f64]) {
-        let n = self.diagonal.len();
-        let node = |i: usize| Vector3::new(x[3 * i], x[3 * i + 1], x[3 * i + 2]);
-        let body = DVector::from_column_slice(&x[3 * n..]);
-        for i in 0..n {
-            let mut s = self.diagonal[i] * node(i);
-            if i > 0 {
-                s += self.lower[i] * node(i - 1);
-            }
-            if i + 1 < n {
-                s += self.upper[i] * node(i + 1);
-            }
-            if i + 1 == n {
-                s += &self.node_body * &body;
-            }
-            y[3 * i..3 * i + 3].copy_from_slice(s.as_slice());
-        }
-        let last = &self.body_node * node(n - 1);
-        let yb = &self.body * &body + last;
-        y[3 * n..].copy_from_slice(yb.as_slice());
-    }
-
-    fn values(&self) -> impl Iterator<Item = f64> + '_ {
-        self.lower
-            .iter()
-            .chain(&self.diagonal)
-            .chain(&self.upper)
-            .flat_map(|m| m.iter().copied())
-            .chain(self.node_body.iter().copied())
-            .chain(self.body_node.iter().copied())
-            .chain(self.body.iter().copied())
-    }
-
-    fn len(&self) -> usize {
-        27 * self.diagonal.len() + self.node_body.len() + self.body_node.len() + self.body.len()
-    }
-
-    fn set_values(&mut self, v: &[f64]) {
-        let mut it = v.iter().copied();
-        let n = self.diagonal.len();
-        for m in self
-            .lower
-            .iter_mut()
-            .chain(self.diagonal.iter_mut())
-            .chain(self.upper.iter_mut())
-        {
-            m.iter_mut().for_each(|e| *e = it.next().unwrap_or(0.0));
-        }
-        for m in [&mut self.node_body, &mut self.body_node, &mut self.body] {
-            m.iter_mut().for_each(|e| *e = it.next().unwrap_or(0.0));
-        }
-        debug_assert_eq!(n, self.diagonal.len());
-    }
-
-    /// The block of rows of node i, columns of node j (|i − j| ≤ 1).
-    fn block_mut(&mut self, i: usize, j: usize) -> &mut Matrix3<f64> {
-        if j + 1 == i {
-            &mut self.lower[i]
-        } else if j == i {
-            &mut self.diagonal[i]
-        } else {
-            &mut self.upper[i]
-        }
-    }
-}
 
 /// One differenced evaluation: the (colour, coordinate) of the chain perturbed, and the body
 /// column perturbed with it.
@@ -185,8 +95,27 @@ impl BorderedJacobian {
         (self.nodes >= 3).then(|| (self.nodes - 3) % 3)
     }
 
-    /// The Jacobian at (t, x) by coloured finite differences; returns the evaluations of f.
+    /// The Jacobian at (t, x): the model's own ([`TetherSystem::bordered_jacobian`]) where it
+    /// has one, else by coloured finite differences. Returns the evaluations of f.
     pub fn evaluate<S: TetherSystem>(
+        &mut self,
+        sys: &mut S,
+        t: f64,
+        x: &[f64],
+        inputs: &InputSignal,
+    ) -> u64 {
+        let u = inputs.at(t);
+        self.factored_for = f64::NAN;
+        if let Some(evaluations) =
+            sys.bordered_jacobian(t, x, &u, &mut self.positions, &mut self.velocities)
+        {
+            return evaluations;
+        }
+        self.evaluate_by_differences(sys, t, x, inputs)
+    }
+
+    /// The Jacobian at (t, x) by coloured finite differences of f; returns the evaluations of f.
+    pub fn evaluate_by_differences<S: TetherSystem>(
         &mut self,
         sys: &mut S,
         t: f64,

@@ -49,7 +49,7 @@ fn c136_bordered_jacobian_is_the_dense_one_and_solves_the_newton_matrix() {
         let half = 3 * n + b;
         assert_eq!(2 * half, x.len());
         let mut bordered = BorderedJacobian::new(n, b);
-        let evaluations = bordered.evaluate(&mut sys, 3.0, &x, &u);
+        let evaluations = bordered.evaluate_by_differences(&mut sys, 3.0, &x, &u);
         let expected = if n >= 3 {
             1 + 2 * (9 + b - 3)
         } else {

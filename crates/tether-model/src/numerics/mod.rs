@@ -1,9 +1,12 @@
-//! Numerical building blocks that know nothing of tethers: the block-tridiagonal matrix of a chain,
+//! Numerical building blocks that know nothing of tethers: the block-tridiagonal matrices of a chain
+//! (planar, and in 3-D bordered by a body),
 //! the Dormand–Prince table and the stability limit of classical RK4.
 
+pub mod bordered;
 pub(crate) mod dormand_prince;
 pub mod tridiagonal;
 
+pub use bordered::Bordered;
 pub use tridiagonal::Tridiagonal;
 
 /// Largest ω_max·Δt accepted at construction (classical RK4 is stable for ω Δt < 2√2 on the

@@ -83,27 +83,51 @@ fn unit(x: f64, y: f64, z: f64) -> ([f64; 3], f64) {
     }
 }
 
+/// A segment's unit vector, stretched length and axial force from its vector `d` (lower to upper
+/// node) and the difference `dv` of its nodes' velocities: `axial_force`'s law (never bilateral
+/// in the dynamics), as flat selects, as the planar kernel writes them: LLVM turns `unit`'s tuple
+/// into a branch around the square root here, and the segment loop would stay scalar.
+#[inline(always)]
+fn segment_law(c: &CableConstants, d: [f64; 3], dv: [f64; 3]) -> ([f64; 3], f64, f64) {
+    let [dx, dy, dz] = d;
+    let len = (dx * dx + dy * dy + dz * dz).sqrt();
+    let inv = 1.0 / len;
+    let positive = len > 0.0;
+    let e0 = if positive { dx * inv } else { 0.0 };
+    let e1 = if positive { dy * inv } else { 0.0 };
+    let e2 = if positive { dz * inv } else { 0.0 };
+    let len = if positive { len } else { 0.0 };
+    let rate = e0 * dv[0] + e1 * dv[1] + e2 * dv[2];
+    let strain = len * c.inverse_length - 1.0;
+    let f = c.axial_stiffness * strain + c.axial_damping * rate * c.inverse_length;
+    (
+        [e0, e1, e2],
+        len,
+        if strain > 0.0 { f.max(0.0) } else { 0.0 },
+    )
+}
+
 /// One coordinate array per component.
 type Xyz = [Vec<f64>; 3];
 
 /// The node and segment data of one evaluation (nodes 0..=N, segments 0..N), padded.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct Cable3 {
-    n: usize,
+    pub(super) n: usize,
     /// Node positions (m) and velocities (m/s), world axes; node 0 at rest at the origin.
-    position: Xyz,
-    velocity: Xyz,
+    pub(super) position: Xyz,
+    pub(super) velocity: Xyz,
     /// The wind at each node (m/s), world axes.
-    wind: Xyz,
+    pub(super) wind: Xyz,
     /// Unit vector of each segment from its lower to its upper node (zero for zero length).
-    direction: Xyz,
+    pub(super) direction: Xyz,
     /// Stretched length of each segment (m).
-    length: Vec<f64>,
+    pub(super) length: Vec<f64>,
     /// Axial force of each segment (N, ≥ 0).
-    force: Vec<f64>,
+    pub(super) force: Vec<f64>,
     /// Net force on nodes 1..N−1, and at N the half segment's weight, drag and ground contact
     /// without the top segment's tension (N).
-    node_force: Xyz,
+    pub(super) node_force: Xyz,
 }
 
 /// The segments the loop computes (S) and the interior nodes (1..=M): whole multiples of LANES.
@@ -233,7 +257,29 @@ impl Cable3 {
         let drag = DragConstants::of(p);
         self.segments(c, m_seg);
         self.interior(c, &drag, m_node);
-        // the top node: half a segment, the top segment's direction as tangent, no tension
+        self.top_node(c, &drag);
+    }
+
+    /// The top segment (N − 1) and the top node's net force alone, as [`Cable3::evaluate`]
+    /// computes them: what the body feels, after node N − 1 or node N moved and nothing else
+    /// (the body's columns of the Jacobian, docs/model.md §7.16).
+    pub fn evaluate_top(&mut self, c: &CableConstants, p: &Parameters) {
+        let j = self.n - 1;
+        let d = std::array::from_fn(|k| self.position[k][j + 1] - self.position[k][j]);
+        let dv = std::array::from_fn(|k| self.velocity[k][j + 1] - self.velocity[k][j]);
+        let (e, len, force) = segment_law(c, d, dv);
+        for (k, ek) in e.iter().enumerate() {
+            self.direction[k][j] = *ek;
+        }
+        self.length[j] = len;
+        self.force[j] = force;
+        self.top_node(c, &DragConstants::of(p));
+    }
+
+    /// The top node: half a segment, the top segment's direction as tangent, no tension.
+    #[inline(always)]
+    fn top_node(&mut self, c: &CableConstants, drag: &DragConstants) {
+        let n = self.n;
         let l0 = c.segment_length;
         let (stiffness, damping) = c.ground.unwrap_or((0.0, 0.0));
         let half = 0.5 * l0;
@@ -244,7 +290,7 @@ impl Cable3 {
             std::array::from_fn::<f64, 3, _>(|k| self.velocity[k][n]),
             self.wind(n),
         );
-        let d = drag_with(&drag, below, [w[0] - v[0], -(v[1] - w[1]), -(v[2] - w[2])]);
+        let d = drag_with(drag, below, [w[0] - v[0], -(v[1] - w[1]), -(v[2] - w[2])]);
         for k in 0..3 {
             f[k] += d[k] * half;
         }
@@ -266,29 +312,15 @@ impl Cable3 {
         let [vx, vy, vz] = self.velocity.each_ref().map(|a| &a[..=m]);
         let [ex, ey, ez] = self.direction.each_mut().map(|a| &mut a[..m]);
         let (length, force) = (&mut self.length[..m], &mut self.force[..m]);
-        let (stiffness, damping, inverse_length) =
-            (c.axial_stiffness, c.axial_damping, c.inverse_length);
         for j in 0..m {
-            let (dx, dy, dz) = (x[j + 1] - x[j], y[j + 1] - y[j], z[j + 1] - z[j]);
-            // flat selects, as the planar kernel writes them: LLVM turns `unit`'s tuple into a
-            // branch around the square root here, and the loop would stay scalar
-            let len = (dx * dx + dy * dy + dz * dz).sqrt();
-            let inv = 1.0 / len;
-            let positive = len > 0.0;
-            let e0 = if positive { dx * inv } else { 0.0 };
-            let e1 = if positive { dy * inv } else { 0.0 };
-            let e2 = if positive { dz * inv } else { 0.0 };
-            let len = if positive { len } else { 0.0 };
-            let rate =
-                e0 * (vx[j + 1] - vx[j]) + e1 * (vy[j + 1] - vy[j]) + e2 * (vz[j + 1] - vz[j]);
+            let d = [x[j + 1] - x[j], y[j + 1] - y[j], z[j + 1] - z[j]];
+            let dv = [vx[j + 1] - vx[j], vy[j + 1] - vy[j], vz[j + 1] - vz[j]];
+            let ([e0, e1, e2], len, f) = segment_law(c, d, dv);
             ex[j] = e0;
             ey[j] = e1;
             ez[j] = e2;
             length[j] = len;
-            // axial_force's law (never bilateral in the dynamics) as selects
-            let strain = len * inverse_length - 1.0;
-            let f = stiffness * strain + damping * rate * inverse_length;
-            force[j] = if strain > 0.0 { f.max(0.0) } else { 0.0 };
+            force[j] = f;
         }
     }
 

@@ -29,6 +29,9 @@ mod domain;
 mod frames;
 #[cfg(test)]
 mod gust_direction_tests;
+mod jacobian;
+#[cfg(test)]
+mod jacobian_tests;
 mod kernel_dispatch;
 pub(crate) mod layout;
 mod outputs;
@@ -44,6 +47,7 @@ mod wind;
 use nalgebra::{Quaternion, Vector3};
 
 use crate::lumped::forces::CableConstants;
+use crate::numerics::Bordered;
 use crate::params::{OperatingPoint, Parameters};
 use crate::signals::Inputs;
 use crate::system::{ModelError, Outputs, StaticSummary, TetherSystem};
@@ -77,6 +81,21 @@ struct Inner {
     /// The static basis at the nodes 0..=N: tangent e1 and in-plane normal e2 (world axes, in the
     /// vertical plane of the mean wind; at the top e1 is the UAV's net static load direction).
     static_basis: Vec<[[f64; 3]; 2]>,
+    /// Scratch of the Jacobian ([`jacobian`]): the wind's height gradient at the nodes and the
+    /// perturbed state (kept to allocate once).
+    gradients: Vec<Vector3<f64>>,
+    perturbed: Vec<f64>,
+}
+
+/// The body's kinematics of one state.
+#[derive(Debug, Clone, Copy)]
+struct Kinematics {
+    /// The centre of mass and its velocity (world, m and m/s).
+    r: [f64; 3],
+    v: [f64; 3],
+    /// The attitude (normalised) and the body rates ω (rad/s).
+    q: nalgebra::UnitQuaternion<f64>,
+    omega: Vector3<f64>,
 }
 
 /// One evaluation's results beyond the node forces.
@@ -111,11 +130,40 @@ impl SpatialSystem {
     /// Loads the state into the cable scratch and the wind, then evaluates every force.
     fn evaluate(&mut self, t: f64, x: &[f64], u: &Inputs, with_gust: bool) -> Evaluation {
         let lay = self.layout;
-        let n = lay.segments;
-        let p = &self.params;
+        self.inner
+            .cable
+            .load_free_nodes(&x[lay.node_position(1)..], &x[lay.node_velocity(1)..]);
+        let k = self.attach(x);
+        let (components, wind) = self.set_winds(t, u, k.r[1], with_gust, false);
         let inner = &mut *self.inner;
-        let cable = &mut inner.cable;
-        cable.load_free_nodes(&x[lay.node_position(1)..], &x[lay.node_velocity(1)..]);
+        inner.cable.evaluate(&inner.constants, &self.params);
+        self.body_evaluation(x, u, &k, components, wind)
+    }
+
+    /// What the body feels at state `x` when only node N − 1 and the body differ from the state
+    /// the cable scratch was last fully evaluated at (with the same t and inputs): node N − 1 and
+    /// the attachment point reloaded, the top segment and the top node alone recomputed
+    /// ([`Cable3::evaluate_top`]). The body's columns of the Jacobian (docs/model.md §7.16).
+    fn evaluate_body(&mut self, t: f64, x: &[f64], u: &Inputs) -> Evaluation {
+        let lay = self.layout;
+        let last = lay.free_nodes();
+        self.inner.cable.set_node(
+            last,
+            triple(x, lay.node_position(last)),
+            triple(x, lay.node_velocity(last)),
+        );
+        let k = self.attach(x);
+        let (components, wind) = self.set_winds(t, u, k.r[1], true, true);
+        let inner = &mut *self.inner;
+        inner.cable.evaluate_top(&inner.constants, &self.params);
+        self.body_evaluation(x, u, &k, components, wind)
+    }
+
+    /// The body's kinematics of `x`, and node N at the attachment point P = r + R(q) d with the
+    /// velocity v + (R ω) × (R d).
+    fn attach(&mut self, x: &[f64]) -> Kinematics {
+        let lay = self.layout;
+        let inner = &mut *self.inner;
         let r = triple(x, lay.uav_position());
         let v = triple(x, lay.uav_velocity());
         let q = attitude(&x[lay.attitude()..lay.attitude() + 4]);
@@ -123,49 +171,115 @@ impl SpatialSystem {
         let d = inner.body.attachment_world(&q);
         let spin = Vector3::from(body_to_world(&q, &omega));
         let lever = spin.cross(&Vector3::from(d));
-        cable.set_node(
-            n,
+        inner.cable.set_node(
+            lay.segments,
             [r[0] + d[0], r[1] + d[1], r[2] + d[2]],
             [v[0] + lever.x, v[1] + lever.y, v[2] + lever.z],
         );
+        Kinematics { r, v, q, omega }
+    }
+
+    /// The wind at the nodes (`top_only`: at node N alone, the others as they were) and at the
+    /// UAV's height `uav_height`: its (along, vertical) components and its vector (world).
+    fn set_winds(
+        &mut self,
+        t: f64,
+        u: &Inputs,
+        uav_height: f64,
+        with_gust: bool,
+        top_only: bool,
+    ) -> ([f64; 2], [f64; 3]) {
+        let n = self.layout.segments;
+        let p = &self.params;
+        let inner = &mut *self.inner;
+        let cable = &mut inner.cable;
         let psi = u.wind_direction;
         let (uav_components, uav_wind) = if inner.wind.is_uniform() {
             // the same wind everywhere, the UAV's height included: computed once
             let c = wind::components(&mut inner.wind, p, u, t, 0.0, with_gust);
             let w = wind::wind_vector(c, psi);
-            cable.set_uniform_wind(w);
+            if top_only {
+                cable.set_wind(n, w);
+            } else {
+                cable.set_uniform_wind(w);
+            }
             (c, w)
         } else {
-            for i in 0..=n {
+            for i in if top_only { n..=n } else { 0..=n } {
                 let h = cable.heights()[i];
                 let c = wind::components(&mut inner.wind, p, u, t, h, with_gust);
                 cable.set_wind(i, wind::wind_vector(c, psi));
             }
-            let c = wind::components(&mut inner.wind, p, u, t, r[1], with_gust);
+            let c = wind::components(&mut inner.wind, p, u, t, uav_height, with_gust);
             (c, wind::wind_vector(c, psi))
         };
-        let uav_wind_components = [uav_components[0], uav_components[1]];
-        cable.evaluate(&inner.constants, p);
+        ([uav_components[0], uav_components[1]], uav_wind)
+    }
+
+    /// The body's loads and accelerations, after the cable scratch is evaluated.
+    fn body_evaluation(
+        &self,
+        x: &[f64],
+        u: &Inputs,
+        k: &Kinematics,
+        uav_wind_components: [f64; 2],
+        uav_wind: [f64; 3],
+    ) -> Evaluation {
+        let lay = self.layout;
+        let n = lay.segments;
+        let inner = &*self.inner;
+        let cable = &inner.cable;
         let rotor_speeds = if lay.motors {
             std::array::from_fn(|i| x[lay.rotor_speed(i)])
         } else {
             u.rotor_speeds
         };
-        let loads = inner.body.loads(p, &q, v, uav_wind, &rotor_speeds);
+        let loads = inner
+            .body
+            .loads(&self.params, &k.q, k.v, uav_wind, &rotor_speeds);
         let tension = cable.top_tension();
         let half = cable.node_force(n);
         let m = inner.constants.top_mass;
-        let acceleration = std::array::from_fn(|k| (loads.force[k] + tension[k] + half[k]) / m);
-        let moment = loads.moment + inner.body.attachment_moment(&q, tension);
-        let angular_acceleration = body_rate_derivative(&inner.body.inertia, &omega, &moment);
+        let acceleration = std::array::from_fn(|i| (loads.force[i] + tension[i] + half[i]) / m);
+        let moment = loads.moment + inner.body.attachment_moment(&k.q, tension);
+        let angular_acceleration = body_rate_derivative(&inner.body.inertia, &k.omega, &moment);
         Evaluation {
             loads,
             acceleration,
             angular_acceleration,
-            body_rates: omega,
+            body_rates: k.omega,
             uav_wind,
             uav_wind_components,
             rotor_speeds,
+        }
+    }
+
+    /// The body's accelerations into `out` (the body's part of the velocities' derivative, b
+    /// values): r̈, then q̈ = ½ q̇ ⊗ (0, ω) + ½ q ⊗ (0, ω̇) (q̇ = ½ q ⊗ (0, ω) differentiated),
+    /// then with lagging motors each rotor's Ω̇.
+    fn body_accelerations(&self, x: &[f64], u: &Inputs, e: &Evaluation, out: &mut [f64]) {
+        let lay = self.layout;
+        out[..3].copy_from_slice(&e.acceleration);
+        let (q, q_dot) = (
+            quaternion(x, lay.attitude()),
+            quaternion(x, lay.attitude_rate()),
+        );
+        let q_ddot = (q_dot * Quaternion::from_imag(e.body_rates)
+            + q * Quaternion::from_imag(e.angular_acceleration))
+            * 0.5;
+        out[3..7].copy_from_slice(&[q_ddot.w, q_ddot.i, q_ddot.j, q_ddot.k]);
+        if lay.motors {
+            let motor = crate::rotor::MotorLag {
+                time_constant: self.params.motor_time_constant,
+                max_acceleration: if self.params.motor_max_acceleration > 0.0 {
+                    self.params.motor_max_acceleration
+                } else {
+                    f64::INFINITY
+                },
+            };
+            for (i, &command) in u.rotor_speeds.iter().enumerate() {
+                out[7 + i] = motor.derivative(x[lay.rotor_speed(i)], command);
+            }
         }
     }
 }
@@ -194,32 +308,10 @@ impl TetherSystem for SpatialSystem {
         inner
             .cable
             .free_accelerations(inverse_mass, &mut dx[v1..v1 + free]);
-        let (rp, rv) = (lay.uav_position(), lay.uav_velocity());
-        dx[rp..rp + 3].copy_from_slice(&x[rv..rv + 3]);
-        dx[rv..rv + 3].copy_from_slice(&e.acceleration);
-        // q̈ = ½ q̇ ⊗ (0, ω) + ½ q ⊗ (0, ω̇): q̇ = ½ q ⊗ (0, ω) differentiated.
-        let (a, ar) = (lay.attitude(), lay.attitude_rate());
-        let (q, q_dot) = (quaternion(x, a), quaternion(x, ar));
-        let q_ddot = (q_dot * Quaternion::from_imag(e.body_rates)
-            + q * Quaternion::from_imag(e.angular_acceleration))
-            * 0.5;
-        dx[a..a + 4].copy_from_slice(&x[ar..ar + 4]);
-        dx[ar..ar + 4].copy_from_slice(&[q_ddot.w, q_ddot.i, q_ddot.j, q_ddot.k]);
-        if lay.motors {
-            let motor = crate::rotor::MotorLag {
-                time_constant: self.params.motor_time_constant,
-                max_acceleration: if self.params.motor_max_acceleration > 0.0 {
-                    self.params.motor_max_acceleration
-                } else {
-                    f64::INFINITY
-                },
-            };
-            for (i, &command) in u.rotor_speeds.iter().enumerate() {
-                let (angle, speed) = (lay.rotor_angle(i), lay.rotor_speed(i));
-                dx[angle] = x[speed];
-                dx[speed] = motor.derivative(x[speed], command);
-            }
-        }
+        // the body's positions (r, q, the rotor angles) move with its velocities (v, q̇, Ω)
+        let (rp, rv, end) = (lay.uav_position(), lay.uav_velocity(), lay.len());
+        dx[rp..lay.half()].copy_from_slice(&x[rv..end]);
+        self.body_accelerations(x, u, &e, &mut dx[rv..end]);
     }
 
     fn outputs(&mut self, t: f64, x: &[f64], u: &Inputs) -> Outputs {
@@ -259,6 +351,19 @@ impl TetherSystem for SpatialSystem {
     fn bordered_chain(&self) -> Option<(usize, usize)> {
         let lay = self.layout;
         Some((lay.free_nodes(), lay.half() - 3 * lay.free_nodes()))
+    }
+
+    /// The cable's blocks in closed form, the body's by differences of the body alone
+    /// (docs/model.md §7.16): one evaluation of f, and 2 (b + 3) of the body.
+    fn bordered_jacobian(
+        &mut self,
+        t: f64,
+        x: &[f64],
+        u: &Inputs,
+        positions: &mut Bordered,
+        velocities: &mut Bordered,
+    ) -> Option<u64> {
+        Some(self.own_jacobian(t, x, u, positions, velocities))
     }
 
     fn check_restored(&self, x: &[f64]) -> Result<(), ModelError> {

@@ -157,6 +157,8 @@ pub(super) fn build(params: &Parameters, op: &OperatingPoint) -> Result<SpatialS
             initial,
             static_positions: positions,
             static_basis: basis,
+            gradients: Vec::new(),
+            perturbed: Vec::new(),
         }),
     })
 }
