@@ -20,8 +20,9 @@ a crosswind gust along +z). For each case the script
 4. relaxes MoorDyn to its static state at the mean wind (as `compare.py`), runs the gust, and
    compares the static state, the top-tension extremes and the UAV-position extremes.
 
-With `--bench` it also runs `cargo bench -p tether-model --bench lumped -- spatial` (the rigid body on
-the 3-D cable, RK4 at the same dt) and sets its CPU time per step beside MoorDyn's own.
+With `--bench` it also runs `cargo bench -p tether-model --bench lumped -- spatial` (RK4 at the same dt:
+the 3-D cable alone, like for like with MoorDyn's line step, and the whole rigid-body system) and sets
+both CPU times per step beside MoorDyn's own.
 
     .venv/bin/python validation/moordyn/compare3d.py --cases suspended --segments 20 --t-end 30
     validation/moordyn/run.sh          # runs this too and writes docs/validation.md
@@ -262,15 +263,16 @@ KEYS = [("T_min", "top tension min (N)"), ("T_max", "top tension max (N)"),
 
 
 def bench():
-    """`cargo bench -p tether-model --bench lumped -- spatial`: its lines and {(preset, N): µs per step}."""
+    """`cargo bench -p tether-model --bench lumped -- spatial`: its lines, {(preset, N): µs per step} of the
+    whole system (`spatial` lines) and of the cable alone (`spatial-line` lines), one run."""
     out = subprocess.run(["cargo", "bench", "--quiet", "-p", "tether-model", "--bench", "lumped", "--", "spatial"],
                          cwd=REPO, check=True, capture_output=True, text=True).stdout
     lines = [line for line in out.splitlines() if line.startswith("spatial")]
-    cpu = {}
+    cpu = {"spatial": {}, "spatial-line": {}}
     for line in lines:
-        m = re.match(r"spatial (\S+) .*N=(\d+) dt=\S+: ([0-9.]+) us/step CPU", line)
+        m = re.match(r"(spatial|spatial-line) (\S+) .*N=(\d+) dt=\S+: ([0-9.]+) us/step CPU", line)
         if m:
-            cpu[(m.group(1), int(m.group(2)))] = float(m.group(3))
+            cpu[m.group(1)][(m.group(2), int(m.group(3)))] = float(m.group(4))
     return lines, cpu
 
 
@@ -302,17 +304,23 @@ def fmt_table(results, bench_lines, bench_cpu):
             "script integrates for MoorDyn's coupled point are the rigid body's.\n"]
     if bench_cpu:
         out += ["### CPU time per RK4 step (same machine, same run)\n",
-                "This model: the rigid body on the 3-D cable, RK4 at dt = 0.0025 s, `cargo bench -p tether-model "
-                "--bench lumped -- spatial` (120 s of the gust, the whole system: cable, rotors, body). MoorDyn-C: "
-                "per internal RK4 step of the line alone when one `moordyn.Step` call makes 40.\n",
-                "| case | N | this model, 3-D (µs) | MoorDyn per internal step (µs) | MoorDyn / this model |",
-                "|---|---|---|---|---|"]
+                "This model, RK4 at dt = 0.0025 s, 120 s of the gust, `cargo bench -p tether-model --bench lumped -- "
+                "spatial`, both in one run: the 3-D cable alone (`spatial-line`: the free nodes with the attachment "
+                "point held at its static place, the kernel and the wind at the nodes; what MoorDyn's internal line "
+                "step computes, like for like) and the whole system (`spatial`: cable, rigid body, rotors, the "
+                "simulation's checks). MoorDyn-C: per internal RK4 step of the line alone (its coupled point held "
+                "still) when one `moordyn.Step` call makes 40.\n",
+                "| case | N | this model, cable alone (µs) | this model, whole system (µs) | MoorDyn per internal step (µs) "
+                "| MoorDyn / cable alone | MoorDyn / whole system |",
+                "|---|---|---|---|---|---|---|"]
         for r in results:
-            ours = bench_cpu.get((r["preset"], r["segments"]))
-            if ours is None or r["gust_direction"] != 0:
+            key = (r["preset"], r["segments"])
+            line, whole = bench_cpu["spatial-line"].get(key), bench_cpu["spatial"].get(key)
+            if line is None or whole is None or r["gust_direction"] != 0:
                 continue
-            out.append(f"| {r['preset']} | {r['segments']} | {ours:.2f} | {r['md_internal_us_per_step']:.2f} | "
-                       f"{r['md_internal_us_per_step'] / ours:.1f} |")
+            md = r["md_internal_us_per_step"]
+            out.append(f"| {r['preset']} | {r['segments']} | {line:.2f} | {whole:.2f} | {md:.2f} | {md / line:.1f} | "
+                       f"{md / whole:.1f} |")
         out += ["", "```", *bench_lines, "```"]
     return "\n".join(out) + "\n"
 

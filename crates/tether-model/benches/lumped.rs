@@ -14,13 +14,15 @@
 //!
 //! Then the same cases on the 3-D kernel (`uav_dynamics` = rigid_body, docs/model.md §17): the
 //! rigid-body UAV on the 3-D lumped tether under RK4 at the same dt, one line per case starting
-//! with `spatial` (the per-step figure `validation/moordyn/run.sh` sets beside MoorDyn's, which is
-//! 3-D as well; issue 25's like-for-like comparison).
+//! with `spatial` (the whole system: cable, body, rotors), each followed by the cable alone under
+//! RK4 at the same dt, a line starting with `spatial-line` (its top held at the static attachment
+//! point: what MoorDyn's internal line step computes). `validation/moordyn/run.sh` sets both
+//! beside MoorDyn's per-step time (issue 25's like-for-like comparison).
 
 mod common;
 
 use tether_model::lumped::LumpedSystem;
-use tether_model::spatial::SpatialSystem;
+use tether_model::spatial::{LineAlone, SpatialSystem};
 use tether_model::{
     InputSignal, Inputs, IntegratorKind, Parameters, Preset, Simulation, UavDynamics,
 };
@@ -88,7 +90,48 @@ fn run_spatial(
     failure.map_or(Ok((timing, checksum)), Err)
 }
 
-/// The 3-D kernel's lines: the fastest of [`REPEATS`] runs per case.
+/// 120 s of the rigid body's 3-D cable alone under RK4 at the same dt ([`LineAlone`]: node N
+/// held at the static attachment point, the paper's gust at the nodes): MoorDyn's line step, like
+/// for like. (timing, checksum of node 1's x).
+fn run_line_alone(
+    p: &Parameters,
+    op: &tether_model::OperatingPoint,
+) -> Result<(common::Timing, f64), String> {
+    let mut line = LineAlone::new(p, op).map_err(|e| format!("cannot build: {e}"))?;
+    let (h, steps) = (p.solver_step, (120.0 / p.solver_step).round() as usize);
+    let every = steps / 2400;
+    let mut checksum = 0.0;
+    let timing = common::time_of(|| {
+        for k in 0..steps {
+            line.step(k as f64 * h, h);
+            if (k + 1) % every == 0 {
+                checksum += line.state()[0];
+            }
+        }
+    });
+    if line.state().iter().all(|v| v.is_finite()) {
+        Ok((timing, checksum))
+    } else {
+        Err("the line alone diverged".into())
+    }
+}
+
+/// The fastest of [`REPEATS`] runs of `run`, or its error.
+fn fastest(
+    run: impl Fn() -> Result<(common::Timing, f64), String>,
+) -> Result<(common::Timing, f64), String> {
+    let mut best: Option<(common::Timing, f64)> = None;
+    for _ in 0..REPEATS {
+        let (timing, checksum) = run()?;
+        if !best.is_some_and(|(b, _)| timing.seconds >= b.seconds) {
+            best = Some((timing, checksum));
+        }
+    }
+    Ok(best.expect("REPEATS > 0"))
+}
+
+/// The 3-D kernel's lines: the fastest of [`REPEATS`] runs per case, the whole system
+/// (`spatial`) and the cable alone (`spatial-line`) side by side.
 fn spatial_lines(cases: &[(Preset, &str)], t_end: f64) {
     for &(preset, label) in cases {
         for segments in [20, 50] {
@@ -99,29 +142,25 @@ fn spatial_lines(cases: &[(Preset, &str)], t_end: f64) {
                 ..p
             };
             let steps = (t_end / p.solver_step).round();
-            let mut best: Option<(common::Timing, f64)> = None;
-            for _ in 0..REPEATS {
-                match run_spatial(&p, &op) {
-                    Ok((timing, checksum)) => {
-                        if !best.is_some_and(|(b, _)| timing.seconds >= b.seconds) {
-                            best = Some((timing, checksum));
-                        }
-                    }
-                    Err(e) => {
-                        println!("spatial {label} N={segments}: {e}");
-                        break;
-                    }
+            for (kind, what, result) in [
+                ("spatial", "whole system", fastest(|| run_spatial(&p, &op))),
+                (
+                    "spatial-line",
+                    "cable alone",
+                    fastest(|| run_line_alone(&p, &op)),
+                ),
+            ] {
+                match result {
+                    Ok((timing, checksum)) => println!(
+                        "{kind} {label} N={segments} dt={}: {:.3} us/step {} ({:.3} us wall), {} steps, {what}, checksum {checksum:.16e}",
+                        p.solver_step,
+                        1e6 * timing.seconds / steps,
+                        timing.clock,
+                        1e6 * timing.wall / steps,
+                        steps
+                    ),
+                    Err(e) => println!("{kind} {label} N={segments}: {e}"),
                 }
-            }
-            if let Some((timing, checksum)) = best {
-                println!(
-                    "spatial {label} N={segments} dt={}: {:.3} us/step {} ({:.3} us wall), {} steps, checksum {checksum:.16e}",
-                    p.solver_step,
-                    1e6 * timing.seconds / steps,
-                    timing.clock,
-                    1e6 * timing.wall / steps,
-                    steps
-                );
             }
         }
     }

@@ -34,6 +34,7 @@ mod jacobian;
 mod jacobian_tests;
 mod kernel_dispatch;
 pub(crate) mod layout;
+mod line_alone;
 mod outputs;
 #[cfg(test)]
 mod refusal_tests;
@@ -57,6 +58,7 @@ use body::{Body, BodyLoads};
 use cable::Cable3;
 use frames::{attitude, body_to_world};
 use layout::{body_rates, quaternion, triple, StateLayout};
+pub use line_alone::LineAlone;
 
 /// The rigid-body UAV on the 3-D lumped tether.
 #[derive(Debug, Clone)]
