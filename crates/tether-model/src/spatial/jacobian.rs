@@ -1,8 +1,9 @@
 //! The rigid body's own Jacobian in the bordered shape (docs/model.md §7.16): the 3-D cable's
 //! blocks in closed form (the planar formulas of §7.14 in three dimensions), the body's rows and
 //! columns by differences of the body alone ([`SpatialSystem::evaluate_body`]: the top segment,
-//! the top node and the UAV's loads, not the whole cable). One evaluation of f and 2 (b + 3)
-//! evaluations of the body replace the coloured differences' 1 + 2 (9 + b − 3) evaluations of f.
+//! the top node and the UAV's loads, not the whole cable). One evaluation of f and
+//! 1 + 2 (b + 3) + 8 evaluations of the body (29, 37 with lagging motors; each about a third of f)
+//! replace the coloured differences' 1 + 2 (9 + b − 3) evaluations of f.
 //!
 //! * Cable blocks: each segment's ∂(T e)/∂d and ∂(T e)/∂ḋ ([`segment_blocks`]), each node's drag
 //!   derivatives in the relative flow and in its tangent ([`drag_blocks`]), the penalty ground,
@@ -12,7 +13,8 @@
 //!   is node N − 1's closed-form ∂a/∂P and ∂a/∂Ṗ times the change of P and Ṗ that each
 //!   body column's difference makes (the chain rule, no evaluation of the cable).
 //! * The body's rows: differences of the body's accelerations over node N − 1's six values and
-//!   the body's 2b values, each from one evaluation of the body.
+//!   the body's 2b values, each from one evaluation of the body, the quaternion's eight central
+//!   (two each).
 
 use nalgebra::{Matrix3, Vector3};
 

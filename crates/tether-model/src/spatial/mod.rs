@@ -356,7 +356,7 @@ impl TetherSystem for SpatialSystem {
     }
 
     /// The cable's blocks in closed form, the body's by differences of the body alone
-    /// (docs/model.md §7.16): one evaluation of f, and 2 (b + 3) of the body.
+    /// (docs/model.md §7.16): one evaluation of f, and 1 + 2 (b + 3) + 8 of the body alone.
     fn bordered_jacobian(
         &mut self,
         t: f64,
