@@ -10,8 +10,9 @@
 //! `crate::`/`super::` paths of `src/` and fails naming any cycle or upward use).
 //!
 //! 1. quantities: [`numerics`], [`signals`], [`params`] — the block-tridiagonal matrix, the
-//!    Dormand–Prince table and RK4's stability limit; the inputs and their course over a step;
-//!    every physical constant and model choice, with the table that describes them;
+//!    Dormand–Prince table, RK4's stability limit and the portable libm ([`numerics::math`]); the
+//!    inputs and their course over a step; every physical constant and model choice, with the
+//!    table that describes them;
 //! 2. environment: [`rotor`], [`loads`], [`wind`] — a rotor's thrust, torque and H-force (eq (16)
 //!    or blade-element momentum theory behind [`rotor::RotorSet`], docs/model.md §16) with its
 //!    motor's lag; gust, rotor lift, UAV and cable drag; the wind field over the height (shear,

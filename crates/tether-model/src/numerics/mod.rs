@@ -1,7 +1,9 @@
 //! Numerical building blocks that know nothing of tethers: the block-tridiagonal matrix of a chain,
-//! the Dormand–Prince table and the stability limit of classical RK4.
+//! the Dormand–Prince table, the stability limit of classical RK4 and the transcendental functions
+//! that give the same bits on every platform ([`math`]).
 
 pub(crate) mod dormand_prince;
+pub mod math;
 pub mod tridiagonal;
 
 pub use tridiagonal::Tridiagonal;
