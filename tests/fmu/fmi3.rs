@@ -11,6 +11,7 @@ use common::uav::{guid, inputs, real_outputs, vr};
 use common::{Instance, ERROR, OK};
 use fmi_host::fmi3::{Fmu3, Instance3Handle};
 use std::sync::Arc;
+use tether_model::numerics::math;
 use tethered_uav_fmu::variables_fmi3::{CABLE_POINTS_VR, CABLE_X_VR};
 
 fn token() -> String {
@@ -50,7 +51,7 @@ fn fmi3_instance_steps_to_the_fmi2_bits() {
     let wind = [inputs()[0]];
     for k in 0..300 {
         let t = k as f64 * h;
-        let w = 5.0 + 3.0 * (0.7 * t).sin();
+        let w = 5.0 + 3.0 * math::sin(0.7 * t);
         assert_eq!(
             (two.set_real(&wind, &[w]), three.set_float64(&wind, &[w])),
             (OK, OK)
@@ -299,7 +300,7 @@ fn controller_fmi3_steps_to_the_fmi2_bits() {
     let mut moved = 0.0f64;
     for k in 0..500 {
         let t = k as f64 * 0.01;
-        let y = 40.0 - 2.0 * (0.8 * t).sin();
+        let y = 40.0 - 2.0 * math::sin(0.8 * t);
         assert_eq!(
             (
                 two.set_real(&height, &[y]),

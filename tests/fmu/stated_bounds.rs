@@ -6,6 +6,7 @@
 
 use fmi_shell::variables::VariableType;
 use fmi_shell::FmuModel;
+use tether_model::numerics::math;
 use tether_model::params::param_spec;
 use tether_model::uav::inertia::Inertia;
 use tether_model::{
@@ -82,7 +83,7 @@ fn check_stated_bound(name: &str, description: &str) {
         "ground_stiffness" => {
             states(&["integrator = rk4", "sqrt(k/rho)*solver_step > 2.8"]);
             // integrator = rk4 (lumped): sqrt(k/rho)*solver_step <= 2.8.
-            let k = |x: f64| d.cable_linear_density * (x / d.solver_step).powi(2);
+            let k = |x: f64| d.cable_linear_density * math::powi(x / d.solver_step, 2);
             at_the_bound(name, k(2.79), k(2.83), |p, v| {
                 rk4(p);
                 p.ground_stiffness = v;

@@ -14,6 +14,7 @@
 use crate::law::pid::{low_pass_coefficient, PidGains};
 use crate::settings::Settings;
 use nalgebra::Complex;
+use tether_model::numerics::math;
 
 type C = Complex<f64>;
 
@@ -115,12 +116,12 @@ impl Model {
 /// along the grid.
 fn margins(l: impl Fn(f64) -> C, nyquist: f64) -> Margins {
     let n = 20_000;
-    let (lo, hi) = (1e-3f64.ln(), (0.999 * nyquist).ln());
+    let (lo, hi) = (math::ln(1e-3f64), math::ln(0.999 * nyquist));
     let mut previous: Option<(f64, f64, f64)> = None; // (w, |L|, unwrapped phase in degrees)
     let (mut crossover, mut phase_margin) = (f64::NAN, f64::NAN);
     let mut gain_margin = f64::INFINITY;
     for k in 0..=n {
-        let w = (lo + (hi - lo) * k as f64 / n as f64).exp();
+        let w = math::exp(lo + (hi - lo) * k as f64 / n as f64);
         let v = l(w);
         let (m, raw) = (v.norm(), v.arg().to_degrees());
         let phase = match previous {
@@ -133,7 +134,7 @@ fn margins(l: impl Fn(f64) -> C, nyquist: f64) -> Margins {
                 phase_margin = 180.0 + phase;
             }
             if gain_margin.is_infinite() && p0 > -180.0 && phase <= -180.0 {
-                gain_margin = -20.0 * m.log10();
+                gain_margin = -20.0 * math::log10(m);
             }
         }
         previous = Some((w, m, phase));
@@ -185,7 +186,7 @@ mod tests {
             (m.phase_margin - (90.0 - (k * tau).to_degrees())).abs() < 0.05,
             "{m:?}"
         );
-        let gm = -20.0 * (2.0 * k * tau / std::f64::consts::PI).log10();
+        let gm = -20.0 * math::log10(2.0 * k * tau / std::f64::consts::PI);
         assert!((m.gain_margin - gm).abs() < 0.05, "{m:?}");
     }
 }

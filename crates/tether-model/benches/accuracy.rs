@@ -11,6 +11,7 @@
 
 mod common;
 
+use tether_model::numerics::math;
 use tether_model::studies::{constant_inputs, run_sampled, PointwiseError, Sample};
 use tether_model::{InputSignal, Inputs, IntegratorKind, OperatingPoint, Parameters, Preset};
 
@@ -42,7 +43,7 @@ fn constant(op: &OperatingPoint, t: f64) -> InputSignal {
 /// The closed loop's rotor speeds without its controller (docs/integrators.md §2): the hover
 /// speed ±5 rad/s, a sinusoid held over each communication step, as a controller's output is.
 fn rotor_law(op: &OperatingPoint, t: f64) -> InputSignal {
-    let omega = op.rotor_speeds[0] + 5.0 * (0.5 * t).sin();
+    let omega = op.rotor_speeds[0] + 5.0 * math::sin(0.5 * t);
     InputSignal::constant(Inputs {
         wind_speed: op.wind_speed,
         rotor_speeds: [omega; 4],

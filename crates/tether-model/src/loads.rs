@@ -6,6 +6,7 @@
 
 use super::params::{GustMode, Parameters, RotorModel, UavDragProjection};
 use super::rotor::{RotorFlow, RotorSet};
+use crate::numerics::math;
 
 /// Total horizontal wind V(t) = V̄(t) + gust(t) (docs/model.md §2.4): `mean_wind` is the FMU input
 /// `wind_speed`.
@@ -25,7 +26,7 @@ pub fn gust(p: &Parameters, t: f64) -> f64 {
         GustMode::Single => tau / p.gust_period,
         GustMode::Periodic => (tau / p.gust_period).fract(),
     };
-    0.5 * p.gust_amplitude * (1.0 - (2.0 * std::f64::consts::PI * phase).cos())
+    0.5 * p.gust_amplitude * (1.0 - math::cos(2.0 * std::f64::consts::PI * phase))
 }
 
 /// Time derivative of [`gust`] (m/s²).
@@ -40,7 +41,7 @@ pub fn gust_rate(p: &Parameters, t: f64) -> f64 {
         GustMode::Periodic => (tau / p.gust_period).fract(),
     };
     let w = 2.0 * std::f64::consts::PI / p.gust_period;
-    0.5 * p.gust_amplitude * w * (2.0 * std::f64::consts::PI * phase).sin()
+    0.5 * p.gust_amplitude * w * math::sin(2.0 * std::f64::consts::PI * phase)
 }
 
 /// Hover induced velocity of one rotor, v_h = sqrt(k1 Ω² / (2 ρ_f A)) (m/s), eq (16).
@@ -53,7 +54,7 @@ pub fn induced_velocity(p: &Parameters, rotor_speed: f64) -> f64 {
 /// induced velocity frozen at its hover value v_h (docs/model.md §2.1).
 pub fn rotor_lift(p: &Parameters, wind: f64, rotor_speed: f64) -> f64 {
     let vh = induced_velocity(p, rotor_speed);
-    let radicand = wind * wind + vh * vh - 2.0 * wind * vh * p.pitch_angle.sin();
+    let radicand = wind * wind + vh * vh - 2.0 * wind * vh * math::sin(p.pitch_angle);
     2.0 * p.air_density * p.propeller_area * vh * radicand.max(0.0).sqrt()
 }
 
@@ -71,7 +72,7 @@ pub fn rotor_lift_in(p: &Parameters, wind: [f64; 2], rotor_speed: f64) -> f64 {
         return rotor_lift(p, v, rotor_speed);
     }
     let vh = induced_velocity(p, rotor_speed);
-    let (s, c) = p.pitch_angle.sin_cos();
+    let (s, c) = math::sin_cos(p.pitch_angle);
     let radicand = v * v + w * w + vh * vh - 2.0 * vh * (v * s + w * c);
     2.0 * p.air_density * p.propeller_area * vh * radicand.max(0.0).sqrt()
 }
@@ -107,7 +108,7 @@ pub fn uav_loads_in(
     rotor_speeds: &[f64; 4],
     velocity: [f64; 2],
 ) -> UavLoads {
-    let (s, c) = p.pitch_angle.sin_cos();
+    let (s, c) = math::sin_cos(p.pitch_angle);
     let [wind, vertical] = wind;
     let lift: f64 = if p.rotor_model == RotorModel::BladeElement {
         blade_element_lift(p, (s, c), [wind, vertical], rotor_speeds, velocity)
@@ -255,14 +256,14 @@ mod tests {
         );
         // air velocity along n_L with the speed v_h: the radicand vanishes, no lift
         let vh = induced_velocity(&p, 482.0);
-        let (s, c) = p.pitch_angle.sin_cos();
+        let (s, c) = math::sin_cos(p.pitch_angle);
         assert!(rotor_lift_in(&p, [vh * s, vh * c], 482.0).abs() < 1e-9);
         // the generalized radicand is |air − v_h n_L|²: a pure updraft of 2 m/s
         let expect = 2.0
             * p.air_density
             * p.propeller_area
             * vh
-            * ((vh * s).powi(2) + (2.0 - vh * c).powi(2)).sqrt();
+            * (math::powi(vh * s, 2) + math::powi(2.0 - vh * c, 2)).sqrt();
         assert!(close(rotor_lift_in(&p, [0.0, 2.0], 482.0), expect, 1e-12));
     }
 
@@ -325,10 +326,10 @@ mod tests {
         let f2 = cable_drag_per_length(&p, t, [10.0, 0.0]);
         assert!(close(f2[0], 4.0 * f[0], 1e-12) && close(f2[1], 4.0 * f[1], 1e-12));
         // magnitude ½ρ C_dn d (V sin)^2 with sin = 0.8
-        let mag = f[0].hypot(f[1]);
+        let mag = math::hypot(f[0], f[1]);
         assert!(close(
             mag,
-            0.5 * 1.29 * 1.2 * 0.0034 * (5.0f64 * 0.8).powi(2),
+            0.5 * 1.29 * 1.2 * 0.0034 * math::powi(5.0f64 * 0.8, 2),
             1e-12
         ));
     }

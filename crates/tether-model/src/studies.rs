@@ -13,6 +13,7 @@ use crate::system::ModelError;
 use crate::tether::build_simulation;
 
 use crate::integrators::IntegrationStats;
+use crate::numerics::math;
 
 /// The range (min, max) of one output over a run.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -173,12 +174,12 @@ impl PointwiseError {
             if dt > e.tension {
                 (e.tension, e.tension_time) = (dt, r.time);
             }
-            let dp = (a.position[0] - r.position[0]).hypot(a.position[1] - r.position[1]);
-            let dv = (a.velocity[0] - r.velocity[0]).hypot(a.velocity[1] - r.velocity[1]);
+            let dp = math::hypot(a.position[0] - r.position[0], a.position[1] - r.position[1]);
+            let dv = math::hypot(a.velocity[0] - r.velocity[0], a.velocity[1] - r.velocity[1]);
             e.position = e.position.max(dp);
             e.velocity = e.velocity.max(dv);
             e.peak_tension = e.peak_tension.max(r.tensions[0].abs());
-            e.peak_speed = e.peak_speed.max(r.velocity[0].hypot(r.velocity[1]));
+            e.peak_speed = e.peak_speed.max(math::hypot(r.velocity[0], r.velocity[1]));
         }
         e
     }

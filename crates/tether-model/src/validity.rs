@@ -13,6 +13,7 @@ use super::params::{
     Fix, IntegratorKind, OperatingPoint, ParamError, Parameters, Refusal, Setting, ALL_ROTOR_SPEEDS,
 };
 use super::system::ModelError;
+use crate::numerics::math;
 use crate::numerics::RK4_STABILITY_LIMIT;
 use number_text::{approx, lower_limit, number, upper_limit};
 
@@ -321,7 +322,7 @@ fn largest_rotor_speed_for_tension(
 ) -> Option<f64> {
     let load = |w: f64| {
         let f = uav_loads(p, op.wind_speed, &[w; 4], [0.0, 0.0]).force;
-        f[0].hypot(f[1])
+        math::hypot(f[0], f[1])
     };
     // The load first falls (lift cancels weight) and then grows with Ω², so start the search at
     // the speed of the smallest load.
@@ -442,7 +443,10 @@ mod tests {
         let target = 0.5 * 0.5 * p.axial_stiffness();
         let w = largest_rotor_speed_for_tension(&p, &op, target).unwrap();
         let f = uav_loads(&p, 5.0, &[w; 4], [0.0, 0.0]).force;
-        assert!((f[0].hypot(f[1]) - target).abs() < 1e-6 * target, "{w}");
+        assert!(
+            (math::hypot(f[0], f[1]) - target).abs() < 1e-6 * target,
+            "{w}"
+        );
     }
 }
 

@@ -17,6 +17,7 @@
 //! error to second order, so the gains are in 1/s; sign(q_e,w) takes the short way round.
 
 use nalgebra::{Quaternion, Rotation3, UnitQuaternion, Vector3};
+use tether_model::numerics::math;
 
 /// The attitude loop's configuration.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -36,14 +37,14 @@ pub fn attitude_setpoint(force: &Vector3<f64>, yaw: f64) -> UnitQuaternion<f64> 
     } else {
         Vector3::z()
     };
-    let y_c = Vector3::new(-yaw.sin(), yaw.cos(), 0.0);
+    let y_c = Vector3::new(-math::sin(yaw), math::cos(yaw), 0.0);
     let cross = y_c.cross(&body_z);
     // |y_C × z_b| = 0 only for a horizontal thrust axis along y_C, which the tilt limit excludes;
     // fall back to the level attitude's nose rather than divide by zero.
     let body_x = if cross.norm() > 1e-9 {
         cross.normalize()
     } else {
-        Vector3::new(yaw.cos(), yaw.sin(), 0.0)
+        Vector3::new(math::cos(yaw), math::sin(yaw), 0.0)
     };
     let body_y = body_z.cross(&body_x);
     let r = Rotation3::from_basis_unchecked(&[body_x, body_y, body_z]);
@@ -52,7 +53,7 @@ pub fn attitude_setpoint(force: &Vector3<f64>, yaw: f64) -> UnitQuaternion<f64> 
 
 /// The angle between the body z axis of `q` and the down axis (rad): the tilt.
 pub fn tilt_of(q: &UnitQuaternion<f64>) -> f64 {
-    (q * Vector3::z()).z.clamp(-1.0, 1.0).acos()
+    math::acos((q * Vector3::z()).z.clamp(-1.0, 1.0))
 }
 
 /// The body-rate setpoint (rad/s, body FRD) that turns `q` towards `q_sp`, tilt first.
@@ -79,13 +80,13 @@ pub fn rate_setpoint(
     } else {
         0.0
     };
-    let half_yaw = q_mix.w.clamp(-1.0, 1.0).acos();
-    let half_yaw_z = q_mix.k.clamp(-1.0, 1.0).asin();
+    let half_yaw = math::acos(q_mix.w.clamp(-1.0, 1.0));
+    let half_yaw_z = math::asin(q_mix.k.clamp(-1.0, 1.0));
     let yaw_part = Quaternion::new(
-        (weight * half_yaw).cos(),
+        math::cos(weight * half_yaw),
         0.0,
         0.0,
-        (weight * half_yaw_z).sin(),
+        math::sin(weight * half_yaw_z),
     );
     let q_cmd = q_red * UnitQuaternion::new_normalize(yaw_part);
     let q_e = (q.inverse() * q_cmd).into_inner();

@@ -104,6 +104,7 @@ impl Pid {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use tether_model::numerics::math;
 
     fn pid(p: f64, i: f64, d: f64, limit: f64) -> Pid {
         Pid {
@@ -160,7 +161,8 @@ mod tests {
         let (fc, ts) = (5.0, 1e-4);
         let a = low_pass_coefficient(fc, ts);
         let w = 2.0 * std::f64::consts::PI * fc * ts;
-        let h = (1.0 - a) / ((1.0 - a * w.cos()).powi(2) + (a * w.sin()).powi(2)).sqrt();
+        let h = (1.0 - a)
+            / (math::powi(1.0 - a * math::cos(w), 2) + math::powi(a * math::sin(w), 2)).sqrt();
         assert!((h - std::f64::consts::FRAC_1_SQRT_2).abs() < 0.01, "{h}");
     }
 }

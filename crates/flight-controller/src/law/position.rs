@@ -23,6 +23,7 @@
 
 use super::pid::{Pid, PidState};
 use nalgebra::Vector3;
+use tether_model::numerics::math;
 
 /// The outer loops' configuration.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -135,7 +136,7 @@ fn limit(config: &PositionLoop, wanted: &Vector3<f64>) -> (Vector3<f64>, [f64; 3
         saturation[2] = 1.0;
     }
     let horizontal_max =
-        (up * config.tilt_max.tan()).min((t_max * t_max - up * up).max(0.0).sqrt());
+        (up * math::tan(config.tilt_max)).min((t_max * t_max - up * up).max(0.0).sqrt());
     let horizontal = wanted.xy().norm();
     let mut force = Vector3::new(wanted.x, wanted.y, -up);
     if horizontal > horizontal_max {
@@ -243,7 +244,7 @@ mod tests {
             "vertical served first: {up}"
         );
         assert!(
-            (f.force.x / up - 0.5f64.tan()).abs() < 1e-12,
+            (f.force.x / up - math::tan(0.5f64)).abs() < 1e-12,
             "at the tilt limit"
         );
         assert!(f.limited);

@@ -6,6 +6,7 @@
 
 use super::checks::{flight_controller, vr};
 use fmi_host::{Host, ERROR, OK};
+use tether_model::numerics::math;
 
 const ROTORS: [&str; 4] = [
     "rotor_speed_1",
@@ -72,7 +73,7 @@ fn c123_a_non_unit_attitude_is_refused_at_the_step_and_a_corrected_one_steps_on(
     assert_eq!(inst.current_time().1, 0.01, "time unchanged");
     assert_eq!(inst.get_real(&rotors).1, before, "outputs unchanged");
     // Within the tolerance (|q| = 1 + 5e-4) it flies, normalised.
-    let (s, c) = (0.25f64).sin_cos();
+    let (s, c) = math::sin_cos(0.25f64);
     let k = 1.0 + 5e-4;
     assert_eq!(
         inst.set_real(&[vr("uav_qw"), vr("uav_qx")], &[c * k, s * k]),

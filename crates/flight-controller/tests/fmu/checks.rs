@@ -6,6 +6,7 @@ use flight_controller::law::frames::QUATERNION_NORM_TOLERANCE;
 use fmi_conformance::checks::{self, VariableInfo};
 use fmi_conformance::fuzz::{Configuration, Fuzzing, Preset, StepOutcome};
 use fmi_host::{Host, OK};
+use tether_model::numerics::math;
 
 /// The value reference of the controller variable `name`.
 pub fn vr(name: &str) -> u32 {
@@ -49,8 +50,8 @@ fn step(c: &Configuration, t_end: f64) -> StepOutcome {
 fn input_value(v: &VariableInfo, k: usize) -> Option<f64> {
     let half = 0.025 * k as f64;
     match v.name.as_str() {
-        "uav_qw" => Some(half.cos()),
-        "uav_qx" => Some(half.sin()),
+        "uav_qw" => Some(math::cos(half)),
+        "uav_qx" => Some(math::sin(half)),
         "uav_qy" | "uav_qz" => Some(0.0),
         _ => None,
     }

@@ -9,10 +9,11 @@ use flight_controller::controller::Controller;
 use flight_controller::settings::Settings;
 use nalgebra::Vector3;
 use plant::{Plant, State};
+use tether_model::numerics::math;
 
 /// The tether's pull at the default base case: 45 N, 50° below the horizontal, downwind (+x).
 fn pull() -> Vector3<f64> {
-    let (s, c) = 50f64.to_radians().sin_cos();
+    let (s, c) = math::sin_cos(50f64.to_radians());
     Vector3::new(45.0 * c, -45.0 * s, 0.0)
 }
 
@@ -307,7 +308,7 @@ fn c122_the_rate_loop_gain_margin_is_where_the_simulated_loop_turns_unstable() {
         tether_model::uav::QuadrotorMassModel::paper(&tether_model::Parameters::default())
             .principal_moments()[0];
     let m = flight_controller::margins::loop_margins(&Settings::default(), inertia, 0.03);
-    let factor = 10f64.powf(m.rate.gain_margin / 20.0);
+    let factor = math::powf(10f64, m.rate.gain_margin / 20.0);
     let windows = [(0.0, 1.0), (4.0, 5.0)];
     let [first, last] = roll_rate_envelope(0.8 * factor, windows);
     assert!(

@@ -40,6 +40,7 @@ use crate::system::{ModelError, Outputs, StaticSummary, TetherSystem};
 /// only trips when the integration has blown up.
 pub const STRAIN_LIMIT: f64 = 0.2;
 
+use crate::numerics::math;
 pub use crate::numerics::RK4_STABILITY_LIMIT;
 
 /// Intervals of the uniform grid on which the lowest point and the minimum axial force of the
@@ -130,7 +131,7 @@ impl GalerkinSystem {
             summary.top_angle,
         )
         .map_err(ModelError::NoEquilibrium)?;
-        let (top_sin, top_cos) = summary.top_angle.sin_cos();
+        let (top_sin, top_cos) = math::sin_cos(summary.top_angle);
         let blocks = kernel::Blocks::new(&quad, n);
         let mut sys = GalerkinSystem {
             params: params.clone(),
@@ -407,8 +408,8 @@ impl TetherSystem for GalerkinSystem {
             min_n = min_n.min(grid.p[i] + self.ea * (e1 + 0.5 * (e1 * e1 + e2 * e2)));
         }
         let mut out = Outputs {
-            top_tension: top[0].hypot(top[1]),
-            bottom_tension: r[0].hypot(r[1]),
+            top_tension: math::hypot(top[0], top[1]),
+            bottom_tension: math::hypot(r[0], r[1]),
             uav_tangential_displacement: u1l,
             uav_normal_displacement: u2l,
             uav_x: self.summary.uav_x + u1l * c - u2l * s,
@@ -481,7 +482,7 @@ impl TetherSystem for GalerkinSystem {
     fn cable_position(&self, x: &[f64], s: f64) -> [f64; 2] {
         let pt = self.solution.at(s);
         let [u1, u2] = self.cable_displacement(x, s);
-        let (s0, c0) = pt.angle.sin_cos();
+        let (s0, c0) = math::sin_cos(pt.angle);
         [pt.x + u1 * c0 - u2 * s0, pt.y + u1 * s0 + u2 * c0]
     }
 

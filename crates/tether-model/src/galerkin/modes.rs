@@ -3,6 +3,7 @@
 //! Eq (25) of the paper, with its dimensions corrected (docs/model.md §4.1 and §10.7), reads
 //! m p² sin(pl/a) = G (p/a) cos(pl/a), i.e. β tan β = μ = ρl/m with β = pl/a. The wave speed a
 //! cancels, so both directions share the same β and the same shapes.
+use crate::numerics::math;
 
 /// The k-th root (k = 1, 2, ...) of β tan β = μ, in ((k−1)π, (k−1)π + π/2).
 ///
@@ -14,7 +15,7 @@ pub fn beta_root(mu: f64, k: usize) -> f64 {
     let base = (k - 1) as f64 * std::f64::consts::PI;
     let sign = if k % 2 == 1 { 1.0 } else { -1.0 };
     // g(β) = ±(β sin β − μ cos β): g(lo) = −μ < 0 and g(hi) = hi > 0.
-    let g = |b: f64| sign * (b * b.sin() - mu * b.cos());
+    let g = |b: f64| sign * (b * math::sin(b) - mu * math::cos(b));
     let (mut lo, mut hi) = (base, base + std::f64::consts::FRAC_PI_2);
     // Newton from the bracket's better end, falling back to bisection whenever it leaves the bracket.
     let mut x = if k == 1 {
@@ -36,7 +37,7 @@ pub fn beta_root(mu: f64, k: usize) -> f64 {
         if hi - lo <= 2.0 * f64::EPSILON * hi {
             break;
         }
-        let dg = sign * (x.sin() + x * x.cos() + mu * x.sin());
+        let dg = sign * (math::sin(x) + x * math::cos(x) + mu * math::sin(x));
         let newton = x - gx / dg;
         x = if dg != 0.0 && newton > lo && newton < hi {
             newton
@@ -85,17 +86,17 @@ impl Modes {
 
     /// U_k(s).
     pub fn value(&self, k: usize, s: f64) -> f64 {
-        (self.beta[k] * s / self.length).sin()
+        math::sin(self.beta[k] * s / self.length)
     }
 
     /// U_k'(s) = (β_k/l) cos(β_k s/l).
     pub fn slope(&self, k: usize, s: f64) -> f64 {
         let b = self.beta[k] / self.length;
-        b * (b * s).cos()
+        b * math::cos(b * s)
     }
 
     /// U_k(l) = sin β_k, the UAV's share of mode k.
     pub fn tip(&self, k: usize) -> f64 {
-        self.beta[k].sin()
+        math::sin(self.beta[k])
     }
 }

@@ -13,6 +13,7 @@
 //! which costs O(n_q · n) instead of O(n⁴), and the tests check the two against each other.
 
 use super::modes::Modes;
+use crate::numerics::math;
 use crate::statics::StaticSolution;
 
 /// The static fields and mode values at a set of points along the cable, structure-of-arrays.
@@ -62,8 +63,8 @@ impl PointData {
             w: w.to_vec(),
             p: pts.iter().map(|p| p.tension).collect(),
             k: pts.iter().map(|p| p.curvature).collect(),
-            sin0: pts.iter().map(|p| p.angle.sin()).collect(),
-            cos0: pts.iter().map(|p| p.angle.cos()).collect(),
+            sin0: pts.iter().map(|p| math::sin(p.angle)).collect(),
+            cos0: pts.iter().map(|p| math::cos(p.angle)).collect(),
             x0: pts.iter().map(|p| p.x).collect(),
             y0: pts.iter().map(|p| p.y).collect(),
             u,
@@ -144,7 +145,7 @@ impl Operators {
             }
         }
         let mass_inv = invert_spd(&mass, n)?;
-        let (st, ct) = top_angle.sin_cos();
+        let (st, ct) = math::sin_cos(top_angle);
         let mut qg = vec![0.0; d];
         for j in 0..n {
             let (mut a, mut b) = (0.0, 0.0);

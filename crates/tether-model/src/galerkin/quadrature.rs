@@ -1,4 +1,5 @@
 //! Gauss–Legendre quadrature.
+use crate::numerics::math;
 
 /// The `n`-point Gauss–Legendre rule on [−1, 1]: (nodes ascending, weights).
 ///
@@ -10,7 +11,7 @@ pub fn gauss_legendre(n: usize) -> (Vec<f64>, Vec<f64>) {
     let nf = n as f64;
     for i in 0..n.div_ceil(2) {
         // i-th largest root
-        let mut z = (std::f64::consts::PI * (i as f64 + 0.75) / (nf + 0.5)).cos();
+        let mut z = math::cos(std::f64::consts::PI * (i as f64 + 0.75) / (nf + 0.5));
         let mut dp = 1.0;
         for _ in 0..100 {
             // P_n(z) and P_n'(z) by the three-term recurrence
@@ -70,7 +71,7 @@ mod tests {
                 let q: f64 = x
                     .iter()
                     .zip(&w)
-                    .map(|(&t, &v)| v * t.powi(deg as i32))
+                    .map(|(&t, &v)| v * math::powi(t, deg as i32))
                     .sum();
                 assert!(
                     (q - exact).abs() < 1e-13,
@@ -87,9 +88,9 @@ mod tests {
         let q: f64 = x
             .iter()
             .zip(&w)
-            .map(|(&s, &v)| v * (3.0 * s / 200.0).sin())
+            .map(|(&s, &v)| v * math::sin(3.0 * s / 200.0))
             .sum();
-        let exact = 200.0 / 3.0 * (1.0 - 3f64.cos());
+        let exact = 200.0 / 3.0 * (1.0 - math::cos(3f64));
         assert!((q - exact).abs() < 1e-12 * exact);
     }
 }

@@ -3,6 +3,7 @@
 
 use super::bordered::BorderedJacobian;
 use super::dense::DenseJacobian;
+use crate::numerics::math;
 use crate::params::{IntegratorKind, OperatingPoint, Parameters, UavDynamics};
 use crate::signals::InputSignal;
 use crate::simulation::Simulation;
@@ -98,7 +99,7 @@ fn c136_bordered_jacobian_is_the_dense_one_and_solves_the_newton_matrix() {
         // the Newton matrix for a large hγ, far from the identity
         let hg = 0.02;
         assert!(bordered.factor(hg) && dense.factor(hg));
-        let rhs: Vec<f64> = (0..half).map(|i| (i as f64 * 0.37).sin()).collect();
+        let rhs: Vec<f64> = (0..half).map(|i| math::sin(i as f64 * 0.37)).collect();
         let (mut y, mut z) = (rhs.clone(), rhs.clone());
         bordered.solve(&mut y);
         dense.solve(&mut z);

@@ -117,6 +117,7 @@ impl Esdirk {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::numerics::math;
 
     /// The full A with its diagonal.
     fn a(i: usize, j: usize) -> f64 {
@@ -139,7 +140,7 @@ mod tests {
             dot(&|i| C[i]) - 1.0 / 2.0,
             dot(&|i| C[i] * C[i]) - 1.0 / 3.0,
             dot(&ac) - 1.0 / 6.0,
-            dot(&|i| C[i].powi(3)) - 1.0 / 4.0,
+            dot(&|i| math::powi(C[i], 3)) - 1.0 / 4.0,
             dot(&|i| C[i] * ac(i)) - 1.0 / 8.0,
             dot(&ac2) - 1.0 / 12.0,
             dot(&aac) - 1.0 / 24.0,
@@ -193,7 +194,7 @@ mod tests {
     #[test]
     fn esdirk_is_l_stable() {
         for k in 0..=400 {
-            let y = 10f64.powf(-2.0 + 8.0 * k as f64 / 400.0);
+            let y = math::powf(10f64, -2.0 + 8.0 * k as f64 / 400.0);
             let r = stability((0.0, y));
             let modulus = (r.0 * r.0 + r.1 * r.1).sqrt();
             assert!(modulus <= 1.0 + 1e-12, "|R({y}i)| = {modulus}");
@@ -201,6 +202,6 @@ mod tests {
         let far = stability((-1e8, 0.0));
         assert!(far.0.abs() < 1e-6 && far.1 == 0.0, "{far:?}");
         let near = stability((-0.1, 0.0));
-        assert!((near.0 - (-0.1f64).exp()).abs() < 1e-6, "{near:?}");
+        assert!((near.0 - math::exp(-0.1f64)).abs() < 1e-6, "{near:?}");
     }
 }

@@ -32,6 +32,7 @@ pub(crate) mod workspace;
 
 use super::params::{IntegratorKind, Parameters};
 use super::system::TetherSystem;
+use crate::numerics::math;
 use crate::signals::InputSignal;
 
 /// The integrator a simulation actually runs (automatic resolved).
@@ -213,7 +214,8 @@ pub(crate) fn step_factor(err: f64, previous: f64, method: Method) -> f64 {
     } else {
         5.0
     };
-    (0.9 * err.max(1e-10).powf(exponent) * previous.max(1e-4).powf(PI_BETA)).clamp(0.2, largest)
+    (0.9 * math::powf(err.max(1e-10), exponent) * math::powf(previous.max(1e-4), PI_BETA))
+        .clamp(0.2, largest)
 }
 
 #[cfg(test)]

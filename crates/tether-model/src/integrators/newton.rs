@@ -12,6 +12,7 @@ use super::bordered::BorderedJacobian;
 use super::chain::{ChainJacobian, REFACTOR_RATIO};
 use super::dense::DenseJacobian;
 use super::{IntegrationStats, Tolerance};
+use crate::numerics::math;
 use crate::signals::InputSignal;
 use crate::system::TetherSystem;
 
@@ -251,7 +252,7 @@ impl ImplicitStages {
         // Hairer & Wanner's carry-over, so that a fast-contracting iteration need not prove
         // itself again at every stage; kept above 1e-3 so that one lucky stage cannot make the
         // next stop on a large first correction.
-        let mut eta = self.newton_eta.max(1e-3).powf(0.8);
+        let mut eta = math::powf(self.newton_eta.max(1e-3), 0.8);
         self.last_rate = f64::NAN;
         let (r, v) = self.candidate.split_at_mut(n2);
         for ((ri, vi), bi) in r.iter_mut().zip(v.iter()).zip(&self.base[..n2]) {

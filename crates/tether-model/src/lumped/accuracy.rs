@@ -8,6 +8,7 @@
 //! 17 N of tension; a master sampling the top tension saw errors of 1–10 % of its peak.
 
 use super::forces::{axial_force, CableConstants};
+use crate::numerics::math;
 
 /// The root mean square over the stretched segments of δT_i / (rtol·(1 N + |T_i|)), with δT_i the
 /// linearised force change (EA/L0) e·(δr_i − δr_{i−1}) + (c/L0) e·(δv_i − δv_{i−1}) that the
@@ -31,7 +32,7 @@ pub(crate) fn axial_force_error(c: &CableConstants, x: &[f64], err: &[f64], rtol
     for i in 1..=n {
         let (a, b) = (node(positions, i - 1), node(positions, i));
         let d = [b[0] - a[0], b[1] - a[1]];
-        let length = d[0].hypot(d[1]);
+        let length = math::hypot(d[0], d[1]);
         let (va, vb) = (node(velocities, i - 1), node(velocities, i));
         let rate = if length > 0.0 {
             ((vb[0] - va[0]) * d[0] + (vb[1] - va[1]) * d[1]) / length

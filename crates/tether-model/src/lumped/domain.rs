@@ -2,6 +2,7 @@
 //! [`TetherSystem::check_state`] and [`TetherSystem::check_every_step`] refuse.
 
 use super::{LumpedSystem, MAX_STRAIN};
+use crate::numerics::math;
 use crate::system::{ModelError, TetherSystem};
 
 impl LumpedSystem {
@@ -78,7 +79,7 @@ impl LumpedSystem {
             let r = self.node_position(x, i);
             let (dx, dy) = (r[0] - previous[0], r[1] - previous[1]);
             if dx * dx + dy * dy > longest_squared {
-                let len = dx.hypot(dy);
+                let len = math::hypot(dx, dy);
                 return out(format!(
                     "segment {i} is stretched by {:.1} % (more than {:.0} %)",
                     100.0 * (len / l0 - 1.0),

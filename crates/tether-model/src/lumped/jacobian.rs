@@ -226,6 +226,7 @@ pub(crate) fn chain_jacobian(
 mod tests {
     use crate::integrators::chain::{ChainJacobian, Tridiagonal};
     use crate::lumped::LumpedSystem;
+    use crate::numerics::math;
     use crate::params::PARAMETERS;
     use crate::params::{OperatingPoint, Parameters, Preset};
     use crate::signals::InputSignal;
@@ -272,7 +273,7 @@ mod tests {
 
     /// Deterministic values in [−1, 1].
     fn pseudo_random(k: usize) -> f64 {
-        let v = (k as f64 * 12.9898).sin() * 43758.5453;
+        let v = math::sin(k as f64 * 12.9898) * 43758.5453;
         2.0 * (v - v.floor()) - 1.0
     }
 

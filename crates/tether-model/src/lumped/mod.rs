@@ -41,6 +41,7 @@ mod tests;
 use super::loads::{gust, uav_loads_in};
 use super::params::{Fix, OperatingPoint, Parameters, Refusal, Setting, ALL_ROTOR_SPEEDS};
 use super::wind::WindField;
+use crate::numerics::math;
 use crate::numerics::Tridiagonal;
 use crate::numerics::RK4_STABILITY_LIMIT;
 use crate::signals::Inputs;
@@ -79,7 +80,7 @@ struct Cable {
 }
 
 fn normalized(v: [f64; 2]) -> [f64; 2] {
-    let n = v[0].hypot(v[1]);
+    let n = math::hypot(v[0], v[1]);
     if n > 0.0 {
         [v[0] / n, v[1] / n]
     } else {
@@ -159,9 +160,9 @@ impl LumpedSystem {
         let physical = out.uav_y > 0.0 && lowest > -penetration_allowance;
         system.statics = StaticSummary {
             top_tension: out.top_tension,
-            top_angle: rest.force[1].atan2(rest.force[0]),
+            top_angle: math::atan2(rest.force[1], rest.force[0]),
             bottom_tension: out.bottom_tension,
-            bottom_angle: bottom_dir[1].atan2(bottom_dir[0]),
+            bottom_angle: math::atan2(bottom_dir[1], bottom_dir[0]),
             uav_x: sp[n][0],
             uav_y: sp[n][1],
             uav_z: 0.0,

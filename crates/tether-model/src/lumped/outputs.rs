@@ -3,6 +3,7 @@
 
 use super::LumpedSystem;
 use crate::loads::cable_drag_per_length;
+use crate::numerics::math;
 use crate::signals::Inputs;
 use crate::system::Outputs;
 
@@ -55,8 +56,8 @@ impl LumpedSystem {
         let bottom = self.anchor_force();
         let uav_wind = scratch.wind(n);
         let mut out = Outputs {
-            top_tension: top[0].hypot(top[1]),
-            bottom_tension: bottom[0].hypot(bottom[1]),
+            top_tension: math::hypot(top[0], top[1]),
+            bottom_tension: math::hypot(bottom[0], bottom[1]),
             uav_tangential_displacement: d[0] * e1[0] + d[1] * e1[1],
             uav_normal_displacement: -d[0] * e1[1] + d[1] * e1[0],
             uav_x: uav_position[0],

@@ -3,6 +3,7 @@
 //! body rates are 0; the rotor outputs are each rotor's part of the planar lift (eq (16), or the
 //! blade-element rotor with rotor_model = 2) with its torque.
 
+use crate::numerics::math;
 use crate::params::Parameters;
 use crate::rotor::RotorSet;
 use crate::signals::Inputs;
@@ -20,7 +21,7 @@ pub(crate) fn fill_planar_vehicle(
 ) {
     // q = (cos(−φ/2), 0, sin(−φ/2), 0): a rotation by −φ about the body y axis (nose down by φ).
     let half = -0.5 * p.pitch_angle;
-    (out.uav_qw, out.uav_qx, out.uav_qy, out.uav_qz) = (half.cos(), 0.0, half.sin(), 0.0);
+    (out.uav_qw, out.uav_qx, out.uav_qy, out.uav_qz) = (math::cos(half), 0.0, math::sin(half), 0.0);
     (out.uav_roll, out.uav_pitch, out.uav_yaw) = (0.0, -p.pitch_angle, 0.0);
     (out.uav_ax, out.uav_ay, out.uav_az) = (acceleration[0], acceleration[1], 0.0);
     (out.top_tension_x, out.top_tension_y) = (tension[0], tension[1]);
@@ -37,7 +38,7 @@ pub(crate) fn fill_planar_vehicle(
         out.rotor_thrust[i] = loads.thrust;
         out.rotor_torque[i] = loads.torque;
         out.rotor_inflow_ratio[i] = loads.inflow_ratio;
-        out.rotor_h_force[i] = loads.h_force[0].hypot(loads.h_force[1]);
+        out.rotor_h_force[i] = math::hypot(loads.h_force[0], loads.h_force[1]);
         out.rotor_speed_actual[i] = omega;
         power += loads.torque * omega;
     }

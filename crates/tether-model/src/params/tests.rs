@@ -1,6 +1,7 @@
 //! The parameter tables' own checks.
 
 use super::*;
+use crate::numerics::math;
 
 #[test]
 fn defaults_are_valid_and_match_table_1() {
@@ -8,7 +9,8 @@ fn defaults_are_valid_and_match_table_1() {
     p.validate().unwrap();
     assert_eq!(p.cable_length, 200.0);
     assert!(
-        (p.axial_stiffness() - 1.867e9 * std::f64::consts::PI * 0.0034f64.powi(2) / 4.0).abs()
+        (p.axial_stiffness() - 1.867e9 * std::f64::consts::PI * math::powi(0.0034f64, 2) / 4.0)
+            .abs()
             < 1e-9
     );
     assert!((p.cable_weight() - 24.525).abs() < 1e-9);

@@ -17,6 +17,7 @@
 
 use super::inflow::{momentum_thrust, normal_state_thrust, WorkingState};
 use super::RotorGeometry;
+use crate::numerics::math;
 
 /// The air velocity through a rotor's disc, relative to the rotor.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -333,7 +334,7 @@ pub fn rotor_loads_with(k: &BladeConstants, rho: f64, omega: f64, flow: DiscFlow
     let scale = rho * k.disc_area * tip_speed * tip_speed;
     let torque = scale * k.radius * cq;
     let tangential = 0.75 - mu;
-    let alpha = k.pitch - lambda.atan2(tangential);
+    let alpha = k.pitch - math::atan2(lambda, tangential);
     DiscLoads {
         thrust: scale * ct,
         torque,

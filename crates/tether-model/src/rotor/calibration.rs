@@ -5,6 +5,7 @@
 use super::bemt::{rotor_loads, DiscFlow};
 use super::set::{RotorFlow, RotorSet};
 use super::{RotorGeometry, BLADE_PITCH_RANGE};
+use crate::numerics::math;
 use crate::params::{OperatingPoint, ParamError, Parameters, RotorModel};
 
 /// The blade of a rotor, without its radius and pitch.
@@ -118,7 +119,7 @@ pub fn paper_hover_rotor(
 /// V_c = −V̄ sin φ and V_e = V̄ cos φ (docs/model.md §16.4). `DEFAULT_BLADE_PITCH` is this at the
 /// base case (C110). Both thrusts come from [`RotorSet`] (model 1 and model 2 of one interface).
 pub fn static_state_pitch(p: &Parameters, op: &OperatingPoint) -> Result<f64, ParamError> {
-    let (s, c) = p.pitch_angle.sin_cos();
+    let (s, c) = math::sin_cos(p.pitch_angle);
     let (v, omega) = (op.wind_speed, op.rotor_speeds[0]);
     let flow = RotorFlow {
         wind_world: [v, 0.0, 0.0],

@@ -29,6 +29,7 @@
 //! state applies depends only on y = λ_c/λ_i, and C_T is strictly increasing in λ_i in every state
 //! (docs/model.md §16.3 shows why), which is what makes the combined blade-element momentum
 //! equation have exactly one root ([`super::bemt`]).
+use crate::numerics::math;
 
 /// Where the vortex-ring correction begins: descent at half the hover induced velocity,
 /// x = V_c/v_h = −0.5 (Leishman, ch. 2: momentum theory fails between about −0.5... −2
@@ -162,7 +163,7 @@ fn momentum_thrust_positive(lambda_i: f64, lambda_c: f64, mu: f64) -> (f64, f64,
             // λ_i = λ_a f(λ_c/λ_a)  ⇒  dλ_i/dλ_a = f − x f' > 0.
             let da_di = 1.0 / (f - x * f_slope);
             let a2 = lambda_a * lambda_a;
-            let root = a2.hypot(lambda_i * mu);
+            let root = math::hypot(a2, lambda_i * mu);
             let slope = if root > 0.0 {
                 2.0 * (2.0 * a2 * lambda_a * da_di + lambda_i * mu * mu) / root
             } else {
@@ -275,7 +276,7 @@ mod tests {
         // Edgewise in the normal state: Glauert's formula.
         let (ct, _, state) = momentum_thrust(0.03, 0.01, 0.2);
         assert_eq!(state, WorkingState::Normal);
-        assert!((ct - 2.0 * 0.03 * (0.04f64.powi(2) + 0.04).sqrt()).abs() < 1e-15);
+        assert!((ct - 2.0 * 0.03 * (math::powi(0.04f64, 2) + 0.04).sqrt()).abs() < 1e-15);
     }
 
     #[test]

@@ -10,6 +10,7 @@
 //! limit while the lag asks for more, then the exponential), so a caller can take it in place of
 //! integrating [`MotorLag::derivative`].
 
+use crate::numerics::math;
 use crate::params::ParamError;
 
 /// A motor's speed response.
@@ -77,7 +78,7 @@ impl MotorLag {
         if self.time_constant == 0.0 {
             command
         } else {
-            command - error * (-dt / self.time_constant).exp()
+            command - error * math::exp(-dt / self.time_constant)
         }
     }
 }

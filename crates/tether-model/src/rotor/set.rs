@@ -14,6 +14,7 @@
 use super::bemt::{rotor_loads_with, rotor_thrust_with, BladeConstants, DiscFlow};
 use super::inflow::WorkingState;
 use super::RotorGeometry;
+use crate::numerics::math;
 use crate::params::{ParamError, Parameters, RotorModel};
 
 /// The yaw-torque coefficient k_Q (N·m·s²) of eq (16)'s rotors, Q = k_Q Ω².
@@ -115,7 +116,7 @@ impl RotorSet {
         wind: [f64; 2],
         velocity: [f64; 2],
     ) -> RotorLoads {
-        let (s, c) = p.pitch_angle.sin_cos();
+        let (s, c) = math::sin_cos(p.pitch_angle);
         let air = [wind[0] - velocity[0], wind[1] - velocity[1]];
         let flow = RotorFlow {
             wind_world: [wind[0], wind[1], 0.0],
@@ -192,7 +193,11 @@ fn disc_flow(flow: &RotorFlow) -> DiscFlow {
     let [ax, ay, az] = flow.air_body;
     DiscFlow {
         climb_speed: az,
-        edgewise_speed: if ay == 0.0 { ax.abs() } else { ax.hypot(ay) },
+        edgewise_speed: if ay == 0.0 {
+            ax.abs()
+        } else {
+            math::hypot(ax, ay)
+        },
     }
 }
 

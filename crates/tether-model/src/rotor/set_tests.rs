@@ -6,6 +6,7 @@ use super::calibration::static_state_pitch;
 use super::inflow::WorkingState;
 use super::*;
 use crate::loads::{rotor_lift_in, uav_loads_in};
+use crate::numerics::math;
 use crate::params::{OperatingPoint, Parameters, RotorModel, DEFAULT_BLADE_PITCH};
 
 fn model_2() -> Parameters {
@@ -18,7 +19,7 @@ fn model_2() -> Parameters {
 /// The flow of the point mass at rest at the trim attitude in the wind (V, W) (docs/model.md
 /// §16.6), typed out here: body x = (cos φ, −sin φ), body z = −(sin φ, cos φ).
 fn trim_flow(p: &Parameters, v: f64, w: f64) -> RotorFlow {
-    let (s, c) = p.pitch_angle.sin_cos();
+    let (s, c) = math::sin_cos(p.pitch_angle);
     RotorFlow {
         wind_world: [v, w, 0.0],
         thrust_axis_world: [s, c, 0.0],
@@ -86,9 +87,9 @@ fn closed_form_thrust(p: &Parameters, omega: f64, climb_speed: f64) -> f64 {
     let sa = sigma * p.lift_curve_slope;
     let lc = climb_speed / (omega * r);
     let lambda = -(sa / 16.0 - lc / 2.0)
-        + ((sa / 16.0 - lc / 2.0).powi(2) + sa * p.blade_pitch / 12.0).sqrt();
+        + (math::powi(sa / 16.0 - lc / 2.0, 2) + sa * p.blade_pitch / 12.0).sqrt();
     let ct = sa / 2.0 * (p.blade_pitch / 3.0 - lambda / 2.0);
-    p.air_density * std::f64::consts::PI * r * r * (omega * r).powi(2) * ct
+    p.air_density * std::f64::consts::PI * r * r * math::powi(omega * r, 2) * ct
 }
 
 /// C111: at fixed Ω a level rotor's thrust rises in an updraft of 1 and 2 m/s and falls in a
@@ -151,7 +152,7 @@ fn c112_fast_climb_tends_to_the_blade_element_and_hover_figure_of_merit() {
     let hover = set.loads(0, omega, &level_rotor([0.0; 3]));
     let ct = hover.thrust / scale;
     let cq = hover.torque / (scale * p.rotor_radius);
-    let fm = ct.powf(1.5) / (2f64.sqrt() * cq);
+    let fm = math::powf(ct, 1.5) / (2f64.sqrt() * cq);
     assert!((0.4..=0.7).contains(&fm), "FM = {fm}");
     // C_Q = λ C_T + σ C_d0/8 at hover (issue 26).
     let lambda = hover.inflow_ratio;
@@ -170,7 +171,7 @@ fn c113_h_force_follows_the_in_plane_air() {
     for speed in [1.0, 3.0, 6.0] {
         let air = [0.6 * speed, -0.8 * speed, 0.0];
         let l = set.loads(3, 482.0, &level_rotor(air));
-        let h = l.h_force[0].hypot(l.h_force[1]);
+        let h = math::hypot(l.h_force[0], l.h_force[1]);
         let along = (l.h_force[0] * air[0] + l.h_force[1] * air[1]) / speed;
         assert!(
             (along - h).abs() <= 1e-12 * h,

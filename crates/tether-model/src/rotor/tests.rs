@@ -4,6 +4,7 @@
 use super::bemt::{axial_closed_form, blade_element_thrust};
 use super::inflow::WorkingState;
 use super::*;
+use crate::numerics::math;
 use crate::params::{OperatingPoint, Parameters};
 
 /// The paper's hover speed, 482 rad/s (Table 1).
@@ -32,9 +33,9 @@ fn closed_form_thrust(g: &RotorGeometry, rho: f64, omega: f64, climb_speed: f64)
     let sa = sigma * g.lift_curve_slope;
     let lc = climb_speed / (omega * g.radius);
     let lambda = -(sa / 16.0 - lc / 2.0)
-        + ((sa / 16.0 - lc / 2.0).powi(2) + sa * g.blade_pitch / 12.0).sqrt();
+        + (math::powi(sa / 16.0 - lc / 2.0, 2) + sa * g.blade_pitch / 12.0).sqrt();
     let ct = sa / 2.0 * (g.blade_pitch / 3.0 - lambda / 2.0);
-    rho * std::f64::consts::PI * g.radius.powi(2) * (omega * g.radius).powi(2) * ct
+    rho * std::f64::consts::PI * math::powi(g.radius, 2) * math::powi(omega * g.radius, 2) * ct
 }
 
 #[test]
@@ -46,7 +47,7 @@ fn hover_thrust_is_calibrated_to_eq_16_and_the_pitch_to_its_inverse() {
     let t = rotor_loads(&g, p.air_density, omega, DiscFlow::HOVER).thrust;
     assert!((t - target).abs() <= 1e-9 * target, "{t} vs {target}");
     // Independent: at hover λ = λ_h = √(C_T/2), so θ_75 = 3(2 C_T/(σa) + λ_h/2).
-    let ct = target / (p.air_density * g.disc_area() * (omega * g.radius).powi(2));
+    let ct = target / (p.air_density * g.disc_area() * math::powi(omega * g.radius, 2));
     let sa = g.solidity() * g.lift_curve_slope;
     let pitch = 3.0 * (2.0 * ct / sa + 0.5 * (ct / 2.0).sqrt());
     assert!(
@@ -122,7 +123,7 @@ fn hover_figure_of_merit_is_that_of_a_small_rotor() {
     // 2006, ch. 2 and the small-rotor tests it cites); this rotor gives 0.63.
     let g = paper_rotor();
     let l = rotor_loads(&g, rho(), hover_speed(), DiscFlow::HOVER);
-    let fm = l.thrust_coefficient.powf(1.5) / (2f64.sqrt() * l.torque_coefficient);
+    let fm = math::powf(l.thrust_coefficient, 1.5) / (2f64.sqrt() * l.torque_coefficient);
     assert!((0.4..=0.7).contains(&fm), "FM = {fm}");
     assert!((fm - 0.63).abs() < 0.01, "FM = {fm}");
     // At hover the torque is λ C_T + σ C_d0/8 (issue 26), the power Q Ω.
@@ -238,7 +239,7 @@ fn edgewise_flow_gives_translational_lift_and_an_h_force() {
         let mut lambda = 0.05;
         for _ in 0..2000 {
             let ct = blade_element_thrust(&g, lambda, mu);
-            lambda = 0.5 * lambda + 0.5 * ct / (2.0 * lambda.hypot(mu));
+            lambda = 0.5 * lambda + 0.5 * ct / (2.0 * math::hypot(lambda, mu));
         }
         assert!((l.inflow_ratio - lambda).abs() < 1e-12, "V_e = {ve}");
         assert!(l.thrust > previous, "translational lift at V_e = {ve}");
@@ -328,7 +329,7 @@ fn c115_motor_step_is_the_exponential() {
     for k in 1..=400 {
         w = m.advance(w, cmd, dt);
         let t = k as f64 * dt;
-        let exact = cmd + (w0 - cmd) * (-t / m.time_constant).exp();
+        let exact = cmd + (w0 - cmd) * math::exp(-t / m.time_constant);
         assert!((w - exact).abs() <= 1e-9 * exact, "t = {t}: {w} vs {exact}");
     }
     // The derivative, integrated by RK4 at a fine step, gives the same curve.
@@ -340,7 +341,7 @@ fn c115_motor_step_is_the_exponential() {
         let k4 = m.derivative(v + h * k3, cmd);
         v += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
     }
-    let exact = cmd + (w0 - cmd) * (-0.2 / m.time_constant).exp();
+    let exact = cmd + (w0 - cmd) * math::exp(-0.2 / m.time_constant);
     assert!((v - exact).abs() <= 1e-9 * exact, "{v} vs {exact}");
 }
 
@@ -358,7 +359,7 @@ fn c115_motor_acceleration_limit_ramps_then_lags() {
         if t <= t1 {
             w0 + 1000.0 * t
         } else {
-            cmd - 50.0 * (-(t - t1) / m.time_constant).exp()
+            cmd - 50.0 * math::exp(-(t - t1) / m.time_constant)
         }
     };
     let mut w = w0;
@@ -424,10 +425,10 @@ fn calibration_at_the_base_case_wind_meets_eq_16_there() {
         * p.air_density
         * p.propeller_area
         * vh
-        * (v * v + vh * vh - 2.0 * v * vh * phi.sin()).sqrt();
+        * (v * v + vh * vh - 2.0 * v * vh * math::sin(phi)).sqrt();
     let flow = DiscFlow {
-        climb_speed: -v * phi.sin(),
-        edgewise_speed: v * phi.cos(),
+        climb_speed: -v * math::sin(phi),
+        edgewise_speed: v * math::cos(phi),
     };
     let hover = paper_rotor();
     let pitch = calibrate_pitch(&hover, p.air_density, omega, flow, eq16).unwrap();

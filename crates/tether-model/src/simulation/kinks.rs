@@ -12,6 +12,7 @@
 
 use super::{attempt_budget, InputSignal, Simulation, VALIDITY_CHECK_INTERVAL};
 use crate::integrators::Tolerance;
+use crate::numerics::math;
 use crate::system::{ModelError, TetherSystem};
 
 /// How long the snapping regime lasts after the last snap or sharp-gust step (s): the cable
@@ -141,7 +142,7 @@ impl<S: TetherSystem> Simulation<S> {
             let factor = if norm == 0.0 {
                 FACTOR_RANGE.1
             } else if norm.is_finite() {
-                (0.9 * norm.powf(-0.2)).clamp(FACTOR_RANGE.0, FACTOR_RANGE.1)
+                (0.9 * math::powf(norm, -0.2)).clamp(FACTOR_RANGE.0, FACTOR_RANGE.1)
             } else {
                 FACTOR_RANGE.0
             };

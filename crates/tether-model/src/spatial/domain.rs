@@ -5,6 +5,7 @@
 use super::layout::{quaternion, triple};
 use super::SpatialSystem;
 use crate::lumped::MAX_STRAIN;
+use crate::numerics::math;
 use crate::system::{ModelError, TetherSystem};
 use crate::uav::rigid_body::checked_attitude;
 
@@ -70,8 +71,10 @@ impl SpatialSystem {
         let mut lo = node(0);
         for i in 1..=n {
             let hi = node(i);
-            let len = ((hi[0] - lo[0]).powi(2) + (hi[1] - lo[1]).powi(2) + (hi[2] - lo[2]).powi(2))
-                .sqrt();
+            let len = (math::powi(hi[0] - lo[0], 2)
+                + math::powi(hi[1] - lo[1], 2)
+                + math::powi(hi[2] - lo[2], 2))
+            .sqrt();
             if len > l0 * (1.0 + MAX_STRAIN) {
                 return out(format!(
                     "segment {i} is stretched by {:.1} % (more than {:.0} %)",

@@ -1,6 +1,7 @@
 //! Checks of the gust from any direction on the rigid body (docs/model.md §15.5, Appendix A.13).
 
 use crate::loads::gust;
+use crate::numerics::math;
 use crate::params::{IntegratorKind, OperatingPoint, Parameters, TetherKind, UavDynamics};
 use crate::system::Outputs;
 use crate::wind::WindField;
@@ -82,10 +83,10 @@ fn c127_a_turned_mean_wind_with_the_gust_direction_held_turns_the_solution() {
     let p = rigid(90f64.to_radians());
     let a = run(&p, &op, 12.0);
     let b = run(&p, &turned_op, 12.0);
-    let (s, c) = turned_op.wind_direction.sin_cos();
+    let (s, c) = math::sin_cos(turned_op.wind_direction);
     let (mut position, mut tension) = (0.0f64, 0.0f64);
     for (a, b) in a.iter().zip(&b) {
-        let scale = a.uav_x.hypot(a.uav_y);
+        let scale = math::hypot(a.uav_x, a.uav_y);
         // (x, z) turned by ψ about the vertical: x' = x c − z s, z' = x s + z c
         position = position
             .max((a.uav_x * c - a.uav_z * s - b.uav_x).abs() / scale)
@@ -133,8 +134,8 @@ fn c128_a_gust_along_the_mean_wind_is_the_planar_wind_to_the_bit() {
         // the turned gust adds g sin ψ_g across and g (cos ψ_g − 1) along, on the same v′
         let v = turned_field.components_at(&turned, &u, t, z);
         let g = gust(&p, t);
-        assert!((v.lateral - w.lateral - g * 0.5f64.sin()).abs() < 1e-12);
-        assert!((v.along - w.along - g * (0.5f64.cos() - 1.0)).abs() < 1e-12);
+        assert!((v.lateral - w.lateral - g * math::sin(0.5f64)).abs() < 1e-12);
+        assert!((v.along - w.along - g * (math::cos(0.5f64) - 1.0)).abs() < 1e-12);
     }
 }
 

@@ -8,6 +8,7 @@ use super::frames::attitude;
 use super::layout::{quaternion, triple};
 use super::{Evaluation, SpatialSystem};
 use crate::lumped::outputs::ground_length;
+use crate::numerics::math;
 use crate::system::Outputs;
 use crate::uav::rigid_body::roll_pitch_yaw;
 
@@ -162,7 +163,7 @@ impl SpatialSystem {
             out.rotor_thrust[i] = loads.thrust;
             out.rotor_torque[i] = loads.torque;
             out.rotor_inflow_ratio[i] = loads.inflow_ratio;
-            out.rotor_h_force[i] = loads.h_force[0].hypot(loads.h_force[1]);
+            out.rotor_h_force[i] = math::hypot(loads.h_force[0], loads.h_force[1]);
             out.rotor_speed_actual[i] = e.rotor_speeds[i];
             power += loads.torque * e.rotor_speeds[i];
         }

@@ -4,6 +4,7 @@
 
 use super::cable::Cable3;
 use crate::lumped::forces::CableConstants;
+use crate::numerics::math;
 use crate::params::{IntegratorKind, Parameters, Preset, UavDynamics};
 use crate::signals::InputSignal;
 use crate::studies::run_extremes;
@@ -29,7 +30,11 @@ fn c137_the_3d_kernel_builds_agree_to_the_bit() {
             cable.set_node(
                 i,
                 [x, height, 0.05 * s * s],
-                [0.1 * (s * 0.7).sin(), -0.05 * s, 0.2 * (s * 1.3).cos()],
+                [
+                    0.1 * math::sin(s * 0.7),
+                    -0.05 * s,
+                    0.2 * math::cos(s * 1.3),
+                ],
             );
             cable.set_wind(i, [6.0 + 0.1 * s, 0.3, -1.0 + 0.05 * s]);
         }

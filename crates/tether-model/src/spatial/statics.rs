@@ -12,6 +12,7 @@ use super::layout::StateLayout;
 use super::{Inner, SpatialSystem};
 use crate::lumped::forces::CableConstants;
 use crate::lumped::LumpedSystem;
+use crate::numerics::math;
 use crate::params::{
     Fix, OperatingPoint, ParamError, Parameters, Setting, TetherKind, UavDragProjection,
     UavDynamics,
@@ -21,7 +22,7 @@ use crate::wind::WindField;
 
 /// A planar (x, y) point turned by ψ about the vertical y axis: (x cos ψ, y, x sin ψ).
 pub(crate) fn turn(r: [f64; 2], psi: f64) -> [f64; 3] {
-    let (s, c) = psi.sin_cos();
+    let (s, c) = math::sin_cos(psi);
     [r[0] * c, r[1], r[0] * s]
 }
 
@@ -100,7 +101,7 @@ pub(super) fn build(params: &Parameters, op: &OperatingPoint) -> Result<SpatialS
     // net static load on the UAV (the planar top angle) at the top; e2 the in-plane normal.
     let planar_positions = planar.static_positions();
     let normalized = |v: [f64; 2]| {
-        let l = v[0].hypot(v[1]);
+        let l = math::hypot(v[0], v[1]);
         if l > 0.0 {
             [v[0] / l, v[1] / l]
         } else {
@@ -111,7 +112,7 @@ pub(super) fn build(params: &Parameters, op: &OperatingPoint) -> Result<SpatialS
         .map(|i| {
             let e1 = if i == n {
                 let a = planar.statics().top_angle;
-                [a.cos(), a.sin()]
+                [math::cos(a), math::sin(a)]
             } else {
                 let (lo, hi) = (i.saturating_sub(1), i + 1);
                 let (a, b) = (planar_positions[lo], planar_positions[hi]);
@@ -139,7 +140,7 @@ pub(super) fn build(params: &Parameters, op: &OperatingPoint) -> Result<SpatialS
         }
     }
     let planar_statics = *planar.statics();
-    let (s, c) = psi.sin_cos();
+    let (s, c) = math::sin_cos(psi);
     let statics = StaticSummary {
         uav_x: planar_statics.uav_x * c,
         uav_z: planar_statics.uav_x * s,

@@ -4,6 +4,7 @@ use super::cable::cable_drag_per_length_3d;
 use super::frames::trim_attitude;
 use super::SpatialSystem;
 use crate::loads::{cable_drag_per_length, rotor_lift_in};
+use crate::numerics::math;
 use crate::params::{IntegratorKind, OperatingPoint, Parameters, UavDynamics};
 use crate::rotor::set::RotorFlow;
 use crate::rotor::RotorSet;
@@ -64,7 +65,7 @@ fn c108_drag_in_3d_is_the_planar_drag_and_turns_with_the_cable() {
     assert_eq!(planar[0].to_bits(), spatial[0].to_bits());
     assert_eq!(planar[1].to_bits(), spatial[1].to_bits());
     assert_eq!(spatial[2], 0.0);
-    let (s, c) = 0.7f64.sin_cos();
+    let (s, c) = math::sin_cos(0.7f64);
     let turn = |v: [f64; 2]| [v[0] * c, v[1], v[0] * s];
     let turned = cable_drag_per_length_3d(&p, turn(t), turn(w));
     let expect = turn(planar);
@@ -99,7 +100,7 @@ fn c107_rotor_set_in_the_trim_attitude_is_the_planar_lift() {
         assert!(relative(t, planar, planar) < 1e-14, "{t} vs {planar}");
         // the same wind turned about the vertical with the UAV yawed into it
         let q = trim_attitude(p.pitch_angle, 1.1);
-        let (s, c) = 1.1f64.sin_cos();
+        let (s, c) = math::sin_cos(1.1f64);
         let flow = RotorFlow {
             wind_world: [wind[0] * c, wind[1], wind[0] * s],
             thrust_axis_world: super::frames::body_to_world(
@@ -124,7 +125,7 @@ fn c100_the_two_modes_agree_when_no_moment_acts() {
     let (mut position, mut tension, mut attitude) = (0.0f64, 0.0f64, 0.0f64);
     let trim = trim_attitude(Parameters::default().pitch_angle, 0.0);
     for (a, b) in planar.iter().zip(&spatial) {
-        let scale = a.uav_x.hypot(a.uav_y);
+        let scale = math::hypot(a.uav_x, a.uav_y);
         position = position
             .max(relative(a.uav_x, b.uav_x, scale))
             .max(relative(a.uav_y, b.uav_y, scale))
@@ -165,10 +166,10 @@ fn c101_a_wind_from_30_degrees_turns_the_solution() {
     let p = rigid(rk4());
     let along = run(&p, &op, 20.0, 0.5);
     let turned = run(&p, &turned_op, 20.0, 0.5);
-    let (s, c) = turned_op.wind_direction.sin_cos();
+    let (s, c) = math::sin_cos(turned_op.wind_direction);
     let (mut position, mut tension) = (0.0f64, 0.0f64);
     for (a, b) in along.iter().zip(&turned) {
-        let scale = a.uav_x.hypot(a.uav_y);
+        let scale = math::hypot(a.uav_x, a.uav_y);
         position = position
             .max(relative(a.uav_x * c, b.uav_x, scale))
             .max(relative(a.uav_y, b.uav_y, scale))
@@ -370,7 +371,7 @@ fn c118_lagging_motors_follow_the_command_exponentially() {
     for t in [0.01, 0.05, 0.1, 0.2] {
         sim.advance(t, &u).unwrap();
         let out = sim.outputs(&u);
-        let expect = 500.0 + (482.0 - 500.0) * (-t / 0.05f64).exp();
+        let expect = 500.0 + (482.0 - 500.0) * math::exp(-t / 0.05f64);
         for w in out.rotor_speed_actual {
             assert!((w - expect).abs() < 1e-6, "t = {t}: {w} vs {expect}");
         }

@@ -4,6 +4,7 @@
 //! lateral turbulence v′ (docs/model.md §14.8) along (−sin ψ_w, 0, cos ψ_w); a gust turned by
 //! `gust_direction` ψ_g splits into both (docs/model.md §15.5).
 
+use crate::numerics::math;
 use crate::params::Parameters;
 use crate::signals::Inputs;
 use crate::wind::{turned_gust, WindField};
@@ -11,7 +12,7 @@ use crate::wind::{turned_gust, WindField};
 /// The wind vector (world) of the components `w` = [along, vertical, lateral] in direction `psi`.
 #[inline]
 pub(crate) fn wind_vector(w: [f64; 3], psi: f64) -> [f64; 3] {
-    let (s, c) = psi.sin_cos();
+    let (s, c) = math::sin_cos(psi);
     let [along, vertical, lateral] = w;
     [along * c - lateral * s, vertical, along * s + lateral * c]
 }

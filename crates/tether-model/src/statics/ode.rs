@@ -8,6 +8,7 @@
 pub type Y = [f64; 4];
 
 use crate::numerics::dormand_prince::{A, C, E};
+use crate::numerics::math;
 
 /// Why an integration stopped early.
 #[derive(Debug, Clone, PartialEq)]
@@ -129,11 +130,11 @@ where
             let factor = if err == 0.0 {
                 5.0
             } else {
-                (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
+                (0.9 * math::powf(err, -0.2)).clamp(0.2, 5.0)
             };
             h = step * factor;
         } else {
-            h = step * (0.9 * err.powf(-0.2)).clamp(0.1, 0.9);
+            h = step * (0.9 * math::powf(err, -0.2)).clamp(0.1, 0.9);
             if h < h_min {
                 return Err(OdeError::StepTooSmall { s });
             }
@@ -154,8 +155,8 @@ mod tests {
             scale: [1.0; 4],
         };
         let y = integrate(f, 0.0, [1.0, 0.0, 0.0, 0.0], 10.0, &tol, 0.0, |_, _| {}).unwrap();
-        assert!((y[0] - 10f64.cos()).abs() < 1e-10, "{}", y[0]);
-        assert!((y[1] - 10f64.sin()).abs() < 1e-10);
+        assert!((y[0] - math::cos(10f64)).abs() < 1e-10, "{}", y[0]);
+        assert!((y[1] - math::sin(10f64)).abs() < 1e-10);
         assert!((y[2] - 10.0).abs() < 1e-12);
         let back = integrate(f, 10.0, y, 0.0, &tol, 0.0, |_, _| {}).unwrap();
         assert!((back[0] - 1.0).abs() < 1e-10 && back[1].abs() < 1e-10);

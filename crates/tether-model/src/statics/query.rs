@@ -4,6 +4,7 @@
 use super::ode::{integrate, Tolerance, Y};
 use super::rhs::{ode_error, Rhs};
 use super::StaticSolution;
+use crate::numerics::math;
 use crate::system::ModelError;
 
 /// The static state at one arc length.
@@ -114,7 +115,10 @@ impl StaticSolution {
             best = top;
         }
         for i in 0..n - 1 {
-            let (a, b) = (self.node_y[i][1].sin(), self.node_y[i + 1][1].sin());
+            let (a, b) = (
+                math::sin(self.node_y[i][1]),
+                math::sin(self.node_y[i + 1][1]),
+            );
             if a < 0.0 && b >= 0.0 {
                 // dy/ds = sin θ0 changes from − to +: a minimum in [s_i, s_i+1]; bisect sin θ0.
                 let (mut lo, mut hi) = (self.node_s[i], self.node_s[i + 1]);
@@ -123,7 +127,7 @@ impl StaticSolution {
                     if mid <= lo || mid >= hi {
                         break;
                     }
-                    if self.raw_at(mid)[1].sin() < 0.0 {
+                    if math::sin(self.raw_at(mid)[1]) < 0.0 {
                         lo = mid;
                     } else {
                         hi = mid;
@@ -149,7 +153,7 @@ impl StaticSolution {
             self.summary.bottom_tension,
             self.summary.bottom_angle,
         )?;
-        let (c, s) = (y[1].cos(), y[1].sin());
+        let (c, s) = (math::cos(y[1]), math::sin(y[1]));
         Ok(ForwardResidual {
             force: [y[0] * c - self.top_force[0], y[0] * s - self.top_force[1]],
             position: [y[2] - self.summary.uav_x, y[3] - self.summary.uav_y],

@@ -3,6 +3,7 @@
 
 use super::ode::{OdeError, Tolerance, Y};
 use crate::loads::uav_loads;
+use crate::numerics::math;
 use crate::params::{OperatingPoint, Parameters};
 use crate::system::ModelError;
 use crate::wind::ShearProfile;
@@ -58,7 +59,7 @@ impl Rhs {
 
     /// (dP/ds, K) at tension `p`, angle `theta` and raw height `raw_y` (below the UAV).
     pub(super) fn slopes(&self, p: f64, theta: f64, raw_y: f64) -> (f64, f64) {
-        let (s, c) = theta.sin_cos();
+        let (s, c) = math::sin_cos(theta);
         let (wind, normal_drag) = match self.profile {
             ShearProfile::Uniform => (self.wind, self.normal_drag),
             profile => {
@@ -81,7 +82,7 @@ impl Rhs {
             ));
         }
         let (dp, k) = self.slopes(p, theta, y[3]);
-        let (s, c) = theta.sin_cos();
+        let (s, c) = math::sin_cos(theta);
         Ok([dp, k, c, s])
     }
 }
@@ -118,7 +119,7 @@ pub(super) fn top_state_in(
 ) -> Result<Top, ModelError> {
     let loads = uav_loads(p, wind, &op.rotor_speeds, [0.0, 0.0]);
     let [fx, fy] = loads.force;
-    let tension = fx.hypot(fy);
+    let tension = math::hypot(fx, fy);
     if tension.is_nan() || tension <= 0.0 || !tension.is_finite() {
         return Err(ModelError::NoEquilibrium(format!(
             "the UAV loads balance exactly (lift {:.4} N, drag {:.4} N, weight {:.4} N): the cable \
@@ -133,7 +134,7 @@ pub(super) fn top_state_in(
         drag: loads.drag,
         force: loads.force,
         tension,
-        angle: fy.atan2(fx),
+        angle: math::atan2(fy, fx),
     })
 }
 

@@ -4,6 +4,7 @@
 use super::ode::Y;
 use super::query::integrate_forward_raw;
 use super::rhs::{tolerance, top_state, Rhs};
+use crate::numerics::math;
 use crate::params::{OperatingPoint, Parameters};
 use crate::system::ModelError;
 
@@ -37,8 +38,8 @@ pub fn shoot_forward(
         let y = integrate_forward_raw(&rhs, &tol, l, x[0], x[1])?;
         Ok((
             [
-                y[0] * y[1].cos() - top.force[0],
-                y[0] * y[1].sin() - top.force[1],
+                y[0] * math::cos(y[1]) - top.force[0],
+                y[0] * math::sin(y[1]) - top.force[1],
             ],
             y,
         ))
@@ -46,7 +47,7 @@ pub fn shoot_forward(
     let mut x = guess;
     let (mut r, mut y) = residual(x)?;
     for it in 0..60 {
-        let norm = r[0].hypot(r[1]);
+        let norm = math::hypot(r[0], r[1]);
         if norm <= 1e-11 * top.tension.max(1.0) {
             return Ok(ShootingResult {
                 bottom_tension: x[0],
@@ -79,7 +80,7 @@ pub fn shoot_forward(
             let trial = [x[0] - lambda * dx[0], x[1] - lambda * dx[1]];
             if trial[0] > 0.0 {
                 if let Ok((rt, yt)) = residual(trial) {
-                    if rt[0].hypot(rt[1]) < norm {
+                    if math::hypot(rt[0], rt[1]) < norm {
                         x = trial;
                         r = rt;
                         y = yt;
@@ -94,7 +95,7 @@ pub fn shoot_forward(
             break;
         }
     }
-    let norm = r[0].hypot(r[1]);
+    let norm = math::hypot(r[0], r[1]);
     if norm <= 1e-8 * top.tension.max(1.0) {
         return Ok(ShootingResult {
             bottom_tension: x[0],

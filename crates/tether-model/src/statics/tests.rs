@@ -2,6 +2,7 @@
 //! (§3.3–§3.5).
 
 use super::*;
+use crate::numerics::math;
 use crate::params::Preset;
 
 fn base() -> (Parameters, OperatingPoint) {
@@ -111,12 +112,12 @@ fn c1_top_force_balance() {
     for (p, op) in [base(), tunnel()] {
         let sol = StaticSolution::solve(&p, &op).unwrap();
         let s = sol.summary();
-        let (sp, cp) = p.pitch_angle.sin_cos();
+        let (sp, cp) = math::sin_cos(p.pitch_angle);
         let fl = sol.lift();
         let fd = sol.uav_drag();
         let mg = p.uav_weight();
-        let r1 = s.top_tension * s.top_angle.cos() - (fl * sp + fd * cp);
-        let r2 = s.top_tension * s.top_angle.sin() - (fl * cp - fd * sp - mg);
+        let r1 = s.top_tension * math::cos(s.top_angle) - (fl * sp + fd * cp);
+        let r2 = s.top_tension * math::sin(s.top_angle) - (fl * cp - fd * sp - mg);
         assert!(r1.abs() < 1e-10 && r2.abs() < 1e-10, "{r1} {r2}");
         // and the reported top state is the first node of the solution
         let top = sol.at(p.cable_length);
@@ -192,10 +193,10 @@ fn c3_catenary_identities() {
     for (mut p, op) in [base(), tunnel()] {
         p.cable_normal_drag_coefficient = 0.0;
         let sol = StaticSolution::solve(&p, &op).unwrap();
-        let h0 = sol.summary().top_tension * sol.summary().top_angle.cos();
+        let h0 = sol.summary().top_tension * math::cos(sol.summary().top_angle);
         for k in 0..=20 {
             let pt = sol.at(p.cable_length * k as f64 / 20.0);
-            let h = pt.tension * pt.angle.cos();
+            let h = pt.tension * math::cos(pt.angle);
             assert!(close(h, h0, 1e-8 * h0.abs()), "s = {}: {h} vs {h0}", pt.s);
         }
     }
@@ -209,8 +210,8 @@ fn dense_evaluation_is_consistent_with_the_ode() {
     for s in [3.0, 50.0, 117.0, 160.0, 199.0] {
         let h = 1e-3;
         let (a, b, c) = (sol.at(s - h), sol.at(s), sol.at(s + h));
-        assert!(close((c.x - a.x) / (2.0 * h), b.angle.cos(), 1e-7));
-        assert!(close((c.y - a.y) / (2.0 * h), b.angle.sin(), 1e-7));
+        assert!(close((c.x - a.x) / (2.0 * h), math::cos(b.angle), 1e-7));
+        assert!(close((c.y - a.y) / (2.0 * h), math::sin(b.angle), 1e-7));
         assert!(close((c.angle - a.angle) / (2.0 * h), b.curvature, 1e-7));
         assert!(close(
             (c.tension - a.tension) / (2.0 * h),

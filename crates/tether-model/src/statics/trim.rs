@@ -4,6 +4,7 @@
 use super::ode::integrate;
 use super::rhs::{ode_error, tolerance, top_state, Rhs};
 use super::StaticSolution;
+use crate::numerics::math;
 use crate::params::{
     Fix, OperatingPoint, Parameters, Refusal, Setting, TetherKind, ALL_ROTOR_SPEEDS,
 };
@@ -12,7 +13,7 @@ use crate::system::ModelError;
 /// Elevation of a tangent angle above the horizontal, in (−π/2, π/2]: θ for a downwind cable,
 /// π − θ when the wind (and the cable) points towards −x.
 fn elevation(theta: f64) -> f64 {
-    theta.sin().atan2(theta.cos().abs())
+    math::atan2(math::sin(theta), math::cos(theta).abs())
 }
 
 /// The equal rotor speed Ω (rad/s, all four rotors) that makes the anchor angle θ0(0) equal to

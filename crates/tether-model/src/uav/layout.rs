@@ -20,6 +20,7 @@
 
 use nalgebra::{Matrix4, Vector3, Vector4};
 
+use crate::numerics::math;
 use crate::params::ParamError;
 
 /// Centre of mass to rotor axis of the paper's UAV (m): 0.33 m, a 660 mm motor-to-motor diagonal,
@@ -68,7 +69,7 @@ impl RotorLayout {
         // attitude to the bit, docs/model.md check C70).
         let a = arm_length * std::f64::consts::FRAC_1_SQRT_2;
         let positions = PX4_QUAD_X_AZIMUTH_DEG.map(|deg: f64| {
-            let (s, c) = deg.to_radians().sin_cos();
+            let (s, c) = math::sin_cos(deg.to_radians());
             Vector3::new(a.copysign(c), a.copysign(s), -rotor_height)
         });
         Ok(RotorLayout {

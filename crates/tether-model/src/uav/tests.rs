@@ -5,6 +5,7 @@ use nalgebra::{Matrix3, Quaternion, Rotation3, UnitQuaternion, Vector3, Vector4}
 use super::inertia::{Inertia, QuadrotorMassModel};
 use super::layout::{RotorLayout, PAPER_ARM_LENGTH};
 use super::rigid_body::*;
+use crate::numerics::math;
 use crate::params::{OperatingPoint, Parameters};
 
 /// One RK4 step of the rotational state under a constant body moment, renormalised after the step.
@@ -120,8 +121,11 @@ fn yaw_step_gives_the_yaw_acceleration_of_the_reaction_torques() {
     let (force, moment) = layout.wrench(&t, &q);
     let omega_dot = body_rate_derivative(&inertia, &Vector3::zeros(), &moment);
     let izz = QuadrotorMassModel::paper(&Parameters::default()).principal_moments()[2];
-    let expected =
-        K_Q * (omegas[0].powi(2) + omegas[1].powi(2) - omegas[2].powi(2) - omegas[3].powi(2)) / izz;
+    let expected = K_Q
+        * (math::powi(omegas[0], 2) + math::powi(omegas[1], 2)
+            - math::powi(omegas[2], 2)
+            - math::powi(omegas[3], 2))
+        / izz;
     assert!(
         (omega_dot.z - expected).abs() < 1e-12 * expected,
         "{} vs {expected}",
@@ -217,9 +221,9 @@ fn paper_inertia_is_derived_from_its_parts() {
             let point = r * ((s as f64 + 0.5) / segments as f64);
             let dm = model.arm_mass / segments as f64;
             numeric += Vector3::new(
-                point.y.powi(2),
-                point.x.powi(2),
-                point.x.powi(2) + point.y.powi(2),
+                math::powi(point.y, 2),
+                math::powi(point.x, 2),
+                math::powi(point.x, 2) + math::powi(point.y, 2),
             ) * dm;
         }
     }

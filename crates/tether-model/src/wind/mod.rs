@@ -11,6 +11,7 @@ pub mod rng;
 pub mod turbulence;
 
 use crate::loads::gust;
+use crate::numerics::math;
 use crate::params::{Fix, OperatingPoint, ParamError, Parameters, Setting, WindProfile};
 use crate::signals::Inputs;
 pub use turbulence::{Turbulence, TurbulenceSpec};
@@ -276,7 +277,7 @@ pub(crate) fn turned_gust(p: &Parameters, t: f64) -> [f64; 2] {
     if p.gust_direction == 0.0 {
         [g, 0.0]
     } else {
-        let (s, c) = p.gust_direction.sin_cos();
+        let (s, c) = math::sin_cos(p.gust_direction);
         [g * c, g * s]
     }
 }

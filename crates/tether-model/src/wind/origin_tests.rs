@@ -1,6 +1,7 @@
 //! Checks of the turbulence's time origin (docs/model.md §14.3, C95): wind at any time.
 
 use super::turbulence::{Turbulence, TurbulenceSpec};
+use crate::numerics::math;
 use crate::params::TurbulenceSpectrum;
 use crate::{build_simulation, InputSignal, Inputs, OperatingPoint, Parameters, TetherSystem};
 
@@ -21,7 +22,7 @@ fn spec() -> TurbulenceSpec {
 
 fn std_dev(v: &[f64]) -> f64 {
     let mean = v.iter().sum::<f64>() / v.len() as f64;
-    (v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / v.len() as f64).sqrt()
+    (v.iter().map(|x| math::powi(x - mean, 2)).sum::<f64>() / v.len() as f64).sqrt()
 }
 
 /// C95: a grid that starts at the experiment's start time: a run from −600 s has the same

@@ -2,6 +2,7 @@
 
 use super::turbulence::Turbulence;
 use super::*;
+use crate::numerics::math;
 use crate::{build_simulation, InputSignal, OperatingPoint, Preset, TetherKind, TetherSystem};
 
 fn at_rest(op: &OperatingPoint) -> Inputs {
@@ -23,13 +24,13 @@ fn profiles_follow_their_laws() {
     };
     let power = ShearProfile::of(&p);
     assert_eq!(power.factor(10.0), 1.0);
-    assert!((power.factor(200.0) - 20f64.powf(0.2)).abs() < 1e-15);
+    assert!((power.factor(200.0) - math::powf(20f64, 0.2)).abs() < 1e-15);
     assert_eq!(power.factor(0.0), 0.0);
     assert_eq!(power.factor(-3.0), 0.0);
     p.wind_profile = WindProfile::Log;
     let log = ShearProfile::of(&p);
     assert!((log.factor(10.0) - 1.0).abs() < 1e-15);
-    let expect = (100.0f64 / 0.03).ln() / (10.0f64 / 0.03).ln();
+    let expect = math::ln(100.0f64 / 0.03) / math::ln(10.0f64 / 0.03);
     assert!((log.factor(100.0) - expect).abs() < 1e-14);
     assert_eq!(log.factor(0.01), 0.0);
     assert_eq!(
@@ -156,7 +157,7 @@ fn turbulence_has_the_requested_intensity() {
 /// (one-sided, per Hz), averaged over the segments; returns (S_xx, S_yy, S_xy re, S_xy im).
 pub(super) fn welch(x: &[f64], y: &[f64], segment: usize, dt: f64) -> Vec<[f64; 4]> {
     let window: Vec<f64> = (0..segment)
-        .map(|i| 0.5 - 0.5 * (2.0 * std::f64::consts::PI * i as f64 / segment as f64).cos())
+        .map(|i| 0.5 - 0.5 * math::cos(2.0 * std::f64::consts::PI * i as f64 / segment as f64))
         .collect();
     let norm: f64 = window.iter().map(|w| w * w).sum::<f64>();
     let bins = segment / 2;
@@ -169,7 +170,7 @@ pub(super) fn welch(x: &[f64], y: &[f64], segment: usize, dt: f64) -> Vec<[f64; 
             let (mut xr, mut xi, mut yr, mut yi) = (0.0, 0.0, 0.0, 0.0);
             for i in 0..segment {
                 let phase = -2.0 * std::f64::consts::PI * (b * i) as f64 / segment as f64;
-                let (s, c) = phase.sin_cos();
+                let (s, c) = math::sin_cos(phase);
                 xr += window[i] * xs[i] * c;
                 xi += window[i] * xs[i] * s;
                 yr += window[i] * ys[i] * c;
@@ -226,13 +227,13 @@ fn spectra_and_coherence_match_the_model() {
         }
     }
     let dt = spec.sample_period;
-    let rho_a = (-dt * spec.convection_speed / spec.length_scale).exp();
+    let rho_a = math::exp(-dt * spec.convection_speed / spec.length_scale);
     let target = |f: f64| {
         let w = 2.0 * std::f64::consts::PI * f * dt;
-        2.0 * (1.0 - rho_a * rho_a) * dt / (1.0 + rho_a * rho_a - 2.0 * rho_a * w.cos())
+        2.0 * (1.0 - rho_a * rho_a) * dt / (1.0 + rho_a * rho_a - 2.0 * rho_a * math::cos(w))
     };
     let separation = 10.0; // channels 2 and 4 at Δz = 5 m
-    let coherence = (-2.0 * separation / spec.length_scale).exp();
+    let coherence = math::exp(-2.0 * separation / spec.length_scale);
     let df = 1.0 / (segment as f64 * dt);
     for band in [(2, 4), (4, 8), (8, 16), (16, 32), (32, 64), (64, 127)] {
         let (mut est, mut want, mut sxy, mut sxx, mut syy) = (0.0, 0.0, [0.0; 2], 0.0, 0.0);

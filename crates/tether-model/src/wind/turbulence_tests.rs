@@ -2,6 +2,7 @@
 //! filters' variance and correlation.
 
 use super::*;
+use crate::numerics::math;
 
 fn spec() -> TurbulenceSpec {
     TurbulenceSpec {
@@ -48,7 +49,7 @@ fn samples_have_the_filters_variance_and_correlation() {
     assert!((var(&u) - 1.0).abs() < 0.03, "var u {}", var(&u));
     assert!((var(&w) - 0.25).abs() < 0.0075, "var w {}", var(&w));
     let lag: f64 = u.windows(2).map(|p| p[0] * p[1]).sum::<f64>() / (n - 1) as f64;
-    let expected = (-0.1f64 * 10.0 / 5.0).exp();
+    let expected = math::exp(-0.1f64 * 10.0 / 5.0);
     assert!(
         (lag / var(&u) - expected).abs() < 0.01,
         "{lag} vs {expected}"

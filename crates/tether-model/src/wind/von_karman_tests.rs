@@ -7,6 +7,7 @@ use super::rational::{
 use super::tests::welch;
 use super::turbulence::{Turbulence, TurbulenceSpec};
 use super::*;
+use crate::numerics::math;
 use crate::params::TurbulenceSpectrum;
 use std::f64::consts::PI;
 
@@ -32,7 +33,7 @@ fn von_karman_approximation_has_the_stated_error() {
         tau,
         dt,
     );
-    let a = (-dt / tau).exp();
+    let a = math::exp(-dt / tau);
     assert!((first.phi[0][0] - a).abs() < 1e-15);
     // the canonical state has variance 1/2; the output C x has unit variance
     assert!((first.g[0][0] * first.c[0] - (1.0 - a * a).sqrt()).abs() < 1e-12);
@@ -54,16 +55,16 @@ fn von_karman_approximation_has_the_stated_error() {
     }
     let r = dt / tau;
     assert!(
-        (lag - (1.0 - 0.5 * r) * (-r).exp()).abs() < 1e-12,
+        (lag - (1.0 - 0.5 * r) * math::exp(-r)).abs() < 1e-12,
         "{lag} vs {}",
-        (1.0 - 0.5 * r) * (-r).exp()
+        (1.0 - 0.5 * r) * math::exp(-r)
     );
     for (shape, band, vertical) in [(VON_KARMAN_U, U_BAND, false), (VON_KARMAN_W, W_BAND, true)] {
         let f = DiscreteRational::new(&shape, tau, dt);
         assert!((f.output_variance() - 1.0).abs() < 1e-12);
         let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
         for k in 0..=400 {
-            let x = 10f64.powf(-3.0 + 4.0 * k as f64 / 400.0);
+            let x = math::powf(10f64, -3.0 + 4.0 * k as f64 / 400.0);
             let ratio = approximation_spectrum(&shape, x) / von_karman_exact(vertical, x);
             lo = lo.min(ratio);
             hi = hi.max(ratio);

@@ -12,6 +12,7 @@
 //! 30 s per initialization or 1 s step on the CI machine; measured, not asserted).
 
 use std::time::Instant;
+use tether_model::numerics::math;
 use tether_model::system::Inputs;
 use tether_model::{build_simulation, Fix, ModelError, OperatingPoint, Parameters, TetherKind};
 use tether_model::{InputSignal, TetherSystem, PARAMETERS};
@@ -52,7 +53,7 @@ impl Draw {
         lo + (hi - lo) * self.unit()
     }
     fn log_uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        (lo.ln() + (hi.ln() - lo.ln()) * self.unit()).exp()
+        math::exp(math::ln(lo) + (math::ln(hi) - math::ln(lo)) * self.unit())
     }
     fn around(&mut self, value: f64) -> f64 {
         self.log_uniform(value / 10.0, value * 10.0)

@@ -2,6 +2,7 @@
 
 use tether_model::galerkin::GalerkinSystem;
 use tether_model::loads::total_wind;
+use tether_model::numerics::math;
 use tether_model::{
     output_array, InputSignal, Inputs, IntegratorKind, OperatingPoint, Outputs, Parameters, Preset,
     Simulation, TetherSystem,
@@ -105,12 +106,12 @@ fn dft_magnitude(y: &[f64], h: f64, f: f64) -> f64 {
     let n = y.len() as f64;
     let (mut re, mut im) = (0.0, 0.0);
     for (i, v) in y.iter().enumerate() {
-        let w = 0.5 - 0.5 * (2.0 * std::f64::consts::PI * i as f64 / (n - 1.0)).cos();
+        let w = 0.5 - 0.5 * math::cos(2.0 * std::f64::consts::PI * i as f64 / (n - 1.0));
         let ph = 2.0 * std::f64::consts::PI * f * i as f64 * h;
-        re += w * v * ph.cos();
-        im -= w * v * ph.sin();
+        re += w * v * math::cos(ph);
+        im -= w * v * math::sin(ph);
     }
-    re.hypot(im)
+    math::hypot(re, im)
 }
 
 #[test]
@@ -183,13 +184,13 @@ fn c14_dt_convergence_is_fourth_order() {
     let dist = |a: &[f64], b: &[f64]| {
         a.iter()
             .zip(b)
-            .map(|(x, y)| (x - y).powi(2))
+            .map(|(x, y)| math::powi(x - y, 2))
             .sum::<f64>()
             .sqrt()
     };
     let e12 = dist(&finals[0], &finals[1]);
     let e23 = dist(&finals[1], &finals[2]);
-    let order = (e12 / e23).log2();
+    let order = math::log2(e12 / e23);
     assert!(
         (3.3..=4.7).contains(&order),
         "observed order {order:.2} ({e12:.3e}, {e23:.3e})"

@@ -12,6 +12,7 @@
 use super::configuration_space::check_from_for;
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
+use tether_model::numerics::math;
 use tether_model::{OperatingPoint, ParamKind, Parameters, Preset, TetherKind, PARAMETERS};
 
 /// Simulated time of each case (s).
@@ -136,7 +137,7 @@ fn values(spec: &tether_model::ParamSpec, count: usize) -> Vec<f64> {
             } else if i == count - 1 {
                 hi // the end itself, not exp(ln hi) a rounding above it
             } else if log {
-                (lo.ln() + f * (hi.ln() - lo.ln())).exp()
+                math::exp(math::ln(lo) + f * (math::ln(hi) - math::ln(lo)))
             } else {
                 lo + f * (hi - lo)
             }
@@ -173,7 +174,7 @@ fn expected(p: &Parameters, base: f64) -> f64 {
     let resolution = match p.tether_model {
         TetherKind::Lumped => (p.lumped_segments as f64 / 20.0).max(1.0),
         _ => {
-            (p.galerkin_modes as f64 / 2.0).powi(2).max(1.0)
+            math::powi(p.galerkin_modes as f64 / 2.0, 2).max(1.0)
                 * (p.galerkin_quadrature_points as f64 / 64.0).max(1.0)
         }
     };

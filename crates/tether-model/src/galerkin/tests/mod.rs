@@ -4,6 +4,7 @@
 
 use super::*;
 use crate::loads::{cable_drag_per_length, total_wind, uav_loads};
+use crate::numerics::math;
 use crate::params::{CableDragLaw, Preset};
 
 fn base() -> (Parameters, OperatingPoint) {
@@ -82,12 +83,12 @@ fn c6_beta_equation() {
             let b = beta_root(mu, k);
             let lo = (k - 1) as f64 * pi;
             assert!(b > lo && b < lo + pi / 2.0, "μ = {mu}, k = {k}: {b}");
-            let r = b * b.sin() - mu * b.cos();
+            let r = b * math::sin(b) - mu * math::cos(b);
             assert!(
                 r.abs() < 1e-9 * mu.max(1.0),
                 "μ = {mu}, k = {k}: residual {r}"
             );
-            assert!(rel(b * b.tan(), mu) < 1e-9, "μ = {mu}, k = {k}");
+            assert!(rel(b * math::tan(b), mu) < 1e-9, "μ = {mu}, k = {k}");
         }
         mu *= 1.7;
     }

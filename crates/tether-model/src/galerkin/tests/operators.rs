@@ -3,6 +3,7 @@
 //! and AVX2 kernels bit for bit.
 
 use super::*;
+use crate::numerics::math;
 
 #[test]
 fn c8_internal_force_polynomial_gradient_and_symmetry() {
@@ -120,7 +121,7 @@ fn slow_generalized_force(g: &GalerkinSystem, t: f64, x: &[f64], u: &Inputs) -> 
         }
         let a = 1.0 + u1s - pt.curvature * u2;
         let b = u2s + pt.curvature * u1;
-        let theta = th0 + b.atan2(a);
+        let theta = th0 + math::atan2(b, a);
         let (f1, f2) = match p.cable_drag_law {
             CableDragLaw::Paper | CableDragLaw::Reference => {
                 let ang = if p.cable_drag_law == CableDragLaw::Paper {
@@ -128,13 +129,16 @@ fn slow_generalized_force(g: &GalerkinSystem, t: f64, x: &[f64], u: &Inputs) -> 
                 } else {
                     th0
                 };
-                let wn = -wind * ang.sin() - v2;
-                let wt = wind * ang.cos() - v1;
+                let wn = -wind * math::sin(ang) - v2;
+                let wt = wind * math::cos(ang) - v1;
                 (kt * wt * wt.abs(), kn * wn * wn.abs())
             }
             CableDragLaw::Exact => {
-                let (e1, e2) = ([th0.cos(), th0.sin()], [-th0.sin(), th0.cos()]);
-                let tangent = [theta.cos(), theta.sin()];
+                let (e1, e2) = (
+                    [math::cos(th0), math::sin(th0)],
+                    [-math::sin(th0), math::cos(th0)],
+                );
+                let tangent = [math::cos(theta), math::sin(theta)];
                 let vel = [v1 * e1[0] + v2 * e2[0], v1 * e1[1] + v2 * e2[1]];
                 let f = cable_drag_per_length(&p, tangent, [wind - vel[0], -vel[1]]);
                 (f[0] * e1[0] + f[1] * e1[1], f[0] * e2[0] + f[1] * e2[1])
@@ -155,14 +159,14 @@ fn slow_generalized_force(g: &GalerkinSystem, t: f64, x: &[f64], u: &Inputs) -> 
         )
     });
     let vel = [
-        v1l * th_l.cos() - v2l * th_l.sin(),
-        v1l * th_l.sin() + v2l * th_l.cos(),
+        v1l * math::cos(th_l) - v2l * math::sin(th_l),
+        v1l * math::sin(th_l) + v2l * math::cos(th_l),
     ];
     let loads = uav_loads(&p, wind, &u.rotor_speeds, vel);
     for k in 0..n {
         let tip = g.modes().tip(k);
-        q[k] += tip * (loads.lift * (th_l + phi).sin() + loads.drag * (th_l + phi).cos());
-        q[n + k] += tip * (loads.lift * (th_l + phi).cos() - loads.drag * (th_l + phi).sin());
+        q[k] += tip * (loads.lift * math::sin(th_l + phi) + loads.drag * math::cos(th_l + phi));
+        q[n + k] += tip * (loads.lift * math::cos(th_l + phi) - loads.drag * math::sin(th_l + phi));
     }
     q
 }

@@ -3,6 +3,7 @@
 //! statics, unstable steps and non-finite states.
 
 use super::*;
+use crate::numerics::math;
 
 #[test]
 fn c4_discrete_static_residual() {
@@ -87,7 +88,7 @@ fn cable_position_follows_the_modes() {
         let [u1, u2] = g.cable_displacement(&x, s);
         let pt = g.static_solution().at(s);
         let pos = g.cable_position(&x, s);
-        let (sn, cs) = pt.angle.sin_cos();
+        let (sn, cs) = math::sin_cos(pt.angle);
         assert!((pos[0] - (pt.x + u1 * cs - u2 * sn)).abs() < 1e-12);
         assert!((pos[1] - (pt.y + u1 * sn + u2 * cs)).abs() < 1e-12);
         if s == 0.0 {

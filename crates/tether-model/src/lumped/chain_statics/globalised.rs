@@ -24,6 +24,7 @@ use super::newton::{norm_inf, solve_block_tridiagonal, Residual};
 use super::StaticWind;
 use crate::lumped::forces::CableConstants;
 use crate::lumped::jacobian::chain_jacobian;
+use crate::numerics::math;
 use crate::numerics::Tridiagonal;
 use crate::params::Parameters;
 use crate::wind::ShearProfile;
@@ -128,7 +129,7 @@ pub(super) fn pseudo_transient(
         let merit = |r: &[[f64; 2]]| -> f64 {
             r.iter()
                 .zip(&scale)
-                .map(|(v, s)| (v[0] / s).powi(2) + (v[1] / s).powi(2))
+                .map(|(v, s)| math::powi(v[0] / s, 2) + math::powi(v[1] / s, 2))
                 .sum::<f64>()
                 .sqrt()
         };
@@ -145,7 +146,9 @@ pub(super) fn pseudo_transient(
             let mut step: Vec<[f64; 2]> = r.iter().map(|v| [-v[0], -v[1]]).collect();
             if solve_block_tridiagonal(&lower, &mut diag, &upper, &mut step) {
                 // no step longer than a fifth of the cable: stay in the start's basin
-                let longest = step.iter().fold(0.0f64, |m, v| m.max(v[0].hypot(v[1])));
+                let longest = step
+                    .iter()
+                    .fold(0.0f64, |m, v| m.max(math::hypot(v[0], v[1])));
                 let mut alpha = (0.2 * length / longest).min(1.0);
                 for _ in 0..BACKTRACKS {
                     for i in 0..n {
@@ -204,7 +207,7 @@ fn blend(p: &Parameters, wind: &StaticWind, path: Homotopy, t: f64) -> (Paramete
     if let Homotopy::SoftAndStill { loads } = path {
         let ea = p.axial_stiffness();
         let soft = ea.min(1e3 * loads.max(1e-9));
-        let ea_t = soft * (ea / soft).powf(t);
+        let ea_t = soft * math::powf(ea / soft, t);
         q.cable_elastic_modulus = p.cable_elastic_modulus * ea_t / ea;
         w.mean = wind.mean * t;
     }

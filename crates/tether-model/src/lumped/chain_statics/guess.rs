@@ -2,6 +2,7 @@
 //! the continuous cable of docs/model.md §3 integrated down from the UAV.
 
 use crate::lumped::forces::CableConstants;
+use crate::numerics::math;
 use crate::params::Parameters;
 
 /// The drag-free elastic chain guess for a net UAV load `uav_force` (nodes 1..=N): segment j
@@ -26,7 +27,7 @@ pub(crate) fn catenary_guess(c: &CableConstants, uav_force: [f64; 2]) -> Vec<[f6
         let (dir, tension) = if on_ground {
             ([sign, 0.0], h)
         } else {
-            let t = h.hypot(vertical);
+            let t = math::hypot(h, vertical);
             ([sign * h / t, vertical / t], t)
         };
         let len = c.segment_length * (1.0 + tension / c.axial_stiffness);
@@ -59,7 +60,7 @@ pub(crate) fn continuous_guess(
         * wind.abs();
     let ea = c.axial_stiffness;
     let rhs = |y: [f64; 4]| -> [f64; 4] {
-        let (sn, cs) = y[1].sin_cos();
+        let (sn, cs) = math::sin_cos(y[1]);
         let stretch = 1.0 + y[0].max(0.0) / ea;
         [
             w * sn,
@@ -69,8 +70,8 @@ pub(crate) fn continuous_guess(
         ]
     };
     let mut state = [
-        uav_force[0].hypot(uav_force[1]),
-        uav_force[1].atan2(uav_force[0]),
+        math::hypot(uav_force[0], uav_force[1]),
+        math::atan2(uav_force[1], uav_force[0]),
         0.0,
         0.0,
     ];
@@ -91,7 +92,7 @@ pub(crate) fn continuous_guess(
                 return None;
             }
             // touch-down: the tangent turns horizontal (sin θ = 0, for either wind direction)
-            if c.ground.is_some() && next[1].sin() <= 0.0 && touchdown.is_none() {
+            if c.ground.is_some() && math::sin(next[1]) <= 0.0 && touchdown.is_none() {
                 touchdown = Some((i, state));
                 break 'segments;
             }
@@ -102,9 +103,9 @@ pub(crate) fn continuous_guess(
     if let Some((i, at)) = touchdown {
         // nodes 0..=i lie flat at the touch-down height, spaced by the horizontal tension's stretch
         // the grounded part continues the tangent at touch-down (its horizontal direction)
-        let horizontal = (at[0] * at[1].cos()).abs();
+        let horizontal = (at[0] * math::cos(at[1])).abs();
         let spacing = c.segment_length * (1.0 + horizontal / ea);
-        let sign = if at[1].cos() < 0.0 { -1.0 } else { 1.0 };
+        let sign = if math::cos(at[1]) < 0.0 { -1.0 } else { 1.0 };
         // the last integrated point lies between nodes i and i+1: place node i one fraction back
         let s_here = nodes_fraction(&nodes, i, at);
         for k in (0..=i).rev() {
@@ -137,9 +138,9 @@ pub(crate) fn continuous_guess(
 /// stopped inside segment i..i+1, so it is the part of that segment not yet integrated.
 fn nodes_fraction(nodes: &[[f64; 2]], i: usize, at: [f64; 4]) -> f64 {
     let upper = nodes[i + 1];
-    let done = (upper[0] - at[2]).hypot(upper[1] - at[3]);
+    let done = math::hypot(upper[0] - at[2], upper[1] - at[3]);
     let segment = if i + 2 < nodes.len() {
-        (nodes[i + 2][0] - upper[0]).hypot(nodes[i + 2][1] - upper[1])
+        math::hypot(nodes[i + 2][0] - upper[0], nodes[i + 2][1] - upper[1])
     } else {
         done
     };

@@ -21,6 +21,7 @@ mod newton;
 
 use super::forces::CableConstants;
 use crate::loads::uav_loads;
+use crate::numerics::math;
 use crate::params::Parameters;
 use crate::wind::ShearProfile;
 use guess::{catenary_guess, continuous_guess};
@@ -104,8 +105,7 @@ fn solve_statics_with(
     // the guesses take the wind at the reference height (the Newton iteration then sees the profile)
     let wind = static_wind.mean;
     let uav_force = static_wind.uav_force(p, static_wind.at_reference());
-    let scale = uav_force[0]
-        .hypot(uav_force[1])
+    let scale = math::hypot(uav_force[0], uav_force[1])
         .max(c.weight_per_length * c.segment_length * c.segments as f64)
         .max(1e-3);
     // 1e-11 of the loads, but not below the round-off of the segment forces EA·ε·|r|/L0.

@@ -3,6 +3,7 @@
 
 use super::StaticWind;
 use crate::lumped::forces::{node_forces, CableConstants, ForceScratch};
+use crate::numerics::math;
 use crate::params::Parameters;
 use crate::wind::ShearProfile;
 
@@ -214,7 +215,9 @@ pub(super) fn newton(
                 continue;
             }
             // Limit the step to a fraction of the cable length to stay near the guess's basin.
-            let longest = step.iter().fold(0.0f64, |m, v| m.max(v[0].hypot(v[1])));
+            let longest = step
+                .iter()
+                .fold(0.0f64, |m, v| m.max(math::hypot(v[0], v[1])));
             let cap = 0.2 * residual.constants.segment_length * n as f64;
             let mut alpha = if longest > cap { cap / longest } else { 1.0 };
             for _ in 0..30 {

@@ -3,6 +3,7 @@
 //! the nearly slack cable in a gust and the touchdown caught at its step.
 
 use super::*;
+use crate::numerics::math;
 
 /// Total mechanical energy with a constant (dead) lift load and no drag, damping or ground.
 fn energy(sys: &LumpedSystem, x: &[f64], lift_force: [f64; 2]) -> (f64, f64) {
@@ -19,7 +20,7 @@ fn energy(sys: &LumpedSystem, x: &[f64], lift_force: [f64; 2]) -> (f64, f64) {
         let m = sys.node_mass(i);
         kinetic += 0.5 * m * (v[0] * v[0] + v[1] * v[1]);
         potential += m * p.gravity * r[1];
-        let stretch = ((r[0] - prev[0]).hypot(r[1] - prev[1]) - l0).max(0.0);
+        let stretch = (math::hypot(r[0] - prev[0], r[1] - prev[1]) - l0).max(0.0);
         potential += 0.5 * ea / l0 * stretch * stretch;
         prev = r;
     }
@@ -47,7 +48,10 @@ fn energy_is_conserved_without_dissipation() {
         ..Default::default()
     };
     let lift = loads::total_lift(&p, 7.0, &op.rotor_speeds);
-    let lift_force = [lift * p.pitch_angle.sin(), lift * p.pitch_angle.cos()];
+    let lift_force = [
+        lift * math::sin(p.pitch_angle),
+        lift * math::cos(p.pitch_angle),
+    ];
     let mut sim = Simulation::new(sys, 0.0);
     let (_, e0) = energy(sim.system(), sim.state(), lift_force);
     let mut ke_max: f64 = 0.0;

@@ -2,6 +2,7 @@
 //! node-at-a-time reference assembly, and the AVX2 and portable builds, bit for bit.
 
 use super::*;
+use crate::numerics::math;
 
 /// A small deterministic generator of uniform numbers in [-1, 1) (xorshift64*).
 struct Uniform(u64);
@@ -53,8 +54,8 @@ fn kernel_matches_reference_assembly_bit_for_bit() {
                         let stretch = 1.0 + 0.02 * rng.next();
                         let angle = 0.5 + 0.8 * rng.next();
                         pos[i] = [
-                            pos[i - 1][0] + l0 * stretch * angle.cos(),
-                            pos[i - 1][1] + l0 * stretch * angle.sin() - 0.3 * l0,
+                            pos[i - 1][0] + l0 * stretch * math::cos(angle),
+                            pos[i - 1][1] + l0 * stretch * math::sin(angle) - 0.3 * l0,
                         ];
                         vel[i] = [3.0 * rng.next(), 3.0 * rng.next()];
                     }

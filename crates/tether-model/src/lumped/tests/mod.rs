@@ -5,6 +5,7 @@
 use super::*;
 use crate::galerkin::RK4_STABILITY_LIMIT;
 use crate::loads;
+use crate::numerics::math;
 use crate::params::Preset;
 use crate::signals::InputSignal;
 use crate::simulation::Simulation;
@@ -151,7 +152,10 @@ fn fine_statics_match_the_continuous_cable() {
         let continuous = *StaticSolution::solve(&p, &op).unwrap().summary();
         let lumped = *build(&p, &op).statics();
         eprintln!("lumped N=80 {lumped:?}\ncontinuous  {continuous:?}");
-        let moved = (lumped.uav_x - continuous.uav_x).hypot(lumped.uav_y - continuous.uav_y);
+        let moved = math::hypot(
+            lumped.uav_x - continuous.uav_x,
+            lumped.uav_y - continuous.uav_y,
+        );
         assert!(moved < 3e-3 * p.cable_length, "{lumped:?}\n{continuous:?}");
         let rel =
             (lumped.bottom_tension - continuous.bottom_tension).abs() / continuous.bottom_tension;
@@ -187,7 +191,7 @@ fn statics_converge_with_segments() {
             rel(coarse.bottom_tension, fine.bottom_tension) < 5e-3,
             "{coarse:?} {fine:?}"
         );
-        let moved = (coarse.uav_x - fine.uav_x).hypot(coarse.uav_y - fine.uav_y);
+        let moved = math::hypot(coarse.uav_x - fine.uav_x, coarse.uav_y - fine.uav_y);
         assert!(moved < 5e-3 * p.cable_length, "{coarse:?} {fine:?}");
     }
 }
@@ -221,7 +225,7 @@ fn outputs_at_rest_are_the_statics() {
         assert!(!o.cable_slack && o.min_axial_force > 0.0);
         // at rest the cable holds the UAV against its net load (docs/model.md §3: P(l))
         let rest = loads::uav_loads(&p, op.wind_speed, &op.rotor_speeds, [0.0, 0.0]);
-        let expect = rest.force[0].hypot(rest.force[1]);
+        let expect = math::hypot(rest.force[0], rest.force[1]);
         assert!(
             (o.top_tension - expect).abs() < 1e-9 * expect,
             "{} vs {expect}",
@@ -232,7 +236,7 @@ fn outputs_at_rest_are_the_statics() {
         let half = 0.5 * p.cable_linear_density * p.gravity * sys.segment_length();
         let drop = expect - seg[sys.segments() - 1];
         assert!(
-            (drop - half * s.top_angle.sin()).abs() < 0.3 * half,
+            (drop - half * math::sin(s.top_angle)).abs() < 0.3 * half,
             "{drop} vs {half}"
         );
         assert_eq!(sys.cable_position(&x, 0.0), [0.0, 0.0]);
@@ -253,8 +257,8 @@ fn displacement_basis_is_the_static_top_direction() {
     let n = sys.segments();
     let a = sys.statics().top_angle;
     // shift the UAV by (0.3 e1 − 0.2 e2)
-    x[2 * n - 2] += 0.3 * a.cos() + 0.2 * a.sin();
-    x[2 * n - 1] += 0.3 * a.sin() - 0.2 * a.cos();
+    x[2 * n - 2] += 0.3 * math::cos(a) + 0.2 * math::sin(a);
+    x[2 * n - 1] += 0.3 * math::sin(a) - 0.2 * math::cos(a);
     let o = sys.outputs(0.0, &x, &inputs(&op).value);
     assert!((o.uav_tangential_displacement - 0.3).abs() < 1e-12);
     assert!((o.uav_normal_displacement + 0.2).abs() < 1e-12);
