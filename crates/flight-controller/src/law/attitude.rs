@@ -67,7 +67,7 @@ pub fn rate_setpoint(
     let e_z_d = q_sp * Vector3::z();
     // Near a half turn of the thrust axis the shortest rotation is ill defined: then the whole
     // setpoint, as PX4 does.
-    let q_red = match UnitQuaternion::rotation_between(&e_z, &e_z_d) {
+    let q_red = match math::rotation_between(&e_z, &e_z_d) {
         Some(r) if r.i.abs() <= 1.0 - 1e-5 && r.j.abs() <= 1.0 - 1e-5 => r * q,
         _ => *q_sp,
     };
@@ -105,6 +105,7 @@ pub fn rate_setpoint(
 }
 
 #[cfg(test)]
+#[allow(clippy::disallowed_methods)] // nalgebra's attitudes are the independent reference
 mod tests {
     use super::*;
     use std::f64::consts::FRAC_PI_2;

@@ -6,6 +6,7 @@
 //! (det = +1: (x, z, −y) is right-handed), so cross products and quaternions carry over unchanged.
 
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
+use tether_model::numerics::math;
 
 /// A world-frame vector in NED axes.
 pub fn world_to_ned(v: [f64; 3]) -> Vector3<f64> {
@@ -40,10 +41,11 @@ pub fn checked_attitude(q: [f64; 4]) -> Result<UnitQuaternion<f64>, f64> {
 /// The yaw ψ (rad) of an attitude, the Z-Y-X angle about the down axis (from +x towards +z of the
 /// world), in (−π, π].
 pub fn yaw_of(q: &UnitQuaternion<f64>) -> f64 {
-    q.euler_angles().2
+    math::euler_angles(q).2
 }
 
 #[cfg(test)]
+#[allow(clippy::disallowed_methods)] // nalgebra's attitudes are the independent reference
 mod tests {
     use super::*;
     use std::f64::consts::FRAC_PI_2;

@@ -1,6 +1,7 @@
 //! The frames of docs/vehicle-interface.md: world (x, y up, z = x × y), navigation NED
 //! (x_n = x, y_n = z, z_n = −y) and body FRD, with the attitude q mapping body to navigation axes.
 
+use crate::numerics::math;
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 
 /// World → navigation axes: (x, y, z) ↦ (x, z, −y).
@@ -36,5 +37,5 @@ pub(crate) fn world_to_body(q: &UnitQuaternion<f64>, w: [f64; 3]) -> Vector3<f64
 
 /// The trim attitude of docs/vehicle-interface.md: roll 0, pitch −φ, yaw ψ_w.
 pub(crate) fn trim_attitude(pitch_angle: f64, wind_direction: f64) -> UnitQuaternion<f64> {
-    UnitQuaternion::from_euler_angles(0.0, -pitch_angle, wind_direction)
+    math::from_euler_angles(0.0, -pitch_angle, wind_direction)
 }

@@ -16,6 +16,7 @@
 //! vector set by a master) is refused when ||q| − 1| exceeds [`UNIT_TOLERANCE`], and renormalised
 //! otherwise ([`checked_attitude`]).
 
+use crate::numerics::math;
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 
 use super::inertia::Inertia;
@@ -103,5 +104,5 @@ pub fn rotational_energy(state: &RotationalState, inertia: &Inertia) -> f64 {
 /// Roll, pitch, yaw (rad): the Z-Y-X (yaw, then pitch, then roll) Tait–Bryan angles of the
 /// attitude, the aerospace convention (and PX4's).
 pub fn roll_pitch_yaw(q: &Quaternion<f64>) -> (f64, f64, f64) {
-    UnitQuaternion::new_normalize(*q).euler_angles()
+    math::euler_angles(&UnitQuaternion::new_normalize(*q))
 }
