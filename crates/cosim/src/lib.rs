@@ -19,6 +19,8 @@
 //!
 //! Nothing here depends on the conformance tests (`fmi-conformance`) or on proptest.
 
+#![allow(clippy::disallowed_methods)] // the co-simulation master's analyses never run inside an FMU (clippy.toml)
+
 pub mod closed_loop;
 pub mod flight_hold;
 pub mod instance;

@@ -17,6 +17,8 @@
 //! `cargo bench -p tether-model --bench platform_math`. Under `cargo test` (no `--bench`) it
 //! runs 1 s of each case and one sweep as a smoke test.
 
+#![allow(clippy::disallowed_methods)] // the platform's functions are measured beside the portable ones
+
 mod common;
 
 use std::hint::black_box;

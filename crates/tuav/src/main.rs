@@ -9,6 +9,8 @@
 //! Bad arguments print one line naming the parameter, the value and the allowed range, and exit
 //! with code 2.
 
+#![allow(clippy::disallowed_methods)] // the command line's studies run on this machine only, never inside an FMU (clippy.toml)
+
 mod amplitude_map;
 mod case;
 mod csv;

@@ -1,4 +1,5 @@
 //! Checks of the rigid body, the layout and the inertia (docs/model.md Appendix A.12, C102–C104).
+#![allow(clippy::disallowed_methods)] // nalgebra's attitudes are the independent reference
 
 use nalgebra::{Matrix3, Quaternion, Rotation3, UnitQuaternion, Vector3, Vector4};
 

@@ -2,6 +2,8 @@
 //! each module was a binary of its own (`tests/cli_<module>.rs`). Run one module with
 //! `cargo test --release -p tuav --test cli <module>::`.
 
+#![allow(clippy::disallowed_methods)] // checks of the command line on this machine, never inside an FMU (clippy.toml)
+
 #[path = "../cli_common/mod.rs"]
 mod cli_common;
 
