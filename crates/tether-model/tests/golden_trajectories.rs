@@ -7,6 +7,11 @@
 //! a new option whose default is "off") must leave every line unchanged; a change that is meant to
 //! alter a trajectory rewrites the file with `UPDATE_GENERATED=1 cargo test --release -p
 //! tether-model --test golden_trajectories` and says why in its commit.
+//!
+//! `GOLDEN_DUMP=<dir>` writes, besides, every hashed value of each case to `<dir>/<case>.f64`
+//! (little-endian, one row per communication point, all rows of one case the same length), so a
+//! commit that rewrites the file can say by how much each trajectory moved (dump before and after,
+//! compare the rows).
 
 use tether_model::{
     build_simulation, output_array, InputSignal, Inputs, IntegratorKind, OperatingPoint,
@@ -68,6 +73,7 @@ const CASES: &[Case] = &[
 /// Runs a case: constant inputs over the first half, then wind and rotor 2 ramping with their
 /// derivatives passed (FMI input interpolation). Returns its golden line.
 fn run(case: &Case) -> String {
+    let mut dump = std::env::var_os("GOLDEN_DUMP").map(|_| Vec::<u8>::new());
     let (mut params, mut op): (Parameters, OperatingPoint) = case.preset.build();
     // today's fixed-step RK4, which these hashes were written with (a case may choose another)
     params.integrator = IntegratorKind::Rk4;
@@ -114,8 +120,17 @@ fn run(case: &Case) -> String {
         hashed
             .iter()
             .chain(sim.state())
-            .for_each(|&v| hash_into(&mut hash, v));
+            .for_each(|&v| {
+                hash_into(&mut hash, v);
+                if let Some(d) = dump.as_mut() {
+                    d.extend(v.to_le_bytes());
+                }
+            });
         last = [outputs[0], outputs[5]];
+    }
+    if let (Some(d), Some(dir)) = (dump, std::env::var_os("GOLDEN_DUMP")) {
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::write(std::path::Path::new(&dir).join(format!("{}.f64", case.name)), d).unwrap();
     }
     format!(
         "{} {hash:016x} top_tension={:.17e} uav_y={:.17e}",
