@@ -18,6 +18,23 @@ use tether_model::numerics::math;
 
 type C = Complex<f64>;
 
+/// r e^{jθ} on the portable sine and cosine (num-complex's `from_polar`, `exp`, `norm` and `arg`
+/// call the platform's libm: numerics::math says why that is avoided in the FMU's library).
+fn polar(r: f64, theta: f64) -> C {
+    let (s, c) = math::sin_cos(theta);
+    C::new(r * c, r * s)
+}
+
+/// e^z = e^{Re z} e^{j Im z}.
+fn exp(z: C) -> C {
+    polar(math::exp(z.re), z.im)
+}
+
+/// |z| and ∠z (rad).
+fn norm_arg(z: C) -> (f64, f64) {
+    (math::hypot(z.re, z.im), math::atan2(z.im, z.re))
+}
+
 /// The margins of one loop.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Margins {
@@ -56,14 +73,14 @@ struct Model {
 
 impl Model {
     fn z(&self, w: f64) -> C {
-        C::from_polar(1.0, w * self.s.sample_period)
+        polar(1.0, w * self.s.sample_period)
     }
 
     /// z⁻¹ · ZOH · motor lag: from a command computed at a sample to what the rotors make.
     fn actuation(&self, w: f64) -> C {
         let t = self.s.sample_period;
         let jw = C::new(0.0, w);
-        let zoh = (C::new(1.0, 0.0) - (-jw * t).exp()) / (jw * t);
+        let zoh = (C::new(1.0, 0.0) - exp(-jw * t)) / (jw * t);
         self.z(w).inv() * zoh / (jw * self.tau + 1.0)
     }
 
@@ -123,7 +140,8 @@ fn margins(l: impl Fn(f64) -> C, nyquist: f64) -> Margins {
     for k in 0..=n {
         let w = math::exp(lo + (hi - lo) * k as f64 / n as f64);
         let v = l(w);
-        let (m, raw) = (v.norm(), v.arg().to_degrees());
+        let (m, arg) = norm_arg(v);
+        let raw = arg.to_degrees();
         let phase = match previous {
             None => raw,
             Some((_, _, p)) => raw + 360.0 * ((p - raw) / 360.0).round(),
@@ -178,7 +196,7 @@ mod tests {
         // −20 log(2Kτ/π).
         let (k, tau) = (2.0, 0.1);
         let m = margins(
-            |w| C::from_polar(k / w, -std::f64::consts::FRAC_PI_2 - w * tau),
+            |w| polar(k / w, -std::f64::consts::FRAC_PI_2 - w * tau),
             1e3,
         );
         assert!((m.crossover - k).abs() < 1e-3 * k, "{m:?}");
