@@ -7,7 +7,8 @@
 #     tests/cross/step_fmu.c: FlightController on its own, a hover off its setpoint (10 s), both APIs;
 #   - Linux aarch64: the same programs, built by zig, run by qemu-aarch64;
 #   - both platforms' trajectories compared with the same programs on the x86-64 Linux library
-#     (tests/cross/compare_trajectories.py: within 1e-9, libm differs; docs/platforms.md);
+#     (tests/cross/compare_trajectories.py: bit for bit, the model computes with the pure-Rust libm;
+#     docs/platforms.md);
 #   - macOS x86-64 and arm64 (NOT run, there is no Mac): tests/cross/check_macho.py checks
 #     architecture, exports, dependencies and install name, and the C headers compile for macOS;
 #   - every library of the three FMUs exports the x86-64 Linux library's FMI functions (the
@@ -68,6 +69,8 @@ for fmu in "${fmus[@]}"; do
   done
 done
 
+# The C library's transcendental functions (C197; check_macho.py has the same list for Mach-O).
+platform_libm='^_*(sin|cos|tan|asin|acos|atan|atan2|sinh|cosh|tanh|asinh|acosh|atanh|exp|exp2|expm1|exp10|log|log10|log2|log1p|pow|hypot|cbrt|sincos|sincos_stret|fma|erf|erfc|lgamma|tgamma)f?$'
 # Exports: the x86-64 Linux library's FMI functions are the reference (C54 checks them against the
 # standard's headers on Linux); here: 34 fmi2 and 75 fmi3 functions and nothing else.
 for fmu in "${fmus[@]}"; do
@@ -106,6 +109,26 @@ for fmu in "${fmus[@]}"; do
     echo "ok: C178: $dll imports only system DLLs ($imports)"
   else
     fail "C178: $dll imports $extra"
+  fi
+  # C197: no transcendental function of the platform's C library is imported (the ELF's dynamic
+  # symbols, the DLL's import table) or linked in (mingw-w64's own exp, log, ... in the DLL's
+  # symbol table): the model's come from the pure-Rust libm (tether_model::numerics::math).
+  for so in "$linux_so" "$work/$fmu-fmi3/binaries/aarch64-linux/$fmu.so"; do
+    found=$(nm -D --undefined-only "$so" | awk '{ sub(/@.*/, "", $NF); print $NF }' |
+      grep -E "$platform_libm" | xargs || true)
+    if [ -z "$found" ]; then
+      echo "ok: C197: $so imports no transcendental function of the C library"
+    else
+      fail "C197: $so imports $found from the C library"
+    fi
+  done
+  found=$( { awk -F'[ \t]+' '/^\t[0-9a-f]+\t +[0-9]+ +[^ ]+$/ { print $NF }' "$work/$fmu.dll.txt"
+    x86_64-w64-mingw32-nm "$dll" | awk '$2 ~ /^[TtWw]$/ { print $3 }'; } |
+    grep -E "$platform_libm" | sort -u | xargs || true)
+  if [ -z "$found" ]; then
+    echo "ok: C197: $dll neither imports nor links in a transcendental function of the C library"
+  else
+    fail "C197: $dll imports or links in $found"
   fi
   for mac in "darwin64:$fmu-fmi2:x86_64,arm64" "x86_64-darwin:$fmu-fmi3:x86_64" \
     "aarch64-darwin:$fmu-fmi3:arm64"; do

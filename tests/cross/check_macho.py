@@ -1,7 +1,8 @@
 """Checks a cross-built macOS dylib without a Mac (docs/platforms.md): it is a Mach-O dynamic
 library of the expected architecture(s), exports exactly the given FMI functions (in its symbol
 table and in dyld's export trie, which is what dlsym searches), links nothing
-but libSystem, its install name is the given one (not the build machine's path), and an arm64
+but libSystem, imports no transcendental function from it (C197: the model has its own, the
+pure-Rust libm), its install name is the given one (not the build machine's path), and an arm64
 image carries a code signature (arm64 macOS refuses unsigned code; the linker signs ad hoc).
 
 Usage: python3 check_macho.py DYLIB ARCHS INSTALL_NAME SYMBOLS.txt
@@ -10,6 +11,7 @@ SYMBOLS.txt: the exported names, one a line (the x86-64 Linux library's, from nm
 Prints one line per check; exits 1 if one fails.
 """
 
+import re
 import struct
 import sys
 
@@ -19,7 +21,13 @@ LC_SYMTAB, LC_LOAD_DYLIB, LC_ID_DYLIB = 0x2, 0xC, 0xD
 LC_LOAD_WEAK_DYLIB, LC_REEXPORT_DYLIB = 0x80000018, 0x8000001F
 LC_DYLD_INFO_ONLY, LC_DYLD_EXPORTS_TRIE = 0x80000022, 0x80000033
 LC_CODE_SIGNATURE = 0x1D
-N_STAB, N_PEXT, N_TYPE, N_EXT, N_SECT = 0xE0, 0x10, 0x0E, 0x01, 0x0E
+N_STAB, N_PEXT, N_TYPE, N_EXT, N_SECT, N_UNDF = 0xE0, 0x10, 0x0E, 0x01, 0x0E, 0x0
+# The C library's transcendental functions (check C197; test-cross.sh has the same list): the model
+# computes its own with the pure-Rust libm, so no dylib may import one from libSystem.
+PLATFORM_LIBM = re.compile(
+    r"_*(sin|cos|tan|asin|acos|atan|atan2|sinh|cosh|tanh|asinh|acosh|atanh|exp|exp2|expm1|exp10|"
+    r"log|log10|log2|log1p|pow|hypot|cbrt|sincos|sincos_stret|fma|erf|erfc|lgamma|tgamma)f?"
+)
 
 
 def slices(data):
@@ -71,6 +79,7 @@ def inspect(image):
     if magic != MH_MAGIC_64:
         return None
     install_name, needed, exported, trie, signed = None, [], set(), None, False
+    imported = set()
     at = 32
     for _ in range(ncmds):
         cmd, size = struct.unpack_from("<II", image, at)
@@ -95,8 +104,11 @@ def inspect(image):
                 if ntype & N_STAB == 0 and exported_bit and ntype & N_TYPE == N_SECT:
                     name = image[stroff + strx :].split(b"\0")[0].decode()
                     exported.add(name[1:] if name.startswith("_") else name)
+                elif ntype & N_STAB == 0 and ntype & N_EXT and ntype & N_TYPE == N_UNDF:
+                    name = image[stroff + strx :].split(b"\0")[0].decode()
+                    imported.add(name[1:] if name.startswith("_") else name)
         at += size
-    return filetype, install_name, needed, exported, trie, signed
+    return filetype, install_name, needed, exported, trie, signed, imported
 
 
 def main():
@@ -121,13 +133,17 @@ def main():
         check(info is not None, f"{arch}: a 64-bit Mach-O image")
         if info is None:
             continue
-        filetype, install_name, needed, exported, trie, signed = info
+        filetype, install_name, needed, exported, trie, signed, imported = info
         check(filetype == MH_DYLIB, f"{arch}: a dynamic library (MH_DYLIB), filetype {filetype}")
         check(install_name == want_name, f"{arch}: install name {install_name!r}")
         check(needed == ["/usr/lib/libSystem.B.dylib"], f"{arch}: links only libSystem: {needed}")
         check(exported == want_symbols,
               f"{arch}: exports the {len(want_symbols)} FMI functions and nothing else "
               f"(missing {sorted(want_symbols - exported)[:5]}, extra {sorted(exported - want_symbols)[:5]})")
+        libm = sorted(n for n in imported if PLATFORM_LIBM.fullmatch(n))
+        check(not libm and imported,
+              f"{arch}: imports no transcendental function of libSystem (C197) of its "
+              f"{len(imported)} imports{f': {libm}' if libm else ''}")
         if arch == "arm64":  # arm64 macOS loads only signed code (ad hoc suffices)
             check(signed, f"{arch}: carries a code signature (LC_CODE_SIGNATURE)")
         check(trie == want_symbols,

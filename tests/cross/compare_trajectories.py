@@ -1,29 +1,23 @@
 """Compares the harness's trajectories of a cross-built library with those of the x86-64 Linux one.
 
 Usage: python3 compare_trajectories.py REFERENCE.txt OTHER.txt LABEL
-Both files are the output of harness.c and closed_loop.c ("api case t a b c" lines). They must have
-the same rows (api, case, t) and every value must agree within 1e-9 of the largest magnitude of its
-column in that run: the libraries are built from the same source by the same compiler, and what
-differs is the platform's libm (exp, pow, sin, cos, atan2 of the wind and tether model), whose last
-bit may differ from glibc's (docs/platforms.md).
-
-One exception, with its reason: the lumped base case with its automatic integrator (`lumped`: the
-variable-step BDF2 at relative_tolerance = 1e-4) is held to 1e-4 of the column's magnitude, its own
-tolerance. Its step-size control takes discrete decisions (accept or reject a step), and a last-bit
-difference can tip one: then the runs differ by about the integrator's error from there on. That is
-the integrator's sensitivity, not the platform's: on x86-64 Linux alone, a mean wind one ulp above
-5 m/s moves the same run by 7.8e-5 of the top tension's magnitude near 60 s, while the fixed-step
-RK4 (`lumped-rk4`, held to 1e-9) moves by 4e-12 (docs/platforms.md, "The comparison with Linux").
-Prints the largest difference of each run and whether the two are bit for bit equal; exits 1 on a
-mismatch.
+Both files are the output of harness.c, closed_loop.c and step_fmu.c ("api case t a b c" lines,
+%.17g, so equal text is equal bits). They must have the same rows (api, case, t) and every value must
+be the same bits (checks C180, C181): the libraries are built from the same source by the same
+compiler, Rust neither contracts nor reorders floating-point arithmetic, and the model's
+transcendental functions are the pure-Rust libm crate's (tether_model::numerics::math), not the
+platform's C library, whose last bits differ between glibc, mingw-w64/msvcrt and Apple's libm. Before
+that routing the lumped base case under its adaptive integrator differed by 1.6e-5 under wine (a step
+decision tipped on a last bit; docs/platforms.md, "The comparison with Linux, and libm").
+Prints the largest difference of each run (of its column's largest magnitude) and whether the two
+files are bit for bit equal; exits 1 on any difference.
 """
 
 import sys
 from collections import defaultdict
 
-TOLERANCE = 1e-9
-# The exception above: the case's label and its tolerance.
-CASE_TOLERANCE = {"lumped": 1e-4}
+# Bit for bit: no difference is allowed.
+TOLERANCE = 0.0
 
 
 def rows(path):
@@ -54,20 +48,18 @@ def main():
     failed = False
     for key, values in ref.items():
         run = key[:2]
-        tolerance = CASE_TOLERANCE.get(key[1], TOLERANCE)
         for i, (a, b) in enumerate(zip(values, oth[key])):
             identical &= a == b
             rel = abs(a - b) / scale[run][i] if scale[run][i] > 0 else abs(a - b)
             worst[run] = max(worst[run], rel)
-            if rel > tolerance:
+            if a != b:
                 failed = True
                 shown[run] += 1
                 if shown[run] <= 3:  # the first ones say where it starts; the summary the rest
-                    print(f"{label}: {' '.join(key)} column {i}: {b!r} vs {a!r} ({rel:.2e} > {tolerance})")
+                    print(f"{label}: {' '.join(key)} column {i}: {b!r} vs {a!r} ({rel:.2e})")
     for run, rel in sorted(worst.items()):
-        tolerance = CASE_TOLERANCE.get(run[1], TOLERANCE)
         print(f"{label}: {' '.join(run)}: largest difference {rel:.2e} of the column's magnitude"
-              f" (allowed {tolerance:g})"
+              f" (allowed {TOLERANCE:g}: bit for bit)"
               f"{f', {shown[run]} value(s) beyond it' if shown[run] else ''}")
     print(f"{label}: {'bit for bit identical' if identical else 'not bit for bit'} to {reference}")
     sys.exit(1 if failed else 0)
