@@ -117,20 +117,21 @@ fn run(case: &Case) -> String {
         } else {
             &outputs[..FIRST_OUTPUTS]
         };
-        hashed
-            .iter()
-            .chain(sim.state())
-            .for_each(|&v| {
-                hash_into(&mut hash, v);
-                if let Some(d) = dump.as_mut() {
-                    d.extend(v.to_le_bytes());
-                }
-            });
+        hashed.iter().chain(sim.state()).for_each(|&v| {
+            hash_into(&mut hash, v);
+            if let Some(d) = dump.as_mut() {
+                d.extend(v.to_le_bytes());
+            }
+        });
         last = [outputs[0], outputs[5]];
     }
     if let (Some(d), Some(dir)) = (dump, std::env::var_os("GOLDEN_DUMP")) {
         std::fs::create_dir_all(&dir).unwrap();
-        std::fs::write(std::path::Path::new(&dir).join(format!("{}.f64", case.name)), d).unwrap();
+        std::fs::write(
+            std::path::Path::new(&dir).join(format!("{}.f64", case.name)),
+            d,
+        )
+        .unwrap();
     }
     format!(
         "{} {hash:016x} top_tension={:.17e} uav_y={:.17e}",

@@ -228,7 +228,11 @@ mod tests {
 
     type Pair = (&'static str, fn(f64) -> f64, fn(f64) -> f64);
 
+    /// Units in the last place between `a` and `b` (0 when both are NaN, whatever their payload).
     fn ulps(a: f64, b: f64) -> u64 {
+        if a.is_nan() && b.is_nan() {
+            return 0;
+        }
         (a.to_bits() as i64).abs_diff(b.to_bits() as i64)
     }
 
