@@ -26,7 +26,7 @@ use tether_model::studies::run_extremes;
 use tether_model::{IntegratorKind, Parameters, Preset, TetherKind, UavDynamics};
 
 /// Sweeps per function and runs per case; the fastest counts (the others met a busy machine).
-const REPEATS: usize = 5;
+const REPEATS: usize = 10;
 
 type Unary = fn(f64) -> f64;
 type Binary = fn(f64, f64) -> f64;
@@ -112,7 +112,7 @@ fn main() {
         ),
     ];
     println!();
-    println!("| base case, 0–{t_end} s | time (s) | clock | largest top tension (N) |");
+    println!("| base case, 0–{t_end} s | time (ms) | clock | largest top tension (N) |");
     println!("|---|---|---|---|");
     for (name, tether_model, integrator, uav_dynamics) in cases {
         let p = Parameters {
@@ -136,6 +136,6 @@ fn main() {
             clock = t.clock;
         }
         assert!(top.is_finite() && top > 0.0, "{name}: top tension {top}");
-        println!("| {name} | {best:.3} | {clock} | {top:.17} |");
+        println!("| {name} | {:.2} | {clock} | {top:.17} |", best * 1e3);
     }
 }
