@@ -3,6 +3,7 @@
 //! Eq (25) of the paper, with its dimensions corrected (docs/model.md §4.1 and §10.7), reads
 //! m p² sin(pl/a) = G (p/a) cos(pl/a), i.e. β tan β = μ = ρl/m with β = pl/a. The wave speed a
 //! cancels, so both directions share the same β and the same shapes.
+
 use crate::numerics::math;
 
 /// The k-th root (k = 1, 2, ...) of β tan β = μ, in ((k−1)π, (k−1)π + π/2).

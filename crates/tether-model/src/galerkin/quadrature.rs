@@ -1,4 +1,5 @@
 //! Gauss–Legendre quadrature.
+
 use crate::numerics::math;
 
 /// The `n`-point Gauss–Legendre rule on [−1, 1]: (nodes ascending, weights).

@@ -29,6 +29,7 @@
 //! state applies depends only on y = λ_c/λ_i, and C_T is strictly increasing in λ_i in every state
 //! (docs/model.md §16.3 shows why), which is what makes the combined blade-element momentum
 //! equation have exactly one root ([`super::bemt`]).
+
 use crate::numerics::math;
 
 /// Where the vortex-ring correction begins: descent at half the hover induced velocity,
