@@ -44,7 +44,7 @@ def elf_dependencies(library: Path) -> tuple[list[str], list[str]]:
     symbols = subprocess.run(["objdump", "-T", str(library)], capture_output=True, text=True, check=True)
     versioned = []
     for line in symbols.stdout.splitlines():
-        # e.g. "0000000000000000      DF *UND*  0000000000000000 (GLIBC_2.35) hypot"
+        # e.g. "0000000000000000      DF *UND*  0000000000000000 (GLIBC_2.34) pthread_key_create"
         m = re.search(r"\*UND\*\s+\S+\s+\(?([A-Z_]+_[0-9.]+|GLIBC_PRIVATE)\)?\s+(\S+)$", line)
         if m:
             versioned.append(f"{m.group(2)}@{m.group(1)}")
@@ -84,16 +84,18 @@ def test_packaged_library_loads_on_every_manylinux2014_system(fmu, tmp_path):
 
 
 def test_the_check_catches_a_library_linked_against_this_machines_glibc():
-    """The native build links against this machine's glibc (2.36 here): its hypot is
-    hypot@GLIBC_2.35, which the check must name (this shows it can fail)."""
+    """The native build links against this machine's glibc (2.36 here): Rust std's
+    pthread_key_create is pthread_key_create@GLIBC_2.34, which the check must name (this shows it
+    can fail). (hypot@GLIBC_2.35 and pow@GLIBC_2.29 were the model's until it computed them with
+    the pure-Rust libm, tether_model::numerics::math.)"""
     library = NATIVE_LIBRARIES[FMU]
     if not library.is_file():
         pytest.fail(f"{library} does not exist: scripts/build-fmu.sh builds it", pytrace=False)
     problems = portability_problems(library)
     glibc = subprocess.run(["ldd", "--version"], capture_output=True, text=True).stdout
     version = tuple(int(x) for x in re.search(r"(\d+)\.(\d+)", glibc).groups())
-    if version >= (2, 35):
-        assert any(p.startswith("hypot@GLIBC_2.35") for p in problems), problems
+    if version >= (2, 34):
+        assert any(p.startswith("pthread_key_create@GLIBC_2.34") for p in problems), problems
 
 
 def native_fmu(fmu: Path, tmp_path: Path) -> Path:
