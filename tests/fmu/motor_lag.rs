@@ -12,6 +12,7 @@ use common::OK;
 use fmi_host::fmi3::Fmu3;
 use fmi_host::{Fmu, Front, Host};
 use std::sync::Arc;
+use tether_model::numerics::math;
 use tether_model::{OperatingPoint, Parameters, TetherKind};
 
 /// The suspended case (Table 1 at 555 rad/s) on `tether` with motors of time constant `tau`.
@@ -215,7 +216,7 @@ fn c204_the_suspended_case_with_lagging_motors_runs_through_a_gust() {
         );
         eprintln!("C204 {tether:?}: lift rise in 0.1 s {rise_lag:.4} N vs {rise_instant:.4} N");
         // eq (16)'s lift depends on the speeds and the wind alone: it rises as 1 − e^{−t/τ}
-        let expected = 1.0 - (-0.1f64 / 0.03).exp();
+        let expected = 1.0 - math::exp(-0.1f64 / 0.03);
         assert!(
             (rise_lag / rise_instant - expected).abs() < 0.01,
             "{tether:?}: {rise_lag} vs {rise_instant}, expected {expected} of it"

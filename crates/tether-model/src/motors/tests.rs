@@ -3,6 +3,7 @@
 use super::MOTORS;
 use crate::integrators::chain::ChainJacobian;
 use crate::integrators::dense::DenseJacobian;
+use crate::numerics::math;
 use crate::params::{IntegratorKind, OperatingPoint, Parameters, Preset, TetherKind};
 use crate::rotor::MotorLag;
 use crate::system::TetherSystem;
@@ -40,7 +41,7 @@ fn step_error(p: &Parameters, op: &OperatingPoint, speeds: [f64; 4], times: &[f6
         let out = sim.outputs(&u);
         for (i, &command) in speeds.iter().enumerate() {
             let start = op.rotor_speeds[i];
-            let expect = command + (start - command) * (-t / tau).exp();
+            let expect = command + (start - command) * math::exp(-t / tau);
             let error = (out.rotor_speed_actual[i] - expect).abs() / (command - start).abs();
             worst = worst.max(error);
         }

@@ -1,9 +1,11 @@
 //! Numerical building blocks that know nothing of tethers: the block-tridiagonal matrices of a chain
-//! (planar, and in 3-D bordered by a body),
-//! the Dormand–Prince table and the stability limit of classical RK4.
+//! (planar, and in 3-D bordered by a body), the Dormand–Prince table, the stability limit of
+//! classical RK4 and the transcendental functions that give the same bits on every platform
+//! ([`math`]).
 
 pub mod bordered;
 pub(crate) mod dormand_prince;
+pub mod math;
 pub mod tridiagonal;
 
 pub use bordered::Bordered;

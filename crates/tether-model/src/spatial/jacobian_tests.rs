@@ -5,6 +5,7 @@
 use nalgebra::{Quaternion, Vector3};
 
 use super::SpatialSystem;
+use crate::numerics::math;
 use crate::numerics::Bordered;
 use crate::params::{IntegratorKind, OperatingPoint, Parameters, Preset, UavDynamics};
 use crate::signals::Inputs;
@@ -12,7 +13,7 @@ use crate::system::TetherSystem;
 
 /// Deterministic values in [−1, 1].
 fn pseudo_random(k: usize) -> f64 {
-    let v = (k as f64 * 12.9898 + 0.5).sin() * 43758.5453;
+    let v = math::sin(k as f64 * 12.9898 + 0.5) * 43758.5453;
     2.0 * (v - v.floor()) - 1.0
 }
 
