@@ -219,7 +219,7 @@ pub fn check_turbulence_horizon(t: f64, p: &Parameters) -> Result<(), ModelError
 
 /// The fraction of a model's strain bound the suggested rotor speed aims at, so that the static
 /// state has room for the dynamics (the bound is checked during the steps too).
-const SUGGESTION_STRAIN_FRACTION: f64 = 0.5;
+pub(crate) const SUGGESTION_STRAIN_FRACTION: f64 = 0.5;
 
 /// Refuses a static state whose top tension `top_tension` stretches the cable by more than
 /// `strain_bound` (the bound the model checks during a step), naming the cause and a rotor speed

@@ -73,8 +73,13 @@ impl Method {
                 // turbulence at 0.05 s exchanges, is not what its estimate sees; the one-step
                 // ESDIRK4(3) restarts at each sample and stays within 0.15 %.
                 let turbulent = system.parameters().turbulence_intensity > 0.0;
+                // Second order, BDF2's step shrinks as rtol^(1/3): at rtol = 1e-12 a touchdown's
+                // contact bounce took steps of 1.5e-6 s and exhausted the attempt budget, where
+                // the fourth-order ESDIRK runs (docs/model.md §7.7).
+                let tight = system.parameters().relative_tolerance < TIGHT_TOLERANCE;
                 if (system.chain_nodes().is_some() || system.bordered_chain().is_some())
                     && !turbulent
+                    && !tight
                 {
                     Method::Bdf2
                 } else {
@@ -105,6 +110,10 @@ impl Method {
         }
     }
 }
+
+/// Below this `relative_tolerance` the automatic rule takes ESDIRK4(3) for the lumped chain too
+/// (docs/model.md §7.7): BDF2's second-order steps become too short for the attempt budget.
+pub const TIGHT_TOLERANCE: f64 = 1e-8;
 
 /// Local-error tolerance: component i is accepted when |err_i| ≤ atol + rtol · max(|x_i|, |x̃_i|);
 /// `atol` is the same number as `rtol` in the component's own unit (m, m/s, modal amplitude), so a

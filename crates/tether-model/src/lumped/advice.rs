@@ -52,6 +52,52 @@ pub(super) fn check_step(p: &Parameters, c: &CableConstants) -> Result<(), Model
     )
 }
 
+/// The segment shortening rate (m/s) at which the axial damping may cancel the static tension:
+/// `lumped_axial_damping` is bounded by T·L0 / this (docs/model.md §6.2). Measured on the
+/// suspended case, the integrators stall (the attempt budget runs out) where T·L0/c falls to
+/// 1.2–1.8e-4 m/s, at 20 and 80 segments and at 100 times the modulus alike (the damping ratio
+/// c/(L0 √(EA ρ)) at the failure differs by ten between those), and slow down tenfold a decade
+/// before; 1 mm/s leaves a factor of 8 (the default c = 10 N·s has 1.3e4 of margin).
+pub(crate) const DAMPING_CANCEL_SPEED: f64 = 1e-3;
+
+/// Refuses a `lumped_axial_damping` c beyond T·L0/[`DAMPING_CANCEL_SPEED`], T the static top
+/// tension: the tension-only force EA ε + c l̇/L0, clamped at zero (§6.2), vanishes in a segment
+/// shortening faster than T·L0/c, so with a huge c (1e9 N·s: 3e-7 m/s) every motion of the cable
+/// switches its segments between carrying the tension and carrying nothing, a kink no step
+/// follows (the first steps exhausted the attempt budget). The fix names the largest c allowed.
+pub(super) fn check_axial_damping(
+    p: &Parameters,
+    c: &CableConstants,
+    top_tension: f64,
+) -> Result<(), ModelError> {
+    let largest = top_tension * c.segment_length / DAMPING_CANCEL_SPEED;
+    if p.lumped_axial_damping <= largest {
+        return Ok(());
+    }
+    let fix = number_text::upper_limit(largest)
+        .parse()
+        .map(|v| vec![Fix::set(Setting::at_most("lumped_axial_damping", v))])
+        .unwrap_or_default();
+    Err(ModelError::Parameter(
+        crate::params::ParamError::new(
+            "lumped_axial_damping",
+            p.lumped_axial_damping,
+            format!(
+                ">= 0 and <= {} N.s for this cable (static top tension T = {} N on segments of \
+                 L0 = {} m: beyond T*L0/({} m/s) the damping cancels the tension of a segment \
+                 shortening at {} mm/s, and the tension-only segments switch between taut and \
+                 slack at every motion of the cable, which no integrator step follows)",
+                number_text::upper_limit(largest),
+                number_text::approx(top_tension),
+                number_text::approx(c.segment_length),
+                number_text::number(DAMPING_CANCEL_SPEED),
+                number_text::number(1e3 * DAMPING_CANCEL_SPEED),
+            ),
+        )
+        .with_fixes(fix),
+    ))
+}
+
 /// Why the discrete statics put the UAV on the ground, and what works instead (docs/model.md
 /// §6.3): either the segments are coarser than the suspended part of the cable (a finer
 /// discretization hovers: the segment counts N·2, N·4, … up to the range's maximum are tried and
@@ -143,7 +189,8 @@ pub(super) fn grounded_uav_message(p: &Parameters, op: &OperatingPoint, uav_y: f
             None => (
                 format!(
                     "; no equal rotor speed up to {most} rad/s suspends the cable: a lighter \
-                     cable (cable_linear_density) or a lighter UAV (uav_mass) is needed"
+                     cable (cable_linear_density), a lighter UAV (uav_mass) or stronger rotors \
+                     (lift_coefficient) are needed"
                 ),
                 heaviest_liftable_uav(p, op)
                     .map(|(mass, w)| {
@@ -153,6 +200,7 @@ pub(super) fn grounded_uav_message(p: &Parameters, op: &OperatingPoint, uav_y: f
                         ])
                     })
                     .into_iter()
+                    .chain(smallest_lifting_coefficient(p, op).map(Fix::all))
                     .collect(),
             ),
         },
@@ -225,4 +273,57 @@ fn heaviest_liftable_uav(p: &Parameters, op: &OperatingPoint) -> Option<(f64, f6
     }
     let mass: f64 = number_text::upper_limit(lo).parse().ok()?;
     trim(mass).map(|w| (mass, w))
+}
+
+/// The smallest lift coefficient k_1 (at least `p.lift_coefficient`, at most the range's 1 N·s²)
+/// at which the touch-down trim speed lies in the declared rotor-speed range, with that speed, if
+/// there is one: the fix when the rotors are what is too weak (k_1 = 1e-6 N·s² lifts 3.7 kg at
+/// 3000 rad/s), where no lighter UAV may help (a 100 km or 1 kg/m cable). The lift is k_1 Ω²
+/// (eq 16), so the trim falls as k_1 rises; bisection on a log scale, the coefficient printed
+/// rounded up and the trim taken at it. A cable too heavy to hang within the strain bound at
+/// that lift (1 kg/m: 1.96 MN on 200 m) also needs the modulus that carries the top tension,
+/// the UAV's net load there, at half the bound, as the strain refusal would name it.
+fn smallest_lifting_coefficient(p: &Parameters, op: &OperatingPoint) -> Option<Vec<Setting>> {
+    let trim = |k: f64| {
+        let q = Parameters {
+            lift_coefficient: k,
+            ..p.clone()
+        };
+        crate::statics::minimum_physical_rotor_speed(&q, op)
+    };
+    let most = crate::params::param_spec("lift_coefficient").map_or(1.0, |s| s.max);
+    let (mut lo, mut hi) = (p.lift_coefficient, most);
+    trim(hi)?;
+    for _ in 0..40 {
+        let mid = (lo * hi).sqrt();
+        if trim(mid).is_some() {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    let k: f64 = number_text::lower_limit(hi).parse().ok()?;
+    let k = k.min(most);
+    let w = trim(k)?;
+    let mut settings = vec![
+        Setting::at_least("lift_coefficient", k),
+        Setting::at_least(ALL_ROTOR_SPEEDS, w),
+    ];
+    let lifted = Parameters {
+        lift_coefficient: k,
+        ..p.clone()
+    };
+    let load = crate::loads::uav_loads(&lifted, op.wind_speed, &[w; 4], [0.0, 0.0]).force;
+    let allowed = crate::validity::SUGGESTION_STRAIN_FRACTION * super::MAX_STRAIN;
+    if load[0].hypot(load[1]) > allowed * p.axial_stiffness() {
+        let e = load[0].hypot(load[1]) / (allowed * p.cable_area());
+        let e: f64 = number_text::lower_limit(e).parse().ok()?;
+        let e_max =
+            crate::params::param_spec("cable_elastic_modulus").map_or(f64::INFINITY, |s| s.max);
+        if e > e_max {
+            return None;
+        }
+        settings.push(Setting::at_least("cable_elastic_modulus", e));
+    }
+    Some(settings)
 }

@@ -45,7 +45,7 @@ use crate::numerics::Tridiagonal;
 use crate::numerics::RK4_STABILITY_LIMIT;
 use crate::signals::Inputs;
 use crate::system::{ModelError, Outputs, StaticSummary, TetherSystem};
-use advice::{check_step, grounded_uav_message};
+use advice::{check_axial_damping, check_step, grounded_uav_message};
 use forces::{node_forces, CableConstants, ForceScratch};
 
 /// Largest segment strain the model accepts before [`TetherSystem::check_state`] reports the state
@@ -197,6 +197,8 @@ impl LumpedSystem {
                     .collect(),
             )));
         }
+        // after the statics' own refusals: the bound needs the tension of a hovering UAV
+        check_axial_damping(params, &system.cable.constants, system.statics.top_tension)?;
         Ok(system)
     }
 

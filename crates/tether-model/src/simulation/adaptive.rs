@@ -33,6 +33,8 @@ impl<S: TetherSystem> Simulation<S> {
         let (per_call, per_interval) = self.attempt_limits;
         let budget = attempt_budget(t_end - start, per_call, per_interval);
         let mut attempts: u64 = 0;
+        // whether the next attempt is at the floor `min_step` after the error test failed above it
+        let mut at_floor = false;
         while self.time < t_end {
             attempts += 1;
             if attempts > budget {
@@ -77,8 +79,13 @@ impl<S: TetherSystem> Simulation<S> {
                 (proposal, false)
             };
             let attempt = self.attempt(h, inputs, &tol);
+            // At the floor a finite error is accepted: across a jump of the right-hand side (a
+            // node touching the penalty ground at speed v_y, whose damping force c_g v_y L0
+            // switches on at once) the local error is Δa·h whatever the order, and below
+            // 1e-12·|t| no step resolves that in double precision (docs/model.md §7.4).
+            let floor_accepts = std::mem::take(&mut at_floor);
             match attempt {
-                Ok(err) if err <= 1.0 => {
+                Ok(err) if err <= 1.0 || (floor_accepts && err.is_finite()) => {
                     let t1 = if lands { t_end } else { self.time + h };
                     loop {
                         let tc = start + (checks_done + 1) as f64 * VALIDITY_CHECK_INTERVAL;
@@ -126,7 +133,11 @@ impl<S: TetherSystem> Simulation<S> {
                     self.stats.accepted_steps += 1;
                     let factor = step_factor(err, self.last_error, self.method);
                     self.last_error = err.max(1e-4);
-                    let next = h * factor;
+                    let mut next = h * factor;
+                    if floor_accepts {
+                        // past the jump the error is smooth again: grow from the floor
+                        next = next.max(min_step);
+                    }
                     // a step shortened to land says nothing against the longer proposal
                     self.next_step = if lands && factor >= 1.0 {
                         next.max(self.next_step)
@@ -154,7 +165,12 @@ impl<S: TetherSystem> Simulation<S> {
                         Err(_) => 0.25,
                     };
                     self.next_step = h * factor;
-                    if self.next_step < min_step {
+                    if self.next_step < min_step && matches!(rejected, Ok(err) if err.is_finite()) {
+                        // the error test failed: the next attempt is at the floor itself, and
+                        // accepted (the attempt budget bounds a state that stays there)
+                        self.next_step = min_step;
+                        at_floor = true;
+                    } else if self.next_step < min_step {
                         let why = match rejected {
                             Err(Failure::Singular) => "its Newton matrix is singular",
                             Err(Failure::Newton) => "its Newton iteration does not converge",

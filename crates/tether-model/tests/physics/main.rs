@@ -15,4 +15,5 @@ mod layers;
 mod lumped_vs_galerkin;
 mod message_numbers;
 mod parameter_ranges;
+mod range_ends;
 mod rotor_planar;

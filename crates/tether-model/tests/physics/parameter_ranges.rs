@@ -49,19 +49,32 @@ const REGRESSIONS: &[(&[(&str, f64)], TetherKind)] = &[
     (&[("cable_elastic_modulus", 2e11)], TetherKind::Lumped),
     (&[("wind_shear_exponent", 0.17)], TetherKind::Lumped),
     (&[("cable_diameter", 0.08)], TetherKind::Lumped),
+    // C211: a 1 m thick cable found no equilibrium (now the homotopy from a soft cable in wind)
+    (&[("cable_diameter", 1.0)], TetherKind::Lumped),
+    // C212: rotors too weak for any UAV, refused without a fix (now the lift coefficient)
+    (
+        &[("lift_coefficient", 1e-6), ("cable_length", 1e5)],
+        TetherKind::Lumped,
+    ),
+    (
+        &[("lift_coefficient", 1e-6), ("cable_linear_density", 1e3)],
+        TetherKind::Galerkin,
+    ),
+    (
+        &[("lift_coefficient", 1e-6), ("uav_drag_area", 100.0)],
+        TetherKind::Lumped,
+    ),
+    // C209/C210: issue 29's reproduction 4 (Table 1 as printed discarded at 5.96 s: C209; the
+    // first step discarded after its attempts: now refused naming the largest damping)
+    (&[("relative_tolerance", 1e-12)], TetherKind::Lumped),
+    (&[("lumped_axial_damping", 1e9)], TetherKind::Lumped),
 ];
 
 /// Failures known and open (issue 29), by a part of their report: each is a case this test found
 /// that still fails; a case whose failure matches none of them fails the test, and one of them
 /// that no longer fails is reported so it can be removed (and its case moved to [`REGRESSIONS`]).
-const KNOWN_OPEN: &[&str] = &[
-    // A 1 m cable in 5 m/s: its drag (~3.6 kN) flattens it; the lumped solver finds no
-    // equilibrium and names no physical limit or fix.
-    "no static equilibrium: Newton's method on the 20 node positions did not converge",
-    // No rotor speed, UAV mass or cable lifts a UAV whose lift coefficient is 1e-6: the refusal
-    // names none (a lift_coefficient fix would).
-    "refused without a fix: in",
-];
+/// None is open: the 1 m thick lumped cable (C211) and the lift coefficient of 1e-6 (C212) run.
+const KNOWN_OPEN: &[&str] = &[];
 
 /// Whether `failure` is one of [`KNOWN_OPEN`].
 fn known(failure: &str) -> bool {

@@ -196,6 +196,12 @@ pub(super) enum Homotopy {
     /// From the uniform wind (the shear exponent 0) to the requested shear, linearly: the branch
     /// of equilibria that a UAV hovering in a uniform wind follows as the shear grows.
     Shear,
+    /// From a soft cable (as [`Homotopy::SoftAndStill`]) in the requested wind, EA alone on a log
+    /// scale: for a stiff cable whose drag dominates the loads (d = 1 m: EA = 1.5e9 N and some
+    /// 3.6 kN of drag on 200 m against a UAV lifting 30 N), where the still air of
+    /// [`Homotopy::SoftAndStill`] is degenerate (the lift does not carry the cable there, and the
+    /// part on the frictionless ground has no horizontal stiffness).
+    SoftInWind { loads: f64 },
 }
 
 fn blend(p: &Parameters, wind: &StaticWind, path: Homotopy, t: f64) -> (Parameters, StaticWind) {
@@ -207,6 +213,12 @@ fn blend(p: &Parameters, wind: &StaticWind, path: Homotopy, t: f64) -> (Paramete
         let ea_t = soft * (ea / soft).powf(t);
         q.cable_elastic_modulus = p.cable_elastic_modulus * ea_t / ea;
         w.mean = wind.mean * t;
+    }
+    if let Homotopy::SoftInWind { loads } = path {
+        let ea = p.axial_stiffness();
+        let soft = ea.min(1e3 * loads.max(1e-9));
+        q.cable_elastic_modulus = p.cable_elastic_modulus * soft * (ea / soft).powf(t) / ea;
+        return (q, w);
     }
     q.wind_shear_exponent = p.wind_shear_exponent * t;
     if let ShearProfile::Power {

@@ -208,6 +208,11 @@ fn globalised_statics(
     if let Some(found) = globalised::continuation(c, p, static_wind, path, None, tolerance_of) {
         return Ok(found);
     }
+    // a stiff cable whose drag dominates: from a soft one in the same wind (docs/model.md §6.3.2)
+    let path = globalised::Homotopy::SoftInWind { loads: scale };
+    if let Some(found) = globalised::continuation(c, p, static_wind, path, None, tolerance_of) {
+        return Ok(found);
+    }
     let uav_force = static_wind.uav_force(p, static_wind.at_reference());
     Err(format!(
         "Newton's method on the {} node positions did not converge (net UAV load ({:.4}, {:.4}) N)",
