@@ -56,8 +56,9 @@ pub(super) fn check_step(p: &Parameters, c: &CableConstants) -> Result<(), Model
 /// `lumped_axial_damping` is bounded by T·L0 / this (docs/model.md §6.2). Measured on the
 /// suspended case, the integrators stall (the attempt budget runs out) where T·L0/c falls to
 /// 1.2–1.8e-4 m/s, at 20 and 80 segments and at 100 times the modulus alike (the damping ratio
-/// c/(L0 √(EA ρ)) at the failure differs by ten between those), and slow down tenfold a decade
-/// before; 1 mm/s leaves a factor of 8 (the default c = 10 N·s has 1.3e4 of margin).
+/// c/(L0 √(EA ρ)) at the failure differs by ten between those), and crawl just before (3.1e-4
+/// m/s: 5 s of CPU for 10 s, against 3 ms at 3.1e-3 m/s); 1 mm/s leaves a factor of 6–8 (the
+/// default c = 10 N·s of Table 1 suspended is 3e4 times below it).
 pub(crate) const DAMPING_CANCEL_SPEED: f64 = 1e-3;
 
 /// Refuses a `lumped_axial_damping` c beyond T·L0/[`DAMPING_CANCEL_SPEED`], T the static top

@@ -7,6 +7,12 @@ use crate::integrators::newton::Failure;
 use crate::integrators::{step_factor, Step, Tolerance};
 use crate::system::{ModelError, TetherSystem};
 
+/// Steps at the floor 1e-12·|t| one call accepts (docs/model.md §7.4): crossing a jump of the
+/// right-hand side takes one or two (a touchdown of Table 1 as printed at 1e-12); a state that
+/// needs more keeps changing faster than any step follows and is discarded, as before, instead
+/// of crawling through the attempt budget at the floor.
+const MAX_FLOOR_STEPS: u32 = 16;
+
 impl<S: TetherSystem> Simulation<S> {
     /// [`Simulation::advance`] with an adaptive integrator: steps chosen by the error estimate,
     /// the last one shortened to land on `t_end` exactly. The domain is checked at the end of
@@ -33,8 +39,9 @@ impl<S: TetherSystem> Simulation<S> {
         let (per_call, per_interval) = self.attempt_limits;
         let budget = attempt_budget(t_end - start, per_call, per_interval);
         let mut attempts: u64 = 0;
-        // whether the next attempt is at the floor `min_step` after the error test failed above it
-        let mut at_floor = false;
+        // whether the next attempt is at the floor `min_step` after the error test failed, and the
+        // floor steps the call has accepted
+        let (mut at_floor, mut floor_steps) = (false, 0u32);
         while self.time < t_end {
             attempts += 1;
             if attempts > budget {
@@ -165,11 +172,15 @@ impl<S: TetherSystem> Simulation<S> {
                         Err(_) => 0.25,
                     };
                     self.next_step = h * factor;
-                    if self.next_step < min_step && matches!(rejected, Ok(err) if err.is_finite()) {
+                    if self.next_step < min_step
+                        && floor_steps < MAX_FLOOR_STEPS
+                        && matches!(rejected, Ok(err) if err.is_finite())
+                    {
                         // the error test failed: the next attempt is at the floor itself, and
-                        // accepted (the attempt budget bounds a state that stays there)
+                        // accepted; a jump takes one or two, a state that stays there is refused
                         self.next_step = min_step;
                         at_floor = true;
+                        floor_steps += 1;
                     } else if self.next_step < min_step {
                         let why = match rejected {
                             Err(Failure::Singular) => "its Newton matrix is singular",

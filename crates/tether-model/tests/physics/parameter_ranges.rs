@@ -73,8 +73,15 @@ const REGRESSIONS: &[(&[(&str, f64)], TetherKind)] = &[
 /// Failures known and open (issue 29), by a part of their report: each is a case this test found
 /// that still fails; a case whose failure matches none of them fails the test, and one of them
 /// that no longer fails is reported so it can be removed (and its case moved to [`REGRESSIONS`]).
-/// None is open: the 1 m thick lumped cable (C211) and the lift coefficient of 1e-6 (C212) run.
-const KNOWN_OPEN: &[&str] = &[];
+/// The 1 m thick lumped cable (C211) and the lift coefficient of 1e-6 (C212) now run.
+const KNOWN_OPEN: &[&str] = &[
+    // Found by the rotating seed 1798195073: 2000 segments in a turbulence of intensity 2 (the
+    // automatic rule's ESDIRK4(3) under turbulence, §7.7) take 1.8 s of CPU for the first 0.1 s
+    // (2.1 s before C209's floor step) and 3 min for 0.5 s: far beyond the watchdog's budget for
+    // 10 s. Open (the cost, not a wrong result).
+    r#"[("lumped_segments", 2000.0), ("turbulence_intensity", 2.0)]: still running"#,
+    r#"[("turbulence_intensity", 2.0), ("lumped_segments", 2000.0)]: still running"#,
+];
 
 /// Whether `failure` is one of [`KNOWN_OPEN`].
 fn known(failure: &str) -> bool {
