@@ -7,8 +7,8 @@ use crate::integrators::newton::Failure;
 use crate::integrators::{step_factor, Step, Tolerance};
 use crate::system::{ModelError, TetherSystem};
 
-/// Steps at the floor 1e-12·|t| one call accepts (docs/model.md §7.4): crossing a jump of the
-/// right-hand side takes one or two (a touchdown of Table 1 as printed at 1e-12); a state that
+/// Steps at the floor (`smallest_adaptive_step`) one call accepts (docs/model.md §7.4): crossing
+/// a jump of the right-hand side takes one or two (a touchdown of Table 1 as printed at 1e-12); a state that
 /// needs more keeps changing faster than any step follows and is discarded, as before, instead
 /// of crawling through the attempt budget at the floor.
 const MAX_FLOOR_STEPS: u32 = 16;
@@ -89,7 +89,7 @@ impl<S: TetherSystem> Simulation<S> {
             // At the floor a finite error is accepted: across a jump of the right-hand side (a
             // node touching the penalty ground at speed v_y, whose damping force c_g v_y L0
             // switches on at once) the local error is Δa·h whatever the order, and below
-            // 1e-12·|t| no step resolves that in double precision (docs/model.md §7.4).
+            // the floor no step resolves that in double precision (docs/model.md §7.4).
             let floor_accepts = std::mem::take(&mut at_floor);
             match attempt {
                 Ok(err) if err <= 1.0 || (floor_accepts && err.is_finite()) => {
