@@ -224,6 +224,21 @@ pub(super) fn grounded_uav_message(p: &Parameters, op: &OperatingPoint, uav_y: f
     )
 }
 
+/// Bisection on a log scale between `holds`, where `test` holds, and `fails`, where it does not
+/// (either may be the larger): the point nearest `fails` where it still holds, after 40 halvings
+/// of the interval's logarithm.
+fn log_bisection(mut holds: f64, mut fails: f64, test: impl Fn(f64) -> bool) -> f64 {
+    for _ in 0..40 {
+        let mid = (holds * fails).sqrt();
+        if test(mid) {
+            holds = mid;
+        } else {
+            fails = mid;
+        }
+    }
+    holds
+}
+
 /// The longest cable (at most 0.99 of `p.cable_length`) whose touch-down trim speed lies in the
 /// declared rotor-speed range, with that speed (bisection on a log scale), if there is one.
 fn longest_liftable_cable(p: &Parameters, op: &OperatingPoint) -> Option<(f64, f64)> {
@@ -234,19 +249,12 @@ fn longest_liftable_cable(p: &Parameters, op: &OperatingPoint) -> Option<(f64, f
         };
         crate::statics::minimum_physical_rotor_speed(&q, op)
     };
-    let (mut lo, mut hi) = (1e-3 * p.cable_length, 0.99 * p.cable_length);
+    let (lo, hi) = (1e-3 * p.cable_length, 0.99 * p.cable_length);
     if trim(hi).is_some() {
         return trim(hi).map(|w| (hi, w));
     }
     trim(lo)?;
-    for _ in 0..40 {
-        let mid = (lo * hi).sqrt();
-        if trim(mid).is_some() {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
+    let lo = log_bisection(lo, hi, |length| trim(length).is_some());
     // The printed length is rounded down; the trim is taken at that length.
     let length: f64 = number_text::upper_limit(lo).parse().ok()?;
     trim(length).map(|w| (length, w))
@@ -263,16 +271,9 @@ fn heaviest_liftable_uav(p: &Parameters, op: &OperatingPoint) -> Option<(f64, f6
         };
         crate::statics::minimum_physical_rotor_speed(&q, op)
     };
-    let (mut lo, mut hi) = (1e-6 * p.uav_mass, p.uav_mass);
+    let (lo, hi) = (1e-6 * p.uav_mass, p.uav_mass);
     trim(lo)?;
-    for _ in 0..40 {
-        let mid = (lo * hi).sqrt();
-        if trim(mid).is_some() {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
+    let lo = log_bisection(lo, hi, |mass| trim(mass).is_some());
     let mass: f64 = number_text::upper_limit(lo).parse().ok()?;
     trim(mass).map(|w| (mass, w))
 }
@@ -294,16 +295,8 @@ fn smallest_lifting_coefficient(p: &Parameters, op: &OperatingPoint) -> Option<V
         crate::statics::minimum_physical_rotor_speed(&q, op)
     };
     let most = crate::params::param_spec("lift_coefficient").map_or(1.0, |s| s.max);
-    let (mut lo, mut hi) = (p.lift_coefficient, most);
-    trim(hi)?;
-    for _ in 0..40 {
-        let mid = (lo * hi).sqrt();
-        if trim(mid).is_some() {
-            hi = mid;
-        } else {
-            lo = mid;
-        }
-    }
+    trim(most)?;
+    let hi = log_bisection(most, p.lift_coefficient, |k| trim(k).is_some());
     let k: f64 = number_text::lower_limit(hi).parse().ok()?;
     let k = k.min(most);
     let w = trim(k)?;
