@@ -3,6 +3,13 @@
 //! The handle given to the master is the address of a boxed snapshot the instance keeps in its own
 //! table; a handle is looked up there before use, so a foreign, stale or freed handle is refused
 //! (never dereferenced), and every snapshot the master forgets is freed with the instance.
+//!
+//! A snapshot holds the serialized payload ([`Snapshot`]), not a clone of the instance: a clone
+//! carries the integrator's and the kernels' workspaces, 4.25× the serialized size for a
+//! 2000-segment cable, where the payload is the serialized size itself (docs/model.md §9.11).
+//! Restoring reads the payload back with every check of `fmi2DeSerializeFMUstate`, and the
+//! instance it builds continues bit for bit as the saved one would (the model's `deserialize`
+//! contract, checked by the lifecycle conformance checks).
 
 use crate::fmi2::types::{fmi2FMUstate, fmi2Status};
 use crate::instance::{CallError, CallResult, Core, Instance};
@@ -48,8 +55,33 @@ impl<M: FmuModel> Core<M> {
     }
 }
 
+/// One FMU state: the payload of [`Core::write`], exactly as long as it is (no spare capacity).
+#[derive(Debug)]
+pub struct Snapshot {
+    payload: Vec<u8>,
+}
+
+impl Snapshot {
+    /// The snapshot of `core`.
+    fn of<M: FmuModel>(core: &Core<M>) -> Self {
+        let mut out = ByteWriter::new();
+        core.write(&mut out);
+        let mut payload = out.into_bytes();
+        payload.shrink_to_fit();
+        Snapshot { payload }
+    }
+
+    /// The core it holds, rebuilt.
+    fn core<M: FmuModel>(&self) -> Result<Core<M>, CallError> {
+        let mut reader = ByteReader::new(&self.payload);
+        let core = Core::read(&mut reader).map_err(CallError::error)?;
+        reader.finish().map_err(CallError::error)?;
+        Ok(core)
+    }
+}
+
 impl<M: FmuModel> Instance<M> {
-    fn snapshot(&self, handle: fmi2FMUstate) -> Result<&Core<M>, CallError> {
+    fn snapshot(&self, handle: fmi2FMUstate) -> Result<&Snapshot, CallError> {
         self.snapshots
             .get(&(handle as usize))
             .map(|b| &**b)
@@ -62,7 +94,7 @@ impl<M: FmuModel> Instance<M> {
 
     /// Stores `core` in `*slot`: reuses the snapshot `*slot` names if it is one of ours, else
     /// allocates a new one.
-    fn store(&mut self, slot: &mut fmi2FMUstate, core: Core<M>) -> CallResult {
+    fn store(&mut self, slot: &mut fmi2FMUstate, snapshot: Snapshot) -> CallResult {
         if !slot.is_null() {
             let existing = self.snapshots.get_mut(&(*slot as usize)).ok_or_else(|| {
                 CallError::error(format!(
@@ -70,11 +102,11 @@ impl<M: FmuModel> Instance<M> {
                     *slot
                 ))
             })?;
-            **existing = core;
+            **existing = snapshot;
             return Ok(fmi2Status::fmi2OK);
         }
-        let mut boxed = Box::new(core);
-        let handle = &mut *boxed as *mut Core<M> as fmi2FMUstate;
+        let mut boxed = Box::new(snapshot);
+        let handle = &mut *boxed as *mut Snapshot as fmi2FMUstate;
         self.snapshots.insert(handle as usize, boxed);
         *slot = handle;
         Ok(fmi2Status::fmi2OK)
@@ -82,8 +114,8 @@ impl<M: FmuModel> Instance<M> {
 
     /// `fmi2GetFMUstate`.
     pub fn get_fmu_state(&mut self, slot: &mut fmi2FMUstate) -> CallResult {
-        let core = self.core.clone();
-        self.store(slot, core)?;
+        let snapshot = Snapshot::of(&self.core);
+        self.store(slot, snapshot)?;
         self.event(&format!(
             "FMU state saved at t = {} s ({} alive)",
             number_text::number(self.core.time),
@@ -99,7 +131,7 @@ impl<M: FmuModel> Instance<M> {
     /// snapshot (a warm start). A snapshot of a failed step, a terminated or an erroneous instance
     /// cannot be restored there (fmi2Error, nothing changes).
     pub fn set_fmu_state(&mut self, handle: fmi2FMUstate) -> CallResult {
-        let mut core = self.snapshot(handle)?.clone();
+        let mut core: Core<M> = self.snapshot(handle)?.core()?;
         // past initialization the structural parameters are fixed (FMI 3.0 §2.2.4): a state
         // deserialized from another configuration must not resize the arrays under the master
         if !matches!(
@@ -160,10 +192,8 @@ impl<M: FmuModel> Instance<M> {
 
     /// The framed bytes of a snapshot.
     pub fn serialized(&self, handle: fmi2FMUstate) -> Result<Vec<u8>, CallError> {
-        let core = self.snapshot(handle)?;
-        let mut payload = ByteWriter::new();
-        core.write(&mut payload);
-        Ok(frame(&self.description.guid, &payload.into_bytes()))
+        let snapshot = self.snapshot(handle)?;
+        Ok(frame(&self.description.guid, &snapshot.payload))
     }
 
     /// `fmi2DeSerializeFMUstate`: checks header, version, GUID, length and checksum, then every
@@ -171,8 +201,10 @@ impl<M: FmuModel> Instance<M> {
     pub fn deserialize_fmu_state(&mut self, bytes: &[u8], slot: &mut fmi2FMUstate) -> CallResult {
         let payload = unframe(&self.description.guid, bytes).map_err(CallError::error)?;
         let mut reader = ByteReader::new(payload);
-        let core = Core::read(&mut reader).map_err(CallError::error)?;
+        Core::<M>::read(&mut reader).map_err(CallError::error)?;
         reader.finish().map_err(CallError::error)?;
-        self.store(slot, core)
+        let mut payload = payload.to_vec();
+        payload.shrink_to_fit();
+        self.store(slot, Snapshot { payload })
     }
 }

@@ -134,7 +134,7 @@ pub struct Instance<M: FmuModel> {
     /// The snapshotable part.
     pub core: Core<M>,
     /// FMU states handed to the master, keyed by their address (freed with the instance).
-    pub(crate) snapshots: HashMap<usize, Box<Core<M>>>,
+    pub(crate) snapshots: HashMap<usize, Box<crate::fmu_state::Snapshot>>,
 }
 
 impl<M: FmuModel> Instance<M> {
