@@ -33,7 +33,7 @@
 //!    restoring);
 //! 9. model switch: [`tether`] — one type over both models, built from the parameters;
 //! 10. studies: [`studies`] — whole runs for the benchmarks, the accuracy tests and `tuav`.
-
+#![forbid(unsafe_code)]
 #![deny(missing_docs)]
 
 pub mod galerkin;

@@ -344,13 +344,10 @@ fn dispatch(
     }
 }
 
-/// The same kernel compiled for AVX2 (4-wide), chosen at run time.
-///
-/// # Safety
-/// The CPU must support AVX2 (checked by [`avx2_available`] before the first call).
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn dispatch_avx2(
+/// The same kernel compiled portable and for AVX2 (4-wide), the build chosen for this CPU at run
+/// time by `multiversion`'s dispatch (which checks the CPU itself).
+#[multiversion::multiversion(targets("x86_64+avx2"))]
+fn dispatch_best(
     law: u8,
     blk: &Blocks,
     sc: &mut KernelScratch,
@@ -361,7 +358,8 @@ unsafe fn dispatch_avx2(
     dispatch(law, blk, sc, x, c, force)
 }
 
-/// Whether this CPU runs the AVX2 build of the kernel (detected once per model).
+/// Whether this CPU runs the AVX2 build of the kernel (the tests compare it with the portable
+/// build only where it exists).
 pub fn avx2_available() -> bool {
     #[cfg(target_arch = "x86_64")]
     {
@@ -375,23 +373,21 @@ pub fn avx2_available() -> bool {
 
 /// Writes Σ_points (−F_int + Q_drag) projected on the modes into `force` (2n) for the state `x`
 /// (4n), with the drag law `law` (one of the `LAW_*`) and the tangential drag if `kt > 0`.
-/// `avx2` selects the AVX2 build and must only be true when [`avx2_available`] is. Both builds
-/// perform the same operations in the same order (no fused multiply-add), so they agree bit for bit.
+/// `best` runs the build chosen for this CPU (AVX2 where it has it), `false` the portable build
+/// (for the tests that compare the two). Both builds perform the same operations in the same
+/// order (no fused multiply-add), so they agree bit for bit.
 pub fn run(
     law: u8,
-    avx2: bool,
+    best: bool,
     blk: &Blocks,
     sc: &mut KernelScratch,
     x: &[f64],
     c: &Constants,
     force: &mut [f64],
 ) {
-    #[cfg(target_arch = "x86_64")]
-    if avx2 {
-        // SAFETY: `avx2` is only set when the CPU reported AVX2 (see `avx2_available`).
-        unsafe { dispatch_avx2(law, blk, sc, x, c, force) };
-        return;
+    if best {
+        dispatch_best(law, blk, sc, x, c, force)
+    } else {
+        dispatch(law, blk, sc, x, c, force)
     }
-    let _ = avx2;
-    dispatch(law, blk, sc, x, c, force)
 }

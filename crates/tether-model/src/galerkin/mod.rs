@@ -75,7 +75,8 @@ pub struct GalerkinSystem {
     top_sin: f64,
     top_cos: f64,
     omega_max: f64,
-    /// Whether the AVX2 build of the kernel runs on this CPU.
+    /// Whether the kernel runs the build chosen for this CPU (AVX2 where it has it) rather than
+    /// the portable one (the tests compare the two).
     avx2: bool,
     scratch: Box<Scratch>,
     /// The wind over the height (docs/model.md §14); boxed so that [`crate::AnyTether`]'s

@@ -53,9 +53,9 @@ pub(crate) struct ForceScratch {
     /// Net force (fx, fy) on nodes 0..=N (index 0, the anchor, is left at zero) (N).
     fx: Vec<f64>,
     fy: Vec<f64>,
-    /// Whether [`node_forces`] runs its AVX2 build: only ever true when [`avx2_available`] is
-    /// (private, set in [`ForceScratch::new`] and [`ForceScratch::set_avx2`]; the `unsafe` calls
-    /// rely on it).
+    /// Whether [`node_forces`] runs the build chosen for this CPU (AVX2 where it has it; the
+    /// default) rather than the portable one (set in [`ForceScratch::set_avx2`] by the tests that
+    /// compare the two).
     avx2: bool,
 }
 
