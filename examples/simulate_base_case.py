@@ -11,6 +11,12 @@ the DefaultExperiment (0-120 s). Run by ./scripts/run-base-case.sh; by hand:
 Writes DIR/base_case.csv (time and every output) and DIR/base_case.png (top tension and the UAV's
 tangential/normal displacement u1(l), u2(l) against time), and prints the static state and the
 extremes.
+
+The lumped tether runs at 2 m segments (100 for the 200 m cable) unless `--set lumped_segments=N`
+says otherwise: at the FMU's default 20 segments (the golden case, comparable with the paper's
+discretisation) each 10 m segment's node striking the ground or lifting off jerks the tension by
+up to 2 N (high-frequency rms 0.53 N over 10-36 s); 2 m segments bring it to 0.035 N, the converged
+curve (docs/model.md section 6.5).
 """
 
 from __future__ import annotations
@@ -36,6 +42,25 @@ def parse_args(argv: list[str]) -> argparse.Namespace:
                    help="FMU start value (parameter or input), e.g. --set tether_model=galerkin "
                    "(a selector by its name or number)")
     return p.parse_args(argv)
+
+
+# The segment length of the main job's lumped tether (m): the contact chatter bound of
+# docs/model.md section 6.5 (high-frequency rms of top_tension under 0.1 N over 10-36 s).
+RESOLVED_SEGMENT_LENGTH = 2.0
+
+
+def resolved_segments(values: dict, variables: dict) -> int | None:
+    """The segment count the main job sets: None when the run is not the lumped tether's or the
+    user chose the count."""
+    if "lumped_segments" in values or "lumped_segments" not in variables:
+        return None
+    tether = values.get("tether_model", variables["tether_model"].start)
+    if selector_name(variables["tether_model"], tether) != "lumped":
+        return None
+    length = float(values.get("cable_length", variables["cable_length"].start))
+    v = variables["lumped_segments"]
+    wanted = int(np.ceil(length / RESOLVED_SEGMENT_LENGTH - 1e-9))
+    return min(max(int(v.start), wanted), int(v.max))
 
 
 def start_values(pairs: list[str], variables: dict) -> dict:
@@ -104,6 +129,13 @@ def main(argv: list[str]) -> int:
     md = read_model_description(args.fmu)
     variables = {v.name: v for v in md.modelVariables}
     values = start_values(args.set, variables)
+    segments = resolved_segments(values, variables)
+    if segments is not None:
+        values["lumped_segments"] = segments
+        print(f"lumped_segments = {segments} ({RESOLVED_SEGMENT_LENGTH:g} m segments, so that the "
+              f"ground contact does not chatter; the FMU's default "
+              f"{variables['lumped_segments'].start} with --set "
+              f"lumped_segments={variables['lumped_segments'].start})")
     outputs = [v.name for v in md.modelVariables if v.causality == "output"]
     calculated = [v.name for v in md.modelVariables if v.causality == "calculatedParameter"]
 
