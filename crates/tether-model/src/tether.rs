@@ -142,6 +142,20 @@ impl AnyTether {
                             .unwrap_or(f64::INFINITY)
                     })
             },
+            &|w| {
+                let mut at = *op;
+                at.rotor_speeds = [w; 4];
+                fn top<S: TetherSystem>(s: S) -> f64 {
+                    s.statics().top_tension
+                }
+                match params.tether_model {
+                    _ if params.uav_dynamics == UavDynamics::RigidBody => {
+                        SpatialSystem::new(params, &at).ok().map(top)
+                    }
+                    TetherKind::Galerkin => GalerkinSystem::new(params, &at).ok().map(top),
+                    TetherKind::Lumped => LumpedSystem::new(params, &at).ok().map(top),
+                }
+            },
         )?;
         let mut x0 = vec![0.0; system.state_len()];
         system.initial_state(&mut x0);

@@ -269,6 +269,10 @@ pub(crate) const SUGGESTION_STRAIN_FRACTION: f64 = 0.5;
 /// (docs/model.md §9.5; both checked by C149). `physical_from` gives, only when the strain is
 /// exceeded, the equal rotor speed below which the model's static state is unphysical (infinite
 /// when none in range is physical; `None` when every speed is, as with the ground).
+/// `tension_at` gives the model's own static top tension at four equal rotor speeds (`None` where
+/// it has no static state): the speeds found from the UAV's loads alone are checked on it and,
+/// where the cable's own drag and weight make them wrong (a strongly sheared wind), searched
+/// again on it, so that the numbers the message names come true.
 pub fn check_static_strain(
     p: &Parameters,
     op: &OperatingPoint,
@@ -276,6 +280,7 @@ pub fn check_static_strain(
     strain_bound: f64,
     model: &str,
     physical_from: &dyn Fn() -> Option<f64>,
+    tension_at: &dyn Fn(f64) -> Option<f64>,
 ) -> Result<(), ModelError> {
     let ea = p.axial_stiffness();
     let strain = top_tension / ea;
@@ -306,11 +311,16 @@ pub fn check_static_strain(
         }
         .map(|s| Fix::set(s).because(format!("(a static strain of {half} %, half the bound)")))
     };
-    let (cause, mut fixes) = match largest_rotor_speed_for_tension(p, op, target) {
+    let slower = largest_rotor_speed_for_tension(p, op, target)
+        .and_then(|w| model_rotor_speed_for_tension(op, w, target, tension_at));
+    let (cause, mut fixes) = match slower {
         Some(w) => {
             // The speed at which the static strain reaches the bound itself, so that the message
             // says what the suggested speed leaves for the dynamics.
-            let limit = largest_rotor_speed_for_tension(p, op, strain_bound * ea).unwrap_or(w);
+            let limit = largest_rotor_speed_for_tension(p, op, strain_bound * ea)
+                .and_then(|l| model_rotor_speed_for_tension(op, l, strain_bound * ea, tension_at))
+                .unwrap_or(w)
+                .max(w);
             let slower = Fix::set(Setting::at_most(ALL_ROTOR_SPEEDS, w)).because(format!(
                 "(a static strain of {half} %, half the bound, leaving room for the dynamics; \
                  the static strain reaches the bound at {} rad/s)",
@@ -327,7 +337,8 @@ pub fn check_static_strain(
             ("", fixes)
         }
         None => (
-            ", and the UAV's weight and drag alone exceed it",
+            ", and no rotor speed brings it under the bound (the UAV's weight and drag, or the \
+             cable's own weight and drag in the wind, exceed it)",
             stiffer.into_iter().collect::<Vec<_>>(),
         ),
     };
@@ -345,6 +356,45 @@ pub fn check_static_strain(
         ),
         fixes,
     )))
+}
+
+/// The largest equal rotor speed at most `estimate` (the UAV-load estimate of
+/// [`largest_rotor_speed_for_tension`]) at which the model's static top tension (`tension_at`) is
+/// at most `tension`: `estimate` itself when the model confirms it, else a bisection on the
+/// model's statics between the smallest-load speed and `estimate`; `None` when even that speed
+/// leaves the tension above `tension`. A speed without a static state (`None` from
+/// `tension_at`, the Galerkin model below its touch-down trim) counts as within the tension: the
+/// refusal orders the fixes for that case ([`check_static_strain`]).
+fn model_rotor_speed_for_tension(
+    op: &OperatingPoint,
+    estimate: f64,
+    tension: f64,
+    tension_at: &dyn Fn(f64) -> Option<f64>,
+) -> Option<f64> {
+    let within = |w: f64| tension_at(w).map_or(true, |t| t <= tension);
+    if within(estimate) {
+        return Some(estimate);
+    }
+    // the bisection's lower end: the smallest load of the UAV below the estimate, where the cable
+    // carries the least
+    let mut lo = 0.0;
+    if !within(lo) {
+        let top = op.rotor_speeds.iter().fold(0.0_f64, |a, &b| a.max(b));
+        lo = (1..=20)
+            .map(|i| estimate.min(top) * i as f64 / 20.0)
+            .find(|&w| within(w))?;
+    }
+    let mut hi = estimate;
+    // 40 halvings: 1e-12 of the bracket, far below the three digits a message prints
+    for _ in 0..40 {
+        let mid = 0.5 * (lo + hi);
+        if within(mid) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Some(lo)
 }
 
 /// Four rotor speeds for a message: `[482, 482, 482, 482]`.

@@ -69,6 +69,12 @@ const REGRESSIONS: &[(&[(&str, f64)], TetherKind)] = &[
     // first step discarded after its attempts: now refused naming the largest damping)
     (&[("relative_tolerance", 1e-12)], TetherKind::Lumped),
     (&[("lumped_axial_damping", 1e9)], TetherKind::Lumped),
+    // found by the rotating seed 1798200518: the strain fix (rotor speeds <= 20.95 rad/s for a
+    // lift coefficient of 1) and the Galerkin refusals that follow it did not converge in 4 fixes
+    (
+        &[("lift_coefficient", 1.0), ("wind_shear_exponent", 1.0)],
+        TetherKind::Galerkin,
+    ),
 ];
 
 /// Failures known and open (issue 29), by a part of their report: each is a case this test found
