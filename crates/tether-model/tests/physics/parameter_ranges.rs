@@ -344,14 +344,48 @@ fn pairs(seed: u64) -> Vec<(Vec<(&'static str, f64)>, TetherKind)> {
         .collect()
 }
 
-/// C155: pairs of extremes, from the fixed seeds and one seed from the clock (printed: a failure
-/// it finds is rerun with that seed and committed to [`REGRESSIONS`]).
+/// The rotating seed of C155: `TUAV_ROTATING_SEED` (a number, to rerun a printed seed, or
+/// `clock` for the time in seconds), else the first 16 hex digits of the checked-out commit, so
+/// that every commit draws new pairs while a commit's CI run is reproducible (a failure is the
+/// commit's, found again by running the test on it), else the clock.
+fn rotating_seed() -> (u64, &'static str) {
+    let clock = || {
+        std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map_or(0, |d| d.as_secs())
+    };
+    match std::env::var("TUAV_ROTATING_SEED") {
+        Ok(v) if v == "clock" => return (clock(), "from the clock"),
+        Ok(v) => {
+            return (
+                v.trim()
+                    .parse()
+                    .expect("TUAV_ROTATING_SEED: a number or `clock`"),
+                "from TUAV_ROTATING_SEED",
+            )
+        }
+        Err(_) => {}
+    }
+    let commit = std::process::Command::new("git")
+        .args(["rev-parse", "HEAD"])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .ok()
+        .filter(|o| o.status.success())
+        .and_then(|o| u64::from_str_radix(String::from_utf8_lossy(&o.stdout).get(..16)?, 16).ok());
+    match commit {
+        Some(seed) => (seed, "from the commit"),
+        None => (clock(), "from the clock (no git checkout)"),
+    }
+}
+
+/// C155: pairs of extremes, from the fixed seeds and one rotating seed ([`rotating_seed`],
+/// printed: a failure it finds is rerun with `TUAV_ROTATING_SEED` and committed to
+/// [`REGRESSIONS`]).
 #[test]
 fn c155_pairs_of_extremes_run_or_are_refused_with_working_fixes() {
-    let rotating = std::time::SystemTime::now()
-        .duration_since(std::time::UNIX_EPOCH)
-        .map_or(0, |d| d.as_secs());
-    println!("rotating seed {rotating}");
+    let (rotating, source) = rotating_seed();
+    println!("rotating seed {rotating} ({source}; rerun with TUAV_ROTATING_SEED={rotating})");
     let cases: Vec<_> = SEEDS
         .iter()
         .copied()
