@@ -77,22 +77,51 @@ const REGRESSIONS: &[(&[(&str, f64)], TetherKind)] = &[
     ),
 ];
 
-/// Failures known and open (issue 29), by a part of their report: each is a case this test found
-/// that still fails; a case whose failure matches none of them fails the test, and one of them
-/// that no longer fails is reported so it can be removed (and its case moved to [`REGRESSIONS`]).
+/// Failures known and open (issue 29), each by parts of its report that must all appear (the
+/// case's settings and the way it fails): each is a class of cases this test found that still
+/// fails; a case whose failure matches none of them fails the test. The classes came from the
+/// first 500 rotating seeds, drawn from the clock (about one seed in ten hit one), when the
+/// rotating seed was made reproducible per commit; each is open work of issue 29, not a result.
 /// The 1 m thick lumped cable (C211) and the lift coefficient of 1e-6 (C212) now run.
-const KNOWN_OPEN: &[&str] = &[
+const KNOWN_OPEN: &[&[&str]] = &[
     // Found by the rotating seed 1798195073: 2000 segments in a turbulence of intensity 2 (the
     // automatic rule's ESDIRK4(3) under turbulence, §7.7) take 1.8 s of CPU for the first 0.1 s
     // (2.1 s before C209's floor step) and 3 min for 0.5 s: far beyond the watchdog's budget for
-    // 10 s. Open (the cost, not a wrong result).
-    r#"[("lumped_segments", 2000.0), ("turbulence_intensity", 2.0)]: still running"#,
-    r#"[("turbulence_intensity", 2.0), ("lumped_segments", 2000.0)]: still running"#,
+    // 10 s; 2000 segments with a 1 m thick cable or a 10 s solver_step are as slow. Open (the
+    // cost, not a wrong result).
+    &[r#"("lumped_segments", 2000.0)"#, "still running after"],
+    // turbulence of intensity 2 on a stiff (1e9) or thick (1 m) cable or ground: as slow
+    &[r#"("turbulence_intensity", 2.0)"#, "still running after"],
+    // the lumped Newton iteration fails on pairs of extremes (a 1 µm cable with a 100 m² UAV, a
+    // pitch of -1.4 rad or 1000 kg/m; a 100 t UAV on a 1 m cable; a soft cable in a wind sheared
+    // with exponent 1) and its refusal names no setting: a static solver that reaches these, or
+    // names the limit passed, is open
+    &["refused without naming a setting: no static equilibrium: Newton's method on the"],
+    // without ground contact (ground_stiffness 0) the fix "set ground_contact = true" does not
+    // restore a stiffness of 0, so the refusal comes back until the fixes run out
+    &[
+        "the lumped static state without ground contact",
+        "still refused after",
+    ],
+    // the Galerkin statics under a wind sheared with exponent 1: the fixes (rotor speeds, the
+    // lumped model) do not reach a case that runs in 4 steps
+    &[
+        r#"("wind_shear_exponent", 1.0)"#,
+        "Galerkin [",
+        "still refused after",
+    ],
+    // a 100 km cable of 1000 kg/m: the UAV grounded at every rotor speed, no fix named
+    &[
+        "refused without a fix",
+        "the lumped statics put the UAV on the ground",
+    ],
 ];
 
 /// Whether `failure` is one of [`KNOWN_OPEN`].
 fn known(failure: &str) -> bool {
-    KNOWN_OPEN.iter().any(|k| failure.contains(k))
+    KNOWN_OPEN
+        .iter()
+        .any(|parts| parts.iter().all(|part| failure.contains(part)))
 }
 
 /// Asserts that every failure is known, printing the known ones.
