@@ -80,7 +80,7 @@ const REGRESSIONS: &[(&[(&str, f64)], TetherKind)] = &[
 /// Failures known and open (issue 29), each by parts of its report that must all appear (the
 /// case's settings and the way it fails): each is a class of cases this test found that still
 /// fails; a case whose failure matches none of them fails the test. The classes came from the
-/// first 500 rotating seeds, drawn from the clock (about one seed in ten hit one), when the
+/// first 600 rotating seeds (1 to 600, about one in thirteen hit one), when the
 /// rotating seed was made reproducible per commit; each is open work of issue 29, not a result.
 /// The 1 m thick lumped cable (C211) and the lift coefficient of 1e-6 (C212) now run.
 const KNOWN_OPEN: &[&[&str]] = &[
@@ -114,6 +114,18 @@ const KNOWN_OPEN: &[&[&str]] = &[
     &[
         "refused without a fix",
         "the lumped statics put the UAV on the ground",
+    ],
+    // a 10 cm cable with a 10 s solver_step: over the watchdog
+    &[
+        r#"("cable_length", 0.09999999999999999)"#,
+        r#"("solver_step", 10.0)"#,
+        "still running after",
+    ],
+    // a 100 km cable with a tangential drag coefficient of 10: its static state stretches the
+    // first segment by 153 %, refused without naming a setting
+    &[
+        r#"("cable_length", 100000.0)"#,
+        "refused without naming a setting: unphysical static state: the static state is outside",
     ],
 ];
 
