@@ -179,16 +179,34 @@ impl LumpedSystem {
             )));
         }
         if !physical && !params.allow_unphysical_statics {
-            let ground = Fix::set(Setting::equal("ground_contact", 1.0))
-                .because("(the ground then carries that part)");
+            // With the ground on, the cable sinks below the anchor only into a ground too soft to
+            // carry it (ground_stiffness = 0 carries nothing): then the fix is the stiffness, not
+            // the switch that is already on.
+            let default_stiffness = Parameters::default().ground_stiffness;
+            let soft_ground = params.ground_contact && params.ground_stiffness < default_stiffness;
+            let ground = if soft_ground {
+                Fix::set(Setting::at_least("ground_stiffness", default_stiffness))
+                    .because("(the default ground, which then carries that part)")
+            } else {
+                Fix::set(Setting::equal("ground_contact", 1.0))
+                    .because("(the ground then carries that part)")
+            };
+            let without = if soft_ground {
+                format!(
+                    "on a ground of stiffness {} N/m2",
+                    number_text::approx(params.ground_stiffness)
+                )
+            } else {
+                "without ground contact".to_string()
+            };
             let rotors = crate::statics::minimum_physical_rotor_speed(params, op)
                 .map(|w| Fix::set(Setting::at_least(ALL_ROTOR_SPEEDS, w)));
             let unphysical = Fix::set(Setting::equal("allow_unphysical_statics", 1.0))
                 .because("for a comparison with the Galerkin model");
             return Err(ModelError::Unphysical(Refusal::new(
                 format!(
-                    "the lumped static state without ground contact has the UAV at y = {} m and \
-                     the cable hanging to y = {} m, below the anchor",
+                    "the lumped static state {without} has the UAV at y = {} m and the cable \
+                     hanging to y = {} m, below the anchor",
                     number_text::approx(sp[n][1]),
                     number_text::approx(lowest)
                 ),

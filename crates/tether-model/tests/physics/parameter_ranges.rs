@@ -69,6 +69,12 @@ const REGRESSIONS: &[(&[(&str, f64)], TetherKind)] = &[
     // first step discarded after its attempts: now refused naming the largest damping)
     (&[("relative_tolerance", 1e-12)], TetherKind::Lumped),
     (&[("lumped_axial_damping", 1e9)], TetherKind::Lumped),
+    // the seed scan: a ground of stiffness 0 let the cable sink below the anchor and the refusal
+    // named "set ground_contact = true", already true (now the default ground's stiffness)
+    (
+        &[("ground_stiffness", 0.0), ("air_density", 1e-4)],
+        TetherKind::Lumped,
+    ),
     // found by the rotating seed 1798200518: the strain fix (rotor speeds <= 20.95 rad/s for a
     // lift coefficient of 1) and the Galerkin refusals that follow it did not converge in 4 fixes
     (
@@ -97,12 +103,6 @@ const KNOWN_OPEN: &[&[&str]] = &[
     // with exponent 1) and its refusal names no setting: a static solver that reaches these, or
     // names the limit passed, is open
     &["refused without naming a setting: no static equilibrium: Newton's method on the"],
-    // without ground contact (ground_stiffness 0) the fix "set ground_contact = true" does not
-    // restore a stiffness of 0, so the refusal comes back until the fixes run out
-    &[
-        "the lumped static state without ground contact",
-        "still refused after",
-    ],
     // the Galerkin statics under a wind sheared with exponent 1: the fixes (rotor speeds, the
     // lumped model) do not reach a case that runs in 4 steps
     &[
