@@ -148,12 +148,17 @@ impl AnyTether {
                 fn top<S: TetherSystem>(s: S) -> f64 {
                     s.statics().top_tension
                 }
+                // A lumped model refuses a slower rotor only where the UAV sinks to the ground:
+                // no fix there (an infinite tension); the Galerkin model's refusal below its
+                // touch-down trim is the fixes' order's business (`None`).
                 match params.tether_model {
                     _ if params.uav_dynamics == UavDynamics::RigidBody => {
-                        SpatialSystem::new(params, &at).ok().map(top)
+                        Some(SpatialSystem::new(params, &at).map_or(f64::INFINITY, top))
                     }
                     TetherKind::Galerkin => GalerkinSystem::new(params, &at).ok().map(top),
-                    TetherKind::Lumped => LumpedSystem::new(params, &at).ok().map(top),
+                    TetherKind::Lumped => {
+                        Some(LumpedSystem::new(params, &at).map_or(f64::INFINITY, top))
+                    }
                 }
             },
         )?;

@@ -364,7 +364,8 @@ pub fn check_static_strain(
 /// model's statics between the smallest-load speed and `estimate`; `None` when even that speed
 /// leaves the tension above `tension`. A speed without a static state (`None` from
 /// `tension_at`, the Galerkin model below its touch-down trim) counts as within the tension: the
-/// refusal orders the fixes for that case ([`check_static_strain`]).
+/// refusal orders the fixes for that case ([`check_static_strain`]); a model that has no fix
+/// there (the lumped UAV on the ground) answers an infinite tension.
 fn model_rotor_speed_for_tension(
     op: &OperatingPoint,
     estimate: f64,

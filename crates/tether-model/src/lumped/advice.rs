@@ -106,7 +106,14 @@ pub(super) fn check_axial_damping(
 /// the first that hovers is named, with the solver step it needs), or the rotors cannot hold the
 /// UAV up at any discretization (the rotor speed of the touch-down trim of the continuous cable,
 /// docs/model.md §3.4, is named: the cable is then fully suspended).
-pub(super) fn grounded_uav_message(p: &Parameters, op: &OperatingPoint, uav_y: f64) -> Refusal {
+///
+/// `uav_y` is the height the statics found, `None` when they found no equilibrium at all (a UAV
+/// whose net load points down, [`no_equilibrium`]).
+pub(super) fn grounded_uav_message(
+    p: &Parameters,
+    op: &OperatingPoint,
+    uav_y: Option<f64>,
+) -> Refusal {
     let n = p.lumped_segments;
     let max_segments = resolution::max_segments();
     // The first of 2N, 4N, … that hovers and is resolved: within 1 % of the height at four times
@@ -147,7 +154,7 @@ pub(super) fn grounded_uav_message(p: &Parameters, op: &OperatingPoint, uav_y: f
                 "the lumped statics put the UAV on the ground (y = {} m): lumped_segments = {n} \
                  gives segments of {} m, longer than the suspended part of the cable; with \
                  lumped_segments = {k} the UAV hovers at y = {} m {}",
-                number_text::approx(uav_y),
+                number_text::approx(uav_y.unwrap_or(0.0)),
                 number_text::approx(p.cable_length / n as f64),
                 number_text::number((height * 100.0).round() / 100.0),
                 if checked {
@@ -209,9 +216,12 @@ pub(super) fn grounded_uav_message(p: &Parameters, op: &OperatingPoint, uav_y: f
     };
     Refusal::new(
         format!(
-            "the lumped statics put the UAV on the ground (y = {} m) {}: the rotor speeds {} \
-             rad/s cannot hold the UAV and cable up{cause}",
-            number_text::approx(uav_y),
+            "the lumped statics put the UAV on the ground ({}) {}: the rotor speeds {} rad/s \
+             cannot hold the UAV and cable up{cause}",
+            uav_y.map_or(
+                "no equilibrium with it in the air".to_string(),
+                |y| format!("y = {} m", number_text::approx(y))
+            ),
             if lifts {
                 format!("at every lumped_segments up to {max_segments}")
             } else {
@@ -222,6 +232,36 @@ pub(super) fn grounded_uav_message(p: &Parameters, op: &OperatingPoint, uav_y: f
         ),
         fixes,
     )
+}
+
+/// The refusal when the static solver finds no equilibrium (`why`, its own account): where no
+/// equilibrium within the model can exist, the physical limit that is passed and its fixes, as the
+/// statics would have named them: the UAV's net load (lift, drag, weight in the mean wind at the
+/// reference height), which is the top tension of any static state, stretching the cable beyond
+/// [`super::MAX_STRAIN`] (the strain refusal, [`crate::validity::check_static_strain`]); or a
+/// UAV that does not carry its own weight ([`grounded_uav_message`]). Else the solver's account,
+/// which names no setting (docs/model.md §6.3.2).
+pub(super) fn no_equilibrium(p: &Parameters, op: &OperatingPoint, why: String) -> ModelError {
+    let load = crate::loads::uav_loads(p, op.wind_speed, &op.rotor_speeds, [0.0, 0.0]).force;
+    let tension = math::hypot(load[0], load[1]);
+    if tension > super::MAX_STRAIN * p.axial_stiffness() {
+        // the model's statics are what failed, so the rotor speed is the UAV-load estimate
+        if let Err(e) = crate::validity::check_static_strain(
+            p,
+            op,
+            tension,
+            super::MAX_STRAIN,
+            "lumped",
+            &|| None,
+            &|_| None,
+        ) {
+            return e;
+        }
+    }
+    if load[1] <= 0.0 {
+        return ModelError::Unphysical(grounded_uav_message(p, op, None));
+    }
+    ModelError::NoEquilibrium(why)
 }
 
 /// Bisection on a log scale between `holds`, where `test` holds, and `fails`, where it does not

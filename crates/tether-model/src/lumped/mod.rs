@@ -112,7 +112,7 @@ impl LumpedSystem {
             rotor_speeds: op.rotor_speeds,
         };
         let shape = chain_statics::solve_statics(&constants, params, &static_wind)
-            .map_err(ModelError::NoEquilibrium)?;
+            .map_err(|why| advice::no_equilibrium(params, op, why))?;
         let uav_height = shape.positions[n][1];
         let rest = uav_loads_in(
             params,
@@ -175,18 +175,23 @@ impl LumpedSystem {
         // (that flag is for a cable hanging below a ground-less anchor, docs/model.md §6.3).
         if params.ground_contact && out.uav_y <= 0.0 {
             return Err(ModelError::Unphysical(grounded_uav_message(
-                params, op, sp[n][1],
+                params,
+                op,
+                Some(sp[n][1]),
             )));
         }
         if !physical && !params.allow_unphysical_statics {
             // With the ground on, the cable sinks below the anchor only into a ground too soft to
-            // carry it (ground_stiffness = 0 carries nothing): then the fix is the stiffness, not
-            // the switch that is already on.
-            let default_stiffness = Parameters::default().ground_stiffness;
-            let soft_ground = params.ground_contact && params.ground_stiffness < default_stiffness;
+            // carry it (ground_stiffness = 0 carries nothing; a cable of weight w per length
+            // sinks w/k): then the fix is the stiffness, not the switch that is already on — the
+            // default's, or the one that sinks it half the allowance.
+            let soft_ground = params.ground_contact;
             let ground = if soft_ground {
-                Fix::set(Setting::at_least("ground_stiffness", default_stiffness))
-                    .because("(the default ground, which then carries that part)")
+                let weight = params.cable_linear_density * params.gravity;
+                let needed = (weight / (0.5 * penetration_allowance))
+                    .max(Parameters::default().ground_stiffness);
+                Fix::set(Setting::at_least("ground_stiffness", needed))
+                    .because("(a ground that then carries that part)")
             } else {
                 Fix::set(Setting::equal("ground_contact", 1.0))
                     .because("(the ground then carries that part)")

@@ -69,10 +69,30 @@ const REGRESSIONS: &[(&[(&str, f64)], TetherKind)] = &[
     // first step discarded after its attempts: now refused naming the largest damping)
     (&[("relative_tolerance", 1e-12)], TetherKind::Lumped),
     (&[("lumped_axial_damping", 1e9)], TetherKind::Lumped),
-    // the seed scan: a ground of stiffness 0 let the cable sink below the anchor and the refusal
-    // named "set ground_contact = true", already true (now the default ground's stiffness)
+    // the seed scan: a ground of stiffness 0, or a 1000 kg/m cable on the default ground, let the
+    // cable sink below the anchor and the refusal named "set ground_contact = true", already true
+    // (now the stiffness that carries it)
     (
         &[("ground_stiffness", 0.0), ("air_density", 1e-4)],
+        TetherKind::Lumped,
+    ),
+    (
+        &[("lift_coefficient", 1.0), ("cable_linear_density", 1e3)],
+        TetherKind::Lumped,
+    ),
+    // the seed scan: the lumped Newton iteration found no equilibrium and the refusal named no
+    // setting, where the UAV's net load stretches the cable beyond its bound or does not carry
+    // the UAV (now the strain refusal or the grounded UAV's, with their fixes)
+    (
+        &[("pitch_angle", -1.4), ("cable_diameter", 1e-6)],
+        TetherKind::Lumped,
+    ),
+    (
+        &[("cable_diameter", 1e-6), ("cable_linear_density", 1e3)],
+        TetherKind::Lumped,
+    ),
+    (
+        &[("uav_mass", 1e5), ("cable_diameter", 1.0)],
         TetherKind::Lumped,
     ),
     // found by the rotating seed 1798200518: the strain fix (rotor speeds <= 20.95 rad/s for a
@@ -98,11 +118,21 @@ const KNOWN_OPEN: &[&[&str]] = &[
     &[r#"("lumped_segments", 2000.0)"#, "still running after"],
     // turbulence of intensity 2 on a stiff (1e9) or thick (1 m) cable or ground: as slow
     &[r#"("turbulence_intensity", 2.0)"#, "still running after"],
-    // the lumped Newton iteration fails on pairs of extremes (a 1 µm cable with a 100 m² UAV, a
-    // pitch of -1.4 rad or 1000 kg/m; a 100 t UAV on a 1 m cable; a soft cable in a wind sheared
-    // with exponent 1) and its refusal names no setting: a static solver that reaches these, or
-    // names the limit passed, is open
-    &["refused without naming a setting: no static equilibrium: Newton's method on the"],
+    // a soft cable (1e7 Pa) in a wind sheared with exponent 1: the UAV lifts and the strain of
+    // its load is within the bound, but the lumped Newton iteration and its homotopies find no
+    // equilibrium, and the refusal names no setting (the cable's own drag high up, which the
+    // UAV's load leaves out)
+    &[
+        r#"("wind_shear_exponent", 1.0)"#,
+        r#"("cable_elastic_modulus", 10000000.0)"#,
+        "Newton's method on the",
+    ],
+    // a 1 m thick cable in a wind sheared with exponent 1: over the watchdog
+    &[
+        r#"("wind_shear_exponent", 1.0)"#,
+        r#"("cable_diameter", 1.0)"#,
+        "still running after",
+    ],
     // the Galerkin statics under a wind sheared with exponent 1: the fixes (rotor speeds, the
     // lumped model) do not reach a case that runs in 4 steps
     &[
@@ -121,12 +151,10 @@ const KNOWN_OPEN: &[&[&str]] = &[
         r#"("solver_step", 10.0)"#,
         "still running after",
     ],
-    // a 100 km cable with a tangential drag coefficient of 10: its static state stretches the
-    // first segment by 153 %, refused without naming a setting
-    &[
-        r#"("cable_length", 100000.0)"#,
-        "refused without naming a setting: unphysical static state: the static state is outside",
-    ],
+    // a static state outside the lumped model's validity domain (a segment stretched beyond 50 %
+    // by the tangential drag of a 100 km cable or of a soft cable with a drag coefficient of 10)
+    // is refused naming no setting
+    &["refused without naming a setting: unphysical static state: the static state is outside"],
 ];
 
 /// Whether `failure` is one of [`KNOWN_OPEN`].
