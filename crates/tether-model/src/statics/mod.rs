@@ -86,7 +86,8 @@ impl StaticSolution {
             height = next;
         }
         Err(ModelError::NoEquilibrium(format!(
-            "the sheared static state did not settle on a UAV height (last {height:.6} m);              reduce wind_shear_exponent or use tether_model = lumped"
+            "the sheared static state did not settle on a UAV height (last {height:.6} m): \
+             reduce wind_shear_exponent or use tether_model = lumped"
         )))
     }
 

@@ -152,14 +152,25 @@ pub fn minimum_physical_rotor_speed(p: &Parameters, op: &OperatingPoint) -> Opti
 
 /// The message of [`ModelError::Unphysical`] for a model that cannot represent `sol`: why, and what
 /// to change.
+///
+/// The trim speed is named only where the statics at it are physical (checked): in a strongly
+/// sheared wind the trim found along the uniform wind's branch can leave the cable below the
+/// anchor, and the lumped model is then the fix.
 pub fn unphysical_message(p: &Parameters, op: &OperatingPoint, sol: &StaticSolution) -> Refusal {
     let why = sol.unphysical_reason().unwrap_or_default();
-    let rotors = minimum_physical_rotor_speed(p, op).map(|w| {
-        Fix::set(Setting::at_least(ALL_ROTOR_SPEEDS, w)).because(format!(
-            "(the trim to anchor angle 0 at wind {} m/s)",
-            number_text::approx(op.wind_speed)
-        ))
-    });
+    let lifts = |w: f64| {
+        let mut at = *op;
+        at.rotor_speeds = [w; 4];
+        StaticSolution::solve(p, &at).is_ok_and(|s| s.summary.physical)
+    };
+    let rotors = minimum_physical_rotor_speed(p, op)
+        .filter(|&w| lifts(w))
+        .map(|w| {
+            Fix::set(Setting::at_least(ALL_ROTOR_SPEEDS, w)).because(format!(
+                "(the trim to anchor angle 0 at wind {} m/s)",
+                number_text::approx(op.wind_speed)
+            ))
+        });
     let unlifted = match rotors {
         Some(_) => String::new(),
         None => format!(
@@ -187,13 +198,24 @@ pub fn unphysical_message(p: &Parameters, op: &OperatingPoint, sol: &StaticSolut
 /// vanishes along the cable, docs/model.md §3.2): the rotor speed of the touch-down trim, at which
 /// the continuous cable is fully suspended, if one in range exists, and the lumped model, which
 /// lays the part the rotors cannot hold on the ground.
+///
+/// The trim speed is named only where the statics have an equilibrium at it (checked): in a
+/// strongly sheared wind the trim found in the uniform wind can leave the sheared iteration as
+/// unsettled as before, and the lumped model is then the fix.
 pub fn no_equilibrium_message(p: &Parameters, op: &OperatingPoint, reason: &str) -> Refusal {
-    let rotors = minimum_physical_rotor_speed(p, op).map(|w| {
-        Fix::set(Setting::at_least(ALL_ROTOR_SPEEDS, w)).because(format!(
-            "(the trim to anchor angle 0 at wind {} m/s)",
-            number_text::approx(op.wind_speed)
-        ))
-    });
+    let settles = |w: f64| {
+        let mut at = *op;
+        at.rotor_speeds = [w; 4];
+        super::StaticSolution::solve(p, &at).is_ok()
+    };
+    let rotors = minimum_physical_rotor_speed(p, op)
+        .filter(|&w| settles(w))
+        .map(|w| {
+            Fix::set(Setting::at_least(ALL_ROTOR_SPEEDS, w)).because(format!(
+                "(the trim to anchor angle 0 at wind {} m/s)",
+                number_text::approx(op.wind_speed)
+            ))
+        });
     let lumped = Fix::set(Setting::equal(
         "tether_model",
         TetherKind::Lumped as i64 as f64,

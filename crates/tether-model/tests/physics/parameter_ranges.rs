@@ -95,6 +95,17 @@ const REGRESSIONS: &[(&[(&str, f64)], TetherKind)] = &[
         &[("uav_mass", 1e5), ("cable_diameter", 1.0)],
         TetherKind::Lumped,
     ),
+    // the seed scan: the Galerkin refusals in a wind sheared with exponent 1 named the trim speed
+    // of the uniform wind, at which the sheared statics still did not settle or still hung below
+    // the anchor (now named only where it works, else the lumped model comes first)
+    (
+        &[("wind_shear_exponent", 1.0), ("uav_drag_area", 100.0)],
+        TetherKind::Galerkin,
+    ),
+    (
+        &[("wind_shear_exponent", 1.0), ("pitch_angle", -1.4)],
+        TetherKind::Galerkin,
+    ),
     // found by the rotating seed 1798200518: the strain fix (rotor speeds <= 20.95 rad/s for a
     // lift coefficient of 1) and the Galerkin refusals that follow it did not converge in 4 fixes
     (
@@ -132,13 +143,6 @@ const KNOWN_OPEN: &[&[&str]] = &[
         r#"("wind_shear_exponent", 1.0)"#,
         r#"("cable_diameter", 1.0)"#,
         "still running after",
-    ],
-    // the Galerkin statics under a wind sheared with exponent 1: the fixes (rotor speeds, the
-    // lumped model) do not reach a case that runs in 4 steps
-    &[
-        r#"("wind_shear_exponent", 1.0)"#,
-        "Galerkin [",
-        "still refused after",
     ],
     // a 100 km cable of 1000 kg/m: the UAV grounded at every rotor speed, no fix named
     &[
