@@ -107,6 +107,62 @@ fn segment_law(c: &CableConstants, d: [f64; 3], dv: [f64; 3]) -> ([f64; 3], f64,
     )
 }
 
+/// LANES values, one per node or segment of a chunk: each operation below is one vector
+/// instruction.
+type V = [f64; LANES];
+
+/// `LANES` results of `f` (a loop the compiler unrolls, where `std::array::from_fn` is a call
+/// it may leave out of line).
+#[inline(always)]
+fn lanes<T: Copy + Default>(f: impl Fn(usize) -> T) -> [T; LANES] {
+    let mut r = [T::default(); LANES];
+    for (l, r) in r.iter_mut().enumerate() {
+        *r = f(l);
+    }
+    r
+}
+
+#[inline(always)]
+fn splat(v: f64) -> V {
+    [v; LANES]
+}
+#[inline(always)]
+fn add(a: V, b: V) -> V {
+    lanes(|l| a[l] + b[l])
+}
+#[inline(always)]
+fn sub(a: V, b: V) -> V {
+    lanes(|l| a[l] - b[l])
+}
+#[inline(always)]
+fn mul(a: V, b: V) -> V {
+    lanes(|l| a[l] * b[l])
+}
+#[inline(always)]
+fn div(a: V, b: V) -> V {
+    lanes(|l| a[l] / b[l])
+}
+#[inline(always)]
+fn neg(a: V) -> V {
+    lanes(|l| -a[l])
+}
+#[inline(always)]
+fn abs(a: V) -> V {
+    lanes(|l| a[l].abs())
+}
+#[inline(always)]
+fn sqrt(a: V) -> V {
+    lanes(|l| a[l].sqrt())
+}
+#[inline(always)]
+fn map(a: V, f: impl Fn(f64) -> bool) -> [bool; LANES] {
+    lanes(|l| f(a[l]))
+}
+#[inline(always)]
+fn select(m: [bool; LANES], a: V, b: V) -> V {
+    lanes(|l| if m[l] { a[l] } else { b[l] })
+}
+
 /// One coordinate array per component.
 type Xyz = [Vec<f64>; 3];
 
@@ -171,7 +227,8 @@ impl Cable3 {
             (&mut self.position, &positions[..3 * free]),
             (&mut self.velocity, &velocities[..3 * free]),
         ] {
-            let [x, y, z] = coordinates.each_mut().map(|a| &mut a[1..self.n]);
+            let [x, y, z] = coordinates;
+            let (x, y, z) = (&mut x[1..self.n], &mut y[1..self.n], &mut z[1..self.n]);
             for (((x, y), z), r) in x
                 .iter_mut()
                 .zip(y.iter_mut())
@@ -188,7 +245,8 @@ impl Cable3 {
     #[inline]
     pub fn free_accelerations(&self, inverse_mass: f64, out: &mut [f64]) {
         let free = self.n - 1;
-        let [fx, fy, fz] = self.node_force.each_ref().map(|a| &a[1..self.n]);
+        let [fx, fy, fz] = &self.node_force;
+        let (fx, fy, fz) = (&fx[1..self.n], &fy[1..self.n], &fz[1..self.n]);
         for (((a, x), y), z) in out[..3 * free].chunks_exact_mut(3).zip(fx).zip(fy).zip(fz) {
             a[0] = x * inverse_mass;
             a[1] = y * inverse_mass;
@@ -308,19 +366,53 @@ impl Cable3 {
     #[inline(always)]
     fn segments(&mut self, c: &CableConstants, m: usize) {
         debug_assert!(!c.bilateral, "the 3-D cable's dynamics never push");
-        let [x, y, z] = self.position.each_ref().map(|a| &a[..=m]);
-        let [vx, vy, vz] = self.velocity.each_ref().map(|a| &a[..=m]);
-        let [ex, ey, ez] = self.direction.each_mut().map(|a| &mut a[..m]);
+        let [x, y, z] = &self.position;
+        let (x, y, z) = (&x[..=m], &y[..=m], &z[..=m]);
+        let [vx, vy, vz] = &self.velocity;
+        let (vx, vy, vz) = (&vx[..=m], &vy[..=m], &vz[..=m]);
+        let [ex, ey, ez] = &mut self.direction;
+        let (ex, ey, ez) = (&mut ex[..m], &mut ey[..m], &mut ez[..m]);
         let (length, force) = (&mut self.length[..m], &mut self.force[..m]);
-        for j in 0..m {
-            let d = [x[j + 1] - x[j], y[j + 1] - y[j], z[j + 1] - z[j]];
-            let dv = [vx[j + 1] - vx[j], vy[j + 1] - vy[j], vz[j + 1] - vz[j]];
-            let ([e0, e1, e2], len, f) = segment_law(c, d, dv);
-            ex[j] = e0;
-            ey[j] = e1;
-            ez[j] = e2;
-            length[j] = len;
-            force[j] = f;
+        // whole chunks of LANES segments, written as operations on [f64; LANES] so that each
+        // one is a vector instruction: below 32 segments LLVM's vector loop (4 lanes × 8
+        // unrolled) would never run
+        for j0 in (0..m).step_by(LANES) {
+            let at = |a: &[f64], o: usize| -> V {
+                let w: &[f64; LANES] = a[j0 + o..j0 + o + LANES].try_into().unwrap();
+                *w
+            };
+            let d = [
+                sub(at(x, 1), at(x, 0)),
+                sub(at(y, 1), at(y, 0)),
+                sub(at(z, 1), at(z, 0)),
+            ];
+            let dv = [
+                sub(at(vx, 1), at(vx, 0)),
+                sub(at(vy, 1), at(vy, 0)),
+                sub(at(vz, 1), at(vz, 0)),
+            ];
+            let len = sqrt(add(add(mul(d[0], d[0]), mul(d[1], d[1])), mul(d[2], d[2])));
+            let inv = div(splat(1.0), len);
+            let positive = map(len, |v| v > 0.0);
+            let e = [
+                select(positive, mul(d[0], inv), splat(0.0)),
+                select(positive, mul(d[1], inv), splat(0.0)),
+                select(positive, mul(d[2], inv), splat(0.0)),
+            ];
+            let len = select(positive, len, splat(0.0));
+            let rate = add(add(mul(e[0], dv[0]), mul(e[1], dv[1])), mul(e[2], dv[2]));
+            let strain = sub(mul(len, splat(c.inverse_length)), splat(1.0));
+            let f = add(
+                mul(splat(c.axial_stiffness), strain),
+                mul(mul(splat(c.axial_damping), rate), splat(c.inverse_length)),
+            );
+            let f = lanes(|l| if strain[l] > 0.0 { f[l].max(0.0) } else { 0.0 });
+            let range = j0..j0 + LANES;
+            ex[range.clone()].copy_from_slice(&e[0]);
+            ey[range.clone()].copy_from_slice(&e[1]);
+            ez[range.clone()].copy_from_slice(&e[2]);
+            length[range.clone()].copy_from_slice(&len);
+            force[range].copy_from_slice(&f);
         }
     }
 
