@@ -19,8 +19,9 @@
 use crate::lumped::forces::CableConstants;
 use crate::params::Parameters;
 
-/// Nodes per vector the loops are padded to (four doubles in an AVX2 register).
-const LANES: usize = 4;
+use super::lanes::{
+    abs, add, dot, first_lane, lanes, map, mul, neg, select, splat, sqrt, sub, unit, LANES, V,
+};
 
 /// Morison drag per unit length on a cable element with unit tangent `tangent` in the relative
 /// flow `relative_velocity` = wind − element velocity (N/m): [`crate::loads::cable_drag_per_length`]
@@ -55,112 +56,57 @@ impl DragConstants {
     }
 }
 
+/// [`cable_drag_per_length_3d`]'s law on LANES elements: the tangential and normal parts of the
+/// relative flow, |w_n| by one square root.
 #[inline(always)]
-fn drag_with(k: &DragConstants, tangent: [f64; 3], relative_velocity: [f64; 3]) -> [f64; 3] {
-    let [tx, ty, tz] = tangent;
-    let [wx, wy, wz] = relative_velocity;
-    let wt = wx * tx + wy * ty + wz * tz;
-    let normal = [wx - wt * tx, wy - wt * ty, wz - wt * tz];
-    let wn = (normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]).sqrt();
-    let kn = k.normal * wn;
-    let kt = k.tangential * wt.abs();
+fn drag_lanes(k: &DragConstants, tangent: [V; 3], relative: [V; 3]) -> [V; 3] {
+    let wt = dot(relative, tangent);
+    let normal = [
+        sub(relative[0], mul(wt, tangent[0])),
+        sub(relative[1], mul(wt, tangent[1])),
+        sub(relative[2], mul(wt, tangent[2])),
+    ];
+    let wn = sqrt(dot(normal, normal));
+    let kn = mul(splat(k.normal), wn);
+    let ktwt = mul(mul(splat(k.tangential), abs(wt)), wt);
     [
-        kn * normal[0] + kt * wt * tx,
-        kn * normal[1] + kt * wt * ty,
-        kn * normal[2] + kt * wt * tz,
+        add(mul(kn, normal[0]), mul(ktwt, tangent[0])),
+        add(mul(kn, normal[1]), mul(ktwt, tangent[1])),
+        add(mul(kn, normal[2]), mul(ktwt, tangent[2])),
     ]
 }
 
-/// Unit vector and length of (x, y, z), (0, 0) for a zero vector: selects, not branches.
+/// [`drag_lanes`] for one element.
 #[inline(always)]
-fn unit(x: f64, y: f64, z: f64) -> ([f64; 3], f64) {
-    let len = (x * x + y * y + z * z).sqrt();
-    let inv = 1.0 / len;
-    if len > 0.0 {
-        ([x * inv, y * inv, z * inv], len)
-    } else {
-        ([0.0; 3], 0.0)
-    }
+fn drag_with(k: &DragConstants, tangent: [f64; 3], relative_velocity: [f64; 3]) -> [f64; 3] {
+    first_lane(drag_lanes(
+        k,
+        tangent.map(splat),
+        relative_velocity.map(splat),
+    ))
 }
 
-/// A segment's unit vector, stretched length and axial force from its vector `d` (lower to upper
-/// node) and the difference `dv` of its nodes' velocities: `axial_force`'s law (never bilateral
-/// in the dynamics), as flat selects, as the planar kernel writes them: LLVM turns `unit`'s tuple
-/// into a branch around the square root here, and the segment loop would stay scalar.
+/// LANES segments' unit vectors, stretched lengths and axial forces from their vectors `d`
+/// (lower to upper node) and the differences `dv` of their nodes' velocities: `axial_force`'s law
+/// (never bilateral in the dynamics), tension only, as selects.
+#[inline(always)]
+fn segment_lanes(c: &CableConstants, d: [V; 3], dv: [V; 3]) -> ([V; 3], V, V) {
+    let (e, len) = unit(d);
+    let rate = dot(e, dv);
+    let strain = sub(mul(len, splat(c.inverse_length)), splat(1.0));
+    let f = add(
+        mul(splat(c.axial_stiffness), strain),
+        mul(mul(splat(c.axial_damping), rate), splat(c.inverse_length)),
+    );
+    let f = lanes(|l| if strain[l] > 0.0 { f[l].max(0.0) } else { 0.0 });
+    (e, len, f)
+}
+
+/// [`segment_lanes`] for one segment.
 #[inline(always)]
 fn segment_law(c: &CableConstants, d: [f64; 3], dv: [f64; 3]) -> ([f64; 3], f64, f64) {
-    let [dx, dy, dz] = d;
-    let len = (dx * dx + dy * dy + dz * dz).sqrt();
-    let inv = 1.0 / len;
-    let positive = len > 0.0;
-    let e0 = if positive { dx * inv } else { 0.0 };
-    let e1 = if positive { dy * inv } else { 0.0 };
-    let e2 = if positive { dz * inv } else { 0.0 };
-    let len = if positive { len } else { 0.0 };
-    let rate = e0 * dv[0] + e1 * dv[1] + e2 * dv[2];
-    let strain = len * c.inverse_length - 1.0;
-    let f = c.axial_stiffness * strain + c.axial_damping * rate * c.inverse_length;
-    (
-        [e0, e1, e2],
-        len,
-        if strain > 0.0 { f.max(0.0) } else { 0.0 },
-    )
-}
-
-/// LANES values, one per node or segment of a chunk: each operation below is one vector
-/// instruction.
-type V = [f64; LANES];
-
-/// `LANES` results of `f` (a loop the compiler unrolls, where `std::array::from_fn` is a call
-/// it may leave out of line).
-#[inline(always)]
-fn lanes<T: Copy + Default>(f: impl Fn(usize) -> T) -> [T; LANES] {
-    let mut r = [T::default(); LANES];
-    for (l, r) in r.iter_mut().enumerate() {
-        *r = f(l);
-    }
-    r
-}
-
-#[inline(always)]
-fn splat(v: f64) -> V {
-    [v; LANES]
-}
-#[inline(always)]
-fn add(a: V, b: V) -> V {
-    lanes(|l| a[l] + b[l])
-}
-#[inline(always)]
-fn sub(a: V, b: V) -> V {
-    lanes(|l| a[l] - b[l])
-}
-#[inline(always)]
-fn mul(a: V, b: V) -> V {
-    lanes(|l| a[l] * b[l])
-}
-#[inline(always)]
-fn div(a: V, b: V) -> V {
-    lanes(|l| a[l] / b[l])
-}
-#[inline(always)]
-fn neg(a: V) -> V {
-    lanes(|l| -a[l])
-}
-#[inline(always)]
-fn abs(a: V) -> V {
-    lanes(|l| a[l].abs())
-}
-#[inline(always)]
-fn sqrt(a: V) -> V {
-    lanes(|l| a[l].sqrt())
-}
-#[inline(always)]
-fn map(a: V, f: impl Fn(f64) -> bool) -> [bool; LANES] {
-    lanes(|l| f(a[l]))
-}
-#[inline(always)]
-fn select(m: [bool; LANES], a: V, b: V) -> V {
-    lanes(|l| if m[l] { a[l] } else { b[l] })
+    let (e, len, f) = segment_lanes(c, d.map(splat), dv.map(splat));
+    (first_lane(e), len[0], f[0])
 }
 
 /// One coordinate array per component.
@@ -373,9 +319,7 @@ impl Cable3 {
         let [ex, ey, ez] = &mut self.direction;
         let (ex, ey, ez) = (&mut ex[..m], &mut ey[..m], &mut ez[..m]);
         let (length, force) = (&mut self.length[..m], &mut self.force[..m]);
-        // whole chunks of LANES segments, written as operations on [f64; LANES] so that each
-        // one is a vector instruction: below 32 segments LLVM's vector loop (4 lanes × 8
-        // unrolled) would never run
+        // whole chunks of LANES segments, each operation one vector instruction (`lanes`)
         for j0 in (0..m).step_by(LANES) {
             let at = |a: &[f64], o: usize| -> V {
                 let w: &[f64; LANES] = a[j0 + o..j0 + o + LANES].try_into().unwrap();
@@ -391,22 +335,7 @@ impl Cable3 {
                 sub(at(vy, 1), at(vy, 0)),
                 sub(at(vz, 1), at(vz, 0)),
             ];
-            let len = sqrt(add(add(mul(d[0], d[0]), mul(d[1], d[1])), mul(d[2], d[2])));
-            let inv = div(splat(1.0), len);
-            let positive = map(len, |v| v > 0.0);
-            let e = [
-                select(positive, mul(d[0], inv), splat(0.0)),
-                select(positive, mul(d[1], inv), splat(0.0)),
-                select(positive, mul(d[2], inv), splat(0.0)),
-            ];
-            let len = select(positive, len, splat(0.0));
-            let rate = add(add(mul(e[0], dv[0]), mul(e[1], dv[1])), mul(e[2], dv[2]));
-            let strain = sub(mul(len, splat(c.inverse_length)), splat(1.0));
-            let f = add(
-                mul(splat(c.axial_stiffness), strain),
-                mul(mul(splat(c.axial_damping), rate), splat(c.inverse_length)),
-            );
-            let f = lanes(|l| if strain[l] > 0.0 { f[l].max(0.0) } else { 0.0 });
+            let (e, len, f) = segment_lanes(c, d, dv);
             let range = j0..j0 + LANES;
             ex[range.clone()].copy_from_slice(&e[0]);
             ey[range.clone()].copy_from_slice(&e[1]);
@@ -420,40 +349,60 @@ impl Cable3 {
     /// through the two neighbours and the ground (a select: the loop has no branch).
     #[inline(always)]
     fn interior(&mut self, c: &CableConstants, drag: &DragConstants, m: usize) {
-        let [x, y, z] = self.position.each_ref().map(|a| &a[..m + 2]);
-        let [vx, vy, vz] = self.velocity.each_ref().map(|a| &a[..m + 2]);
-        let [wx, wy, wz] = self.wind.each_ref().map(|a| &a[..m + 2]);
-        let [ex, ey, ez] = self.direction.each_ref().map(|a| &a[..=m]);
+        let [x, y, z] = &self.position;
+        let (x, y, z) = (&x[..m + 2], &y[..m + 2], &z[..m + 2]);
+        let [vx, vy, vz] = &self.velocity;
+        let (vx, vy, vz) = (&vx[..m + 2], &vy[..m + 2], &vz[..m + 2]);
+        let [wx, wy, wz] = &self.wind;
+        let (wx, wy, wz) = (&wx[..m + 2], &wy[..m + 2], &wz[..m + 2]);
+        let [ex, ey, ez] = &self.direction;
+        let (ex, ey, ez) = (&ex[..=m], &ey[..=m], &ez[..=m]);
         let force = &self.force[..=m];
-        let [fx, fy, fz] = self.node_force.each_mut().map(|a| &mut a[..=m]);
+        let [fx, fy, fz] = &mut self.node_force;
+        let (fx, fy, fz) = (&mut fx[..=m], &mut fy[..=m], &mut fz[..=m]);
         let (stiffness, damping) = c.ground.unwrap_or((0.0, 0.0));
         let ground = c.ground.is_some();
         let l0 = c.segment_length;
         let weight = c.weight_per_length * l0;
-        // `1..m + 1`, not `1..=m`: an inclusive range keeps the loop from vectorising
-        for i in 1..m + 1 {
-            let (t, tb) = (force[i], force[i - 1]);
-            let mut f = [
-                t * ex[i] - tb * ex[i - 1],
-                t * ey[i] - tb * ey[i - 1],
-                t * ez[i] - tb * ez[i - 1],
+        // chunks of LANES nodes from node 1, as the segments
+        for i0 in (1..m + 1).step_by(LANES) {
+            let at = |a: &[f64], o: usize| -> V {
+                let w: &[f64; LANES] = a[i0 + o - 1..i0 + o - 1 + LANES].try_into().unwrap();
+                *w
+            };
+            let (t, tb) = (at(force, 1), at(force, 0));
+            let tension = |e: &[f64]| sub(mul(t, at(e, 1)), mul(tb, at(e, 0)));
+            let mut f = [tension(ex), tension(ey), tension(ez)];
+            let chord = [
+                sub(at(x, 2), at(x, 0)),
+                sub(at(y, 2), at(y, 0)),
+                sub(at(z, 2), at(z, 0)),
             ];
-            let (tangent, _) = unit(
-                x[i + 1] - x[i - 1],
-                y[i + 1] - y[i - 1],
-                z[i + 1] - z[i - 1],
-            );
-            f[1] -= weight;
+            let (tangent, _) = unit(chord);
+            f[1] = sub(f[1], splat(weight));
+            let (vxi, vyi, vzi, yi) = (at(vx, 1), at(vy, 1), at(vz, 1), at(y, 1));
             // −(v − w) as the planar kernel writes it, so a zero wind gives the same bits as −v
-            let relative = [wx[i] - vx[i], -(vy[i] - wy[i]), -(vz[i] - wz[i])];
-            let d = drag_with(drag, tangent, relative);
-            f[0] += d[0] * l0;
-            f[1] += d[1] * l0;
-            f[2] += d[2] * l0;
-            let contact = f[1] + (-stiffness * y[i] - damping * vy[i]) * l0;
-            fx[i] = f[0];
-            fy[i] = if ground && y[i] < 0.0 { contact } else { f[1] };
-            fz[i] = f[2];
+            let relative = [
+                sub(at(wx, 1), vxi),
+                neg(sub(vyi, at(wy, 1))),
+                neg(sub(vzi, at(wz, 1))),
+            ];
+            let d = drag_lanes(drag, tangent, relative);
+            for k in 0..3 {
+                f[k] = add(f[k], mul(d[k], splat(l0)));
+            }
+            let contact = add(
+                f[1],
+                mul(
+                    sub(mul(splat(-stiffness), yi), mul(splat(damping), vyi)),
+                    splat(l0),
+                ),
+            );
+            let grounded = map(yi, |v| ground && v < 0.0);
+            let range = i0..i0 + LANES;
+            fx[range.clone()].copy_from_slice(&f[0]);
+            fy[range.clone()].copy_from_slice(&select(grounded, contact, f[1]));
+            fz[range].copy_from_slice(&f[2]);
         }
     }
 

@@ -33,6 +33,7 @@ mod jacobian;
 #[cfg(test)]
 mod jacobian_tests;
 mod kernel_dispatch;
+mod lanes;
 pub(crate) mod layout;
 mod line_alone;
 mod outputs;
