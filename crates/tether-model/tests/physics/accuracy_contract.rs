@@ -108,8 +108,9 @@ fn c164_tiny_and_huge_steps_run_and_input_dependent_bounds_are_checked_mid_run()
 }
 
 /// C165 (issue 30 item 1): the sharp gust (100 m/s over 0.05 s), whose cable snaps slack and taut
-/// some 300 times in 2 s, keeps `top_tension` at 2 s within 1 % of a converged run (RK4 at
-/// 2.5e-5 s, computed here) at communication steps of 0.01 and 0.0005 s, where the rule by rate
+/// some 300 times in 2 s, keeps `top_tension` and `bottom_tension` at 2 s within 1 % (of the
+/// converged top tension) of a converged run (RK4 at 2.5e-5 s, computed here) at communication
+/// steps of 0.01 and 0.0005 s, where the rule by rate
 /// and BDF2 alone missed it by 3.5 % and 10 %: the snapping regime (docs/model.md §7.15). The
 /// same run with `integrator = bdf2` named (no contract) misses it, so the check can fail.
 #[test]
@@ -120,29 +121,39 @@ fn c165_sharp_gust_tension_within_one_percent_at_fine_and_coarse_steps() {
         gust_period: 0.05,
         ..base
     };
-    let tension_at_2s = |p: &Parameters, h: f64| {
+    // both tensions at 2 s: `top_tension` and `bottom_tension`
+    let tensions_at_2s = |p: &Parameters, h: f64| {
         let every = (2.0 / h).round() as usize;
         let (s, _) = run_sampled(p, &op, &constant_inputs(&op), 2.0, h, every).unwrap();
         let last = s.last().unwrap();
         assert!((last.time - 2.0).abs() < 1e-9);
-        last.tensions[0]
+        last.tensions
     };
+    let tension_at_2s = |p: &Parameters, h: f64| tensions_at_2s(p, h)[0];
     let fine = Parameters {
         integrator: IntegratorKind::Rk4,
         solver_step: 2.5e-5,
         ..gust.clone()
     };
-    let converged = tension_at_2s(&fine, 0.01);
-    assert!(converged > 40.0 && converged < 48.0, "{converged}");
+    let converged = tensions_at_2s(&fine, 0.01);
+    assert!(converged[0] > 40.0 && converged[0] < 48.0, "{converged:?}");
     for h in [0.01, 0.0005] {
-        let t = tension_at_2s(&gust, h);
-        println!("h = {h}: {t} N against {converged} N");
-        assert!(
-            (t - converged).abs() <= 1e-2 * converged,
-            "h = {h}: top_tension(2 s) = {t} N against the converged {converged} N, {:.2} % off",
-            100.0 * (t - converged).abs() / converged
-        );
+        let t = tensions_at_2s(&gust, h);
+        println!("h = {h}: {t:?} N against {converged:?} N");
+        // each tension within 1 % of the converged top tension (the contract's scale, the
+        // peak it is stated against)
+        for (k, name) in ["top_tension", "bottom_tension"].iter().enumerate() {
+            assert!(
+                (t[k] - converged[k]).abs() <= 1e-2 * converged[0],
+                "h = {h}: {name}(2 s) = {} N against the converged {} N, {:.2} % of {} N off",
+                t[k],
+                converged[k],
+                100.0 * (t[k] - converged[k]).abs() / converged[0],
+                converged[0]
+            );
+        }
     }
+    let converged = converged[0];
     let named = Parameters {
         integrator: IntegratorKind::Bdf2,
         ..gust

@@ -6,7 +6,8 @@
 //! ([`super::configuration_space::check_from_for`]: a lumped static state balanced to 1e-9 of the
 //! loads, a run that finishes inside the validity domain) or is refused naming a setting with
 //! fixes that then work. Each case runs under a watchdog: over 100 times its expected time it
-//! fails, printing its configuration; a planted hang shows the watchdog catches one. Cases that
+//! fails, printing its configuration (CPU time, so that a loaded machine does not trip it, with a
+//! wall-clock backstop for a case that waits); planted hangs show the watchdog catches both. Cases that
 //! ever failed stay in [`REGRESSIONS`].
 
 use super::configuration_space::check_from_for;
@@ -281,23 +282,70 @@ fn expected(p: &Parameters, base: f64) -> f64 {
     base * resolution * steps
 }
 
-/// Runs `work` on its own thread; `Err` naming `label` if it takes longer than `budget`.
+/// The CPU time (s) a thread has used, from the scheduler's figure in `schedstat` (Linux); `None`
+/// where the file is not there.
+fn cpu_seconds(schedstat: &std::path::Path) -> Option<f64> {
+    let text = std::fs::read_to_string(schedstat).ok()?;
+    let ns: f64 = text.split_whitespace().next()?.parse().ok()?;
+    Some(ns * 1e-9)
+}
+
+/// This thread's `schedstat` file, by a path other threads can read (`/proc/self/task/<tid>`).
+fn own_schedstat() -> Option<std::path::PathBuf> {
+    let link = std::fs::read_link("/proc/thread-self").ok()?;
+    let tid = link.file_name()?.to_owned();
+    let path = std::path::Path::new("/proc/self/task")
+        .join(tid)
+        .join("schedstat");
+    cpu_seconds(&path).map(|_| path)
+}
+
+/// How much longer than its CPU budget a case may take in wall-clock time before the watchdog
+/// calls it hung anyway (a case that waits rather than computes).
+const WALL_FACTOR: f64 = 4.0;
+
+/// Runs `work` on its own thread; `Err` naming `label` if it uses more than `budget` of CPU time
+/// (where the OS gives the thread's figure, so a loaded machine does not trip it), or runs for
+/// [`WALL_FACTOR`] times `budget` of wall-clock time (a hang that waits; the only clock where
+/// there is no thread figure).
 pub(crate) fn watchdog<F>(label: &str, budget: Duration, work: F) -> Result<String, String>
 where
     F: FnOnce() -> Result<String, String> + Send + 'static,
 {
     let (tx, rx) = mpsc::channel();
+    let (tid_tx, tid_rx) = mpsc::channel();
     let started = Instant::now();
     std::thread::spawn(move || {
+        let _ = tid_tx.send(own_schedstat());
         let _ = tx.send(work());
     });
-    match rx.recv_timeout(budget) {
-        Ok(result) => result,
-        Err(_) => Err(format!(
-            "{label}: still running after {:.1} s (the watchdog's budget, {WATCHDOG_FACTOR} times \
-             its expected time)",
-            started.elapsed().as_secs_f64()
-        )),
+    let schedstat = tid_rx.recv().ok().flatten();
+    let wall_budget = match schedstat {
+        Some(_) => budget.mul_f64(WALL_FACTOR),
+        None => budget,
+    };
+    let tick = Duration::from_millis(50).min(budget);
+    loop {
+        match rx.recv_timeout(tick) {
+            Ok(result) => return result,
+            Err(mpsc::RecvTimeoutError::Disconnected) => {
+                return Err(format!("{label}: the case's thread panicked"))
+            }
+            Err(mpsc::RecvTimeoutError::Timeout) => {}
+        }
+        let cpu = schedstat.as_deref().and_then(cpu_seconds);
+        let wall = started.elapsed();
+        if cpu.is_some_and(|c| c > budget.as_secs_f64()) || wall > wall_budget {
+            return Err(format!(
+                "{label}: still running after {:.1} s of CPU time and {:.1} s of wall-clock time \
+                 (the watchdog's budget, {WATCHDOG_FACTOR} times its expected time: {:.1} s of \
+                 CPU, {:.1} s of wall-clock time)",
+                cpu.unwrap_or(f64::NAN),
+                wall.as_secs_f64(),
+                budget.as_secs_f64(),
+                wall_budget.as_secs_f64()
+            ));
+        }
     }
 }
 
@@ -315,12 +363,18 @@ fn run(settings: Vec<(&'static str, f64)>, model: TetherKind, base: f64) -> Resu
     })
 }
 
-/// The time of the suspended case in `model` (s).
+/// The time of the suspended case in `model` (s): CPU time where the OS gives it, as the watchdog
+/// counts.
 fn base_time(model: TetherKind) -> f64 {
-    let started = Instant::now();
+    let own = own_schedstat();
+    let cpu = || own.as_deref().and_then(cpu_seconds);
+    let (started, cpu0) = (Instant::now(), cpu());
     let (p, op) = case(&[], model).unwrap();
     check_from_for(p, op, 0, RUN).expect("the suspended case runs");
-    started.elapsed().as_secs_f64()
+    match (cpu0, cpu()) {
+        (Some(a), Some(b)) => b - a,
+        _ => started.elapsed().as_secs_f64(),
+    }
 }
 
 /// Runs `cases` on two threads; the failures.
@@ -466,20 +520,48 @@ fn c155_pairs_of_extremes_run_or_are_refused_with_working_fixes() {
     assert_only_known(&failures, count, &format!("rotating seed {rotating}"));
 }
 
-/// C156: the watchdog catches a planted hang and reports its configuration.
+/// C156: the watchdog catches a planted hang and reports its configuration: one that computes
+/// (caught by its CPU time) and one that waits (by the wall-clock backstop).
 #[test]
 fn c156_the_watchdog_catches_a_planted_hang() {
-    let e = watchdog(
+    use std::sync::atomic::{AtomicBool, Ordering};
+    use std::sync::Arc;
+    // the planted hangs end when the test is done with them: a spinning thread left behind would
+    // take a core from the rest of the test binary
+    let stop = Arc::new(AtomicBool::new(false));
+    let flag = stop.clone();
+    let spin = watchdog(
         "planted hang cable_length = 1",
         Duration::from_millis(200),
-        || loop {
-            std::thread::sleep(Duration::from_millis(50));
+        move || {
+            let mut x = 0u64;
+            while !flag.load(Ordering::Relaxed) {
+                x = std::hint::black_box(x.wrapping_add(1));
+            }
+            Ok(format!("stopped after {x} turns"))
         },
-    )
-    .unwrap_err();
+    );
+    let flag = stop.clone();
+    let wait = watchdog(
+        "planted wait cable_length = 2",
+        Duration::from_millis(200),
+        move || {
+            while !flag.load(Ordering::Relaxed) {
+                std::thread::sleep(Duration::from_millis(50));
+            }
+            Ok("stopped".into())
+        },
+    );
+    stop.store(true, Ordering::Relaxed);
+    let spin = spin.unwrap_err();
     assert!(
-        e.contains("planted hang cable_length = 1") && e.contains("still running"),
-        "{e}"
+        spin.contains("planted hang cable_length = 1") && spin.contains("still running"),
+        "{spin}"
+    );
+    let wait = wait.unwrap_err();
+    assert!(
+        wait.contains("planted wait cable_length = 2") && wait.contains("still running"),
+        "{wait}"
     );
     let quick = watchdog("quick", Duration::from_secs(5), || Ok("done".into()));
     assert_eq!(quick.as_deref(), Ok("done"));
