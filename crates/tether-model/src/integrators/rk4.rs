@@ -1,6 +1,7 @@
 //! The classical fourth-order Runge–Kutta method with a fixed step (docs/model.md §7): the
 //! default integrator, stable for ω_max·Δt below [`crate::numerics::RK4_STABILITY_LIMIT`].
 
+use crate::numerics::rk4_combinations::{combine, stage_state};
 use crate::signals::InputSignal;
 use crate::system::TetherSystem;
 
@@ -37,23 +38,14 @@ impl Rk4 {
         let u1 = inputs.at(t + h);
         {
             let x: &[f64] = x;
-            // zip iterators: no bounds checks, so the element loops vectorize
-            let axpy = |stage: &mut [f64], a: f64, k: &[f64]| {
-                for ((s, xi), ki) in stage.iter_mut().zip(x).zip(k) {
-                    *s = xi + a * ki;
-                }
-            };
             sys.derivative(t, x, &u0, k1);
-            axpy(stage, 0.5 * h, k1);
+            stage_state(stage, x, 0.5 * h, k1);
             sys.derivative(t + 0.5 * h, stage, &um, k2);
-            axpy(stage, 0.5 * h, k2);
+            stage_state(stage, x, 0.5 * h, k2);
             sys.derivative(t + 0.5 * h, stage, &um, k3);
-            axpy(stage, h, k3);
+            stage_state(stage, x, h, k3);
             sys.derivative(t + h, stage, &u1, k4);
         }
-        let sixth = h / 6.0;
-        for ((((xi, a), b), c), d) in x.iter_mut().zip(&*k1).zip(&*k2).zip(&*k3).zip(&*k4) {
-            *xi += sixth * (a + 2.0 * b + 2.0 * c + d);
-        }
+        combine(x, h / 6.0, [k1, k2, k3, k4]);
     }
 }

@@ -364,21 +364,36 @@ impl Cable3 {
         let ground = c.ground.is_some();
         let l0 = c.segment_length;
         let weight = c.weight_per_length * l0;
-        // chunks of LANES nodes from node 1, as the segments
+        // chunks of LANES nodes from node 1, as the segments, in two passes: the tangents
+        // (parked in the force arrays), then the forces; each pass's chain of square root and
+        // division is short enough for the processor to overlap the chunks
         for i0 in (1..m + 1).step_by(LANES) {
             let at = |a: &[f64], o: usize| -> V {
                 let w: &[f64; LANES] = a[i0 + o - 1..i0 + o - 1 + LANES].try_into().unwrap();
                 *w
             };
-            let (t, tb) = (at(force, 1), at(force, 0));
-            let tension = |e: &[f64]| sub(mul(t, at(e, 1)), mul(tb, at(e, 0)));
-            let mut f = [tension(ex), tension(ey), tension(ez)];
             let chord = [
                 sub(at(x, 2), at(x, 0)),
                 sub(at(y, 2), at(y, 0)),
                 sub(at(z, 2), at(z, 0)),
             ];
             let (tangent, _) = unit(chord);
+            let range = i0..i0 + LANES;
+            fx[range.clone()].copy_from_slice(&tangent[0]);
+            fy[range.clone()].copy_from_slice(&tangent[1]);
+            fz[range].copy_from_slice(&tangent[2]);
+        }
+        for i0 in (1..m + 1).step_by(LANES) {
+            let at = |a: &[f64], o: usize| -> V {
+                let w: &[f64; LANES] = a[i0 + o - 1..i0 + o - 1 + LANES].try_into().unwrap();
+                *w
+            };
+            let range = i0..i0 + LANES;
+            let parked = |a: &[f64]| -> V { a[range.clone()].try_into().unwrap() };
+            let tangent = [parked(fx), parked(fy), parked(fz)];
+            let (t, tb) = (at(force, 1), at(force, 0));
+            let tension = |e: &[f64]| sub(mul(t, at(e, 1)), mul(tb, at(e, 0)));
+            let mut f = [tension(ex), tension(ey), tension(ez)];
             f[1] = sub(f[1], splat(weight));
             let (vxi, vyi, vzi, yi) = (at(vx, 1), at(vy, 1), at(vz, 1), at(y, 1));
             // −(v − w) as the planar kernel writes it, so a zero wind gives the same bits as −v

@@ -6,6 +6,7 @@
 //! quaternion) is [`SpatialSystem`] itself.
 
 use super::SpatialSystem;
+use crate::numerics::rk4_combinations::{combine, stage_state};
 use crate::params::{OperatingPoint, Parameters, UavDynamics};
 use crate::signals::Inputs;
 use crate::system::{ModelError, TetherSystem};
@@ -84,24 +85,16 @@ impl LineAlone {
         let mut k = std::mem::take(&mut self.k);
         let mut stage = std::mem::take(&mut self.stage);
         let x = std::mem::take(&mut self.x);
-        let axpy = |stage: &mut [f64], a: f64, k: &[f64]| {
-            for ((s, xi), ki) in stage.iter_mut().zip(&x).zip(k) {
-                *s = xi + a * ki;
-            }
-        };
         let [k1, k2, k3, k4] = &mut k;
         self.derivative(t, &x, k1);
-        axpy(&mut stage, 0.5 * h, k1);
+        stage_state(&mut stage, &x, 0.5 * h, k1);
         self.derivative(t + 0.5 * h, &stage, k2);
-        axpy(&mut stage, 0.5 * h, k2);
+        stage_state(&mut stage, &x, 0.5 * h, k2);
         self.derivative(t + 0.5 * h, &stage, k3);
-        axpy(&mut stage, h, k3);
+        stage_state(&mut stage, &x, h, k3);
         self.derivative(t + h, &stage, k4);
         let mut x = x;
-        let sixth = h / 6.0;
-        for ((((xi, a), b), c), d) in x.iter_mut().zip(&*k1).zip(&*k2).zip(&*k3).zip(&*k4) {
-            *xi += sixth * (a + 2.0 * b + 2.0 * c + d);
-        }
+        combine(&mut x, h / 6.0, [k1, k2, k3, k4]);
         (self.x, self.k, self.stage) = (x, k, stage);
     }
 }
