@@ -31,9 +31,15 @@ mod tests {
     /// The dispatched build gives the scalar formula's bits, element by element.
     #[test]
     fn the_combinations_are_the_scalar_formulas() {
-        let x: Vec<f64> = (0..37).map(|i| (i as f64 * 0.37).sin() * 1e3).collect();
+        let x: Vec<f64> = (0..37)
+            .map(|i| crate::numerics::math::sin(i as f64 * 0.37) * 1e3)
+            .collect();
         let k: Vec<Vec<f64>> = (0..4)
-            .map(|j| (0..37).map(|i| ((i * 7 + j) as f64 * 0.11).cos()).collect())
+            .map(|j| {
+                (0..37)
+                    .map(|i| crate::numerics::math::cos((i * 7 + j) as f64 * 0.11))
+                    .collect()
+            })
             .collect();
         let mut stage = vec![0.0; 37];
         stage_state(&mut stage, &x, 0.00125, &k[0]);

@@ -168,6 +168,12 @@ impl Cable3 {
     /// layout, [`super::layout`]).
     #[inline]
     pub fn load_free_nodes(&mut self, positions: &[f64], velocities: &[f64]) {
+        super::kernel_dispatch::load_free_nodes(self, positions, velocities);
+    }
+
+    /// [`Cable3::load_free_nodes`]'s body, compiled portable and for AVX2 by the dispatch.
+    #[inline(always)]
+    pub(super) fn load_free_nodes_impl(&mut self, positions: &[f64], velocities: &[f64]) {
         let free = self.n - 1;
         for (coordinates, values) in [
             (&mut self.position, &positions[..3 * free]),
@@ -190,6 +196,12 @@ impl Cable3 {
     /// node order.
     #[inline]
     pub fn free_accelerations(&self, inverse_mass: f64, out: &mut [f64]) {
+        super::kernel_dispatch::free_accelerations(self, inverse_mass, out);
+    }
+
+    /// [`Cable3::free_accelerations`]'s body, compiled portable and for AVX2 by the dispatch.
+    #[inline(always)]
+    pub(super) fn free_accelerations_impl(&self, inverse_mass: f64, out: &mut [f64]) {
         let free = self.n - 1;
         let [fx, fy, fz] = &self.node_force;
         let (fx, fy, fz) = (&fx[1..self.n], &fy[1..self.n], &fz[1..self.n]);

@@ -14,3 +14,15 @@ use multiversion::multiversion;
 pub(super) fn evaluate(cable: &mut Cable3, c: &CableConstants, p: &Parameters) {
     cable.evaluate_impl(c, p)
 }
+
+/// Loads the free nodes (see [`Cable3::load_free_nodes`]).
+#[multiversion(targets("x86_64+avx2"))]
+pub(super) fn load_free_nodes(cable: &mut Cable3, positions: &[f64], velocities: &[f64]) {
+    cable.load_free_nodes_impl(positions, velocities)
+}
+
+/// The free nodes' accelerations (see [`Cable3::free_accelerations`]).
+#[multiversion(targets("x86_64+avx2"))]
+pub(super) fn free_accelerations(cable: &Cable3, inverse_mass: f64, out: &mut [f64]) {
+    cable.free_accelerations_impl(inverse_mass, out)
+}

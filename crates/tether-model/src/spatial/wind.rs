@@ -12,7 +12,13 @@ use crate::wind::{turned_gust, WindField};
 /// The wind vector (world) of the components `w` = [along, vertical, lateral] in direction `psi`.
 #[inline]
 pub(crate) fn wind_vector(w: [f64; 3], psi: f64) -> [f64; 3] {
-    let (s, c) = math::sin_cos(psi);
+    // the wind along x, the default, is asked for at every evaluation: sin ±0 = ±0 and cos 0 = 1
+    // exactly, the functions' own values, without the calls
+    let (s, c) = if psi == 0.0 {
+        (psi, 1.0)
+    } else {
+        math::sin_cos(psi)
+    };
     let [along, vertical, lateral] = w;
     [along * c - lateral * s, vertical, along * s + lateral * c]
 }
