@@ -165,10 +165,38 @@ impl AnyTether {
         let mut x0 = vec![0.0; system.state_len()];
         system.initial_state(&mut x0);
         system.check_state(0.0, &x0).map_err(|e| match e {
-            ModelError::OutOfDomain { reason, .. } => ModelError::Unphysical(
-                format!("the static state is outside the {name} model's validity domain: {reason}")
-                    .into(),
-            ),
+            ModelError::OutOfDomain { reason, .. } => {
+                // The strain check above sees the UAV's load, the top tension; the cable's own
+                // weight and drag add to it down the cable, and a strong tangential drag makes
+                // the anchor's segment the most stretched: a stiffer cable is the fix there.
+                let statics = system.statics();
+                let end = statics.top_tension.max(statics.bottom_tension);
+                let (cause, fixes) = if end > strain_bound * params.axial_stiffness() {
+                    (
+                        format!(
+                            " (the tension at the anchor, {} N, and at the UAV, {} N, of the \
+                             cable's weight and drag and the UAV's load: more than the {} % bound \
+                             of EA = {} N)",
+                            number_text::approx(statics.bottom_tension),
+                            number_text::approx(statics.top_tension),
+                            number_text::number(100.0 * strain_bound),
+                            number_text::approx(params.axial_stiffness())
+                        ),
+                        validity::stiffer_cable(params, end, strain_bound, false)
+                            .into_iter()
+                            .collect(),
+                    )
+                } else {
+                    (String::new(), Vec::new())
+                };
+                ModelError::Unphysical(crate::params::Refusal::new(
+                    format!(
+                        "the static state is outside the {name} model's validity domain: \
+                         {reason}{cause}"
+                    ),
+                    fixes,
+                ))
+            }
             other => other,
         })?;
         Ok(system)
@@ -315,6 +343,40 @@ mod tests {
     use super::*;
     use crate::outputs::output_array;
     use crate::PARAMETERS;
+
+    /// A soft cable (1e7 Pa) with a tangential drag coefficient of 10 in the suspended case: the
+    /// UAV's load leaves the top within the strain bound, but the drag down the cable stretches
+    /// the anchor's segment 55 %. The refusal names the modulus that carries the anchor's tension
+    /// at half the bound, and at that modulus the static anchor strain is about 25 % (20–30 %: the
+    /// stiffer cable's shape moves the tension a little) and the model builds.
+    #[test]
+    fn a_cable_stretched_at_the_anchor_by_its_own_drag_gets_a_stiffer_cable() {
+        let (p, op) = crate::params::Preset::Suspended.build();
+        let soft = Parameters {
+            cable_tangential_drag_coefficient: 10.0,
+            cable_elastic_modulus: 1e7,
+            ..p
+        };
+        let ModelError::Unphysical(refusal) = AnyTether::new(&soft, &op).unwrap_err() else {
+            panic!("not an unphysical static state")
+        };
+        assert!(
+            refusal.reason.contains("segment 1 is stretched"),
+            "{refusal}"
+        );
+        let [fix] = &refusal.fixes[..] else {
+            panic!("one fix expected: {refusal}")
+        };
+        let mut stiff = soft.clone();
+        fix.apply(&mut stiff, &mut op.clone()).unwrap();
+        assert!(stiff.cable_elastic_modulus > 2e7, "{refusal}");
+        let system = AnyTether::new(&stiff, &op).unwrap();
+        let strain = system.statics().bottom_tension / stiff.axial_stiffness();
+        assert!(
+            (0.2..0.3).contains(&strain),
+            "anchor strain {strain} after {refusal}"
+        );
+    }
 
     /// TR-BDF2 on the Galerkin model is refused naming `integrator` and the values that do run
     /// there; each of them (`5 (bdf2)` among them) then builds and steps.

@@ -263,6 +263,36 @@ pub fn check_turbulence_horizon(t: f64, p: &Parameters) -> Result<(), ModelError
 /// state has room for the dynamics (the bound is checked during the steps too).
 pub(crate) const SUGGESTION_STRAIN_FRACTION: f64 = 0.5;
 
+/// A stiffer or a thicker cable that carries `tension` at half of `strain_bound`
+/// ([`SUGGESTION_STRAIN_FRACTION`]): the modulus if its declared range has it, else (with
+/// `thicker`) the diameter at this modulus; `None` if neither does. A thicker cable takes more
+/// drag, so the diameter is offered only for a tension the cable's drag does not make.
+pub(crate) fn stiffer_cable(
+    p: &Parameters,
+    tension: f64,
+    strain_bound: f64,
+    thicker: bool,
+) -> Option<Fix> {
+    let half = number(100.0 * SUGGESTION_STRAIN_FRACTION * strain_bound);
+    let e = tension / (SUGGESTION_STRAIN_FRACTION * strain_bound * p.cable_area());
+    let e_max = crate::params::param_spec("cable_elastic_modulus").map_or(f64::INFINITY, |s| s.max);
+    let d = (4.0 * tension
+        / (SUGGESTION_STRAIN_FRACTION
+            * strain_bound
+            * p.cable_elastic_modulus
+            * std::f64::consts::PI))
+        .sqrt();
+    let d_max = crate::params::param_spec("cable_diameter").map_or(f64::INFINITY, |s| s.max);
+    if e <= e_max {
+        Some(Setting::at_least("cable_elastic_modulus", e))
+    } else if thicker && d <= d_max {
+        Some(Setting::at_least("cable_diameter", d))
+    } else {
+        None
+    }
+    .map(|s| Fix::set(s).because(format!("(a static strain of {half} %, half the bound)")))
+}
+
 /// Refuses a static state whose top tension `top_tension` stretches the cable by more than
 /// `strain_bound` (the bound the model checks during a step), naming the cause and a rotor speed
 /// that keeps the static strain at half the bound, with the speed at which it reaches the bound
@@ -289,28 +319,7 @@ pub fn check_static_strain(
     }
     let target = SUGGESTION_STRAIN_FRACTION * strain_bound * ea;
     let half = number(100.0 * SUGGESTION_STRAIN_FRACTION * strain_bound);
-    // A stiffer or a thicker cable carries this tension at half the bound: the modulus if the
-    // declared range has it, else the diameter at this modulus.
-    let stiffer = {
-        let e = top_tension / (SUGGESTION_STRAIN_FRACTION * strain_bound * p.cable_area());
-        let e_max =
-            crate::params::param_spec("cable_elastic_modulus").map_or(f64::INFINITY, |s| s.max);
-        let d = (4.0 * top_tension
-            / (SUGGESTION_STRAIN_FRACTION
-                * strain_bound
-                * p.cable_elastic_modulus
-                * std::f64::consts::PI))
-            .sqrt();
-        let d_max = crate::params::param_spec("cable_diameter").map_or(f64::INFINITY, |s| s.max);
-        if e <= e_max {
-            Some(Setting::at_least("cable_elastic_modulus", e))
-        } else if d <= d_max {
-            Some(Setting::at_least("cable_diameter", d))
-        } else {
-            None
-        }
-        .map(|s| Fix::set(s).because(format!("(a static strain of {half} %, half the bound)")))
-    };
+    let stiffer = stiffer_cable(p, top_tension, strain_bound, true);
     let slower = largest_rotor_speed_for_tension(p, op, target)
         .and_then(|w| model_rotor_speed_for_tension(op, w, target, tension_at));
     let (cause, mut fixes) = match slower {

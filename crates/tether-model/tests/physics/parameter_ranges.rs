@@ -35,6 +35,15 @@ const WATCHDOG_FLOOR: f64 = 20.0;
 /// Cases that once failed (parameter = value pairs on the suspended case, model): kept for ever.
 /// The reproductions are kept by C146–C152 too.
 const REGRESSIONS: &[(&[(&str, f64)], TetherKind)] = &[
+    // refused without a fix: the anchor's segment stretched 55 % by a soft cable's tangential
+    // drag, which the UAV's load (the strain check's top tension) leaves out: now a stiffer cable
+    (
+        &[
+            ("cable_tangential_drag_coefficient", 10.0),
+            ("cable_elastic_modulus", 1e7),
+        ],
+        TetherKind::Lumped,
+    ),
     // refused without a fix: the Galerkin statics' tension vanished (now the trim or lumped)
     (&[("cable_linear_density", 1e3)], TetherKind::Galerkin),
     (
@@ -153,8 +162,8 @@ const KNOWN_OPEN: &[&[&str]] = &[
         "still running after",
     ],
     // a static state outside the lumped model's validity domain (a segment stretched beyond 50 %
-    // by the tangential drag of a 100 km cable or of a soft cable with a drag coefficient of 10)
-    // is refused naming no setting
+    // by the tangential drag of a 100 km cable) is refused naming no setting where no modulus in
+    // range carries it (the soft cable with a drag coefficient of 10 now gets a stiffer one)
     &["refused without naming a setting: unphysical static state: the static state is outside"],
 ];
 
