@@ -158,19 +158,7 @@ pub fn minimum_physical_rotor_speed(p: &Parameters, op: &OperatingPoint) -> Opti
 /// anchor, and the lumped model is then the fix.
 pub fn unphysical_message(p: &Parameters, op: &OperatingPoint, sol: &StaticSolution) -> Refusal {
     let why = sol.unphysical_reason().unwrap_or_default();
-    let lifts = |w: f64| {
-        let mut at = *op;
-        at.rotor_speeds = [w; 4];
-        StaticSolution::solve(p, &at).is_ok_and(|s| s.summary.physical)
-    };
-    let rotors = minimum_physical_rotor_speed(p, op)
-        .filter(|&w| lifts(w))
-        .map(|w| {
-            Fix::set(Setting::at_least(ALL_ROTOR_SPEEDS, w)).because(format!(
-                "(the trim to anchor angle 0 at wind {} m/s)",
-                number_text::approx(op.wind_speed)
-            ))
-        });
+    let rotors = trim_fix(p, op, |s| s.summary.physical);
     let unlifted = match rotors {
         Some(_) => String::new(),
         None => format!(
@@ -178,11 +166,7 @@ pub fn unphysical_message(p: &Parameters, op: &OperatingPoint, sol: &StaticSolut
             number_text::number(crate::params::ROTOR_SPEED_RANGE.1)
         ),
     };
-    let lumped = Fix::set(Setting::equal(
-        "tether_model",
-        TetherKind::Lumped as i64 as f64,
-    ))
-    .because("(which models the cable on the ground)");
+    let lumped = lumped_fix();
     let unphysical = Fix::set(Setting::equal("allow_unphysical_statics", 1.0))
         .because("for a paper-fidelity study");
     Refusal::new(
@@ -194,6 +178,37 @@ pub fn unphysical_message(p: &Parameters, op: &OperatingPoint, sol: &StaticSolut
     )
 }
 
+/// The touch-down trim's rotor speed as a fix, where the statics at it solve and `accept` the
+/// solution (checked: in a strongly sheared wind the trim of the uniform wind can miss).
+fn trim_fix(
+    p: &Parameters,
+    op: &OperatingPoint,
+    accept: impl Fn(&StaticSolution) -> bool,
+) -> Option<Fix> {
+    let holds = |w: f64| {
+        let mut at = *op;
+        at.rotor_speeds = [w; 4];
+        StaticSolution::solve(p, &at).is_ok_and(|s| accept(&s))
+    };
+    minimum_physical_rotor_speed(p, op)
+        .filter(|&w| holds(w))
+        .map(|w| {
+            Fix::set(Setting::at_least(ALL_ROTOR_SPEEDS, w)).because(format!(
+                "(the trim to anchor angle 0 at wind {} m/s)",
+                number_text::approx(op.wind_speed)
+            ))
+        })
+}
+
+/// The lumped model as a fix for what the Galerkin model cannot hold.
+fn lumped_fix() -> Fix {
+    Fix::set(Setting::equal(
+        "tether_model",
+        TetherKind::Lumped as i64 as f64,
+    ))
+    .because("(which models the cable on the ground)")
+}
+
 /// The refusal of the Galerkin model when its statics have no equilibrium (`reason`: the tension
 /// vanishes along the cable, docs/model.md §3.2): the rotor speed of the touch-down trim, at which
 /// the continuous cable is fully suspended, if one in range exists, and the lumped model, which
@@ -203,24 +218,8 @@ pub fn unphysical_message(p: &Parameters, op: &OperatingPoint, sol: &StaticSolut
 /// strongly sheared wind the trim found in the uniform wind can leave the sheared iteration as
 /// unsettled as before, and the lumped model is then the fix.
 pub fn no_equilibrium_message(p: &Parameters, op: &OperatingPoint, reason: &str) -> Refusal {
-    let settles = |w: f64| {
-        let mut at = *op;
-        at.rotor_speeds = [w; 4];
-        super::StaticSolution::solve(p, &at).is_ok()
-    };
-    let rotors = minimum_physical_rotor_speed(p, op)
-        .filter(|&w| settles(w))
-        .map(|w| {
-            Fix::set(Setting::at_least(ALL_ROTOR_SPEEDS, w)).because(format!(
-                "(the trim to anchor angle 0 at wind {} m/s)",
-                number_text::approx(op.wind_speed)
-            ))
-        });
-    let lumped = Fix::set(Setting::equal(
-        "tether_model",
-        TetherKind::Lumped as i64 as f64,
-    ))
-    .because("(which models the cable on the ground)");
+    let rotors = trim_fix(p, op, |_| true);
+    let lumped = lumped_fix();
     Refusal::new(
         format!("no static equilibrium of the Galerkin model: {reason}"),
         [rotors, Some(lumped)].into_iter().flatten().collect(),
